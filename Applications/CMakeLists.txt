@@ -1,0 +1,17 @@
+# Command-line applications. Each is a thin main over the libraries; Common holds what they share
+# (one-line error handling, progress bar, loading scenes and views, writing output sets).
+add_library(VesselDRRApplicationCommon STATIC Common/vdrrApplication.cxx)
+target_include_directories(VesselDRRApplicationCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Common)
+target_link_libraries(VesselDRRApplicationCommon PUBLIC
+  VesselDRRProjectors VesselDRRSceneIO VesselDRRProjectionIO CLI11::CLI11 ${ITK_LIBRARIES})
+target_compile_options(VesselDRRApplicationCommon PRIVATE -Wall -Wextra -Wpedantic)
+
+function(vdrr_add_application name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE VesselDRRApplicationCommon)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+vdrr_add_application(vdrr-render Render/vdrrRender.cxx)
+vdrr_add_application(vdrr-inspect Inspect/vdrrInspect.cxx)

@@ -1,0 +1,51 @@
+#ifndef vdrrApplication_h
+#define vdrrApplication_h
+
+#include "vdrrGeneralizedCylinder.h"
+#include "vdrrProjectionGeometry.h"
+#include "vdrrSceneJson.h"
+
+#include "itkImage.h"
+#include "itkProcessObject.h"
+
+#include <functional>
+#include <string>
+
+namespace vdrr
+{
+
+/** Run an application body; any exception becomes one line `<program>: error: <what>` on stderr
+ * and exit status 1 (CONVENTIONS.md: errors are caught once, at main). */
+int
+RunApplication(const char * program, const std::function<int()> & body);
+
+/** A text progress bar on stderr for a process object, drawn only when stderr is a terminal. */
+class ProgressBar
+{
+public:
+  ProgressBar(itk::ProcessObject * process, std::string label);
+  ~ProgressBar();
+  ProgressBar(const ProgressBar &) = delete;
+  ProgressBar & operator=(const ProgressBar &) = delete;
+
+private:
+  itk::ProcessObject * m_Process;
+  unsigned long m_Tag = 0;
+  bool m_Active = false;
+};
+
+/** Read a scene file (`*.scene.json`); the readers of other formats plug in here. */
+SceneFile
+LoadScene(const std::string & file);
+
+/** Compile a scene, turning the geometry's std::invalid_argument into an InputError naming the file. */
+std::shared_ptr<const CompiledScene>
+CompileScene(const Scene & scene, const std::string & file, const SceneGeometryOptions & options);
+
+/** Write one view of a stack as an 8-bit PNG, windowing [low, high] to [0, 255]. */
+void
+WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file);
+
+} // namespace vdrr
+
+#endif

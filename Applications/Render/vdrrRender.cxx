@@ -1,0 +1,226 @@
+// vdrr-render: render a vessel scene into a projection stack from every view of a geometry.
+#include "vdrrApplication.h"
+#include "vdrrAtomicFile.h"
+#include "vdrrInputError.h"
+#include "vdrrIntensity.h"
+#include "vdrrPointSamplingProjector.h"
+#include "vdrrRtkGeometryXml.h"
+#include "vdrrVesselProjectionImageFilter.h"
+#include "vdrrViewsJson.h"
+
+#include "itkImageFileWriter.h"
+#include "itkMinimumMaximumImageCalculator.h"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+
+struct Options
+{
+  std::string scene;
+  std::string views;
+  std::string rtkGeometry;
+  std::string outputDirectory;
+  std::string method = "point";
+  double delta = 0.1;
+  double sectionLength = 0.5;
+  double dropletRadius = 0;
+  double i0 = 1.0e4;
+  unsigned threads = 0;
+  bool noExclusion = false;
+  std::vector<unsigned> detectorSize{ 1024, 1024 };
+  std::vector<double> detectorSpacing{ 0.2, 0.2 };
+  double maxSamples = 2.0e10;
+};
+
+void
+RequirePositive(const std::string & option, double value)
+{
+  if (!(value > 0) || !std::isfinite(value))
+  {
+    std::ostringstream s;
+    s << option << ": expected a positive number, got " << value;
+    throw std::invalid_argument(s.str());
+  }
+}
+
+vdrr::ProjectionGeometry
+LoadGeometry(const Options & options, const vdrr::SceneFile & scene)
+{
+  if (!options.views.empty() && !options.rtkGeometry.empty())
+  {
+    throw std::invalid_argument("--views and --rtk-geometry are mutually exclusive");
+  }
+  if (!options.views.empty())
+  {
+    return vdrr::ReadViewsFile(options.views);
+  }
+  if (!options.rtkGeometry.empty())
+  {
+    vdrr::DetectorSpec detector;
+    detector.size = { options.detectorSize[0], options.detectorSize[1] };
+    detector.spacing = Eigen::Vector2d(options.detectorSpacing[0], options.detectorSpacing[1]);
+    return vdrr::ReadRtkGeometryFile(options.rtkGeometry, detector);
+  }
+  if (scene.views)
+  {
+    return *scene.views;
+  }
+  throw vdrr::InputError(options.scene, "views", "the scene has no views: give --views or --rtk-geometry");
+}
+
+int
+Render(const Options & options)
+{
+  RequirePositive("--delta", options.delta);
+  RequirePositive("--section-length", options.sectionLength);
+  RequirePositive("--i0", options.i0);
+  if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
+  {
+    throw std::invalid_argument("--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " +
+                                std::to_string(options.dropletRadius));
+  }
+  if (options.method != "point")
+  {
+    throw std::invalid_argument("--method: unknown projector '" + options.method + "' (known: point)");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene);
+  const vdrr::ProjectionGeometry geometry = LoadGeometry(options, sceneFile);
+  if (!geometry.HasCommonDetector())
+  {
+    throw std::invalid_argument("all views must share one detector size and spacing to form one projection stack");
+  }
+  vdrr::SceneGeometryOptions geometryOptions;
+  geometryOptions.sectionLength = options.sectionLength;
+  const auto scene = vdrr::CompileScene(sceneFile.scene, options.scene, geometryOptions);
+
+  auto projector = vdrr::PointSamplingProjector::New();
+  projector->SetDelta(options.delta);
+  projector->SetDropletRadius(options.dropletRadius);
+  projector->SetExclusion(!options.noExclusion);
+  const std::uint64_t estimate = projector->EstimateSamples(*scene);
+  if (static_cast<double>(estimate) > options.maxSamples)
+  {
+    std::ostringstream s;
+    s << "--delta " << options.delta << " would test about " << static_cast<double>(estimate)
+      << " lattice points, more than --max-samples " << options.maxSamples << "; raise --delta or --max-samples";
+    throw std::invalid_argument(s.str());
+  }
+
+  auto filter = vdrr::VesselProjectionImageFilter::New();
+  filter->SetScene(scene);
+  filter->SetGeometry(geometry);
+  filter->SetProjector(projector);
+  if (options.threads > 0)
+  {
+    filter->SetNumberOfWorkUnits(options.threads);
+  }
+  {
+    vdrr::ProgressBar bar(filter, "rendering");
+    filter->Update();
+  }
+  vdrr::ProjectionStackType::Pointer lineIntegrals = filter->GetOutput();
+  const vdrr::ProjectionStackType::Pointer intensity = vdrr::ComputeIntensity(lineIntegrals, options.i0, options.threads);
+
+  auto range = itk::MinimumMaximumImageCalculator<vdrr::ProjectionStackType>::New();
+  range->SetImage(intensity);
+  range->Compute();
+
+  // Everything is written under temporary names and renamed at the end: a failed run leaves no
+  // partial output and never replaces an existing one.
+  const std::filesystem::path out(options.outputDirectory);
+  std::filesystem::create_directories(out);
+  vdrr::StagedOutputs outputs;
+  const auto writeStack = [](const vdrr::ProjectionStackType * image) {
+    return [image](const std::string & path) {
+      auto writer = itk::ImageFileWriter<vdrr::ProjectionStackType>::New();
+      writer->SetInput(image);
+      writer->SetFileName(path);
+      writer->SetUseCompression(true);
+      writer->Update();
+    };
+  };
+  outputs.Stage(out / "line-integrals.mha", writeStack(lineIntegrals));
+  outputs.Stage(out / "intensity.mha", writeStack(intensity));
+  for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
+  {
+    std::ostringstream name;
+    name << "view-" << std::setw(3) << std::setfill('0') << v << ".png";
+    // One window for every view, so that views are comparable: the darkest pixel of the stack is
+    // black and the unattenuated background I0 is white.
+    outputs.Stage(out / name.str(), [&](const std::string & path) {
+      vdrr::WriteViewPng(intensity, v, range->GetMinimum(), static_cast<float>(options.i0), path);
+    });
+  }
+  outputs.StageText(out / "views.json", vdrr::ViewsToJson(geometry).dump(2) + "\n");
+  bool rtkWritten = true;
+  try
+  {
+    outputs.Stage(out / "geometry.xml",
+                  [&](const std::string & path) { vdrr::WriteRtkGeometryFile(geometry, path); });
+  }
+  catch (const std::invalid_argument & e)
+  {
+    rtkWritten = false;
+    std::cerr << "vdrr-render: note: geometry.xml not written: " << e.what() << '\n';
+  }
+  outputs.Commit();
+
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto & stats = projector->GetStatistics();
+  const auto & detector = geometry.View(0).Detector();
+  std::cout << "vdrr-render: " << geometry.NumberOfViews() << " views, "
+            << static_cast<std::uint64_t>(detector.size[0]) * detector.size[1] * geometry.NumberOfViews() << " pixels, "
+            << stats.sections << " sections, " << stats.samplesTested << " samples tested, " << stats.samplesAccepted
+            << " accepted, " << std::fixed << std::setprecision(2) << seconds << " s -> " << out.string()
+            << (rtkWritten ? "" : " (no geometry.xml)") << '\n';
+  return 0;
+}
+
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  return vdrr::RunApplication("vdrr-render", [&]() {
+    Options options;
+    CLI::App app{ "Render a vessel scene into line-integral and intensity projection stacks, one image per view." };
+    app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
+    app.add_option("--views", options.views, "Views file (*.views.json); default: the scene's own views")
+      ->check(CLI::ExistingFile);
+    app.add_option("--rtk-geometry", options.rtkGeometry, "RTK geometry XML (RTKThreeDCircularGeometry)")
+      ->check(CLI::ExistingFile);
+    app.add_option("--detector-size", options.detectorSize, "Detector columns rows, for --rtk-geometry")
+      ->expected(2)->capture_default_str();
+    app.add_option("--detector-spacing", options.detectorSpacing, "Detector pixel spacing in mm, for --rtk-geometry")
+      ->expected(2)->capture_default_str();
+    app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
+    app.add_option("--method", options.method, "Projector: point (METHOD.md §5-7)")->capture_default_str();
+    app.add_option("--delta", options.delta, "Lattice step delta in mm")->capture_default_str();
+    app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
+    app.add_option("--droplet-radius", options.dropletRadius, "Droplet radius rho in mm (0: sqrt(3)*delta)")
+      ->capture_default_str();
+    app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
+    app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
+    app.add_flag("--no-exclusion", options.noExclusion,
+                 "Debugging: switch off the exactly-once exclusion rule, so overlaps are counted repeatedly");
+    app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
+      ->capture_default_str();
+    try
+    {
+      app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError & e)
+    {
+      return app.exit(e);
+    }
+    return Render(options);
+  });
+}

@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+# Debian's ITK needs the C language enabled too: with CXX alone find_package(ITK) fails in HDF5.
+project(VesselDRR VERSION 0.1.0 LANGUAGES C CXX
+  DESCRIPTION "Digitally reconstructed radiographs of vessel trees made of generalised cylinders")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VesselDRR_BUILD_TESTING "Build the tests" ON)
+option(VesselDRR_BUILD_APPLICATIONS "Build the command-line applications" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ITK 5.2 REQUIRED COMPONENTS
+  ITKCommon ITKImageIntensity ITKImageSources ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML)
+include(${ITK_USE_FILE})
+
+if(VesselDRR_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+include(GNUInstallDirs)
+include(CMake/VesselDRRModule.cmake)
+
+add_subdirectory(Modules/Core/Common)
+add_subdirectory(Modules/Core/Geometry)
+add_subdirectory(Modules/Core/Projection)
+add_subdirectory(Modules/IO/Projection)
+add_subdirectory(Modules/IO/Scene)
+add_subdirectory(Modules/Filtering/Projection)
+
+if(VesselDRR_BUILD_APPLICATIONS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(Applications)
+endif()
+
+if(VesselDRR_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()
+
+include(CMake/VesselDRRPackage.cmake)

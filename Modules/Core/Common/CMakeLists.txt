@@ -1,0 +1,8 @@
+# Core/Common: the small pieces every module shares: the one-line input error and atomic file writes.
+add_library(VesselDRRCommon INTERFACE)
+add_library(VesselDRR::VesselDRRCommon ALIAS VesselDRRCommon)
+target_include_directories(VesselDRRCommon INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/VesselDRR>)
+install(TARGETS VesselDRRCommon EXPORT VesselDRRTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/VesselDRR)

@@ -1,0 +1,47 @@
+#ifndef vdrrInputError_h
+#define vdrrInputError_h
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace vdrr
+{
+
+/** \class InputError
+ * \brief Bad input: names the file, the field (a JSON path such as `objects[0].cylinders[2].radius`
+ * or an XML element) and what was wrong, in one line. Caught once, at an application's main.
+ */
+class InputError : public std::runtime_error
+{
+public:
+  InputError(const std::string & file, const std::string & field, const std::string & problem)
+    : std::runtime_error(Compose(file, field, problem))
+    , m_File(file)
+    , m_Field(field)
+  {}
+
+  const std::string & File() const { return m_File; }
+  const std::string & Field() const { return m_Field; }
+
+private:
+  static std::string
+  Compose(const std::string & file, const std::string & field, const std::string & problem)
+  {
+    std::ostringstream s;
+    s << (file.empty() ? std::string("<input>") : file);
+    if (!field.empty())
+    {
+      s << ": " << field;
+    }
+    s << ": " << problem;
+    return s.str();
+  }
+
+  std::string m_File;
+  std::string m_Field;
+};
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,16 @@
+# Core/Geometry: generalised cylinders (trajectories, arc-length slicing, radius profiles,
+# rotation-minimising frames, sections and their bounds), scenes of CSG objects, and the spatial
+# index over sections (METHOD.md §1–6). Pure maths on Eigen; no ITK.
+vdrr_add_module(NAME VesselDRRGeometry
+  SOURCES
+    src/vdrrTrajectory.cxx
+    src/vdrrArcLengthTable.cxx
+    src/vdrrProfile.cxx
+    src/vdrrScene.cxx
+    src/vdrrSection.cxx
+    src/vdrrGeneralizedCylinder.cxx
+    src/vdrrSectionIndex.cxx
+  PUBLIC_DEPENDS Eigen3::Eigen VesselDRRCommon)
+if(VesselDRR_BUILD_TESTING)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,49 @@
+#ifndef vdrrArcLengthTable_h
+#define vdrrArcLengthTable_h
+
+#include "vdrrTrajectory.h"
+
+#include <vector>
+
+namespace vdrr
+{
+
+/** \class ArcLengthTable
+ * \brief The slicing of a trajectory into chords of length d, and the table (u_i, z_i) that maps
+ * distance along the curve to parameter (METHOD.md §2).
+ *
+ * u_{i+1} is the *first* parameter after u_i whose chord from t(u_i) is d: the crossing is
+ * bracketed by marching in small parameter steps and refined by bisection, so a curve that bends
+ * back cannot make it jump to a later crossing. z_{i+1} = z_i + d; the last entry is u = 1 at
+ * z_n = z_{n-1} + |t(1) - t(u_{n-1})|.
+ */
+class ArcLengthTable
+{
+public:
+  ArcLengthTable(const Trajectory & trajectory, double chordLength);
+
+  std::size_t NumberOfEntries() const { return m_U.size(); }
+  const std::vector<double> & U() const { return m_U; }
+  const std::vector<double> & Z() const { return m_Z; }
+  double ChordLength() const { return m_ChordLength; }
+
+  /** Length along the slicing polyline, z_n. */
+  double Length() const { return m_Z.back(); }
+
+  /** u(z) by linear interpolation in the table; z is clamped to [0, Length()]. */
+  double
+  ParameterAtDistance(double z) const;
+
+  /** z(u) by linear interpolation in the table; u is clamped to [0, 1]. */
+  double
+  DistanceAtParameter(double u) const;
+
+private:
+  std::vector<double> m_U;
+  std::vector<double> m_Z;
+  double m_ChordLength;
+};
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,142 @@
+#ifndef vdrrGeneralizedCylinder_h
+#define vdrrGeneralizedCylinder_h
+
+#include "vdrrArcLengthTable.h"
+#include "vdrrScene.h"
+#include "vdrrSection.h"
+#include "vdrrTrajectory.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** Rotation-minimising frame vectors at given parameters by the double-reflection method
+ * (Wang et al. 2008; METHOD.md §3), seeded at the first parameter with a normal perpendicular to
+ * the tangent. Returns one unit normal per parameter, each perpendicular to the curve's tangent. */
+std::vector<Eigen::Vector3d>
+RotationMinimizingNormals(const Trajectory & trajectory, const std::vector<double> & parameters);
+
+/** Make the trajectory a spec describes. Throws std::invalid_argument for degenerate input. */
+std::shared_ptr<const Trajectory>
+MakeTrajectory(const TrajectorySpec & spec);
+
+/** \class GeneralizedCylinder
+ * \brief A trajectory, its arc-length table, a radius profile and a cross-section, sliced into
+ * sections of chord length d (METHOD.md §1–4).
+ */
+class GeneralizedCylinder
+{
+public:
+  GeneralizedCylinder(const CylinderSpec & spec, double mu, double sectionLength);
+
+  const std::string & Name() const { return m_Name; }
+  double Mu() const { return m_Mu; }
+  const Trajectory & GetTrajectory() const { return *m_Trajectory; }
+  const ArcLengthTable & Table() const { return m_Table; }
+  double Length() const { return m_Table.Length(); }
+
+  /** Radius (semi-major) at distance z, interpolated along distance or parameter as the profile says. */
+  double
+  RadiusAtDistance(double z) const;
+
+  /** Sections with geometry filled in; cylinder/object/order are left to the caller. */
+  std::vector<Section>
+  MakeSections() const;
+
+private:
+  std::string m_Name;
+  double m_Mu;
+  std::shared_ptr<const Trajectory> m_Trajectory;
+  ArcLengthTable m_Table;
+  RadiusProfile m_Radius;
+  CrossSectionSpec m_CrossSection;
+};
+
+/** A CSG expression with cylinder names resolved to indices into CompiledScene::Cylinders(). */
+struct CompiledExpression
+{
+  CsgExpression::Op op = CsgExpression::Op::Cylinder;
+  int cylinder = -1;
+  std::vector<CompiledExpression> args;
+
+  /** Evaluate with a membership predicate bool(int cylinder). */
+  template <typename TMembership>
+  bool
+  Evaluate(const TMembership & inside) const
+  {
+    switch (op)
+    {
+      case CsgExpression::Op::Cylinder:
+        return inside(cylinder);
+      case CsgExpression::Op::Union:
+        for (const auto & a : args)
+          if (a.Evaluate(inside))
+            return true;
+        return false;
+      case CsgExpression::Op::Intersection:
+        for (const auto & a : args)
+          if (!a.Evaluate(inside))
+            return false;
+        return true;
+      case CsgExpression::Op::Difference:
+        if (!args.front().Evaluate(inside))
+          return false;
+        for (std::size_t i = 1; i < args.size(); ++i)
+          if (args[i].Evaluate(inside))
+            return false;
+        return true;
+    }
+    return false;
+  }
+};
+
+/** Geometry parameters shared by every projector. */
+struct SceneGeometryOptions
+{
+  double sectionLength = 0.5; ///< d, mm (METHOD.md §2)
+};
+
+/** \class CompiledScene
+ * \brief A scene made ready to render: cylinders built and sliced, μ resolved, expressions
+ * resolved to indices, sections in global priority order (METHOD.md §6).
+ */
+class CompiledScene
+{
+public:
+  struct Object
+  {
+    std::string name;
+    std::vector<int> cylinders; ///< indices into Cylinders(), in file order
+    CompiledExpression expression;
+    bool pureUnion = true; ///< expression is the union of all its cylinders
+  };
+
+  CompiledScene(const Scene & scene, const SceneGeometryOptions & options);
+
+  const std::vector<GeneralizedCylinder> & Cylinders() const { return m_Cylinders; }
+  const std::vector<Object> & Objects() const { return m_Objects; }
+  /** All sections; a section's `order` is its index here. */
+  const std::vector<Section> & Sections() const { return m_Sections; }
+  /** Object index of each cylinder. */
+  const std::vector<int> & CylinderObject() const { return m_CylinderObject; }
+  /** Sections of cylinder c are Sections()[CylinderSections(c).first, .second). */
+  std::pair<int, int> CylinderSections(int c) const { return m_CylinderSectionRange[c]; }
+  const SceneGeometryOptions & Options() const { return m_Options; }
+  Eigen::AlignedBox3d Bounds() const { return m_Bounds; }
+
+private:
+  SceneGeometryOptions m_Options;
+  std::vector<GeneralizedCylinder> m_Cylinders;
+  std::vector<Object> m_Objects;
+  std::vector<Section> m_Sections;
+  std::vector<int> m_CylinderObject;
+  std::vector<std::pair<int, int>> m_CylinderSectionRange;
+  Eigen::AlignedBox3d m_Bounds;
+};
+
+} // namespace vdrr
+
+#endif

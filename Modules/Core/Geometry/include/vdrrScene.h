@@ -1,0 +1,103 @@
+#ifndef vdrrScene_h
+#define vdrrScene_h
+
+#include "vdrrProfile.h"
+
+#include "vdrrEigen.h"
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** How a trajectory was given (FORMATS.md `trajectory`); kept as data so that scenes round-trip. */
+struct TrajectorySpec
+{
+  enum class Type
+  {
+    Hermite,
+    Centreline
+  };
+  Type type = Type::Hermite;
+  // Hermite
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p1 = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d t0 = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d t1 = Eigen::Vector3d::UnitX();
+  // Centreline: points, and a radius per point when all four-component points were given.
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> pointRadii;
+};
+
+/** Cross-section shape (FORMATS.md `section`): the radius profile gives the semi-major axis. */
+struct CrossSectionSpec
+{
+  enum class Shape
+  {
+    Circle,
+    Ellipse
+  };
+  Shape shape = Shape::Circle;
+  double ratio = 1.0;    ///< b / a, in (0, 1]
+  double angleDeg = 0.0; ///< angle of the major axis from the rotation-minimising frame's normal
+};
+
+/** One generalised cylinder as described in a scene file. */
+struct CylinderSpec
+{
+  std::string name;
+  std::optional<double> mu; ///< mm^-1; overrides the object's
+  TrajectorySpec trajectory;
+  /** Radius profile. When the trajectory is a centreline with per-point radii and no explicit
+   * `radius` was given, the reader builds the profile from those radii (knots at z/L of each point). */
+  RadiusProfile radius;
+  bool radiusFromPoints = false;
+  CrossSectionSpec section;
+};
+
+/** A CSG expression over the cylinders of one object (FORMATS.md `expression`). */
+struct CsgExpression
+{
+  enum class Op
+  {
+    Cylinder,
+    Union,
+    Intersection,
+    Difference
+  };
+  Op op = Op::Cylinder;
+  std::string cylinder;            ///< for Op::Cylinder
+  std::vector<CsgExpression> args; ///< for the operators; difference is args[0] minus the rest
+
+  static CsgExpression
+  Leaf(std::string name);
+  static CsgExpression
+  Make(Op op, std::vector<CsgExpression> args);
+};
+
+struct SceneObject
+{
+  std::string name;
+  std::optional<double> mu;
+  std::vector<CylinderSpec> cylinders;
+  /** Absent means the union of all the object's cylinders. */
+  std::optional<CsgExpression> expression;
+};
+
+/** An ordered list of objects; order is priority (METHOD.md §6). */
+struct Scene
+{
+  std::vector<SceneObject> objects;
+
+  std::size_t
+  NumberOfCylinders() const;
+};
+
+/** Human-readable name of an operator, as in the scene format. */
+const char *
+ToString(CsgExpression::Op op);
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,95 @@
+#ifndef vdrrTrajectory_h
+#define vdrrTrajectory_h
+
+#include "vdrrEigen.h"
+#include <memory>
+#include <vector>
+
+namespace vdrr
+{
+
+/** \class Trajectory
+ * \brief A space curve t(u), u in [0, 1]: the centreline of a generalised cylinder (METHOD.md §1).
+ *
+ * A new kind of trajectory is added by deriving from this class; nothing downstream of
+ * the sections (the projectors) needs to know about it.
+ */
+class Trajectory
+{
+public:
+  virtual ~Trajectory() = default;
+
+  /** Position t(u). */
+  virtual Eigen::Vector3d
+  Evaluate(double u) const = 0;
+
+  /** Derivative t'(u). */
+  virtual Eigen::Vector3d
+  Derivative(double u) const = 0;
+
+  /** Parameter values where the curve's pieces join (0 and 1 included); slicing brackets
+   * crossings between consecutive breakpoints so that no piece is stepped over. */
+  virtual std::vector<double>
+  Breakpoints() const
+  {
+    return { 0.0, 1.0 };
+  }
+};
+
+/** \class HermiteTrajectory
+ * \brief Cubic Hermite curve from end points and end tangents: t'(0) = T0, t'(1) = T1 (METHOD.md §1). */
+class HermiteTrajectory : public Trajectory
+{
+public:
+  HermiteTrajectory(const Eigen::Vector3d & p0,
+                    const Eigen::Vector3d & p1,
+                    const Eigen::Vector3d & t0,
+                    const Eigen::Vector3d & t1);
+
+  Eigen::Vector3d
+  Evaluate(double u) const override;
+  Eigen::Vector3d
+  Derivative(double u) const override;
+
+  const Eigen::Vector3d & P0() const { return m_P0; }
+  const Eigen::Vector3d & P1() const { return m_P1; }
+  const Eigen::Vector3d & T0() const { return m_T0; }
+  const Eigen::Vector3d & T1() const { return m_T1; }
+
+private:
+  Eigen::Vector3d m_P0, m_P1, m_T0, m_T1;
+};
+
+/** \class CentrelineTrajectory
+ * \brief A chain of cubic Hermite spans through measured centreline points, with centripetal
+ * Catmull-Rom tangents (METHOD.md §1 [beyond]).
+ *
+ * The global parameter u is split into equal intervals, one per span, so that u = k/(n-1) is
+ * the k-th point. Consecutive duplicate points are rejected by the constructor.
+ */
+class CentrelineTrajectory : public Trajectory
+{
+public:
+  explicit CentrelineTrajectory(std::vector<Eigen::Vector3d> points);
+
+  Eigen::Vector3d
+  Evaluate(double u) const override;
+  Eigen::Vector3d
+  Derivative(double u) const override;
+  std::vector<double>
+  Breakpoints() const override;
+
+  const std::vector<Eigen::Vector3d> & Points() const { return m_Points; }
+
+private:
+  /** Span index and the local parameter in [0,1] for a global u. */
+  std::pair<std::size_t, double>
+  Locate(double u) const;
+
+  std::vector<Eigen::Vector3d> m_Points;
+  std::vector<HermiteTrajectory> m_Spans;
+};
+
+} // namespace vdrr
+
+#endif

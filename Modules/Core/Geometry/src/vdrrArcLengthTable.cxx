@@ -1,0 +1,126 @@
+#include "vdrrArcLengthTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace vdrr
+{
+
+namespace
+{
+/** Parameter steps used to bracket the first chord crossing. A step must be small enough that the
+ * curve cannot leave and re-enter the sphere of radius d within it; 1/4096 of a piece of a cubic
+ * is far below any bend a vessel can have at d >= 0.01 mm, and the cost is paid once per cylinder. */
+constexpr int StepsPerPiece = 4096;
+constexpr int BisectionIterations = 60;
+} // namespace
+
+ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength)
+  : m_ChordLength(chordLength)
+{
+  if (!(chordLength > 0) || !std::isfinite(chordLength))
+  {
+    throw std::invalid_argument("section length must be a positive number");
+  }
+  const std::vector<double> breaks = trajectory.Breakpoints();
+  const double step = 1.0 / (StepsPerPiece * static_cast<double>(breaks.size() - 1));
+
+  m_U.push_back(0.0);
+  m_Z.push_back(0.0);
+  double ui = 0.0;
+  Eigen::Vector3d pi = trajectory.Evaluate(ui);
+  const double d2 = chordLength * chordLength;
+  // METHOD.md §2: march from u_i until the chord first reaches d, then bisect on the bracket.
+  for (;;)
+  {
+    double lo = ui;
+    bool crossed = false;
+    double hi = ui;
+    while (hi < 1.0)
+    {
+      hi = std::min(1.0, lo + step);
+      if ((trajectory.Evaluate(hi) - pi).squaredNorm() >= d2)
+      {
+        crossed = true;
+        break;
+      }
+      lo = hi;
+    }
+    if (!crossed)
+    {
+      break;
+    }
+    for (int it = 0; it < BisectionIterations; ++it)
+    {
+      const double mid = 0.5 * (lo + hi);
+      if ((trajectory.Evaluate(mid) - pi).squaredNorm() >= d2)
+      {
+        hi = mid;
+      }
+      else
+      {
+        lo = mid;
+      }
+    }
+    ui = hi;
+    pi = trajectory.Evaluate(ui);
+    m_U.push_back(ui);
+    m_Z.push_back(m_Z.back() + chordLength);
+    if (ui >= 1.0)
+    {
+      return;
+    }
+  }
+  // The last section is shorter and ends at u = 1. A remainder far below d would make a
+  // degenerate section: merge it into the previous one by moving that entry to u = 1.
+  const Eigen::Vector3d end = trajectory.Evaluate(1.0);
+  const double rest = (end - pi).norm();
+  if (rest < 1e-6 * chordLength && m_U.size() > 1)
+  {
+    m_U.back() = 1.0;
+    return;
+  }
+  if (rest <= 0)
+  {
+    throw std::invalid_argument("trajectory has zero length");
+  }
+  m_U.push_back(1.0);
+  m_Z.push_back(m_Z.back() + rest);
+}
+
+double
+ArcLengthTable::ParameterAtDistance(double z) const
+{
+  if (z <= 0)
+  {
+    return 0;
+  }
+  if (z >= m_Z.back())
+  {
+    return 1;
+  }
+  const auto it = std::upper_bound(m_Z.begin(), m_Z.end(), z);
+  const std::size_t k = static_cast<std::size_t>(it - m_Z.begin()) - 1;
+  const double f = (z - m_Z[k]) / (m_Z[k + 1] - m_Z[k]);
+  return m_U[k] + f * (m_U[k + 1] - m_U[k]);
+}
+
+double
+ArcLengthTable::DistanceAtParameter(double u) const
+{
+  if (u <= 0)
+  {
+    return 0;
+  }
+  if (u >= 1)
+  {
+    return m_Z.back();
+  }
+  const auto it = std::upper_bound(m_U.begin(), m_U.end(), u);
+  const std::size_t k = static_cast<std::size_t>(it - m_U.begin()) - 1;
+  const double f = (u - m_U[k]) / (m_U[k + 1] - m_U[k]);
+  return m_Z[k] + f * (m_Z[k + 1] - m_Z[k]);
+}
+
+} // namespace vdrr

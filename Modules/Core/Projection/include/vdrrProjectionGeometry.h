@@ -1,0 +1,203 @@
+#ifndef vdrrProjectionGeometry_h
+#define vdrrProjectionGeometry_h
+
+#include "vdrrEigen.h"
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+using Matrix34d = Eigen::Matrix<double, 3, 4>;
+
+/** A flat detector's pixel grid (FORMATS.md `detector`). */
+struct DetectorSpec
+{
+  std::array<unsigned, 2> size{ { 1024, 1024 } }; ///< columns (u), rows (v)
+  Eigen::Vector2d spacing{ 0.2, 0.2 };            ///< mm along u and v
+};
+
+/** C-arm angles as in FORMATS.md (LPS patient coordinates, isocentre at the origin). */
+struct CArmAngles
+{
+  double primaryDeg = 0;   ///< > 0 LAO, < 0 RAO
+  double secondaryDeg = 0; ///< > 0 cranial, < 0 caudal
+  double sid = 1200;       ///< source to image (detector) distance, mm
+  double sod = 800;        ///< source to isocentre distance, mm
+};
+
+/** RTK's nine parameters of one projection (rtk::ThreeDCircularProjectionGeometry). Note RTK's
+ * naming: `sid` is source-to-isocentre and `sdd` source-to-detector. */
+struct RtkParameters
+{
+  double sid = 1000;
+  double sdd = 1536;
+  double gantryDeg = 0;
+  double outOfPlaneDeg = 0;
+  double inPlaneDeg = 0;
+  Eigen::Vector2d projOffset = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sourceOffset = Eigen::Vector2d::Zero();
+};
+
+/** Why a view is impossible: the field, named as in the views JSON (`source`, `detector_origin`,
+ * `u_axis`, `v_axis`, `detector.size`, `detector.spacing`), and what is wrong with it. */
+struct ViewProblem
+{
+  std::string field;
+  std::string problem;
+};
+
+/** \class ProjectionView
+ * \brief One point source and one flat detector: what a single projection sees.
+ *
+ * `detectorOrigin` is the centre of pixel (0, 0); `uAxis` runs along image columns (pixel index 0),
+ * `vAxis` along rows (index 1); both are unit vectors and orthogonal. How the view was specified
+ * (C-arm angles, RTK parameters or explicit vectors) is kept so that files round-trip.
+ */
+class ProjectionView
+{
+public:
+  enum class Specification
+  {
+    Explicit,
+    CArm,
+    Rtk
+  };
+
+  ProjectionView() = default;
+
+  /** The vectors as given; Validate() says whether they make a view. */
+  static ProjectionView
+  FromExplicit(std::string name,
+               const Eigen::Vector3d & source,
+               const Eigen::Vector3d & detectorOrigin,
+               const Eigen::Vector3d & uAxis,
+               const Eigen::Vector3d & vAxis,
+               const DetectorSpec & detector);
+  /** A C-arm view (FORMATS.md "C-arm angles"): the PA frame (source on +y, u = +x, v = −z) turned by
+   * R = Rz(primary)·Rx(−secondary), i.e. the primary about the patient's z axis, then the secondary
+   * about the rotated u axis. The pixel grid is centred on the detector centre. Throws
+   * std::invalid_argument naming the parameter unless 0 < sod < sid and the angles are finite. */
+  static ProjectionView
+  FromCArm(std::string name, const CArmAngles & angles, const DetectorSpec & detector);
+  /** A view from RTK's parameters, as rtk::ThreeDCircularProjectionGeometry::AddProjection defines
+   * them: in the rotated frame, whose axes in world coordinates are the columns of
+   * Ry(gantry)·Rx(outOfPlane)·Rz(inPlane), the source is at (sourceOffset, sid) and the detector
+   * plane at z = sid − sdd with u along the frame's x and v along its y. RTK's detector coordinates
+   * have their origin at (projOffset, sid − sdd); RTK leaves the pixel grid to the projection stack,
+   * and here it is centred on that origin, as RTK's own tools centre their stacks. Throws
+   * std::invalid_argument unless every parameter is finite and sdd > 0 (RTK's parallel geometry,
+   * sdd = 0, has no point source). */
+  static ProjectionView
+  FromRtk(std::string name, const RtkParameters & parameters, const DetectorSpec & detector);
+
+  const std::string & Name() const { return m_Name; }
+  const Eigen::Vector3d & Source() const { return m_Source; }
+  const Eigen::Vector3d & DetectorOrigin() const { return m_DetectorOrigin; }
+  const Eigen::Vector3d & UAxis() const { return m_UAxis; }
+  const Eigen::Vector3d & VAxis() const { return m_VAxis; }
+  const DetectorSpec & Detector() const { return m_Detector; }
+  Specification GetSpecification() const { return m_Specification; }
+  const std::optional<CArmAngles> & CArm() const { return m_CArm; }
+  const std::optional<RtkParameters> & Rtk() const { return m_Rtk; }
+
+  /** Unit normal of the detector plane, uAxis × vAxis. */
+  Eigen::Vector3d
+  DetectorNormal() const;
+  /** Centre of the detector's pixel grid. */
+  Eigen::Vector3d
+  DetectorCentre() const;
+  /** World position of the centre of pixel (i, j) (i along u, j along v; fractional allowed). */
+  Eigen::Vector3d
+  PixelCentre(double i, double j) const;
+  /** Distance from the source to the detector plane, along its normal (never negative). */
+  double
+  SourceToDetectorDistance() const;
+
+  /** 3×4 matrix P with P·[x;1] ∝ [i; j; 1], the continuous pixel index of the projection of x. The
+   * third component is the depth of x in mm from the source along the viewing direction (towards
+   * the detector), so it is positive for points in front of the source. */
+  Matrix34d
+  ProjectionMatrix() const;
+
+  /** RTK's nine parameters describing this view, when it can be expressed in them (the detector's
+   * u × v must point towards the source); throws std::invalid_argument otherwise. A view made from
+   * RTK parameters gives them back as they were; any other view gets angles in [0°, 360°), as RTK
+   * stores them, recovered from RTK's ZXY decomposition, and FromRtk() of the result reproduces
+   * the source, the detector origin and the axes. */
+  RtkParameters
+  ToRtk() const;
+
+  /** Throws std::invalid_argument with a message naming the view and the field when the view is
+   * impossible: non-finite numbers, non-positive sizes or spacings, axes not unit and orthogonal
+   * (within 1e-6), the source on (within 1e-6 mm of) the detector plane. */
+  void
+  Validate() const;
+
+  /** The first problem Validate() would report, or nothing when the view is possible. Readers use it
+   * to name the offending field in their own terms. */
+  std::optional<ViewProblem>
+  FindProblem() const;
+
+private:
+  /** The one place a view is assembled from a rotated frame: `toWorld` maps frame coordinates to
+   * world coordinates; the source, the detector centre and the image axes are given in the frame. */
+  static ProjectionView
+  FromRotatedFrame(std::string name,
+                   const Eigen::Matrix3d & toWorld,
+                   const Eigen::Vector3d & sourceInFrame,
+                   const Eigen::Vector3d & detectorCentreInFrame,
+                   const Eigen::Vector3d & uAxisInFrame,
+                   const Eigen::Vector3d & vAxisInFrame,
+                   const DetectorSpec & detector);
+
+  std::string m_Name;
+  Eigen::Vector3d m_Source = Eigen::Vector3d::Zero();
+  Eigen::Vector3d m_DetectorOrigin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d m_UAxis = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d m_VAxis = Eigen::Vector3d::UnitY();
+  DetectorSpec m_Detector;
+  Specification m_Specification = Specification::Explicit;
+  std::optional<CArmAngles> m_CArm;
+  std::optional<RtkParameters> m_Rtk;
+};
+
+/** \class ProjectionGeometry
+ * \brief Any number of views, shared by every projector (the RTK idea: geometry as data). */
+class ProjectionGeometry
+{
+public:
+  ProjectionGeometry() = default;
+  explicit ProjectionGeometry(std::vector<ProjectionView> views)
+    : m_Views(std::move(views))
+  {}
+
+  void AddView(ProjectionView view) { m_Views.push_back(std::move(view)); }
+  std::size_t NumberOfViews() const { return m_Views.size(); }
+  const ProjectionView & View(std::size_t i) const { return m_Views.at(i); }
+  const std::vector<ProjectionView> & Views() const { return m_Views; }
+
+  /** True when all views share one detector size and spacing (needed for one projection stack). */
+  bool
+  HasCommonDetector() const;
+
+  /** ProjectionView::Validate() for every view; the message names the view as `views[3] ("LAO30")`. */
+  void
+  Validate() const;
+
+private:
+  std::vector<ProjectionView> m_Views;
+};
+
+/** RTK's own 3×4 matrix for these parameters, as rtk::ThreeDCircularProjectionGeometry builds it and
+ * its XML files store it (`<Matrix>`): it maps world points to detector coordinates in mm, with the
+ * origin of those coordinates at the detector-frame origin and RTK's signs (the homogeneous coordinate
+ * is negative in front of the source). Readers compare it with the file's matrix. */
+Matrix34d
+RtkProjectionMatrix(const RtkParameters & parameters);
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,64 @@
+#ifndef vdrrProjector_h
+#define vdrrProjector_h
+
+#include "vdrrGeneralizedCylinder.h"
+#include "vdrrProjectionGeometry.h"
+
+#include "itkMultiThreaderBase.h"
+#include "itkObject.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace vdrr
+{
+
+/** What a projector did, for the one-line summary and the benchmarks. */
+struct ProjectorStatistics
+{
+  std::uint64_t samplesTested = 0;   ///< membership tests (point sampling) or rays traced (exact)
+  std::uint64_t samplesAccepted = 0; ///< lattice points rendered (point sampling) or rays that hit
+  std::uint64_t sections = 0;
+  std::uint64_t peakWorkingBytes = 0; ///< the projector's own buffers, images excluded
+};
+
+/** Where a projector writes, and how it may run in parallel. */
+struct ProjectionTarget
+{
+  float * lineIntegrals = nullptr;            ///< views × rows × columns, column index fastest
+  itk::MultiThreaderBase * threader = nullptr; ///< the filter's; work units = threader's
+  std::function<void(double)> progress;        ///< fraction done in [0, 1]; called from the calling thread
+};
+
+/** \class Projector
+ * \brief An integrator (pbrt's word): turns a compiled scene and a projection geometry into line
+ * integrals p = Σ μ·L for every pixel of every view. New projectors derive from this class;
+ * nothing in the geometry needs to change.
+ */
+class Projector : public itk::Object
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(Projector);
+  using Self = Projector;
+  using Superclass = itk::Object;
+  using Pointer = itk::SmartPointer<Self>;
+  using ConstPointer = itk::SmartPointer<const Self>;
+  itkTypeMacro(Projector, itk::Object);
+
+  /** Fill target.lineIntegrals (already sized and zeroed) for every view of the geometry. The
+   * result must not depend on the number of threads. */
+  virtual void
+  Project(const CompiledScene & scene, const ProjectionGeometry & geometry, const ProjectionTarget & target) = 0;
+
+  const ProjectorStatistics & GetStatistics() const { return m_Statistics; }
+
+protected:
+  Projector() = default;
+  ~Projector() override = default;
+  ProjectorStatistics m_Statistics;
+};
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,48 @@
+#ifndef vdrrSplatter_h
+#define vdrrSplatter_h
+
+#include "vdrrProjectionGeometry.h"
+
+#include <cmath>
+#include <vector>
+
+namespace vdrr
+{
+
+/** \class Splatter
+ * \brief Adds one droplet's path length to the pixels of a view (METHOD.md §7).
+ *
+ * The droplet at x (radius ρ, absorption μ) adds μ·w·2√(ρ² − b²) to every pixel whose ray from the
+ * source passes at distance b < ρ from x, with w = δ³/((4/3)πρ³). The candidate pixels are those
+ * within the droplet's projected radius, taken conservatively (magnified, and stretched for the
+ * obliquity of the ray to the detector); b itself is computed in 3-D for each of them.
+ */
+class Splatter
+{
+public:
+  Splatter(const ProjectionGeometry & geometry, double rho, double weight);
+
+  std::size_t PixelsPerView() const { return m_PixelsPerView; }
+
+  /** Add the droplet at x to `image` (one view, row-major), only in rows [rowBegin, rowEnd). */
+  void
+  Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const;
+
+private:
+  struct ViewData
+  {
+    Eigen::Vector3d source, origin, u, v, normal;
+    double su, sv;
+    double planeDistance; ///< (origin − source)·normal
+    int columns, rows;
+  };
+  std::vector<ViewData> m_Views;
+  double m_Rho;
+  double m_Rho2;
+  double m_Weight;
+  std::size_t m_PixelsPerView = 0;
+};
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,3 @@
+vdrr_add_gtest(NAME VesselDRRProjectorsTests
+  SOURCES vdrrPointSamplingProjectorTest.cxx vdrrVesselProjectionImageFilterTest.cxx
+  LIBS VesselDRRProjectors)

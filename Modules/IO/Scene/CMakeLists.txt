@@ -1,0 +1,8 @@
+# IO/Scene: reading and writing `*.scene.json` (FORMATS.md): objects, cylinders, μ, CSG
+# expressions and optional views, with errors that name the file, the JSON path and the value.
+vdrr_add_module(NAME VesselDRRSceneIO
+  SOURCES src/vdrrSceneJson.cxx
+  PUBLIC_DEPENDS VesselDRRGeometry VesselDRRProjectionIO nlohmann_json::nlohmann_json)
+if(VesselDRR_BUILD_TESTING)
+  add_subdirectory(test)
+endif()
