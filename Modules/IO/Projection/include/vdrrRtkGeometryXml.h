@@ -12,12 +12,22 @@ namespace vdrr
  * rtk::ThreeDCircularProjectionGeometryXMLFileWriter) with ITK's XML support. RTK's file does
  * not describe the detector's pixel grid, so it is given: RTK places the projection-stack origin
  * so that the detector centre is at u = v = 0, and so does this reader.
- * Throws vdrr::InputError naming the file, the element and the value. */
+ * As in RTK's reader, a parameter element sets the current value wherever it appears (at the top or
+ * inside a <Projection>) and each projection takes the values current at its end; names are compared
+ * without regard to case. A projection's <Matrix>, when present, must agree with its parameters
+ * within RTK's own tolerance (0.001 per element). Collimation elements are read but ignored (they only
+ * restrict RTK's reconstructions); a cylindrical detector and RTK's parallel geometry (sdd = 0) are
+ * refused. Views are named `view-000`, `view-001`, ... in file order and keep their RTK parameters.
+ * Throws vdrr::InputError naming the file, the element (`Projection[1].GantryAngle`) and the value. */
 ProjectionGeometry
 ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector);
 
 /** Write RTK's geometry XML atomically. Every view must be expressible in RTK's parameters
- * (ProjectionView::ToRtk); otherwise throws std::invalid_argument naming the view. */
+ * (ProjectionView::ToRtk); otherwise throws std::invalid_argument naming the view. The layout is
+ * that of RTK's writer (a value shared by all projections once at the top, zeros left out, a
+ * <Matrix> per projection) with 17 significant digits instead of 15, so that files read back exactly.
+ * The world axes are not changed: a C-arm view's RTK angles describe the same rotation in patient
+ * coordinates, however unlike a gantry angle they look. The detector's pixel grid is not written. */
 void
 WriteRtkGeometryFile(const ProjectionGeometry & geometry, const std::string & file);
 

@@ -14,11 +14,14 @@ namespace vdrr
  * \param file      file name for error messages
  * \param jsonPath  JSON path of `document` inside the file ("" for a views file, "views" ... as
  *                  the scene reader needs); errors read `file: jsonPath.views[2].carm.sid: ...`
+ * `format`, when present, must be "vesseldrr-views/1"; `detector` may be left out only if every
+ * view has its own. Unknown keys are refused (with the nearest known key suggested), as is an empty
+ * `views` array. Views without a `name` are called `view-000`, `view-001`, ... by index.
  * Throws vdrr::InputError naming file, JSON path and value. */
 ProjectionGeometry
 ParseViewsJson(const nlohmann::json & document, const std::string & file, const std::string & jsonPath = "");
 
-/** Read a `*.views.json` file. */
+/** Read a `*.views.json` file; its top-level `format` is required. */
 ProjectionGeometry
 ReadViewsFile(const std::string & file);
 
@@ -26,7 +29,9 @@ ReadViewsFile(const std::string & file);
 nlohmann::json
 ViewsToJson(const ProjectionGeometry & geometry);
 
-/** Write a `*.views.json` file atomically (temporary name, then rename). */
+/** Write a `*.views.json` file atomically (temporary name, then rename), keys in the order of
+ * FORMATS.md, numbers in the shortest form that reads back exactly. Throws std::invalid_argument for a
+ * geometry without views. */
 void
 WriteViewsFile(const ProjectionGeometry & geometry, const std::string & file);
 

@@ -1,0 +1,3 @@
+vdrr_add_gtest(NAME vdrrProjectionGeometryTest
+  SOURCES vdrrProjectionGeometryTest.cxx
+  LIBS VesselDRRProjection)

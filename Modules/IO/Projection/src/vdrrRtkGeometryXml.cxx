@@ -1,0 +1,526 @@
+#include "vdrrRtkGeometryXml.h"
+
+#include "vdrrAtomicFile.h"
+#include "vdrrInputError.h"
+
+#include <itkXMLFile.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace vdrr
+{
+
+namespace
+{
+
+constexpr const char * rootElement = "RTKThreeDCircularGeometry";
+constexpr const char * projectionElement = "Projection";
+constexpr const char * matrixElement = "Matrix";
+constexpr int currentVersion = 3;
+// The largest element-wise difference between a file's <Matrix> and the parameters that RTK's own
+// reader tolerates; using the same one accepts exactly the files RTK accepts.
+constexpr double matrixTolerance = 1e-3;
+
+/** RTK's parameter elements, in the order its writer puts them (after the gantry angle). */
+enum class Parameter
+{
+  Gantry,
+  SourceToIsocenter,
+  SourceToDetector,
+  SourceOffsetX,
+  SourceOffsetY,
+  ProjectionOffsetX,
+  ProjectionOffsetY,
+  InPlane,
+  OutOfPlane,
+  Collimation, // RTK's collimation limits: read and checked, but they restrict only its reconstructions
+  CylindricalRadius
+};
+
+const std::map<std::string, Parameter> &
+ParameterElements()
+{
+  static const std::map<std::string, Parameter> elements = {
+    { "gantryangle", Parameter::Gantry },
+    { "angle", Parameter::Gantry }, // RTK's name before version 2
+    { "sourcetoisocenterdistance", Parameter::SourceToIsocenter },
+    { "sourcetodetectordistance", Parameter::SourceToDetector },
+    { "sourceoffsetx", Parameter::SourceOffsetX },
+    { "sourceoffsety", Parameter::SourceOffsetY },
+    { "projectionoffsetx", Parameter::ProjectionOffsetX },
+    { "projectionoffsety", Parameter::ProjectionOffsetY },
+    { "inplaneangle", Parameter::InPlane },
+    { "outofplaneangle", Parameter::OutOfPlane },
+    { "collimationuinf", Parameter::Collimation },
+    { "collimationusup", Parameter::Collimation },
+    { "collimationvinf", Parameter::Collimation },
+    { "collimationvsup", Parameter::Collimation },
+    { "radiuscylindricaldetector", Parameter::CylindricalRadius },
+  };
+  return elements;
+}
+
+/** RTK compares element names without regard to case. */
+std::string
+Lowercase(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+bool
+IsBlank(const std::string & text)
+{
+  return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c); });
+}
+
+std::string
+Shown(std::string text)
+{
+  const auto first = text.find_first_not_of(" \t\r\n");
+  text = first == std::string::npos ? std::string() : text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+  if (text.size() > 60)
+  {
+    text = text.substr(0, 57) + "...";
+  }
+  return "\"" + text + "\"";
+}
+
+std::string
+Format(double value)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << value;
+  return s.str();
+}
+
+/** An XML element as far as RTK's format needs one: its character data is kept in one piece. */
+struct XmlElement
+{
+  std::string name;
+  std::map<std::string, std::string> attributes;
+  std::string text;
+  std::vector<XmlElement> children;
+};
+
+/** Gathers an XML file into XmlElements with ITK's expat-based reader. The callbacks only collect:
+ * judging the content waits until the parser is done, so no exception crosses expat's C frames. */
+class XmlElementReader : public itk::XMLReader<XmlElement>
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(XmlElementReader);
+  using Self = XmlElementReader;
+  using Superclass = itk::XMLReader<XmlElement>;
+  using Pointer = itk::SmartPointer<Self>;
+
+  int
+  CanReadFile(const char * name) override
+  {
+    std::error_code error;
+    return std::filesystem::is_regular_file(name, error) ? 1 : 0;
+  }
+
+  void
+  StartElement(const char * name, const char ** attributes) override
+  {
+    XmlElement * element = &m_Root;
+    if (!m_Open.empty())
+    {
+      // Only the innermost open element grows, so the pointers to its ancestors stay valid.
+      m_Open.back()->children.emplace_back();
+      element = &m_Open.back()->children.back();
+    }
+    element->name = name;
+    for (const char ** a = attributes; a[0] != nullptr; a += 2)
+    {
+      element->attributes[a[0]] = a[1];
+    }
+    m_Open.push_back(element);
+  }
+
+  void
+  EndElement(const char *) override
+  {
+    m_Open.pop_back();
+    m_Complete = m_Open.empty();
+  }
+
+  void
+  CharacterDataHandler(const char * data, int length) override
+  {
+    if (!m_Open.empty())
+    {
+      m_Open.back()->text.append(data, static_cast<std::size_t>(length));
+    }
+  }
+
+  /** ITK's reader does not tell expat where the file ends, so a truncated file has to be caught here. */
+  bool
+  Complete() const
+  {
+    return m_Complete;
+  }
+
+  const XmlElement &
+  Root() const
+  {
+    return m_Root;
+  }
+
+  /** What itkSimpleNewMacro does, spelled out because the macro trips -Wpedantic and clang-format. */
+  static Pointer
+  New()
+  {
+    Pointer reader = new Self;
+    reader->UnRegister(); // a LightObject starts with one reference, and the smart pointer took another
+    return reader;
+  }
+
+protected:
+  XmlElementReader() = default;
+  ~XmlElementReader() override = default;
+
+private:
+  XmlElement m_Root;
+  std::vector<XmlElement *> m_Open;
+  bool m_Complete = false;
+};
+
+/** Reads one RTK geometry document the way RTK's reader does: every parameter element sets the
+ * current value wherever it appears, and each <Projection> takes the values current at its end, so a
+ * value given once at the top (or in an earlier projection) holds until it is given again. */
+class RtkGeometryParser
+{
+public:
+  RtkGeometryParser(std::string file, const DetectorSpec & detector)
+    : m_File(std::move(file))
+    , m_Detector(detector)
+  {
+    // RTK's reader starts from zeros; sdd = 0 is its parallel geometry, which is refused below.
+    m_Parameters.sid = 0;
+    m_Parameters.sdd = 0;
+  }
+
+  ProjectionGeometry
+  Parse(const XmlElement & root)
+  {
+    if (root.name != rootElement)
+    {
+      Fail(root.name, std::string("expected the root element <") + rootElement + ">");
+    }
+    const auto version = root.attributes.find("version");
+    const std::string versionText = version == root.attributes.end() ? std::string() : version->second;
+    // RTK reads version 2 files as version 3: the format only grew.
+    if (versionText != "3" && versionText != "2")
+    {
+      Fail(std::string(rootElement) + ".version",
+           "expected version " + std::to_string(currentVersion) + " (or 2), got " + Shown(versionText));
+    }
+    RequireBlank(root, rootElement);
+    for (const XmlElement & child : root.children)
+    {
+      if (Lowercase(child.name) == Lowercase(projectionElement))
+      {
+        ReadProjection(child);
+      }
+      else
+      {
+        ReadParameter(child, child.name);
+      }
+    }
+    if (m_Geometry.NumberOfViews() == 0)
+    {
+      Fail(rootElement, "no <Projection> element");
+    }
+    return std::move(m_Geometry);
+  }
+
+private:
+  [[noreturn]] void
+  Fail(const std::string & field, const std::string & problem) const
+  {
+    throw InputError(m_File, field, problem);
+  }
+
+  /** Elements that hold other elements may hold no text of their own. */
+  void
+  RequireBlank(const XmlElement & element, const std::string & field) const
+  {
+    if (!IsBlank(element.text))
+    {
+      Fail(field, "unexpected text " + Shown(element.text));
+    }
+  }
+
+  /** Whitespace-separated finite numbers; `expected` says how many, for the message. */
+  std::vector<double>
+  Numbers(const XmlElement & element, const std::string & field, std::size_t count, const std::string & expected) const
+  {
+    if (!element.children.empty())
+    {
+      Fail(field, "unexpected element <" + element.children.front().name + ">");
+    }
+    std::vector<double> numbers;
+    std::istringstream words(element.text);
+    std::string word;
+    while (words >> word)
+    {
+      char * end = nullptr;
+      const double value = std::strtod(word.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(value))
+      {
+        Fail(field, "expected " + expected + ", got " + Shown(element.text));
+      }
+      numbers.push_back(value);
+    }
+    if (numbers.size() != count)
+    {
+      Fail(field, "expected " + expected + ", got " + Shown(element.text));
+    }
+    return numbers;
+  }
+
+  void
+  ReadParameter(const XmlElement & element, const std::string & field)
+  {
+    const auto it = ParameterElements().find(Lowercase(element.name));
+    if (it == ParameterElements().end())
+    {
+      Fail(field, "unknown element <" + element.name + ">");
+    }
+    const double value = Numbers(element, field, 1, "one finite number").front();
+    RtkParameters & p = m_Parameters;
+    switch (it->second)
+    {
+      case Parameter::Gantry:
+        p.gantryDeg = value;
+        break;
+      case Parameter::SourceToIsocenter:
+        p.sid = value;
+        break;
+      case Parameter::SourceToDetector:
+        p.sdd = value;
+        m_SddField = field;
+        break;
+      case Parameter::SourceOffsetX:
+        p.sourceOffset[0] = value;
+        break;
+      case Parameter::SourceOffsetY:
+        p.sourceOffset[1] = value;
+        break;
+      case Parameter::ProjectionOffsetX:
+        p.projOffset[0] = value;
+        break;
+      case Parameter::ProjectionOffsetY:
+        p.projOffset[1] = value;
+        break;
+      case Parameter::InPlane:
+        p.inPlaneDeg = value;
+        break;
+      case Parameter::OutOfPlane:
+        p.outOfPlaneDeg = value;
+        break;
+      case Parameter::Collimation:
+        break;
+      case Parameter::CylindricalRadius:
+        if (value != 0)
+        {
+          Fail(field, "got " + Format(value) + ": cylindrical detectors are not supported, only flat ones (0)");
+        }
+        break;
+    }
+  }
+
+  void
+  ReadProjection(const XmlElement & projection)
+  {
+    const std::size_t index = m_Geometry.NumberOfViews();
+    const std::string path = std::string(projectionElement) + "[" + std::to_string(index) + "]";
+    RequireBlank(projection, path);
+    std::optional<Matrix34d> fileMatrix;
+    for (const XmlElement & child : projection.children)
+    {
+      const std::string field = path + "." + child.name;
+      if (Lowercase(child.name) == Lowercase(matrixElement))
+      {
+        const std::vector<double> numbers = Numbers(child, field, 12, "12 finite numbers (3 rows of 4)");
+        fileMatrix = Eigen::Map<const Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(numbers.data());
+      }
+      else
+      {
+        ReadParameter(child, field);
+      }
+    }
+
+    if (!(m_Parameters.sdd > 0))
+    {
+      Fail(m_SddField.empty() ? path + ".SourceToDetectorDistance" : m_SddField,
+           (m_SddField.empty() ? std::string("missing (0)") : "got " + Format(m_Parameters.sdd)) +
+             ": expected a positive source-to-detector distance; RTK's parallel geometry (0) has no point source");
+    }
+    if (fileMatrix)
+    {
+      const double difference = (*fileMatrix - RtkProjectionMatrix(m_Parameters)).cwiseAbs().maxCoeff();
+      if (difference > matrixTolerance)
+      {
+        Fail(path + "." + matrixElement,
+             "disagrees with the projection's parameters by up to " + Format(difference) + " (tolerance " +
+               Format(matrixTolerance) + ")");
+      }
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "view-%03zu", index);
+    m_Geometry.AddView(ProjectionView::FromRtk(name, m_Parameters, m_Detector));
+  }
+
+  std::string m_File;
+  DetectorSpec m_Detector;
+  RtkParameters m_Parameters;
+  std::string m_SddField;
+  ProjectionGeometry m_Geometry;
+};
+
+/** One element per line, the way RTK's writer lays them out. */
+void
+WriteElement(std::ostream & out, const std::string & indent, const char * name, double value)
+{
+  out << indent << '<' << name << '>' << value + 0.0 << "</" << name << ">\n"; // + 0.0 turns −0 into 0
+}
+
+} // namespace
+
+ProjectionGeometry
+ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector)
+{
+  const auto reader = XmlElementReader::New();
+  if (!reader->CanReadFile(file.c_str()))
+  {
+    throw InputError(file, "", "cannot open the file for reading");
+  }
+  reader->SetFilename(file);
+  try
+  {
+    reader->GenerateOutputInformation();
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    // ITK's message is expat's, followed by the file name, which InputError already gives.
+    std::string description = e.GetDescription();
+    description.erase(description.find_last_not_of(" \n") + 1);
+    if (description.size() > file.size() &&
+        description.compare(description.size() - file.size(), file.size(), file) == 0)
+    {
+      description.erase(description.size() - file.size());
+      description.erase(description.find_last_not_of(' ') + 1);
+    }
+    throw InputError(file, "", "not a readable XML file: " + description);
+  }
+  if (!reader->Complete())
+  {
+    throw InputError(file,
+                     "",
+                     reader->Root().name.empty()
+                       ? "not a readable XML file: no root element"
+                       : "not a readable XML file: it ends before its root element is closed");
+  }
+  return RtkGeometryParser(file, detector).Parse(reader->Root());
+}
+
+void
+WriteRtkGeometryFile(const ProjectionGeometry & geometry, const std::string & file)
+{
+  if (geometry.NumberOfViews() == 0)
+  {
+    throw std::invalid_argument(file + ": an RTK geometry needs at least one projection");
+  }
+  std::vector<RtkParameters> projections;
+  for (std::size_t i = 0; i < geometry.NumberOfViews(); ++i)
+  {
+    try
+    {
+      projections.push_back(geometry.View(i).ToRtk());
+    }
+    catch (const std::invalid_argument & e)
+    {
+      throw std::invalid_argument(file + ": views[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+
+  struct Column
+  {
+    const char * element;
+    double (*value)(const RtkParameters &);
+    bool global = false;
+  };
+  // RTK's writer order; the gantry angle is always per projection.
+  Column columns[] = {
+    { "SourceToIsocenterDistance", [](const RtkParameters & p) { return p.sid; } },
+    { "SourceToDetectorDistance", [](const RtkParameters & p) { return p.sdd; } },
+    { "SourceOffsetX", [](const RtkParameters & p) { return p.sourceOffset[0]; } },
+    { "SourceOffsetY", [](const RtkParameters & p) { return p.sourceOffset[1]; } },
+    { "ProjectionOffsetX", [](const RtkParameters & p) { return p.projOffset[0]; } },
+    { "ProjectionOffsetY", [](const RtkParameters & p) { return p.projOffset[1]; } },
+    { "InPlaneAngle", [](const RtkParameters & p) { return p.inPlaneDeg; } },
+    { "OutOfPlaneAngle", [](const RtkParameters & p) { return p.outOfPlaneDeg; } },
+  };
+
+  // Seventeen significant digits read back to the same double, so files round-trip exactly (RTK's
+  // own writer keeps fifteen).
+  constexpr int digits = 17;
+  std::ostringstream out;
+  out.precision(digits);
+  out << "<?xml version=\"1.0\"?>\n<!DOCTYPE RTKGEOMETRY>\n";
+  out << '<' << rootElement << " version=\"" << currentVersion << "\">\n";
+  // A value shared by every projection is written once, at the top, and omitted when it is RTK's
+  // default of zero.
+  for (Column & column : columns)
+  {
+    const double first = column.value(projections.front());
+    column.global = std::all_of(
+      projections.begin(), projections.end(), [&](const RtkParameters & p) { return column.value(p) == first; });
+    if (column.global && first != 0)
+    {
+      WriteElement(out, "  ", column.element, first);
+    }
+  }
+  for (const RtkParameters & p : projections)
+  {
+    out << "  <" << projectionElement << ">\n";
+    WriteElement(out, "    ", "GantryAngle", p.gantryDeg);
+    for (const Column & column : columns)
+    {
+      if (!column.global)
+      {
+        WriteElement(out, "    ", column.element, column.value(p));
+      }
+    }
+    const Matrix34d matrix = RtkProjectionMatrix(p);
+    out << "    <" << matrixElement << ">\n";
+    for (int row = 0; row < 3; ++row)
+    {
+      out << "      ";
+      for (int column = 0; column < 4; ++column)
+      {
+        out << std::setw(digits + 6) << matrix(row, column) + 0.0 << (column < 3 ? " " : "\n");
+      }
+    }
+    out << "    </" << matrixElement << ">\n";
+    out << "  </" << projectionElement << ">\n";
+  }
+  out << "</" << rootElement << ">\n";
+  WriteTextFileAtomically(file, out.str());
+}
+
+} // namespace vdrr

@@ -1,0 +1,531 @@
+#include "vdrrViewsJson.h"
+
+#include "vdrrAtomicFile.h"
+#include "vdrrInputError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <stdexcept>
+#include <vector>
+
+namespace vdrr
+{
+
+namespace
+{
+
+using nlohmann::json;
+
+constexpr const char * viewsFormat = "vesseldrr-views/1";
+
+std::string
+Member(const std::string & path, const std::string & key)
+{
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string
+Element(const std::string & path, std::size_t index)
+{
+  return path + "[" + std::to_string(index) + "]";
+}
+
+/** The value as it appeared, shortened so that a message stays one readable line. */
+std::string
+Shown(const json & value)
+{
+  std::string text = value.dump();
+  constexpr std::size_t longest = 60;
+  if (text.size() > longest)
+  {
+    text = text.substr(0, longest - 3) + "...";
+  }
+  return text;
+}
+
+std::size_t
+EditDistance(const std::string & a, const std::string & b)
+{
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+  {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i)
+  {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+    {
+      const std::size_t above = row[j];
+      row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/** Checks JSON values against the views format, each failure an InputError naming the file, the
+ * JSON path and the value. */
+class ViewsReader
+{
+public:
+  explicit ViewsReader(std::string file)
+    : m_File(std::move(file))
+  {
+  }
+
+  [[noreturn]] void
+  Fail(const std::string & path, const std::string & problem) const
+  {
+    throw InputError(m_File, path, problem);
+  }
+
+  const json &
+  Object(const json & value, const std::string & path) const
+  {
+    if (!value.is_object())
+    {
+      Fail(path, "expected an object, got " + Shown(value));
+    }
+    return value;
+  }
+
+  /** Rejects keys outside `known`, suggesting the nearest known one. */
+  void
+  KnownKeys(const json & object, const std::string & path, std::initializer_list<const char *> known) const
+  {
+    for (const auto & item : object.items())
+    {
+      const std::string & key = item.key();
+      if (std::any_of(known.begin(), known.end(), [&](const char * k) { return key == k; }))
+      {
+        continue;
+      }
+      std::string nearest;
+      std::size_t nearestDistance = std::string::npos;
+      for (const char * k : known)
+      {
+        const std::size_t d = EditDistance(key, k);
+        if (d < nearestDistance)
+        {
+          nearest = k;
+          nearestDistance = d;
+        }
+      }
+      // A suggestion only when it is plausibly what was meant: a prefix, or under half the name changed.
+      const bool prefix = nearest.rfind(key, 0) == 0 || key.rfind(nearest, 0) == 0;
+      const bool close = 2 * nearestDistance <= std::max(key.size(), nearest.size());
+      std::string problem = "unknown key \"" + key + "\"";
+      if (!nearest.empty() && (prefix || close))
+      {
+        problem += " (did you mean \"" + nearest + "\"?)";
+      }
+      else
+      {
+        problem += " (expected one of:";
+        for (const char * k : known)
+        {
+          problem += std::string(" \"") + k + "\"";
+        }
+        problem += ")";
+      }
+      Fail(path, problem);
+    }
+  }
+
+  const json &
+  Required(const json & object, const std::string & path, const char * key) const
+  {
+    const auto it = object.find(key);
+    if (it == object.end())
+    {
+      Fail(Member(path, key), "missing");
+    }
+    return *it;
+  }
+
+  static const json *
+  Optional(const json & object, const char * key)
+  {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+
+  double
+  Number(const json & value, const std::string & path) const
+  {
+    if (!value.is_number())
+    {
+      Fail(path, "expected a number, got " + Shown(value));
+    }
+    const double number = value.get<double>();
+    if (!std::isfinite(number))
+    {
+      Fail(path, "expected a finite number, got " + Shown(value));
+    }
+    return number;
+  }
+
+  double
+  PositiveNumber(const json & value, const std::string & path) const
+  {
+    const double number = Number(value, path);
+    if (!(number > 0))
+    {
+      Fail(path, "expected a positive number, got " + Shown(value));
+    }
+    return number;
+  }
+
+  unsigned
+  PositiveInteger(const json & value, const std::string & path) const
+  {
+    const double number = value.is_number() ? value.get<double>() : 0.0;
+    if (!value.is_number() || !(number >= 1) || number != std::floor(number) || number > 1e9)
+    {
+      Fail(path, "expected a positive integer, got " + Shown(value));
+    }
+    return static_cast<unsigned>(number);
+  }
+
+  std::vector<double>
+  Numbers(const json & value, const std::string & path, std::size_t count) const
+  {
+    if (!value.is_array() || value.size() != count)
+    {
+      Fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + Shown(value));
+    }
+    std::vector<double> numbers;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      numbers.push_back(Number(value[i], Element(path, i)));
+    }
+    return numbers;
+  }
+
+  Eigen::Vector3d
+  Vector3(const json & value, const std::string & path) const
+  {
+    const std::vector<double> n = Numbers(value, path, 3);
+    return { n[0], n[1], n[2] };
+  }
+
+  Eigen::Vector2d
+  Vector2(const json & value, const std::string & path) const
+  {
+    const std::vector<double> n = Numbers(value, path, 2);
+    return { n[0], n[1] };
+  }
+
+  DetectorSpec
+  Detector(const json & value, const std::string & path) const
+  {
+    Object(value, path);
+    KnownKeys(value, path, { "size", "spacing" });
+    DetectorSpec detector;
+    const std::string sizePath = Member(path, "size");
+    const json & size = Required(value, path, "size");
+    if (!size.is_array() || size.size() != 2)
+    {
+      Fail(sizePath, "expected an array of 2 positive integers, got " + Shown(size));
+    }
+    detector.size = { { PositiveInteger(size[0], Element(sizePath, 0)),
+                        PositiveInteger(size[1], Element(sizePath, 1)) } };
+    const std::string spacingPath = Member(path, "spacing");
+    detector.spacing = Vector2(Required(value, path, "spacing"), spacingPath);
+    for (int i = 0; i < 2; ++i)
+    {
+      if (!(detector.spacing[i] > 0))
+      {
+        Fail(Element(spacingPath, i), "expected a positive number, got " + Shown(value["spacing"][i]));
+      }
+    }
+    return detector;
+  }
+
+  ProjectionView
+  CArmView(std::string name, const json & value, const std::string & path, const DetectorSpec & detector) const
+  {
+    Object(value, path);
+    KnownKeys(value, path, { "primary_deg", "secondary_deg", "sid", "sod" });
+    CArmAngles angles;
+    const json * primary = Optional(value, "primary_deg");
+    const json * secondary = Optional(value, "secondary_deg");
+    angles.primaryDeg = primary ? Number(*primary, Member(path, "primary_deg")) : 0.0;
+    angles.secondaryDeg = secondary ? Number(*secondary, Member(path, "secondary_deg")) : 0.0;
+    angles.sid = PositiveNumber(Required(value, path, "sid"), Member(path, "sid"));
+    angles.sod = PositiveNumber(Required(value, path, "sod"), Member(path, "sod"));
+    // The isocentre must lie between the source and the detector.
+    if (!(angles.sod < angles.sid))
+    {
+      Fail(Member(path, "sod"),
+           "expected less than sid (" + Shown(value["sid"]) + "), got " + Shown(value["sod"]) +
+             ": the isocentre must lie between the source and the detector");
+    }
+    return ProjectionView::FromCArm(std::move(name), angles, detector);
+  }
+
+  ProjectionView
+  RtkView(std::string name, const json & value, const std::string & path, const DetectorSpec & detector) const
+  {
+    Object(value, path);
+    KnownKeys(
+      value, path, { "sid", "sdd", "gantry_deg", "out_of_plane_deg", "in_plane_deg", "proj_offset", "source_offset" });
+    RtkParameters p;
+    // RTK's sid is the source's coordinate along the rotated z axis: any sign makes a view.
+    p.sid = Number(Required(value, path, "sid"), Member(path, "sid"));
+    p.sdd = PositiveNumber(Required(value, path, "sdd"), Member(path, "sdd"));
+    const auto angle = [&](const char * key)
+    {
+      const json * v = Optional(value, key);
+      return v ? Number(*v, Member(path, key)) : 0.0;
+    };
+    p.gantryDeg = angle("gantry_deg");
+    p.outOfPlaneDeg = angle("out_of_plane_deg");
+    p.inPlaneDeg = angle("in_plane_deg");
+    const auto offset = [&](const char * key)
+    {
+      const json * v = Optional(value, key);
+      return v ? Vector2(*v, Member(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
+    };
+    p.projOffset = offset("proj_offset");
+    p.sourceOffset = offset("source_offset");
+    return ProjectionView::FromRtk(std::move(name), p, detector);
+  }
+
+  ProjectionView
+  View(const json & value,
+       std::size_t index,
+       const std::string & path,
+       const std::optional<DetectorSpec> & common) const
+  {
+    Object(value, path);
+    KnownKeys(value, path, { "name", "detector", "carm", "rtk", "source", "detector_origin", "u_axis", "v_axis" });
+
+    char defaultName[32];
+    std::snprintf(defaultName, sizeof defaultName, "view-%03zu", index);
+    std::string name = defaultName;
+    if (const json * n = Optional(value, "name"))
+    {
+      if (!n->is_string() || n->get<std::string>().empty())
+      {
+        Fail(Member(path, "name"), "expected a non-empty string, got " + Shown(*n));
+      }
+      name = n->get<std::string>();
+    }
+
+    DetectorSpec detector;
+    if (const json * d = Optional(value, "detector"))
+    {
+      detector = Detector(*d, Member(path, "detector"));
+    }
+    else if (common)
+    {
+      detector = *common;
+    }
+    else
+    {
+      Fail(Member(path, "detector"), "missing, and the document has no top-level \"detector\"");
+    }
+
+    const char * explicitKeys[] = { "source", "detector_origin", "u_axis", "v_axis" };
+    const bool isExplicit =
+      std::any_of(std::begin(explicitKeys), std::end(explicitKeys), [&](const char * k) { return value.contains(k); });
+    const int kinds = int(value.contains("carm")) + int(value.contains("rtk")) + int(isExplicit);
+    if (kinds != 1)
+    {
+      Fail(path,
+           std::string(kinds == 0 ? "no" : "more than one") +
+             " view specification: expected exactly one of \"carm\", \"rtk\" or explicit \"source\", "
+             "\"detector_origin\", \"u_axis\", \"v_axis\"");
+    }
+
+    ProjectionView view;
+    if (const json * carm = Optional(value, "carm"))
+    {
+      view = CArmView(std::move(name), *carm, Member(path, "carm"), detector);
+    }
+    else if (const json * rtk = Optional(value, "rtk"))
+    {
+      view = RtkView(std::move(name), *rtk, Member(path, "rtk"), detector);
+    }
+    else
+    {
+      Eigen::Vector3d vectors[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        const json * v = Optional(value, explicitKeys[i]);
+        if (!v)
+        {
+          Fail(Member(path, explicitKeys[i]),
+               "missing: an explicit view needs \"source\", \"detector_origin\", \"u_axis\" and \"v_axis\"");
+        }
+        vectors[i] = Vector3(*v, Member(path, explicitKeys[i]));
+      }
+      view = ProjectionView::FromExplicit(std::move(name), vectors[0], vectors[1], vectors[2], vectors[3], detector);
+    }
+
+    // What each field allows on its own is checked above; this catches what only the whole view shows.
+    if (const auto problem = view.FindProblem())
+    {
+      const bool ownDetector = problem->field.rfind("detector.", 0) == 0 && value.contains("detector");
+      const bool viewField = value.contains(problem->field) || ownDetector;
+      Fail(viewField ? Member(path, problem->field) : path, "view \"" + view.Name() + "\": " + problem->problem);
+    }
+    return view;
+  }
+
+private:
+  std::string m_File;
+};
+
+template<typename Json>
+Json
+DetectorToJson(const DetectorSpec & detector)
+{
+  return Json{ { "size", { detector.size[0], detector.size[1] } },
+               { "spacing", { detector.spacing[0], detector.spacing[1] } } };
+}
+
+template<typename Json>
+Json
+VectorToJson(const Eigen::Vector3d & v)
+{
+  return Json::array({ v[0], v[1], v[2] });
+}
+
+/** The views document, in either of nlohmann's object types: files keep the keys in this order. */
+template<typename Json>
+Json
+ViewsDocument(const ProjectionGeometry & geometry)
+{
+  const bool common = geometry.NumberOfViews() > 0 && geometry.HasCommonDetector();
+  Json document{ { "format", viewsFormat } };
+  if (common)
+  {
+    document["detector"] = DetectorToJson<Json>(geometry.View(0).Detector());
+  }
+  Json views = Json::array();
+  for (const ProjectionView & view : geometry.Views())
+  {
+    Json v{ { "name", view.Name() } };
+    if (!common)
+    {
+      v["detector"] = DetectorToJson<Json>(view.Detector());
+    }
+    switch (view.GetSpecification())
+    {
+      case ProjectionView::Specification::CArm:
+      {
+        const CArmAngles & a = *view.CArm();
+        v["carm"] = {
+          { "primary_deg", a.primaryDeg }, { "secondary_deg", a.secondaryDeg }, { "sid", a.sid }, { "sod", a.sod }
+        };
+        break;
+      }
+      case ProjectionView::Specification::Rtk:
+      {
+        const RtkParameters & p = *view.Rtk();
+        v["rtk"] = { { "sid", p.sid },
+                     { "sdd", p.sdd },
+                     { "gantry_deg", p.gantryDeg },
+                     { "out_of_plane_deg", p.outOfPlaneDeg },
+                     { "in_plane_deg", p.inPlaneDeg },
+                     { "proj_offset", { p.projOffset[0], p.projOffset[1] } },
+                     { "source_offset", { p.sourceOffset[0], p.sourceOffset[1] } } };
+        break;
+      }
+      case ProjectionView::Specification::Explicit:
+        v["source"] = VectorToJson<Json>(view.Source());
+        v["detector_origin"] = VectorToJson<Json>(view.DetectorOrigin());
+        v["u_axis"] = VectorToJson<Json>(view.UAxis());
+        v["v_axis"] = VectorToJson<Json>(view.VAxis());
+        break;
+    }
+    views.push_back(std::move(v));
+  }
+  document["views"] = std::move(views);
+  return document;
+}
+
+} // namespace
+
+ProjectionGeometry
+ParseViewsJson(const nlohmann::json & document, const std::string & file, const std::string & jsonPath)
+{
+  const ViewsReader reader(file);
+  reader.Object(document, jsonPath);
+  reader.KnownKeys(document, jsonPath, { "format", "detector", "views" });
+  if (const json * format = ViewsReader::Optional(document, "format"))
+  {
+    if (!format->is_string() || format->get<std::string>() != viewsFormat)
+    {
+      reader.Fail(Member(jsonPath, "format"), std::string("expected \"") + viewsFormat + "\", got " + Shown(*format));
+    }
+  }
+  std::optional<DetectorSpec> common;
+  if (const json * detector = ViewsReader::Optional(document, "detector"))
+  {
+    common = reader.Detector(*detector, Member(jsonPath, "detector"));
+  }
+
+  const std::string viewsPath = Member(jsonPath, "views");
+  const json & views = reader.Required(document, jsonPath, "views");
+  if (!views.is_array() || views.empty())
+  {
+    reader.Fail(viewsPath, "expected a non-empty array of views, got " + Shown(views));
+  }
+  ProjectionGeometry geometry;
+  for (std::size_t i = 0; i < views.size(); ++i)
+  {
+    geometry.AddView(reader.View(views[i], i, Element(viewsPath, i), common));
+  }
+  return geometry;
+}
+
+ProjectionGeometry
+ReadViewsFile(const std::string & file)
+{
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+  {
+    throw InputError(file, "", "cannot open the file for reading");
+  }
+  json document;
+  try
+  {
+    document = json::parse(in);
+  }
+  catch (const json::parse_error & e)
+  {
+    throw InputError(file, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (document.is_object() && !document.contains("format"))
+  {
+    throw InputError(file, "format", std::string("missing: expected \"") + viewsFormat + "\"");
+  }
+  return ParseViewsJson(document, file);
+}
+
+nlohmann::json
+ViewsToJson(const ProjectionGeometry & geometry)
+{
+  return ViewsDocument<json>(geometry);
+}
+
+void
+WriteViewsFile(const ProjectionGeometry & geometry, const std::string & file)
+{
+  if (geometry.NumberOfViews() == 0)
+  {
+    throw std::invalid_argument(file + ": a views file needs at least one view");
+  }
+  // nlohmann::json prints the shortest decimal that reads back to the same double: round trips are exact.
+  WriteTextFileAtomically(file, ViewsDocument<nlohmann::ordered_json>(geometry).dump(2) + "\n");
+}
+
+} // namespace vdrr
