@@ -50,7 +50,8 @@ struct CylinderSpec
   std::optional<double> mu; ///< mm^-1; overrides the object's
   TrajectorySpec trajectory;
   /** Radius profile. When the trajectory is a centreline with per-point radii and no explicit
-   * `radius` was given, the reader builds the profile from those radii (knots at z/L of each point). */
+   * `radius` was given (radiusFromPoints), GeneralizedCylinder builds the profile from those radii,
+   * with a knot at z/L of each point. */
   RadiusProfile radius;
   bool radiusFromPoints = false;
   CrossSectionSpec section;

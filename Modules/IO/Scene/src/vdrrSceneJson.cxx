@@ -1,0 +1,1019 @@
+#include "vdrrSceneJson.h"
+
+#include "vdrrAtomicFile.h"
+#include "vdrrInputError.h"
+#include "vdrrViewsJson.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace vdrr
+{
+namespace
+{
+
+using json = nlohmann::json;
+using ordered_json = nlohmann::ordered_json;
+
+const char * const SceneFormat = "vesseldrr-scene/1";
+const char * const ViewsFormat = "vesseldrr-views/1";
+
+/** The scene format's spelling of each operator, used by the reader and the writer alike. */
+const std::vector<std::pair<CsgExpression::Op, std::string>> OperatorNames = {
+  { CsgExpression::Op::Union, "union" },
+  { CsgExpression::Op::Intersection, "intersection" },
+  { CsgExpression::Op::Difference, "difference" },
+};
+
+// ---------------------------------------------------------------------------------------------
+// Paths, values and suggestions for error messages.
+
+std::string
+Member(const std::string & path, const std::string & key)
+{
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string
+Element(const std::string & path, std::size_t index)
+{
+  return path + "[" + std::to_string(index) + "]";
+}
+
+/** The offending value as JSON, short enough for a one-line message. */
+std::string
+Describe(const json * value)
+{
+  if (value == nullptr)
+  {
+    return "nothing (the key is missing)";
+  }
+  std::string text = value->dump(-1, ' ', false, json::error_handler_t::replace);
+  constexpr std::size_t maximum = 60;
+  if (text.size() > maximum)
+  {
+    text = text.substr(0, maximum - 3) + "...";
+  }
+  return text;
+}
+
+std::string
+Quoted(const std::string & text)
+{
+  return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+/** Edit distance with adjacent transpositions (optimal string alignment), so that "LDA" is one
+ * edit from "LAD" as a reader would count it. */
+std::size_t
+EditDistance(const std::string & a, const std::string & b)
+{
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i)
+  {
+    d[i][0] = i;
+  }
+  for (std::size_t j = 0; j <= b.size(); ++j)
+  {
+    d[0][j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i)
+  {
+    for (std::size_t j = 1; j <= b.size(); ++j)
+    {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({ d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost });
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+      {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+/** " (did you mean "x"?)" for the nearest candidate when it is plausibly a typo of `word`,
+ * otherwise the list of candidates, so that the message always says what would be accepted. */
+std::string
+Suggestion(const std::string & word, const std::vector<std::string> & candidates, const char * listName)
+{
+  const std::string * nearest = nullptr;
+  std::size_t best = 0;
+  for (const auto & candidate : candidates)
+  {
+    // A word cut short or with a unit left off ("angle" for "angle_deg") counts as one edit.
+    const bool prefix = !word.empty() && (candidate.rfind(word, 0) == 0 || word.rfind(candidate, 0) == 0);
+    const std::size_t distance = prefix ? 1 : EditDistance(word, candidate);
+    if (nearest == nullptr || distance < best)
+    {
+      nearest = &candidate;
+      best = distance;
+    }
+  }
+  if (nearest != nullptr && 2 * best <= std::max(word.size(), nearest->size()))
+  {
+    return " (did you mean " + Quoted(*nearest) + "?)";
+  }
+  std::string list;
+  constexpr std::size_t shown = 12;
+  for (std::size_t i = 0; i < candidates.size() && i < shown; ++i)
+  {
+    list += (i == 0 ? "" : ", ") + Quoted(candidates[i]);
+  }
+  if (candidates.size() > shown)
+  {
+    list += ", ...";
+  }
+  return " (" + std::string(listName) + ": " + list + ")";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The reader's two generic helpers: the keys of an object, and typed values with path-aware errors.
+
+enum class NumberRule
+{
+  Finite,
+  Positive,
+  NonNegative,
+  UnitClosed,   ///< [0, 1]
+  UnitHalfOpen, ///< (0, 1]
+};
+
+const char *
+Expectation(NumberRule rule)
+{
+  switch (rule)
+  {
+    case NumberRule::Finite:
+      return "a finite number";
+    case NumberRule::Positive:
+      return "a positive number";
+    case NumberRule::NonNegative:
+      return "a non-negative number";
+    case NumberRule::UnitClosed:
+      return "a number in [0, 1]";
+    case NumberRule::UnitHalfOpen:
+      return "a number in (0, 1]";
+  }
+  return "a number";
+}
+
+bool
+Satisfies(double x, NumberRule rule)
+{
+  if (!std::isfinite(x))
+  {
+    return false;
+  }
+  switch (rule)
+  {
+    case NumberRule::Finite:
+      return true;
+    case NumberRule::Positive:
+      return x > 0;
+    case NumberRule::NonNegative:
+      return x >= 0;
+    case NumberRule::UnitClosed:
+      return x >= 0 && x <= 1;
+    case NumberRule::UnitHalfOpen:
+      return x > 0 && x <= 1;
+  }
+  return false;
+}
+
+/** Reads values out of one document, every error naming the file, the JSON path and the value. */
+class DocumentReader
+{
+public:
+  explicit DocumentReader(std::string file)
+    : m_File(std::move(file))
+  {}
+
+  const std::string & File() const { return m_File; }
+
+  [[noreturn]] void Fail(const std::string & path, const std::string & expected, const json * value) const
+  {
+    if (value == nullptr)
+    {
+      throw InputError(m_File, path, "missing: expected " + expected);
+    }
+    throw InputError(m_File, path, "expected " + expected + ", got " + Describe(value));
+  }
+
+  /** `value` must be an object whose keys are all among `known`; returns it. */
+  const json & Object(const json * value, const std::string & path, const std::string & expected,
+                      std::initializer_list<const char *> known) const
+  {
+    if (value == nullptr || !value->is_object())
+    {
+      Fail(path, expected, value);
+    }
+    const std::vector<std::string> knownKeys(known.begin(), known.end());
+    for (const auto & item : value->items())
+    {
+      if (std::find(knownKeys.begin(), knownKeys.end(), item.key()) == knownKeys.end())
+      {
+        throw InputError(
+          m_File, path, "unknown key " + Quoted(item.key()) + Suggestion(item.key(), knownKeys, "known keys"));
+      }
+    }
+    return *value;
+  }
+
+  /** The member `key` of an object, or nullptr when absent. */
+  static const json * Get(const json & object, const char * key)
+  {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+
+  double Number(const json * value, const std::string & path, NumberRule rule) const
+  {
+    if (value == nullptr || !value->is_number() || !Satisfies(value->get<double>(), rule))
+    {
+      Fail(path, Expectation(rule), value);
+    }
+    return value->get<double>();
+  }
+
+  std::string String(const json * value, const std::string & path) const
+  {
+    if (value == nullptr || !value->is_string() || value->get_ref<const std::string &>().empty())
+    {
+      Fail(path, "a non-empty string", value);
+    }
+    return value->get<std::string>();
+  }
+
+  /** A string that must be one of `choices`; returns its index. */
+  std::size_t Choice(const json * value, const std::string & path, const std::vector<std::string> & choices) const
+  {
+    std::string expected = "one of ";
+    for (std::size_t i = 0; i < choices.size(); ++i)
+    {
+      expected += (i == 0 ? "" : ", ") + Quoted(choices[i]);
+    }
+    if (value == nullptr || !value->is_string())
+    {
+      Fail(path, expected, value);
+    }
+    const auto & text = value->get_ref<const std::string &>();
+    const auto it = std::find(choices.begin(), choices.end(), text);
+    if (it == choices.end())
+    {
+      throw InputError(
+        m_File, path, "expected " + expected + ", got " + Describe(value) + Suggestion(text, choices, "choices"));
+    }
+    return static_cast<std::size_t>(it - choices.begin());
+  }
+
+  /** An array with between `minimum` and `maximum` elements. */
+  const json & Array(const json * value, const std::string & path, std::size_t minimum, std::size_t maximum,
+                     const std::string & expected) const
+  {
+    if (value == nullptr || !value->is_array() || value->size() < minimum || value->size() > maximum)
+    {
+      Fail(path, expected, value);
+    }
+    return *value;
+  }
+
+  Eigen::Vector3d Vector3(const json * value, const std::string & path) const
+  {
+    const json & a = Array(value, path, 3, 3, "an array of 3 numbers");
+    Eigen::Vector3d v;
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+      v[i] = Number(&a[i], Element(path, i), NumberRule::Finite);
+    }
+    return v;
+  }
+
+private:
+  std::string m_File;
+};
+
+constexpr std::size_t Unbounded = static_cast<std::size_t>(-1);
+
+// ---------------------------------------------------------------------------------------------
+// The scene's parts.
+
+TrajectorySpec
+ParseTrajectory(const DocumentReader & r, const json * value, const std::string & path)
+{
+  const std::string expected = "a trajectory {\"type\": \"hermite\"|\"centreline\", ...}";
+  if (value == nullptr || !value->is_object())
+  {
+    r.Fail(path, expected, value);
+  }
+  TrajectorySpec spec;
+  const auto type = r.Choice(DocumentReader::Get(*value, "type"), Member(path, "type"), { "hermite", "centreline" });
+  if (type == 0)
+  {
+    const json & t = r.Object(value, path, expected, { "type", "p0", "p1", "t0", "t1" });
+    spec.type = TrajectorySpec::Type::Hermite;
+    spec.p0 = r.Vector3(DocumentReader::Get(t, "p0"), Member(path, "p0"));
+    spec.p1 = r.Vector3(DocumentReader::Get(t, "p1"), Member(path, "p1"));
+    spec.t0 = r.Vector3(DocumentReader::Get(t, "t0"), Member(path, "t0"));
+    spec.t1 = r.Vector3(DocumentReader::Get(t, "t1"), Member(path, "t1"));
+    if (spec.p1 == spec.p0)
+    {
+      r.Fail(Member(path, "p1"), "an end point distinct from p0", DocumentReader::Get(t, "p1"));
+    }
+    for (const auto & tangent : { std::make_pair("t0", &spec.t0), std::make_pair("t1", &spec.t1) })
+    {
+      if (tangent.second->isZero(0))
+      {
+        r.Fail(Member(path, tangent.first), "a nonzero tangent", DocumentReader::Get(t, tangent.first));
+      }
+    }
+    return spec;
+  }
+
+  const json & t = r.Object(value, path, expected, { "type", "points" });
+  spec.type = TrajectorySpec::Type::Centreline;
+  const std::string pointsPath = Member(path, "points");
+  const json & points =
+    r.Array(DocumentReader::Get(t, "points"), pointsPath, 2, Unbounded, "an array of at least 2 points");
+  std::size_t components = 0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    const std::string pointPath = Element(pointsPath, k);
+    const json & p = r.Array(&points[k], pointPath, 3, 4, "a point [x, y, z] or [x, y, z, r]");
+    if (k == 0)
+    {
+      components = p.size();
+    }
+    else if (p.size() != components)
+    {
+      r.Fail(pointPath, "a point of " + std::to_string(components) + " numbers like " + Element(pointsPath, 0), &p);
+    }
+    Eigen::Vector3d x;
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+      x[i] = r.Number(&p[i], Element(pointPath, i), NumberRule::Finite);
+    }
+    if (k > 0 && x == spec.points.back())
+    {
+      r.Fail(pointPath, "a point distinct from " + Element(pointsPath, k - 1), &p);
+    }
+    spec.points.push_back(x);
+    if (components == 4)
+    {
+      spec.pointRadii.push_back(r.Number(&p[3], Element(pointPath, 3), NumberRule::Positive));
+    }
+  }
+  return spec;
+}
+
+RadiusProfile
+ParseRadius(const DocumentReader & r, const json * value, const std::string & path)
+{
+  const std::string expected = "a positive number or {\"along\": \"distance\"|\"parameter\", \"knots\": [[s, r], ...]}";
+  if (value != nullptr && value->is_number())
+  {
+    return RadiusProfile(r.Number(value, path, NumberRule::Positive));
+  }
+  const json & radius = r.Object(value, path, expected, { "along", "knots" });
+  ProfileParameter along = ProfileParameter::Distance;
+  if (const json * a = DocumentReader::Get(radius, "along"))
+  {
+    along = r.Choice(a, Member(path, "along"), { "distance", "parameter" }) == 0 ? ProfileParameter::Distance
+                                                                                 : ProfileParameter::Parameter;
+  }
+  const std::string knotsPath = Member(path, "knots");
+  const json & knots =
+    r.Array(DocumentReader::Get(radius, "knots"), knotsPath, 1, Unbounded, "a non-empty array of knots [s, r]");
+  std::vector<std::pair<double, double>> pairs;
+  for (std::size_t k = 0; k < knots.size(); ++k)
+  {
+    const std::string knotPath = Element(knotsPath, k);
+    const json & knot = r.Array(&knots[k], knotPath, 2, 2, "a knot [s, r]");
+    const double s = r.Number(&knot[0], Element(knotPath, 0), NumberRule::UnitClosed);
+    if (!pairs.empty() && !(s > pairs.back().first))
+    {
+      std::ostringstream previous;
+      previous.precision(17);
+      previous << pairs.back().first;
+      r.Fail(Element(knotPath, 0), "s greater than the previous knot's " + previous.str(), &knot[0]);
+    }
+    pairs.emplace_back(s, r.Number(&knot[1], Element(knotPath, 1), NumberRule::Positive));
+  }
+  try
+  {
+    return RadiusProfile(std::move(pairs), along);
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw InputError(r.File(), path, e.what());
+  }
+}
+
+CrossSectionSpec
+ParseSection(const DocumentReader & r, const json * value, const std::string & path)
+{
+  const json & section =
+    r.Object(value,
+             path,
+             "a section {\"shape\": \"circle\"} or {\"shape\": \"ellipse\", \"ratio\": b/a, \"angle_deg\": a}",
+             { "shape", "ratio", "angle_deg" });
+  CrossSectionSpec spec;
+  const auto shape = r.Choice(DocumentReader::Get(section, "shape"), Member(path, "shape"), { "circle", "ellipse" });
+  if (shape == 0)
+  {
+    for (const char * key : { "ratio", "angle_deg" })
+    {
+      if (const json * extra = DocumentReader::Get(section, key))
+      {
+        r.Fail(Member(path, key), "no " + std::string(key) + " for a circle (only an ellipse has one)", extra);
+      }
+    }
+    return spec;
+  }
+  spec.shape = CrossSectionSpec::Shape::Ellipse;
+  spec.ratio = r.Number(DocumentReader::Get(section, "ratio"), Member(path, "ratio"), NumberRule::UnitHalfOpen);
+  if (const json * angle = DocumentReader::Get(section, "angle_deg"))
+  {
+    spec.angleDeg = r.Number(angle, Member(path, "angle_deg"), NumberRule::Finite);
+  }
+  return spec;
+}
+
+CsgExpression
+ParseExpression(const DocumentReader & r, const json * value, const std::string & path,
+                const std::vector<std::string> & names)
+{
+  const std::string expected =
+    "a cylinder name or {\"op\": \"union\"|\"intersection\"|\"difference\", \"args\": [...]}";
+  if (value != nullptr && value->is_string())
+  {
+    const auto & name = value->get_ref<const std::string &>();
+    if (std::find(names.begin(), names.end(), name) == names.end())
+    {
+      throw InputError(
+        r.File(), path, "unknown cylinder " + Quoted(name) + Suggestion(name, names, "this object's cylinders"));
+    }
+    return CsgExpression::Leaf(name);
+  }
+  const json & expression = r.Object(value, path, expected, { "op", "args" });
+  std::vector<std::string> operatorNames;
+  for (const auto & entry : OperatorNames)
+  {
+    operatorNames.push_back(entry.second);
+  }
+  const auto op =
+    OperatorNames[r.Choice(DocumentReader::Get(expression, "op"), Member(path, "op"), operatorNames)].first;
+  const bool difference = op == CsgExpression::Op::Difference;
+  const std::string argsPath = Member(path, "args");
+  const json & args =
+    r.Array(DocumentReader::Get(expression, "args"),
+            argsPath,
+            difference ? 2 : 1,
+            Unbounded,
+            difference ? "at least 2 arguments (args[0] minus the rest)" : "a non-empty array of arguments");
+  std::vector<CsgExpression> operands;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    operands.push_back(ParseExpression(r, &args[i], Element(argsPath, i), names));
+  }
+  return CsgExpression::Make(op, std::move(operands));
+}
+
+CylinderSpec
+ParseCylinder(const DocumentReader & r, const json * value, const std::string & path, std::size_t index,
+              const std::string & objectPath, bool objectHasMu)
+{
+  const json & c = r.Object(value, path, "a cylinder object", { "name", "mu", "trajectory", "radius", "section" });
+  CylinderSpec spec;
+  const json * name = DocumentReader::Get(c, "name");
+  spec.name = name != nullptr ? r.String(name, Member(path, "name")) : "cylinder-" + std::to_string(index);
+  if (const json * mu = DocumentReader::Get(c, "mu"))
+  {
+    spec.mu = r.Number(mu, Member(path, "mu"), NumberRule::NonNegative);
+  }
+  else if (!objectHasMu)
+  {
+    r.Fail(Member(path, "mu"), "a non-negative number here or at " + Member(objectPath, "mu"), nullptr);
+  }
+  spec.trajectory = ParseTrajectory(r, DocumentReader::Get(c, "trajectory"), Member(path, "trajectory"));
+  if (const json * radius = DocumentReader::Get(c, "radius"))
+  {
+    spec.radius = ParseRadius(r, radius, Member(path, "radius"));
+  }
+  else if (!spec.trajectory.pointRadii.empty())
+  {
+    // The geometry builds the profile: the knots sit at the points' distances along the curve.
+    spec.radiusFromPoints = true;
+  }
+  else
+  {
+    r.Fail(Member(path, "radius"), "a radius (required unless the centreline points are [x, y, z, r])", nullptr);
+  }
+  if (const json * section = DocumentReader::Get(c, "section"))
+  {
+    spec.section = ParseSection(r, section, Member(path, "section"));
+  }
+  return spec;
+}
+
+SceneObject
+ParseObject(const DocumentReader & r, const json * value, const std::string & path, std::size_t index)
+{
+  const json & o =
+    r.Object(value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "cylinders", "expression" });
+  SceneObject object;
+  const json * name = DocumentReader::Get(o, "name");
+  object.name = name != nullptr ? r.String(name, Member(path, "name")) : "object-" + std::to_string(index);
+  if (const json * mu = DocumentReader::Get(o, "mu"))
+  {
+    object.mu = r.Number(mu, Member(path, "mu"), NumberRule::NonNegative);
+  }
+  const std::string cylindersPath = Member(path, "cylinders");
+  const json & cylinders =
+    r.Array(DocumentReader::Get(o, "cylinders"), cylindersPath, 1, Unbounded, "a non-empty array of cylinders");
+  std::vector<std::string> names;
+  for (std::size_t j = 0; j < cylinders.size(); ++j)
+  {
+    const std::string cylinderPath = Element(cylindersPath, j);
+    CylinderSpec cylinder = ParseCylinder(r, &cylinders[j], cylinderPath, j, path, object.mu.has_value());
+    const auto previous = std::find(names.begin(), names.end(), cylinder.name);
+    if (previous != names.end())
+    {
+      const json given(cylinder.name);
+      r.Fail(Member(cylinderPath, "name"),
+             "a name not already used by " + Element(cylindersPath, static_cast<std::size_t>(previous - names.begin())),
+             &given);
+    }
+    names.push_back(cylinder.name);
+    object.cylinders.push_back(std::move(cylinder));
+  }
+  if (const json * expression = DocumentReader::Get(o, "expression"))
+  {
+    object.expression = ParseExpression(r, expression, Member(path, "expression"), names);
+  }
+  return object;
+}
+
+std::optional<ProjectionGeometry>
+ParseViews(const DocumentReader & r, const json & document)
+{
+  const json * views = DocumentReader::Get(document, "views");
+  const json * detector = DocumentReader::Get(document, "detector");
+  if (views == nullptr)
+  {
+    if (detector != nullptr)
+    {
+      r.Fail("detector", "no top-level detector without a \"views\" array to go with it", detector);
+    }
+    return std::nullopt;
+  }
+  if (views->is_object())
+  {
+    if (detector != nullptr)
+    {
+      r.Fail("detector", "the detector inside the \"views\" object, not next to it", detector);
+    }
+    if (views->contains("format"))
+    {
+      return ParseViewsJson(*views, r.File(), "views");
+    }
+    // Embedded, the views document need not repeat its format.
+    json embedded = *views;
+    embedded["format"] = ViewsFormat;
+    return ParseViewsJson(embedded, r.File(), "views");
+  }
+  if (views->is_array())
+  {
+    // The scene's top level is then the views document: paths read views[i] and detector.
+    json flat = { { "format", ViewsFormat }, { "views", *views } };
+    if (detector != nullptr)
+    {
+      flat["detector"] = *detector;
+    }
+    return ParseViewsJson(flat, r.File(), "");
+  }
+  r.Fail("views", "a views document {\"detector\": ..., \"views\": [...]} or an array of views", views);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+ordered_json
+VectorJson(const Eigen::Vector3d & v)
+{
+  return ordered_json::array({ v[0], v[1], v[2] });
+}
+
+ordered_json
+RadiusJson(const RadiusProfile & radius)
+{
+  // A bare number only where reading it back gives this very profile.
+  if (!radius.Knots().empty())
+  {
+    const RadiusProfile constant(radius.Knots().front().second);
+    if (constant.Knots() == radius.Knots() && constant.Along() == radius.Along())
+    {
+      return radius.Knots().front().second;
+    }
+  }
+  ordered_json result = ordered_json::object();
+  if (radius.Along() == ProfileParameter::Parameter)
+  {
+    result["along"] = "parameter";
+  }
+  ordered_json knots = ordered_json::array();
+  for (const auto & knot : radius.Knots())
+  {
+    knots.push_back(ordered_json::array({ knot.first, knot.second }));
+  }
+  result["knots"] = std::move(knots);
+  return result;
+}
+
+ordered_json
+TrajectoryJson(const TrajectorySpec & spec, const std::string & cylinder)
+{
+  ordered_json result = ordered_json::object();
+  if (spec.type == TrajectorySpec::Type::Hermite)
+  {
+    result["type"] = "hermite";
+    result["p0"] = VectorJson(spec.p0);
+    result["p1"] = VectorJson(spec.p1);
+    result["t0"] = VectorJson(spec.t0);
+    result["t1"] = VectorJson(spec.t1);
+    return result;
+  }
+  const bool withRadii = !spec.pointRadii.empty();
+  if (withRadii && spec.pointRadii.size() != spec.points.size())
+  {
+    throw std::invalid_argument("cylinder " + Quoted(cylinder) + ": " + std::to_string(spec.pointRadii.size()) +
+                                " point radii for " + std::to_string(spec.points.size()) + " centreline points");
+  }
+  result["type"] = "centreline";
+  ordered_json points = ordered_json::array();
+  for (std::size_t k = 0; k < spec.points.size(); ++k)
+  {
+    ordered_json point = VectorJson(spec.points[k]);
+    if (withRadii)
+    {
+      point.push_back(spec.pointRadii[k]);
+    }
+    points.push_back(std::move(point));
+  }
+  result["points"] = std::move(points);
+  return result;
+}
+
+ordered_json
+ExpressionJson(const CsgExpression & expression)
+{
+  if (expression.op == CsgExpression::Op::Cylinder)
+  {
+    return expression.cylinder;
+  }
+  const auto entry =
+    std::find_if(OperatorNames.begin(), OperatorNames.end(), [&](const auto & e) { return e.first == expression.op; });
+  ordered_json args = ordered_json::array();
+  for (const auto & arg : expression.args)
+  {
+    args.push_back(ExpressionJson(arg));
+  }
+  ordered_json result = ordered_json::object();
+  result["op"] = entry->second;
+  result["args"] = std::move(args);
+  return result;
+}
+
+ordered_json
+CylinderJson(const CylinderSpec & spec)
+{
+  ordered_json result = ordered_json::object();
+  result["name"] = spec.name;
+  if (spec.mu)
+  {
+    result["mu"] = *spec.mu;
+  }
+  result["trajectory"] = TrajectoryJson(spec.trajectory, spec.name);
+  if (!spec.radiusFromPoints)
+  {
+    result["radius"] = RadiusJson(spec.radius);
+  }
+  if (spec.section.shape == CrossSectionSpec::Shape::Ellipse)
+  {
+    ordered_json section = ordered_json::object();
+    section["shape"] = "ellipse";
+    section["ratio"] = spec.section.ratio;
+    if (spec.section.angleDeg != 0.0)
+    {
+      section["angle_deg"] = spec.section.angleDeg;
+    }
+    result["section"] = std::move(section);
+  }
+  return result;
+}
+
+/** The views document in the writer's key order: ViewsToJson's objects come sorted by key, so
+ * `format` and each view's `name` are moved to the front, where a reader looks for them. */
+ordered_json
+NamesFirst(const json & value)
+{
+  if (value.is_array())
+  {
+    ordered_json result = ordered_json::array();
+    for (const auto & element : value)
+    {
+      result.push_back(NamesFirst(element));
+    }
+    return result;
+  }
+  if (!value.is_object())
+  {
+    return ordered_json(value);
+  }
+  ordered_json result = ordered_json::object();
+  for (const char * key : { "format", "name" })
+  {
+    if (value.contains(key))
+    {
+      result[key] = NamesFirst(value[key]);
+    }
+  }
+  for (const auto & item : value.items())
+  {
+    if (!result.contains(item.key()))
+    {
+      result[item.key()] = NamesFirst(item.value());
+    }
+  }
+  return result;
+}
+
+ordered_json
+SceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & views)
+{
+  ordered_json document = ordered_json::object();
+  document["format"] = SceneFormat;
+  document["units"] = "mm";
+  ordered_json objects = ordered_json::array();
+  for (const auto & object : scene.objects)
+  {
+    ordered_json o = ordered_json::object();
+    o["name"] = object.name;
+    if (object.mu)
+    {
+      o["mu"] = *object.mu;
+    }
+    ordered_json cylinders = ordered_json::array();
+    for (const auto & cylinder : object.cylinders)
+    {
+      cylinders.push_back(CylinderJson(cylinder));
+    }
+    o["cylinders"] = std::move(cylinders);
+    if (object.expression)
+    {
+      o["expression"] = ExpressionJson(*object.expression);
+    }
+    objects.push_back(std::move(o));
+  }
+  document["objects"] = std::move(objects);
+  if (views)
+  {
+    document["views"] = NamesFirst(ViewsToJson(*views));
+  }
+  return document;
+}
+
+/** Pretty-print with arrays of scalars on one line ([x, y, z], [s, r]), the way people write
+ * scene files, and everything else indented. Numbers are nlohmann's shortest exact form. */
+void
+Print(const ordered_json & value, int indent, std::string & out)
+{
+  const auto pad = [&](int n) { out.append(static_cast<std::size_t>(n), ' '); };
+  if (value.is_object() && !value.empty())
+  {
+    out += "{\n";
+    std::size_t i = 0;
+    for (const auto & item : value.items())
+    {
+      pad(indent + 2);
+      out += Quoted(item.key()) + ": ";
+      Print(item.value(), indent + 2, out);
+      out += ++i < value.size() ? ",\n" : "\n";
+    }
+    pad(indent);
+    out += "}";
+  }
+  else if (value.is_array() && !value.empty())
+  {
+    const bool flat =
+      std::none_of(value.begin(), value.end(), [](const ordered_json & e) { return e.is_structured(); });
+    out += flat ? "[" : "[\n";
+    for (std::size_t i = 0; i < value.size(); ++i)
+    {
+      if (!flat)
+      {
+        pad(indent + 2);
+      }
+      Print(value[i], indent + 2, out);
+      if (i + 1 < value.size())
+      {
+        out += flat ? ", " : ",\n";
+      }
+    }
+    if (!flat)
+    {
+      out += "\n";
+      pad(indent);
+    }
+    out += "]";
+  }
+  else
+  {
+    out += value.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Text to JSON, with the checks nlohmann does not make.
+
+/** Rejects a key given twice in one object (nlohmann would silently keep the last), naming the
+ * object's JSON path. Tracks the path through the parser's events. */
+class DuplicateKeyCheck
+{
+public:
+  explicit DuplicateKeyCheck(std::string file)
+    : m_File(std::move(file))
+  {}
+
+  bool operator()(int, json::parse_event_t event, json & parsed)
+  {
+    switch (event)
+    {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        Enter();
+        m_Frames.emplace_back();
+        m_Frames.back().isArray = event == json::parse_event_t::array_start;
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        m_Frames.pop_back();
+        break;
+      case json::parse_event_t::key:
+      {
+        Frame & frame = m_Frames.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second)
+        {
+          throw InputError(m_File, Path(), "key " + Quoted(frame.key) + " given twice");
+        }
+        break;
+      }
+      case json::parse_event_t::value:
+        Enter();
+        break;
+    }
+    return true;
+  }
+
+private:
+  struct Frame
+  {
+    bool isArray = false;
+    std::size_t next = 0; ///< for arrays: index of the next element
+    std::string key;      ///< for objects: the current key
+    std::set<std::string> keys;
+  };
+
+  /** A value starts: in an array it takes the next index. */
+  void Enter()
+  {
+    if (!m_Frames.empty() && m_Frames.back().isArray)
+    {
+      ++m_Frames.back().next;
+    }
+  }
+
+  /** JSON path of the innermost open container. */
+  std::string Path() const
+  {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < m_Frames.size(); ++i)
+    {
+      path = m_Frames[i].isArray ? Element(path, m_Frames[i].next - 1) : Member(path, m_Frames[i].key);
+    }
+    return path;
+  }
+
+  std::string m_File;
+  std::vector<Frame> m_Frames;
+};
+
+json
+ParseText(const std::string & text, const std::string & file)
+{
+  try
+  {
+    return json::parse(text, DuplicateKeyCheck(file));
+  }
+  catch (const json::parse_error & e)
+  {
+    // what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
+    std::string message = e.what();
+    const auto bracket = message.find("] ");
+    if (message.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+    {
+      message = message.substr(bracket + 2);
+    }
+    throw InputError(file, "", "invalid JSON: " + message);
+  }
+}
+
+} // namespace
+
+SceneFile
+ParseSceneJson(const nlohmann::json & document, const std::string & file)
+{
+  const DocumentReader r(file);
+  if (!document.is_object())
+  {
+    r.Fail("", "a scene document (a JSON object)", &document);
+  }
+  // The format first: a views file or another version given by mistake is best said so.
+  const json * format = DocumentReader::Get(document, "format");
+  if (format == nullptr || !format->is_string() || format->get_ref<const std::string &>() != SceneFormat)
+  {
+    r.Fail("format", Quoted(SceneFormat), format);
+  }
+  r.Object(&document, "", "a scene document", { "format", "units", "objects", "views", "detector" });
+  if (const json * units = DocumentReader::Get(document, "units"))
+  {
+    r.Choice(units, "units", { "mm" });
+  }
+
+  SceneFile result;
+  const json & objects =
+    r.Array(DocumentReader::Get(document, "objects"), "objects", 1, Unbounded, "a non-empty array of objects");
+  for (std::size_t i = 0; i < objects.size(); ++i)
+  {
+    result.scene.objects.push_back(ParseObject(r, &objects[i], Element("objects", i), i));
+  }
+  result.views = ParseViews(r, document);
+  return result;
+}
+
+SceneFile
+ReadSceneFile(const std::string & file)
+{
+  std::error_code ignored;
+  if (std::filesystem::is_directory(file, ignored))
+  {
+    throw InputError(file, "", "is a directory, expected a scene file");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+  {
+    throw InputError(file, "", "cannot open for reading");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+  {
+    throw InputError(file, "", "read failed");
+  }
+  return ParseSceneJson(ParseText(text.str(), file), file);
+}
+
+nlohmann::json
+SceneToJson(const Scene & scene, const std::optional<ProjectionGeometry> & views)
+{
+  return nlohmann::json(SceneDocument(scene, views));
+}
+
+void
+WriteSceneFile(const Scene & scene, const std::string & file, const std::optional<ProjectionGeometry> & views)
+{
+  const ordered_json document = SceneDocument(scene, views);
+  try
+  {
+    ParseSceneJson(nlohmann::json(document), file);
+  }
+  catch (const InputError & e)
+  {
+    throw std::invalid_argument(std::string("not writing an unreadable scene: ") + e.what());
+  }
+  std::string text;
+  Print(document, 0, text);
+  text += "\n";
+  WriteTextFileAtomically(file, text);
+}
+
+} // namespace vdrr
