@@ -3,6 +3,7 @@
 
 #include "vdrrSection.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,17 +26,15 @@ public:
   Candidates(const Eigen::Vector3d & x) const
   {
     const Eigen::Vector3d g = (x - m_Origin) * m_InverseCell;
-    if (!(g.x() >= 0 && g.y() >= 0 && g.z() >= 0))
+    // Range-check in floating point first: converting ±inf or NaN to an integer is undefined.
+    if (!(g.x() >= 0 && g.y() >= 0 && g.z() >= 0 && g.x() < m_Extent[0] && g.y() < m_Extent[1] &&
+          g.z() < m_Extent[2]))
     {
       return { nullptr, nullptr };
     }
-    const auto i = static_cast<std::int64_t>(g.x());
-    const auto j = static_cast<std::int64_t>(g.y());
-    const auto k = static_cast<std::int64_t>(g.z());
-    if (i >= m_Dims[0] || j >= m_Dims[1] || k >= m_Dims[2])
-    {
-      return { nullptr, nullptr };
-    }
+    const auto i = std::min(static_cast<std::int64_t>(g.x()), m_Dims[0] - 1);
+    const auto j = std::min(static_cast<std::int64_t>(g.y()), m_Dims[1] - 1);
+    const auto k = std::min(static_cast<std::int64_t>(g.z()), m_Dims[2] - 1);
     const std::size_t cell = static_cast<std::size_t>((k * m_Dims[1] + j) * m_Dims[0] + i);
     return { m_Entries.data() + m_CellStart[cell], m_Entries.data() + m_CellStart[cell + 1] };
   }
@@ -49,6 +48,7 @@ private:
   double m_CellSize = 1;
   double m_InverseCell = 1;
   std::int64_t m_Dims[3] = { 0, 0, 0 };
+  double m_Extent[3] = { 0, 0, 0 }; ///< m_Dims as doubles, for the range check
   std::vector<std::uint32_t> m_CellStart;
   std::vector<int> m_Entries;
 };

@@ -64,8 +64,12 @@ private:
  * \brief A chain of cubic Hermite spans through measured centreline points, with centripetal
  * Catmull-Rom tangents (METHOD.md §1 [beyond]).
  *
- * The global parameter u is split into equal intervals, one per span, so that u = k/(n-1) is
- * the k-th point. Consecutive duplicate points are rejected by the constructor.
+ * The global parameter u is the centripetal knot parameter scaled to [0, 1]: point k sits at
+ * u_k = Breakpoints()[k] = (sum_{j<k} |p_{j+1} - p_j|^(1/2)) / (sum over all spans), and each span
+ * runs over [u_k, u_{k+1}]. The Catmull-Rom tangents are derivatives with respect to that knot
+ * parameter, so the curve is C1 in u at the joints (equal parameter intervals per span would make
+ * it only G1: the derivative would jump in length wherever consecutive chords differ).
+ * Consecutive duplicate points are rejected by the constructor.
  */
 class CentrelineTrajectory : public Trajectory
 {
@@ -87,6 +91,7 @@ private:
   Locate(double u) const;
 
   std::vector<Eigen::Vector3d> m_Points;
+  std::vector<double> m_Knots; ///< u_k of each point: 0, increasing, 1
   std::vector<HermiteTrajectory> m_Spans;
 };
 

@@ -10,8 +10,10 @@ namespace vdrr
 namespace
 {
 /** Parameter steps used to bracket the first chord crossing. A step must be small enough that the
- * curve cannot leave and re-enter the sphere of radius d within it; 1/4096 of a piece of a cubic
- * is far below any bend a vessel can have at d >= 0.01 mm, and the cost is paid once per cylinder. */
+ * curve cannot leave and re-enter the sphere of radius d within it; 1/4096 of the average piece of
+ * a cubic chain is far below any bend a vessel can have at d >= 0.01 mm, and the cost is paid once
+ * per cylinder. (A centreline's pieces are not equally long in u, but u follows the square root of
+ * their chords, so a short piece also gets a short spatial step.) */
 constexpr int StepsPerPiece = 4096;
 constexpr int BisectionIterations = 60;
 } // namespace

@@ -49,6 +49,7 @@ SectionIndex::SectionIndex(const std::vector<Section> & sections, double cellSiz
   for (int a = 0; a < 3; ++a)
   {
     m_Dims[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(size[a] * m_InverseCell)) + 1);
+    m_Extent[a] = static_cast<double>(m_Dims[a]);
   }
   const std::size_t cells = static_cast<std::size_t>(m_Dims[0] * m_Dims[1] * m_Dims[2]);
 

@@ -43,16 +43,22 @@ HermiteTrajectory::Derivative(double u) const
 
 namespace
 {
-std::vector<HermiteTrajectory>
-CatmullRomSpans(const std::vector<Eigen::Vector3d> & p)
+/** Centripetal knot intervals: t_{k+1} - t_k = |p_{k+1} - p_k|^(1/2) (Catmull-Rom, alpha = 1/2). */
+std::vector<double>
+CentripetalIntervals(const std::vector<Eigen::Vector3d> & p)
 {
-  const std::size_t n = p.size();
-  // Centripetal knots: t_{k+1} - t_k = |p_{k+1} - p_k|^(1/2) (Catmull-Rom with alpha = 1/2).
-  std::vector<double> dt(n - 1);
-  for (std::size_t k = 0; k + 1 < n; ++k)
+  std::vector<double> dt(p.size() - 1);
+  for (std::size_t k = 0; k + 1 < p.size(); ++k)
   {
     dt[k] = std::sqrt((p[k + 1] - p[k]).norm());
   }
+  return dt;
+}
+
+std::vector<HermiteTrajectory>
+CatmullRomSpans(const std::vector<Eigen::Vector3d> & p, const std::vector<double> & dt)
+{
+  const std::size_t n = p.size();
   // Tangents with respect to the knot parameter, by the non-uniform three-point formula; one-sided
   // at the ends. Each span's Hermite tangents are then rescaled to its local parameter in [0, 1].
   std::vector<Eigen::Vector3d> m(n);
@@ -96,16 +102,32 @@ CentrelineTrajectory::CentrelineTrajectory(std::vector<Eigen::Vector3d> points)
                                   " coincide");
     }
   }
-  m_Spans = CatmullRomSpans(m_Points);
+  const std::vector<double> dt = CentripetalIntervals(m_Points);
+  m_Spans = CatmullRomSpans(m_Points, dt);
+  // u is the knot parameter scaled to [0, 1], so that the knot-parameter tangents stay C1 in u.
+  m_Knots.assign(m_Points.size(), 0.0);
+  double total = 0;
+  for (double h : dt)
+  {
+    total += h;
+  }
+  double sum = 0;
+  for (std::size_t k = 1; k + 1 < m_Points.size(); ++k)
+  {
+    sum += dt[k - 1];
+    m_Knots[k] = sum / total;
+  }
+  m_Knots.back() = 1.0;
 }
 
 std::pair<std::size_t, double>
 CentrelineTrajectory::Locate(double u) const
 {
-  const std::size_t spans = m_Spans.size();
-  const double g = std::clamp(u, 0.0, 1.0) * static_cast<double>(spans);
-  const std::size_t k = std::min(static_cast<std::size_t>(g), spans - 1);
-  return { k, g - static_cast<double>(k) };
+  const double v = std::clamp(u, 0.0, 1.0);
+  // The last knot with u_k <= v; v = 1 belongs to the last span.
+  const auto after = std::upper_bound(m_Knots.begin() + 1, m_Knots.end() - 1, v);
+  const std::size_t k = static_cast<std::size_t>(after - m_Knots.begin()) - 1;
+  return { k, (v - m_Knots[k]) / (m_Knots[k + 1] - m_Knots[k]) };
 }
 
 Eigen::Vector3d
@@ -119,18 +141,13 @@ Eigen::Vector3d
 CentrelineTrajectory::Derivative(double u) const
 {
   const auto [k, local] = Locate(u);
-  return m_Spans[k].Derivative(local) * static_cast<double>(m_Spans.size());
+  return m_Spans[k].Derivative(local) / (m_Knots[k + 1] - m_Knots[k]);
 }
 
 std::vector<double>
 CentrelineTrajectory::Breakpoints() const
 {
-  std::vector<double> b(m_Points.size());
-  for (std::size_t k = 0; k < b.size(); ++k)
-  {
-    b[k] = static_cast<double>(k) / static_cast<double>(b.size() - 1);
-  }
-  return b;
+  return m_Knots;
 }
 
 } // namespace vdrr
