@@ -14,11 +14,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(VesselDRR_BUILD_TESTING "Build the tests" ON)
 option(VesselDRR_BUILD_APPLICATIONS "Build the command-line applications" ON)
+option(VesselDRR_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(ITK 5.2 REQUIRED COMPONENTS
-  ITKCommon ITKImageIntensity ITKImageSources ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML)
+set(VesselDRR_ITK_COMPONENTS
+  ITKCommon ITKImageIntensity ITKImageSources ITKImageGrid ITKImageFunction ITKImageStatistics
+  ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML)
+find_package(ITK 5.2 REQUIRED COMPONENTS ${VesselDRR_ITK_COMPONENTS})
 include(${ITK_USE_FILE})
 
 if(VesselDRR_BUILD_TESTING)

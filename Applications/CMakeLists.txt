@@ -15,3 +15,5 @@ endfunction()
 
 vdrr_add_application(vdrr-render Render/vdrrRender.cxx)
 vdrr_add_application(vdrr-inspect Inspect/vdrrInspect.cxx)
+vdrr_add_application(vdrr-bench Bench/vdrrBench.cxx)
+target_compile_definitions(vdrr-bench PRIVATE VDRR_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")

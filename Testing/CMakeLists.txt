@@ -42,6 +42,11 @@ vdrr_add_render_regression(branching-union-no-exclusion ${S}/branching-union.sce
   --delta 0.1 --no-exclusion)
 vdrr_add_render_regression(six-tubes ${S}/six-tubes.scene.json ${V}/six-tubes.views.json --delta 0.25)
 vdrr_add_render_regression(tubular-flower ${S}/tubular-flower.scene.json ${V}/tubular-flower.views.json --delta 0.2)
+vdrr_add_render_regression(lca-small-exact ${S}/lca.scene.json ${V}/lca-small.views.json --method exact)
+vdrr_add_render_regression(lca-small-exact-supersampled ${S}/lca.scene.json ${V}/lca-small.views.json --method exact
+  --supersampling 3)
+vdrr_add_render_regression(tubular-flower-exact ${S}/tubular-flower.scene.json ${V}/tubular-flower.views.json --method exact)
+vdrr_add_render_regression(lca-small-voxel ${S}/lca.scene.json ${V}/lca-small.views.json --method voxel --voxel-size 0.5)
 
 # The same render with one work unit is bit-identical to the two-unit one above (tolerance 0).
 add_test(NAME Regression.lca-small.one-thread
@@ -53,6 +58,7 @@ add_test(NAME Regression.lca-small.one-thread
 set_tests_properties(Regression.lca-small.one-thread PROPERTIES LABELS regression FIXTURES_REQUIRED lca-small)
 
 add_subdirectory(Applications)
+add_subdirectory(Accuracy)
 if(VesselDRR_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()

@@ -1,12 +1,16 @@
 #include "vdrrApplication.h"
 
+#include "vdrrExactProjector.h"
 #include "vdrrInputError.h"
+#include "vdrrPointSamplingProjector.h"
+#include "vdrrVoxelProjector.h"
 
 #include "itkCommand.h"
 #include "itkExtractImageFilter.h"
 #include "itkImageFileWriter.h"
 #include "itkIntensityWindowingImageFilter.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -88,6 +92,90 @@ CompileScene(const Scene & scene, const std::string & file, const SceneGeometryO
   {
     throw InputError(file, "", e.what());
   }
+}
+
+namespace
+{
+void
+RequirePositive(const char * option, double value)
+{
+  if (!(value > 0) || !std::isfinite(value))
+  {
+    throw std::invalid_argument(std::string(option) + ": expected a positive number, got " + std::to_string(value));
+  }
+}
+} // namespace
+
+void
+AddProjectorOptions(CLI::App & app, ProjectorOptions & options)
+{
+  app.add_option("--method", options.method, "Projector: point (METHOD.md 5-7), exact (8) or voxel (baseline)")
+    ->capture_default_str();
+  app.add_option("--delta", options.delta, "point: lattice step delta in mm")->capture_default_str();
+  app.add_option("--droplet-radius", options.dropletRadius, "point: droplet radius rho in mm (0: sqrt(3)*delta)")
+    ->capture_default_str();
+  app.add_flag("--no-exclusion", [&options](std::int64_t) { options.exclusion = false; },
+               "point, debugging: switch off the exactly-once rule, so overlaps are counted repeatedly");
+  app.add_option("--supersampling", options.supersampling, "exact: k x k rays per pixel (pixel-area average)")
+    ->capture_default_str();
+  app.add_option("--voxel-size", options.voxelSize, "voxel: voxel edge in mm")->capture_default_str();
+  app.add_option("--voxel-supersampling", options.voxelSupersampling,
+                 "voxel: s x s x s sub-samples per voxel for partial volume")
+    ->capture_default_str();
+}
+
+Projector::Pointer
+MakeProjector(const ProjectorOptions & options)
+{
+  if (options.method == "point")
+  {
+    RequirePositive("--delta", options.delta);
+    if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
+    {
+      throw std::invalid_argument("--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " +
+                                  std::to_string(options.dropletRadius));
+    }
+    auto projector = PointSamplingProjector::New();
+    projector->SetDelta(options.delta);
+    projector->SetDropletRadius(options.dropletRadius);
+    projector->SetExclusion(options.exclusion);
+    return projector.GetPointer();
+  }
+  if (options.method == "exact")
+  {
+    if (options.supersampling < 1 || options.supersampling > 64)
+    {
+      throw std::invalid_argument("--supersampling: expected 1 to 64 rays per pixel side, got " +
+                                  std::to_string(options.supersampling));
+    }
+    auto projector = ExactProjector::New();
+    projector->SetSupersampling(options.supersampling);
+    return projector.GetPointer();
+  }
+  if (options.method == "voxel")
+  {
+    RequirePositive("--voxel-size", options.voxelSize);
+    if (options.voxelSupersampling < 1 || options.voxelSupersampling > 16)
+    {
+      throw std::invalid_argument("--voxel-supersampling: expected 1 to 16, got " +
+                                  std::to_string(options.voxelSupersampling));
+    }
+    auto projector = VoxelProjector::New();
+    projector->SetVoxelSize(options.voxelSize);
+    projector->SetSupersampling(options.voxelSupersampling);
+    return projector.GetPointer();
+  }
+  throw std::invalid_argument("--method: unknown projector '" + options.method + "' (known: point, exact, voxel)");
+}
+
+std::uint64_t
+EstimateSamples(const Projector & projector, const CompiledScene & scene)
+{
+  if (const auto * point = dynamic_cast<const PointSamplingProjector *>(&projector))
+  {
+    return point->EstimateSamples(scene);
+  }
+  return 0;
 }
 
 void

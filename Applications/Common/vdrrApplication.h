@@ -3,7 +3,10 @@
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
+#include "vdrrProjector.h"
 #include "vdrrSceneJson.h"
+
+#include <CLI/CLI.hpp>
 
 #include "itkImage.h"
 #include "itkProcessObject.h"
@@ -41,6 +44,31 @@ LoadScene(const std::string & file);
 /** Compile a scene, turning the geometry's std::invalid_argument into an InputError naming the file. */
 std::shared_ptr<const CompiledScene>
 CompileScene(const Scene & scene, const std::string & file, const SceneGeometryOptions & options);
+
+/** The projector choices the applications offer, with their parameters. */
+struct ProjectorOptions
+{
+  std::string method = "point";  ///< point | exact | voxel
+  double delta = 0.05;           ///< point: lattice step δ, mm (relative L1 below 2% on the coronary views)
+  double dropletRadius = 0;      ///< point: ρ, mm; 0 means √3·δ
+  bool exclusion = true;         ///< point: the exactly-once rule (off only for debugging)
+  unsigned supersampling = 1;    ///< exact: k × k rays per pixel
+  double voxelSize = 0.2;        ///< voxel: voxel edge, mm
+  unsigned voxelSupersampling = 3; ///< voxel: s³ sub-samples per voxel for partial volume
+};
+
+/** Add the projector options to a command line (`--method`, `--delta`, ...). */
+void
+AddProjectorOptions(CLI::App & app, ProjectorOptions & options);
+
+/** Check the options (one-line errors naming the option and value) and make the projector. */
+Projector::Pointer
+MakeProjector(const ProjectorOptions & options);
+
+/** The lattice points (point sampling) a render would test, or 0 for other methods: for refusing
+ * absurd requests before any work. */
+std::uint64_t
+EstimateSamples(const Projector & projector, const CompiledScene & scene);
 
 /** Write one view of a stack as an 8-bit PNG, windowing [low, high] to [0, 255]. */
 void

@@ -3,7 +3,6 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrIntensity.h"
-#include "vdrrPointSamplingProjector.h"
 #include "vdrrRtkGeometryXml.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrViewsJson.h"
@@ -27,13 +26,10 @@ struct Options
   std::string views;
   std::string rtkGeometry;
   std::string outputDirectory;
-  std::string method = "point";
-  double delta = 0.1;
+  vdrr::ProjectorOptions projector;
   double sectionLength = 0.5;
-  double dropletRadius = 0;
   double i0 = 1.0e4;
   unsigned threads = 0;
-  bool noExclusion = false;
   std::vector<unsigned> detectorSize{ 1024, 1024 };
   std::vector<double> detectorSpacing{ 0.2, 0.2 };
   double maxSamples = 2.0e10;
@@ -78,18 +74,9 @@ LoadGeometry(const Options & options, const vdrr::SceneFile & scene)
 int
 Render(const Options & options)
 {
-  RequirePositive("--delta", options.delta);
   RequirePositive("--section-length", options.sectionLength);
   RequirePositive("--i0", options.i0);
-  if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
-  {
-    throw std::invalid_argument("--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " +
-                                std::to_string(options.dropletRadius));
-  }
-  if (options.method != "point")
-  {
-    throw std::invalid_argument("--method: unknown projector '" + options.method + "' (known: point)");
-  }
+  vdrr::Projector::Pointer projector = vdrr::MakeProjector(options.projector);
   const auto start = std::chrono::steady_clock::now();
   const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene);
   const vdrr::ProjectionGeometry geometry = LoadGeometry(options, sceneFile);
@@ -101,15 +88,11 @@ Render(const Options & options)
   geometryOptions.sectionLength = options.sectionLength;
   const auto scene = vdrr::CompileScene(sceneFile.scene, options.scene, geometryOptions);
 
-  auto projector = vdrr::PointSamplingProjector::New();
-  projector->SetDelta(options.delta);
-  projector->SetDropletRadius(options.dropletRadius);
-  projector->SetExclusion(!options.noExclusion);
-  const std::uint64_t estimate = projector->EstimateSamples(*scene);
+  const std::uint64_t estimate = vdrr::EstimateSamples(*projector, *scene);
   if (static_cast<double>(estimate) > options.maxSamples)
   {
     std::ostringstream s;
-    s << "--delta " << options.delta << " would test about " << static_cast<double>(estimate)
+    s << "--delta " << options.projector.delta << " would test about " << static_cast<double>(estimate)
       << " lattice points, more than --max-samples " << options.maxSamples << "; raise --delta or --max-samples";
     throw std::invalid_argument(s.str());
   }
@@ -202,15 +185,10 @@ main(int argc, char ** argv)
     app.add_option("--detector-spacing", options.detectorSpacing, "Detector pixel spacing in mm, for --rtk-geometry")
       ->expected(2)->capture_default_str();
     app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
-    app.add_option("--method", options.method, "Projector: point (METHOD.md §5-7)")->capture_default_str();
-    app.add_option("--delta", options.delta, "Lattice step delta in mm")->capture_default_str();
+    vdrr::AddProjectorOptions(app, options.projector);
     app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
-    app.add_option("--droplet-radius", options.dropletRadius, "Droplet radius rho in mm (0: sqrt(3)*delta)")
-      ->capture_default_str();
     app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
     app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
-    app.add_flag("--no-exclusion", options.noExclusion,
-                 "Debugging: switch off the exactly-once exclusion rule, so overlaps are counted repeatedly");
     app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
       ->capture_default_str();
     try

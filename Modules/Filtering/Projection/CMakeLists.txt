@@ -4,11 +4,24 @@
 vdrr_add_module(NAME VesselDRRProjectors
   SOURCES
     src/vdrrPointSamplingProjector.cxx
+    src/vdrrSceneMembership.cxx
+    src/vdrrSceneVoxelizer.cxx
+    src/vdrrVoxelProjector.cxx
     src/vdrrSplatter.cxx
     src/vdrrVesselProjectionImageFilter.cxx
     src/vdrrIntensity.cxx
+    src/vdrrProjectionErrors.cxx
+    src/vdrrExactProjector.cxx
+    src/vdrrSectionBvh.cxx
+    src/vdrrRaySection.cxx
   PUBLIC_DEPENDS VesselDRRGeometry VesselDRRProjection ${ITK_LIBRARIES})
-target_include_directories(VesselDRRProjectors PUBLIC $<BUILD_INTERFACE:${ITK_INCLUDE_DIRS}>)
+# The exact projector's ray–section test vectorises only when std::sqrt need not set errno, and
+# must round the same in every lane and instruction set (no fused multiply-add contraction), so that
+# sections sharing a plane agree on its crossing to the last bit.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/vdrrRaySection.cxx src/vdrrExactProjector.cxx
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+endif()
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

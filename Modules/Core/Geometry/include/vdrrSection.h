@@ -65,6 +65,11 @@ struct Section
     return c * c * b * b + s * s * r * r <= r * r * b * b;
   }
 
+  /** An upper bound on the distance from the chord axis of any point of the section: the larger
+   * end-face extent (the solid is the convex hull of its two end faces). */
+  double
+  AxisOffsetBound() const;
+
   /** A box that provably contains the section (METHOD.md §5, see the implementation). */
   Eigen::AlignedBox3d
   Bounds() const;

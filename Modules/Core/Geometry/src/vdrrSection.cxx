@@ -1,5 +1,6 @@
 #include "vdrrSection.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -34,6 +35,13 @@ DiscHalfExtent(const Eigen::Vector3d & n, double s)
   return s * (Eigen::Vector3d::Ones() - n.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
 }
 } // namespace
+
+double
+Section::AxisOffsetBound() const
+{
+  const double slope = (r2 - r1) / chord;
+  return std::max(FaceExtent(r1, std::abs(n1.dot(axis)), slope), FaceExtent(r2, std::abs(n2.dot(axis)), slope));
+}
 
 Eigen::AlignedBox3d
 Section::Bounds() const

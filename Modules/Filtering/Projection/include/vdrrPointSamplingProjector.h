@@ -71,10 +71,10 @@ protected:
   PrintSelf(std::ostream & os, itk::Indent indent) const override;
 
 private:
-  double m_Delta = 0.1;
+  double m_Delta = 0.05;
   double m_DropletRadius = 0;
   bool m_Exclusion = true;
-  std::uint64_t m_MaximumPointsPerBatch = 8'000'000;
+  std::uint64_t m_MaximumPointsPerBatch = 1'000'000;
 };
 
 } // namespace vdrr

@@ -33,9 +33,15 @@ private:
   {
     Eigen::Vector3d source, origin, u, v, normal;
     double su, sv;
+    double inverseSu, inverseSv;
+    std::vector<float> inverseRayLength2; ///< 1/|P − S|² for every pixel centre P
     double planeDistance; ///< (origin − source)·normal
+    double originU, originV; ///< (origin − source)·u and ·v
     int columns, rows;
+    double footprintFactor; ///< bound on 1/(cos α·cos²(φ + α)) over the detector, for α ≤ asin(SmallAngle)
   };
+  /** Droplets seen under a half-angle below asin(SmallAngle) use the per-view footprint bound. */
+  static constexpr double SmallAngle = 0.02;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

@@ -1,11 +1,13 @@
 #include "vdrrPointSamplingProjector.h"
 
+#include "vdrrSceneMembership.h"
 #include "vdrrSectionIndex.h"
 #include "vdrrSplatter.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace vdrr
@@ -55,122 +57,69 @@ SnapToLattice(const Eigen::AlignedBox3d & box, double delta)
   }
   return b;
 }
-
-/** The membership rule of METHOD.md §6 for a point x of section `s`. */
-class MembershipTest
+struct RowRange
 {
-public:
-  MembershipTest(const CompiledScene & scene, const SectionIndex & index, bool exclusion)
-    : m_Scene(scene)
-    , m_Sections(scene.Sections())
-    , m_Index(index)
-    , m_Exclusion(exclusion)
-  {
-    // The common case (every object so far a plain union) needs no expression evaluation.
-    bool allUnion = true;
-    for (const auto & o : scene.Objects())
-    {
-      allUnion = allUnion && o.pureUnion;
-      m_UnionUpTo.push_back(allUnion);
-    }
-  }
-
-  bool
-  Accept(const Section & s, const Eigen::Vector3d & x) const
-  {
-    if (!m_Exclusion)
-    {
-      const auto & object = m_Scene.Objects()[s.object];
-      return object.pureUnion || EvaluateObject(s.object, x, s.cylinder);
-    }
-    const auto [first, last] = m_Index.Candidates(x);
-    if (m_UnionUpTo[s.object])
-    {
-      // Rendered before = inside any earlier (rendered) section.
-      for (const int * c = first; c != last && *c < s.order; ++c)
-      {
-        const Section & other = m_Sections[*c];
-        if (other.rendered && other.Contains(x))
-        {
-          return false;
-        }
-      }
-      return true;
-    }
-    return AcceptGeneral(s, x, first, last);
-  }
-
-private:
-  /** Full rule: not in an earlier rendered section of this object, not in any earlier object's
-   * expression, and inside this object's expression. */
-  bool
-  AcceptGeneral(const Section & s, const Eigen::Vector3d & x, const int * first, const int * last) const
-  {
-    // Cylinders (of objects up to this one) that contain x; a handful at most.
-    int inside[64];
-    int count = 0;
-    inside[count++] = s.cylinder;
-    for (const int * c = first; c != last; ++c)
-    {
-      const Section & other = m_Sections[*c];
-      if (other.object > s.object)
-      {
-        break;
-      }
-      if (*c == s.order || !other.Contains(x))
-      {
-        continue;
-      }
-      if (other.object == s.object && other.rendered && *c < s.order)
-      {
-        return false;
-      }
-      if (count < 64 && std::find(inside, inside + count, other.cylinder) == inside + count)
-      {
-        inside[count++] = other.cylinder;
-      }
-    }
-    const auto contains = [&](int cylinder) { return std::find(inside, inside + count, cylinder) != inside + count; };
-    const auto & objects = m_Scene.Objects();
-    const auto & cylinderObject = m_Scene.CylinderObject();
-    for (int n = 1; n < count; ++n)
-    {
-      const int o = cylinderObject[inside[n]];
-      if (o < s.object && objects[o].expression.Evaluate(contains))
-      {
-        return false;
-      }
-    }
-    return objects[s.object].expression.Evaluate(contains);
-  }
-
-  bool
-  EvaluateObject(int object, const Eigen::Vector3d & x, int knownCylinder) const
-  {
-    const auto [first, last] = m_Index.Candidates(x);
-    const auto contains = [&](int cylinder) {
-      if (cylinder == knownCylinder)
-      {
-        return true;
-      }
-      for (const int * c = first; c != last; ++c)
-      {
-        if (m_Sections[*c].cylinder == cylinder && m_Sections[*c].Contains(x))
-        {
-          return true;
-        }
-      }
-      return false;
-    };
-    return m_Scene.Objects()[object].expression.Evaluate(contains);
-  }
-
-  const CompiledScene & m_Scene;
-  const std::vector<Section> & m_Sections;
-  const SectionIndex & m_Index;
-  bool m_Exclusion;
-  std::vector<bool> m_UnionUpTo;
+  std::int64_t first, last;
 };
+
+/** The lattice indices i of the row (y, z) that can lie in the section: those inside both end
+ * planes' half-spaces and within `offsetBound` of the chord axis, necessary conditions of
+ * Section::Contains. The range is widened by one lattice step on each side against round-off, so
+ * it never drops a point that Contains would accept; Contains still decides every point in it. */
+RowRange
+ClipRow(const Section & s, double offsetBound, double y, double z, double delta, std::int64_t lo, std::int64_t hi)
+{
+  double xMin = -std::numeric_limits<double>::infinity();
+  double xMax = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d q(-s.p1.x(), y - s.p1.y(), z - s.p1.z()); // x − p1 at X = 0
+  // (x − p1)·n1 ≥ 0 and (x − p2)·n2 < 0 are linear in X.
+  const auto halfSpace = [&](double slope, double value) { // slope·X + value ≥ 0
+    if (slope > 1e-12)
+      xMin = std::max(xMin, -value / slope);
+    else if (slope < -1e-12)
+      xMax = std::min(xMax, -value / slope);
+    else if (value < -1e-9)
+      xMax = -std::numeric_limits<double>::infinity();
+  };
+  halfSpace(s.n1.x(), q.dot(s.n1));
+  halfSpace(-s.n2.x(), -(q + s.p1 - s.p2).dot(s.n2));
+  // |offset from the axis|² ≤ bound² is quadratic in X.
+  const Eigen::Vector3d e = Eigen::Vector3d::UnitX() - s.axis.x() * s.axis;
+  const Eigen::Vector3d f = q - q.dot(s.axis) * s.axis;
+  const double a = e.squaredNorm();
+  const double b = 2 * e.dot(f);
+  const double c = f.squaredNorm() - offsetBound * offsetBound;
+  if (a < 1e-12)
+  {
+    if (c > 1e-9)
+      xMax = -std::numeric_limits<double>::infinity();
+  }
+  else
+  {
+    const double discriminant = b * b - 4 * a * c;
+    if (discriminant < 0)
+    {
+      xMax = -std::numeric_limits<double>::infinity();
+    }
+    else
+    {
+      const double root = std::sqrt(discriminant);
+      xMin = std::max(xMin, (-b - root) / (2 * a));
+      xMax = std::min(xMax, (-b + root) / (2 * a));
+    }
+  }
+  RowRange r{ lo, hi };
+  if (!(xMin <= xMax))
+  {
+    return { lo, lo - 1 };
+  }
+  if (std::isfinite(xMin))
+    r.first = std::max(lo, static_cast<std::int64_t>(std::floor(xMin / delta)) - 1);
+  if (std::isfinite(xMax))
+    r.last = std::min(hi, static_cast<std::int64_t>(std::ceil(xMax / delta)) + 1);
+  return r;
+}
+
 } // namespace
 
 double
@@ -217,7 +166,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
   const std::vector<Section> & sections = scene.Sections();
   m_Statistics.sections = sections.size();
   const SectionIndex index(sections);
-  const MembershipTest membership(scene, index, m_Exclusion);
+  const SceneMembership membership(scene, index, m_Exclusion);
   // METHOD.md §7: each droplet stands for a cell of volume δ³ while ∫ s(b) dA = (4/3)πρ³.
   const double weight = m_Delta * m_Delta * m_Delta / (4.0 / 3.0 * M_PI * rho * rho * rho);
   const Splatter splatter(geometry, rho, weight);
@@ -247,11 +196,15 @@ PointSamplingProjector::Project(const CompiledScene & scene,
         body(i);
     }
   };
-  const unsigned workUnits = threader ? std::max(1u, threader->GetNumberOfWorkUnits()) : 1u;
+  const unsigned threads =
+    threader ? std::max(1u, std::min(threader->GetNumberOfWorkUnits(), threader->GetMaximumNumberOfThreads())) : 1u;
   const std::size_t views = geometry.NumberOfViews();
   const unsigned rows = views ? geometry.View(0).Detector().size[1] : 0;
-  // Enough (view, band) tasks to keep every work unit busy; the bands do not change the result.
-  const unsigned bandsPerView = std::max(1u, std::min(rows, static_cast<unsigned>((2 * workUnits + views - 1) / std::max<std::size_t>(views, 1))));
+  // About two (view, band) tasks per thread, for balance; every task visits every droplet of the
+  // batch (rejecting those outside its band early), so more bands would only add that visit. The
+  // bands do not change the result: each pixel belongs to one task.
+  const unsigned bandsPerView = std::max(
+    1u, std::min(rows, static_cast<unsigned>((2 * threads + views - 1) / std::max<std::size_t>(views, 1))));
 
   std::vector<std::vector<Droplet>> accepted;
   std::vector<std::uint64_t> tested;
@@ -277,6 +230,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
       const float mu = static_cast<float>(scene.Cylinders()[s.cylinder].Mu());
       std::vector<Droplet> & out = accepted[b];
       std::uint64_t n = 0;
+      const double offsetBound = s.AxisOffsetBound();
       Eigen::Vector3d x;
       for (std::int64_t k = box.lo[2]; k <= box.hi[2]; ++k)
       {
@@ -284,7 +238,8 @@ PointSamplingProjector::Project(const CompiledScene & scene,
         for (std::int64_t j = box.lo[1]; j <= box.hi[1]; ++j)
         {
           x.y() = static_cast<double>(j) * m_Delta;
-          for (std::int64_t i = box.lo[0]; i <= box.hi[0]; ++i)
+          const RowRange range = ClipRow(s, offsetBound, x.y(), x.z(), m_Delta, box.lo[0], box.hi[0]);
+          for (std::int64_t i = range.first; i <= range.last; ++i)
           {
             x.x() = static_cast<double>(i) * m_Delta;
             ++n;

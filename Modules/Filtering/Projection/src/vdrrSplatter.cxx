@@ -6,6 +6,25 @@
 namespace vdrr
 {
 
+namespace
+{
+// std::floor and std::ceil are library calls on baseline x86-64 (no SSE4.1 rounding instruction);
+// these are the same for the values in question (|x| < 2^31) and inline to a conversion.
+inline int
+FloorToInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+
+inline int
+CeilToInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+} // namespace
+
 Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weight)
   : m_Rho(rho)
   , m_Rho2(rho * rho)
@@ -25,10 +44,38 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
     d.normal = view.DetectorNormal();
     d.su = view.Detector().spacing[0];
     d.sv = view.Detector().spacing[1];
+    d.inverseSu = 1 / d.su;
+    d.inverseSv = 1 / d.sv;
     d.planeDistance = (d.origin - d.source).dot(d.normal);
+    d.originU = (d.origin - d.source).dot(d.u);
+    d.originV = (d.origin - d.source).dot(d.v);
     d.columns = static_cast<int>(view.Detector().size[0]);
     d.rows = static_cast<int>(view.Detector().size[1]);
-    m_Views.push_back(d);
+    // The largest obliquity φ of a ray to the detector is at a corner of the pixel grid (the
+    // obliquity grows with the distance from the foot of the normal, and the grid is convex).
+    double cosPhi = 1;
+    for (double i : { 0.0, d.columns - 1.0 })
+    {
+      for (double j : { 0.0, d.rows - 1.0 })
+      {
+        const Eigen::Vector3d ray = view.PixelCentre(i, j) - d.source;
+        cosPhi = std::min(cosPhi, std::abs(ray.dot(d.normal)) / ray.norm());
+      }
+    }
+    const double phi = std::acos(std::clamp(cosPhi, 0.0, 1.0));
+    const double alpha = std::asin(SmallAngle);
+    const double cosTilted = std::max(1e-3, std::cos(std::min(phi + alpha, 0.5 * M_PI)));
+    d.footprintFactor = 1 / (std::cos(alpha) * cosTilted * cosTilted);
+    d.inverseRayLength2.resize(static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows));
+    for (int j = 0; j < d.rows; ++j)
+    {
+      for (int i = 0; i < d.columns; ++i)
+      {
+        d.inverseRayLength2[static_cast<std::size_t>(j) * d.columns + i] =
+          static_cast<float>(1 / (view.PixelCentre(i, j) - d.source).squaredNorm());
+      }
+    }
+    m_Views.push_back(std::move(d));
     m_PixelsPerView = static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows);
   }
 }
@@ -49,47 +96,85 @@ Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * 
   {
     return; // behind the source, or beyond the detector: no ray from source to pixel reaches it
   }
-  const double distance = w.norm();
-  if (distance <= m_Rho)
+  // Conservative projected radius. The droplet subtends a half-angle α = asin(ρ/|w|); a ray inside
+  // that cone meets the plane within |H − S|·tan α / cos²(φ + α) = t·ρ / (cos α·cos²(φ + α)) of H,
+  // φ the ray's obliquity. In the common case (α below SmallAngle, since |w| ≥ |w·n|) the view's
+  // precomputed bound on 1/(cos α·cos²(φ + α)) over the whole detector serves, with no square root.
+  double radius;
+  if (m_Rho < SmallAngle * std::abs(wn))
   {
-    return; // the source inside the droplet: a degenerate, unphysical configuration
+    radius = t * m_Rho * d.footprintFactor;
   }
-  const Eigen::Vector3d rel = w * t - (d.origin - d.source);
-  const double ci = rel.dot(d.u) / d.su;
-  const double cj = rel.dot(d.v) / d.sv;
-  // Conservative projected radius: the droplet subtends a half-angle α = asin(ρ/|w|); a ray inside
-  // that cone meets the plane within |H − S|·tan α / cos²(φ + α) of H, φ the ray's obliquity.
-  const double sinAlpha = m_Rho / distance;
-  const double cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
-  const double cosPhi = std::abs(wn) / distance;
-  const double sinPhi = std::sqrt(std::max(0.0, 1 - cosPhi * cosPhi));
-  const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
-  const double radius = t * distance * (sinAlpha / cosAlpha) / (cosTilted * cosTilted);
-  const int i0 = std::max(0, static_cast<int>(std::ceil(ci - radius / d.su)));
-  const int i1 = std::min(d.columns - 1, static_cast<int>(std::floor(ci + radius / d.su)));
-  const int j0 = std::max(static_cast<int>(rowBegin), static_cast<int>(std::ceil(cj - radius / d.sv)));
-  const int j1 = std::min(static_cast<int>(rowEnd) - 1, static_cast<int>(std::floor(cj + radius / d.sv)));
-  if (i0 > i1 || j0 > j1)
+  else
+  {
+    const double distance = w.norm();
+    if (distance <= m_Rho)
+    {
+      return; // the source inside the droplet: a degenerate, unphysical configuration
+    }
+    const double sinAlpha = m_Rho / distance;
+    const double cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
+    const double cosPhi = std::abs(wn) / distance;
+    const double sinPhi = std::sqrt(std::max(0.0, 1 - cosPhi * cosPhi));
+    const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
+    radius = t * m_Rho / (cosAlpha * cosTilted * cosTilted);
+  }
+  // Rows first: a task that owns a band of rows rejects most droplets here, cheaply.
+  const double wv = w.dot(d.v);
+  const double cj = (wv * t - d.originV) * d.inverseSv;
+  if (!(std::abs(cj) < 1.0e9))
+  {
+    return; // projects far off the detector (also keeps the integer conversions defined)
+  }
+  const int j0 = std::max(static_cast<int>(rowBegin), CeilToInt(cj - radius * d.inverseSv));
+  const int j1 = std::min(static_cast<int>(rowEnd) - 1, FloorToInt(cj + radius * d.inverseSv));
+  if (j0 > j1)
   {
     return;
   }
-  const double scale = mu * m_Weight * 2;
+  const double wu = w.dot(d.u);
+  const double ci = (wu * t - d.originU) * d.inverseSu;
+  if (!(std::abs(ci) < 1.0e9))
+  {
+    return;
+  }
+  const int i0 = std::max(0, CeilToInt(ci - radius * d.inverseSu));
+  const int i1 = std::min(d.columns - 1, FloorToInt(ci + radius * d.inverseSu));
+  if (i0 > i1)
+  {
+    return;
+  }
+  const float scaleF = static_cast<float>(mu * m_Weight * 2);
+  // b from the detector plane: with h = H − S (H the projection of x) and Δ = P − H for a pixel P,
+  // (P − S) × (x − S) = Δ × h / t, so b² = (|Δ|²|h|² − (Δ·h)²) / (t²·|P − S|²). With Δ = du·u + dv·v
+  // the numerator is the quadratic form A·du² + 2C·du·dv + B·dv² (nothing cancels: everything is in
+  // terms of the small offset Δ), and 1/|P − S|² comes from a per-view table, so a pixel costs a
+  // handful of multiplications and no division.
+  const double hu = t * wu;
+  const double hv = t * wv;
+  const double h2 = t * t * w.squaredNorm();
+  const double inverseT2 = 1 / (t * t);
+  const double a = (h2 - hu * hu) * inverseT2;
+  const double b = (h2 - hv * hv) * inverseT2;
+  const double c = -hu * hv * inverseT2;
+  const float * inverseRay2 = d.inverseRayLength2.data();
+  const double du0 = (i0 - ci) * d.su;
   for (int j = j0; j <= j1; ++j)
   {
-    const Eigen::Vector3d rowPoint = d.origin + (j * d.sv) * d.v;
-    float * row = image + static_cast<std::size_t>(j) * static_cast<std::size_t>(d.columns);
-    for (int i = i0; i <= i1; ++i)
+    const double dv = (j - cj) * d.sv;
+    const double rowConstant = b * dv * dv;
+    const double rowLinear = 2 * c * dv;
+    const std::size_t rowStart = static_cast<std::size_t>(j) * static_cast<std::size_t>(d.columns);
+    float * row = image + rowStart;
+    const float * inverseRow = inverseRay2 + rowStart;
+    double du = du0;
+    for (int i = i0; i <= i1; ++i, du += d.su)
     {
-      // b² = |e|² − (e·q)²/|q|², e from the pixel to x, q from the source to the pixel: measuring
-      // e from the pixel keeps the subtraction well conditioned for distant sources.
-      const Eigen::Vector3d pixel = rowPoint + (i * d.su) * d.u;
-      const Eigen::Vector3d q = pixel - d.source;
-      const Eigen::Vector3d e = x - pixel;
-      const double eq = e.dot(q);
-      const double b2 = e.squaredNorm() - eq * eq / q.squaredNorm();
+      const double b2 = ((a * du + rowLinear) * du + rowConstant) * inverseRow[i];
       if (b2 < m_Rho2)
       {
-        row[i] += static_cast<float>(scale * std::sqrt(m_Rho2 - b2)); // METHOD.md §7: s(b) = 2√(ρ² − b²)
+        // METHOD.md §7: s(b) = 2√(ρ² − b²); single precision is what the image stores anyway.
+        row[i] += scaleF * std::sqrt(static_cast<float>(m_Rho2 - b2));
       }
     }
   }

@@ -1,3 +1,5 @@
 vdrr_add_gtest(NAME VesselDRRProjectorsTests
   SOURCES vdrrPointSamplingProjectorTest.cxx vdrrVesselProjectionImageFilterTest.cxx
+    vdrrVoxelProjectorTest.cxx
+    vdrrExactProjectorTest.cxx
   LIBS VesselDRRProjectors)

@@ -1,0 +1,94 @@
+#ifndef vdrrExactProjector_h
+#define vdrrExactProjector_h
+
+#include "vdrrProjector.h"
+
+#include "itkMacro.h"
+
+namespace vdrr
+{
+
+/** \class ExactProjector
+ * \brief Exact line integrals by ray casting (METHOD.md §8 [beyond]).
+ *
+ * Each section is a convex solid, so a ray meets it in one interval (IntersectRaySection). The
+ * intervals of one cylinder are merged into a sorted list, an object's CSG expression is evaluated as
+ * 1-D interval algebra on those lists (Roth 1982), and objects combine by the first-wins priority of
+ * §6: a point takes the μ of the first object whose expression contains it and, within that object,
+ * of its first rendered cylinder that contains it (the point sampler's rule). The line integral
+ * Σ μ·L is then exact up to round-off, the ground truth for the point-sampled estimate. A scene of
+ * plain unions with one μ (a coronary tree) takes a fast path: μ times the length of the union.
+ *
+ * Which sections a ray may meet comes from a candidate search (SetCandidateSearch). The default,
+ * DetectorTiles, projects every section's box onto the detector once per view and bins it into
+ * square tiles of pixels; the rays of a tile test its sections together, one vectorised lane per
+ * section (RaySectionBlock). The alternative, Bvh, traverses a bounding volume hierarchy over the
+ * section boxes (SectionBvh) per ray and tests the sections one by one. Both find every section a
+ * ray meets, and give the same image to the last bit; on the left coronary tree (1539 sections,
+ * 1024² pixels) the tiles were about 5 times faster overall and 3 to 4 times faster on rays that
+ * meet the tree.
+ *
+ * With supersampling k, each pixel averages the line integrals of k×k rays through the centres of a
+ * regular k×k grid of sub-pixels, estimating the average over the pixel's area; k = 1 traces the
+ * ray through the pixel centre.
+ *
+ * Work is split over (view, band of tile rows) and every pixel is computed on its own, in a fixed
+ * order, so the result is bit-identical whatever the number of threads. Progress is reported between
+ * chunks of bands, from the calling thread. All ray arithmetic is in double: at source distances of
+ * about a metre float cannot resolve the 1e-6 relative accuracy the closed-form tests demand; float
+ * serves only the culling boxes and footprints, rounded outward.
+ */
+class ExactProjector : public Projector
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(ExactProjector);
+  using Self = ExactProjector;
+  using Superclass = Projector;
+  using Pointer = itk::SmartPointer<Self>;
+  using ConstPointer = itk::SmartPointer<const Self>;
+  itkNewMacro(Self) itkTypeMacro(ExactProjector, Projector);
+
+  /** Rays per pixel along each detector axis (k×k rays per pixel); at least 1. */
+  itkSetMacro(Supersampling, unsigned);
+  itkGetConstMacro(Supersampling, unsigned);
+
+  /** How a ray finds the sections it may meet. DetectorTiles (the default): per view, every
+   * section's box is projected onto the detector and binned into square tiles of pixels; a ray
+   * whose detector point lies in some footprint of its tile tests all the tile's sections at once.
+   * Bvh: every ray traverses a bounding volume hierarchy over the section boxes (SectionBvh). Both
+   * find every section a ray meets, so the images agree; the tiles are faster (see the class notes). */
+  enum class CandidateSearch
+  {
+    DetectorTiles,
+    Bvh
+  };
+  itkSetEnumMacro(CandidateSearch, CandidateSearch);
+  itkGetEnumMacro(CandidateSearch, CandidateSearch);
+
+  /** Edge of a detector tile in pixels (DetectorTiles). */
+  itkSetMacro(TileSize, unsigned);
+  itkGetConstMacro(TileSize, unsigned);
+
+  /** Largest number of sections in a BVH leaf (Bvh). */
+  itkSetMacro(MaximumLeafSize, unsigned);
+  itkGetConstMacro(MaximumLeafSize, unsigned);
+
+  void Project(const CompiledScene & scene,
+               const ProjectionGeometry & geometry,
+               const ProjectionTarget & target) override;
+
+protected:
+  ExactProjector() = default;
+  ~ExactProjector() override = default;
+  void PrintSelf(std::ostream & os, itk::Indent indent) const override;
+
+private:
+  unsigned m_Supersampling = 1;
+  CandidateSearch m_CandidateSearch = CandidateSearch::DetectorTiles;
+  unsigned m_TileSize = 8;
+  unsigned m_MaximumLeafSize = 4;
+};
+
+} // namespace vdrr
+
+#endif
