@@ -36,6 +36,7 @@ private:
     double inverseSu, inverseSv;
     std::vector<float> inverseRayLength2; ///< 1/|P − S|² for every pixel centre P
     double planeDistance; ///< (origin − source)·normal
+    double inversePlaneDistance;
     double originU, originV; ///< (origin − source)·u and ·v
     int columns, rows;
     double footprintFactor; ///< bound on 1/(cos α·cos²(φ + α)) over the detector, for α ≤ asin(SmallAngle)

@@ -47,6 +47,7 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
     d.inverseSu = 1 / d.su;
     d.inverseSv = 1 / d.sv;
     d.planeDistance = (d.origin - d.source).dot(d.normal);
+    d.inversePlaneDistance = 1 / d.planeDistance;
     d.originU = (d.origin - d.source).dot(d.u);
     d.originV = (d.origin - d.source).dot(d.v);
     d.columns = static_cast<int>(view.Detector().size[0]);
@@ -153,7 +154,8 @@ Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * 
   const double hu = t * wu;
   const double hv = t * wv;
   const double h2 = t * t * w.squaredNorm();
-  const double inverseT2 = 1 / (t * t);
+  const double inverseT = wn * d.inversePlaneDistance; // 1/t without a second division
+  const double inverseT2 = inverseT * inverseT;
   const double a = (h2 - hu * hu) * inverseT2;
   const double b = (h2 - hv * hv) * inverseT2;
   const double c = -hu * hv * inverseT2;
@@ -171,11 +173,11 @@ Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * 
     for (int i = i0; i <= i1; ++i, du += d.su)
     {
       const double b2 = ((a * du + rowLinear) * du + rowConstant) * inverseRow[i];
-      if (b2 < m_Rho2)
-      {
-        // METHOD.md §7: s(b) = 2√(ρ² − b²); single precision is what the image stores anyway.
-        row[i] += scaleF * std::sqrt(static_cast<float>(m_Rho2 - b2));
-      }
+      // METHOD.md §7: s(b) = 2√(ρ² − b²) for b < ρ, else 0. Branch-free (adding an exact 0 outside
+      // the droplet changes nothing): whether a pixel of the footprint box falls inside the droplet
+      // is too irregular for a branch predictor. Single precision is what the image stores anyway.
+      const float inside = static_cast<float>(std::max(m_Rho2 - b2, 0.0));
+      row[i] += scaleF * std::sqrt(inside);
     }
   }
 }

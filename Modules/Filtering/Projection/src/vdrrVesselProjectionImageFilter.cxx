@@ -82,8 +82,8 @@ VesselProjectionImageFilter::GenerateData()
   output->Allocate();
   output->FillBuffer(0.0f);
 
+  // Work units split the work; the threader's threads (the machine's cores by default) run them.
   itk::MultiThreaderBase * threader = this->GetMultiThreader();
-  threader->SetMaximumNumberOfThreads(std::max(threader->GetMaximumNumberOfThreads(), this->GetNumberOfWorkUnits()));
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
 
   ProjectionTarget target;
