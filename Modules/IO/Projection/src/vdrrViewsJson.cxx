@@ -2,6 +2,7 @@
 
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
+#include "vdrrJsonDiagnostics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,53 +21,6 @@ namespace
 using nlohmann::json;
 
 constexpr const char * viewsFormat = "vesseldrr-views/1";
-
-std::string
-Member(const std::string & path, const std::string & key)
-{
-  return path.empty() ? key : path + "." + key;
-}
-
-std::string
-Element(const std::string & path, std::size_t index)
-{
-  return path + "[" + std::to_string(index) + "]";
-}
-
-/** The value as it appeared, shortened so that a message stays one readable line. */
-std::string
-Shown(const json & value)
-{
-  std::string text = value.dump();
-  constexpr std::size_t longest = 60;
-  if (text.size() > longest)
-  {
-    text = text.substr(0, longest - 3) + "...";
-  }
-  return text;
-}
-
-std::size_t
-EditDistance(const std::string & a, const std::string & b)
-{
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-  {
-    row[j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i)
-  {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-    {
-      const std::size_t above = row[j];
-      row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 /** Checks JSON values against the views format, each failure an InputError naming the file, the
  * JSON path and the value. */
@@ -89,7 +43,7 @@ public:
   {
     if (!value.is_object())
     {
-      Fail(path, "expected an object, got " + Shown(value));
+      Fail(path, "expected an object, got " + ShownJsonValue(&value));
     }
     return value;
   }
@@ -98,42 +52,13 @@ public:
   void
   KnownKeys(const json & object, const std::string & path, std::initializer_list<const char *> known) const
   {
+    const std::vector<std::string> knownKeys(known.begin(), known.end());
     for (const auto & item : object.items())
     {
-      const std::string & key = item.key();
-      if (std::any_of(known.begin(), known.end(), [&](const char * k) { return key == k; }))
+      if (std::find(knownKeys.begin(), knownKeys.end(), item.key()) == knownKeys.end())
       {
-        continue;
+        Fail(path, "unknown key " + JsonQuoted(item.key()) + NearestSuggestion(item.key(), knownKeys, "known keys"));
       }
-      std::string nearest;
-      std::size_t nearestDistance = std::string::npos;
-      for (const char * k : known)
-      {
-        const std::size_t d = EditDistance(key, k);
-        if (d < nearestDistance)
-        {
-          nearest = k;
-          nearestDistance = d;
-        }
-      }
-      // A suggestion only when it is plausibly what was meant: a prefix, or under half the name changed.
-      const bool prefix = nearest.rfind(key, 0) == 0 || key.rfind(nearest, 0) == 0;
-      const bool close = 2 * nearestDistance <= std::max(key.size(), nearest.size());
-      std::string problem = "unknown key \"" + key + "\"";
-      if (!nearest.empty() && (prefix || close))
-      {
-        problem += " (did you mean \"" + nearest + "\"?)";
-      }
-      else
-      {
-        problem += " (expected one of:";
-        for (const char * k : known)
-        {
-          problem += std::string(" \"") + k + "\"";
-        }
-        problem += ")";
-      }
-      Fail(path, problem);
     }
   }
 
@@ -143,7 +68,7 @@ public:
     const auto it = object.find(key);
     if (it == object.end())
     {
-      Fail(Member(path, key), "missing");
+      Fail(JsonMember(path, key), "missing");
     }
     return *it;
   }
@@ -160,12 +85,12 @@ public:
   {
     if (!value.is_number())
     {
-      Fail(path, "expected a number, got " + Shown(value));
+      Fail(path, "expected a number, got " + ShownJsonValue(&value));
     }
     const double number = value.get<double>();
     if (!std::isfinite(number))
     {
-      Fail(path, "expected a finite number, got " + Shown(value));
+      Fail(path, "expected a finite number, got " + ShownJsonValue(&value));
     }
     return number;
   }
@@ -176,7 +101,7 @@ public:
     const double number = Number(value, path);
     if (!(number > 0))
     {
-      Fail(path, "expected a positive number, got " + Shown(value));
+      Fail(path, "expected a positive number, got " + ShownJsonValue(&value));
     }
     return number;
   }
@@ -187,7 +112,7 @@ public:
     const double number = value.is_number() ? value.get<double>() : 0.0;
     if (!value.is_number() || !(number >= 1) || number != std::floor(number) || number > 1e9)
     {
-      Fail(path, "expected a positive integer, got " + Shown(value));
+      Fail(path, "expected a positive integer, got " + ShownJsonValue(&value));
     }
     return static_cast<unsigned>(number);
   }
@@ -197,12 +122,12 @@ public:
   {
     if (!value.is_array() || value.size() != count)
     {
-      Fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + Shown(value));
+      Fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + ShownJsonValue(&value));
     }
     std::vector<double> numbers;
     for (std::size_t i = 0; i < count; ++i)
     {
-      numbers.push_back(Number(value[i], Element(path, i)));
+      numbers.push_back(Number(value[i], JsonElement(path, i)));
     }
     return numbers;
   }
@@ -227,21 +152,21 @@ public:
     Object(value, path);
     KnownKeys(value, path, { "size", "spacing" });
     DetectorSpec detector;
-    const std::string sizePath = Member(path, "size");
+    const std::string sizePath = JsonMember(path, "size");
     const json & size = Required(value, path, "size");
     if (!size.is_array() || size.size() != 2)
     {
-      Fail(sizePath, "expected an array of 2 positive integers, got " + Shown(size));
+      Fail(sizePath, "expected an array of 2 positive integers, got " + ShownJsonValue(&size));
     }
-    detector.size = { { PositiveInteger(size[0], Element(sizePath, 0)),
-                        PositiveInteger(size[1], Element(sizePath, 1)) } };
-    const std::string spacingPath = Member(path, "spacing");
+    detector.size = { { PositiveInteger(size[0], JsonElement(sizePath, 0)),
+                        PositiveInteger(size[1], JsonElement(sizePath, 1)) } };
+    const std::string spacingPath = JsonMember(path, "spacing");
     detector.spacing = Vector2(Required(value, path, "spacing"), spacingPath);
     for (int i = 0; i < 2; ++i)
     {
       if (!(detector.spacing[i] > 0))
       {
-        Fail(Element(spacingPath, i), "expected a positive number, got " + Shown(value["spacing"][i]));
+        Fail(JsonElement(spacingPath, i), "expected a positive number, got " + ShownJsonValue(&value["spacing"][i]));
       }
     }
     return detector;
@@ -255,15 +180,15 @@ public:
     CArmAngles angles;
     const json * primary = Optional(value, "primary_deg");
     const json * secondary = Optional(value, "secondary_deg");
-    angles.primaryDeg = primary ? Number(*primary, Member(path, "primary_deg")) : 0.0;
-    angles.secondaryDeg = secondary ? Number(*secondary, Member(path, "secondary_deg")) : 0.0;
-    angles.sid = PositiveNumber(Required(value, path, "sid"), Member(path, "sid"));
-    angles.sod = PositiveNumber(Required(value, path, "sod"), Member(path, "sod"));
+    angles.primaryDeg = primary ? Number(*primary, JsonMember(path, "primary_deg")) : 0.0;
+    angles.secondaryDeg = secondary ? Number(*secondary, JsonMember(path, "secondary_deg")) : 0.0;
+    angles.sid = PositiveNumber(Required(value, path, "sid"), JsonMember(path, "sid"));
+    angles.sod = PositiveNumber(Required(value, path, "sod"), JsonMember(path, "sod"));
     // The isocentre must lie between the source and the detector.
     if (!(angles.sod < angles.sid))
     {
-      Fail(Member(path, "sod"),
-           "expected less than sid (" + Shown(value["sid"]) + "), got " + Shown(value["sod"]) +
+      Fail(JsonMember(path, "sod"),
+           "expected less than sid (" + ShownJsonValue(&value["sid"]) + "), got " + ShownJsonValue(&value["sod"]) +
              ": the isocentre must lie between the source and the detector");
     }
     return ProjectionView::FromCArm(std::move(name), angles, detector);
@@ -277,12 +202,12 @@ public:
       value, path, { "sid", "sdd", "gantry_deg", "out_of_plane_deg", "in_plane_deg", "proj_offset", "source_offset" });
     RtkParameters p;
     // RTK's sid is the source's coordinate along the rotated z axis: any sign makes a view.
-    p.sid = Number(Required(value, path, "sid"), Member(path, "sid"));
-    p.sdd = PositiveNumber(Required(value, path, "sdd"), Member(path, "sdd"));
+    p.sid = Number(Required(value, path, "sid"), JsonMember(path, "sid"));
+    p.sdd = PositiveNumber(Required(value, path, "sdd"), JsonMember(path, "sdd"));
     const auto angle = [&](const char * key)
     {
       const json * v = Optional(value, key);
-      return v ? Number(*v, Member(path, key)) : 0.0;
+      return v ? Number(*v, JsonMember(path, key)) : 0.0;
     };
     p.gantryDeg = angle("gantry_deg");
     p.outOfPlaneDeg = angle("out_of_plane_deg");
@@ -290,7 +215,7 @@ public:
     const auto offset = [&](const char * key)
     {
       const json * v = Optional(value, key);
-      return v ? Vector2(*v, Member(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
+      return v ? Vector2(*v, JsonMember(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
     };
     p.projOffset = offset("proj_offset");
     p.sourceOffset = offset("source_offset");
@@ -313,7 +238,7 @@ public:
     {
       if (!n->is_string() || n->get<std::string>().empty())
       {
-        Fail(Member(path, "name"), "expected a non-empty string, got " + Shown(*n));
+        Fail(JsonMember(path, "name"), "expected a non-empty string, got " + ShownJsonValue(n));
       }
       name = n->get<std::string>();
     }
@@ -321,7 +246,7 @@ public:
     DetectorSpec detector;
     if (const json * d = Optional(value, "detector"))
     {
-      detector = Detector(*d, Member(path, "detector"));
+      detector = Detector(*d, JsonMember(path, "detector"));
     }
     else if (common)
     {
@@ -329,7 +254,7 @@ public:
     }
     else
     {
-      Fail(Member(path, "detector"), "missing, and the document has no top-level \"detector\"");
+      Fail(JsonMember(path, "detector"), "missing, and the document has no top-level \"detector\"");
     }
 
     const char * explicitKeys[] = { "source", "detector_origin", "u_axis", "v_axis" };
@@ -347,11 +272,11 @@ public:
     ProjectionView view;
     if (const json * carm = Optional(value, "carm"))
     {
-      view = CArmView(std::move(name), *carm, Member(path, "carm"), detector);
+      view = CArmView(std::move(name), *carm, JsonMember(path, "carm"), detector);
     }
     else if (const json * rtk = Optional(value, "rtk"))
     {
-      view = RtkView(std::move(name), *rtk, Member(path, "rtk"), detector);
+      view = RtkView(std::move(name), *rtk, JsonMember(path, "rtk"), detector);
     }
     else
     {
@@ -361,10 +286,10 @@ public:
         const json * v = Optional(value, explicitKeys[i]);
         if (!v)
         {
-          Fail(Member(path, explicitKeys[i]),
+          Fail(JsonMember(path, explicitKeys[i]),
                "missing: an explicit view needs \"source\", \"detector_origin\", \"u_axis\" and \"v_axis\"");
         }
-        vectors[i] = Vector3(*v, Member(path, explicitKeys[i]));
+        vectors[i] = Vector3(*v, JsonMember(path, explicitKeys[i]));
       }
       view = ProjectionView::FromExplicit(std::move(name), vectors[0], vectors[1], vectors[2], vectors[3], detector);
     }
@@ -374,7 +299,7 @@ public:
     {
       const bool ownDetector = problem->field.rfind("detector.", 0) == 0 && value.contains("detector");
       const bool viewField = value.contains(problem->field) || ownDetector;
-      Fail(viewField ? Member(path, problem->field) : path, "view \"" + view.Name() + "\": " + problem->problem);
+      Fail(viewField ? JsonMember(path, problem->field) : path, "view \"" + view.Name() + "\": " + problem->problem);
     }
     return view;
   }
@@ -464,25 +389,26 @@ ParseViewsJson(const nlohmann::json & document, const std::string & file, const 
   {
     if (!format->is_string() || format->get<std::string>() != viewsFormat)
     {
-      reader.Fail(Member(jsonPath, "format"), std::string("expected \"") + viewsFormat + "\", got " + Shown(*format));
+      reader.Fail(JsonMember(jsonPath, "format"),
+                  std::string("expected \"") + viewsFormat + "\", got " + ShownJsonValue(format));
     }
   }
   std::optional<DetectorSpec> common;
   if (const json * detector = ViewsReader::Optional(document, "detector"))
   {
-    common = reader.Detector(*detector, Member(jsonPath, "detector"));
+    common = reader.Detector(*detector, JsonMember(jsonPath, "detector"));
   }
 
-  const std::string viewsPath = Member(jsonPath, "views");
+  const std::string viewsPath = JsonMember(jsonPath, "views");
   const json & views = reader.Required(document, jsonPath, "views");
   if (!views.is_array() || views.empty())
   {
-    reader.Fail(viewsPath, "expected a non-empty array of views, got " + Shown(views));
+    reader.Fail(viewsPath, "expected a non-empty array of views, got " + ShownJsonValue(&views));
   }
   ProjectionGeometry geometry;
   for (std::size_t i = 0; i < views.size(); ++i)
   {
-    geometry.AddView(reader.View(views[i], i, Element(viewsPath, i), common));
+    geometry.AddView(reader.View(views[i], i, JsonElement(viewsPath, i), common));
   }
   return geometry;
 }

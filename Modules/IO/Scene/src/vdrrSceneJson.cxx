@@ -2,6 +2,7 @@
 
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
+#include "vdrrJsonDiagnostics.h"
 #include "vdrrViewsJson.h"
 
 #include <algorithm>
@@ -32,108 +33,6 @@ const std::vector<std::pair<CsgExpression::Op, std::string>> OperatorNames = {
   { CsgExpression::Op::Intersection, "intersection" },
   { CsgExpression::Op::Difference, "difference" },
 };
-
-// ---------------------------------------------------------------------------------------------
-// Paths, values and suggestions for error messages.
-
-std::string
-Member(const std::string & path, const std::string & key)
-{
-  return path.empty() ? key : path + "." + key;
-}
-
-std::string
-Element(const std::string & path, std::size_t index)
-{
-  return path + "[" + std::to_string(index) + "]";
-}
-
-/** The offending value as JSON, short enough for a one-line message. */
-std::string
-Describe(const json * value)
-{
-  if (value == nullptr)
-  {
-    return "nothing (the key is missing)";
-  }
-  std::string text = value->dump(-1, ' ', false, json::error_handler_t::replace);
-  constexpr std::size_t maximum = 60;
-  if (text.size() > maximum)
-  {
-    text = text.substr(0, maximum - 3) + "...";
-  }
-  return text;
-}
-
-std::string
-Quoted(const std::string & text)
-{
-  return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-/** Edit distance with adjacent transpositions (optimal string alignment), so that "LDA" is one
- * edit from "LAD" as a reader would count it. */
-std::size_t
-EditDistance(const std::string & a, const std::string & b)
-{
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i)
-  {
-    d[i][0] = i;
-  }
-  for (std::size_t j = 0; j <= b.size(); ++j)
-  {
-    d[0][j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i)
-  {
-    for (std::size_t j = 1; j <= b.size(); ++j)
-    {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({ d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost });
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-      {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
-/** " (did you mean "x"?)" for the nearest candidate when it is plausibly a typo of `word`,
- * otherwise the list of candidates, so that the message always says what would be accepted. */
-std::string
-Suggestion(const std::string & word, const std::vector<std::string> & candidates, const char * listName)
-{
-  const std::string * nearest = nullptr;
-  std::size_t best = 0;
-  for (const auto & candidate : candidates)
-  {
-    // A word cut short or with a unit left off ("angle" for "angle_deg") counts as one edit.
-    const bool prefix = !word.empty() && (candidate.rfind(word, 0) == 0 || word.rfind(candidate, 0) == 0);
-    const std::size_t distance = prefix ? 1 : EditDistance(word, candidate);
-    if (nearest == nullptr || distance < best)
-    {
-      nearest = &candidate;
-      best = distance;
-    }
-  }
-  if (nearest != nullptr && 2 * best <= std::max(word.size(), nearest->size()))
-  {
-    return " (did you mean " + Quoted(*nearest) + "?)";
-  }
-  std::string list;
-  constexpr std::size_t shown = 12;
-  for (std::size_t i = 0; i < candidates.size() && i < shown; ++i)
-  {
-    list += (i == 0 ? "" : ", ") + Quoted(candidates[i]);
-  }
-  if (candidates.size() > shown)
-  {
-    list += ", ...";
-  }
-  return " (" + std::string(listName) + ": " + list + ")";
-}
 
 // ---------------------------------------------------------------------------------------------
 // The reader's two generic helpers: the keys of an object, and typed values with path-aware errors.
@@ -205,7 +104,7 @@ public:
     {
       throw InputError(m_File, path, "missing: expected " + expected);
     }
-    throw InputError(m_File, path, "expected " + expected + ", got " + Describe(value));
+    throw InputError(m_File, path, "expected " + expected + ", got " + ShownJsonValue(value));
   }
 
   /** `value` must be an object whose keys are all among `known`; returns it. */
@@ -221,8 +120,10 @@ public:
     {
       if (std::find(knownKeys.begin(), knownKeys.end(), item.key()) == knownKeys.end())
       {
-        throw InputError(
-          m_File, path, "unknown key " + Quoted(item.key()) + Suggestion(item.key(), knownKeys, "known keys"));
+        throw InputError(m_File,
+                         path,
+                         "unknown key " + JsonQuoted(item.key()) +
+                           NearestSuggestion(item.key(), knownKeys, "known keys"));
       }
     }
     return *value;
@@ -259,7 +160,7 @@ public:
     std::string expected = "one of ";
     for (std::size_t i = 0; i < choices.size(); ++i)
     {
-      expected += (i == 0 ? "" : ", ") + Quoted(choices[i]);
+      expected += (i == 0 ? "" : ", ") + JsonQuoted(choices[i]);
     }
     if (value == nullptr || !value->is_string())
     {
@@ -269,8 +170,10 @@ public:
     const auto it = std::find(choices.begin(), choices.end(), text);
     if (it == choices.end())
     {
-      throw InputError(
-        m_File, path, "expected " + expected + ", got " + Describe(value) + Suggestion(text, choices, "choices"));
+      throw InputError(m_File,
+                       path,
+                       "expected " + expected + ", got " + ShownJsonValue(value) +
+                         NearestSuggestion(text, choices, "choices"));
     }
     return static_cast<std::size_t>(it - choices.begin());
   }
@@ -292,7 +195,7 @@ public:
     Eigen::Vector3d v;
     for (std::size_t i = 0; i < 3; ++i)
     {
-      v[i] = Number(&a[i], Element(path, i), NumberRule::Finite);
+      v[i] = Number(&a[i], JsonElement(path, i), NumberRule::Finite);
     }
     return v;
   }
@@ -315,24 +218,25 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
     r.Fail(path, expected, value);
   }
   TrajectorySpec spec;
-  const auto type = r.Choice(DocumentReader::Get(*value, "type"), Member(path, "type"), { "hermite", "centreline" });
+  const auto type =
+    r.Choice(DocumentReader::Get(*value, "type"), JsonMember(path, "type"), { "hermite", "centreline" });
   if (type == 0)
   {
     const json & t = r.Object(value, path, expected, { "type", "p0", "p1", "t0", "t1" });
     spec.type = TrajectorySpec::Type::Hermite;
-    spec.p0 = r.Vector3(DocumentReader::Get(t, "p0"), Member(path, "p0"));
-    spec.p1 = r.Vector3(DocumentReader::Get(t, "p1"), Member(path, "p1"));
-    spec.t0 = r.Vector3(DocumentReader::Get(t, "t0"), Member(path, "t0"));
-    spec.t1 = r.Vector3(DocumentReader::Get(t, "t1"), Member(path, "t1"));
+    spec.p0 = r.Vector3(DocumentReader::Get(t, "p0"), JsonMember(path, "p0"));
+    spec.p1 = r.Vector3(DocumentReader::Get(t, "p1"), JsonMember(path, "p1"));
+    spec.t0 = r.Vector3(DocumentReader::Get(t, "t0"), JsonMember(path, "t0"));
+    spec.t1 = r.Vector3(DocumentReader::Get(t, "t1"), JsonMember(path, "t1"));
     if (spec.p1 == spec.p0)
     {
-      r.Fail(Member(path, "p1"), "an end point distinct from p0", DocumentReader::Get(t, "p1"));
+      r.Fail(JsonMember(path, "p1"), "an end point distinct from p0", DocumentReader::Get(t, "p1"));
     }
     for (const auto & tangent : { std::make_pair("t0", &spec.t0), std::make_pair("t1", &spec.t1) })
     {
       if (tangent.second->isZero(0))
       {
-        r.Fail(Member(path, tangent.first), "a nonzero tangent", DocumentReader::Get(t, tangent.first));
+        r.Fail(JsonMember(path, tangent.first), "a nonzero tangent", DocumentReader::Get(t, tangent.first));
       }
     }
     return spec;
@@ -340,13 +244,13 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
 
   const json & t = r.Object(value, path, expected, { "type", "points" });
   spec.type = TrajectorySpec::Type::Centreline;
-  const std::string pointsPath = Member(path, "points");
+  const std::string pointsPath = JsonMember(path, "points");
   const json & points =
     r.Array(DocumentReader::Get(t, "points"), pointsPath, 2, Unbounded, "an array of at least 2 points");
   std::size_t components = 0;
   for (std::size_t k = 0; k < points.size(); ++k)
   {
-    const std::string pointPath = Element(pointsPath, k);
+    const std::string pointPath = JsonElement(pointsPath, k);
     const json & p = r.Array(&points[k], pointPath, 3, 4, "a point [x, y, z] or [x, y, z, r]");
     if (k == 0)
     {
@@ -354,21 +258,21 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
     }
     else if (p.size() != components)
     {
-      r.Fail(pointPath, "a point of " + std::to_string(components) + " numbers like " + Element(pointsPath, 0), &p);
+      r.Fail(pointPath, "a point of " + std::to_string(components) + " numbers like " + JsonElement(pointsPath, 0), &p);
     }
     Eigen::Vector3d x;
     for (std::size_t i = 0; i < 3; ++i)
     {
-      x[i] = r.Number(&p[i], Element(pointPath, i), NumberRule::Finite);
+      x[i] = r.Number(&p[i], JsonElement(pointPath, i), NumberRule::Finite);
     }
     if (k > 0 && x == spec.points.back())
     {
-      r.Fail(pointPath, "a point distinct from " + Element(pointsPath, k - 1), &p);
+      r.Fail(pointPath, "a point distinct from " + JsonElement(pointsPath, k - 1), &p);
     }
     spec.points.push_back(x);
     if (components == 4)
     {
-      spec.pointRadii.push_back(r.Number(&p[3], Element(pointPath, 3), NumberRule::Positive));
+      spec.pointRadii.push_back(r.Number(&p[3], JsonElement(pointPath, 3), NumberRule::Positive));
     }
   }
   return spec;
@@ -386,26 +290,26 @@ ParseRadius(const DocumentReader & r, const json * value, const std::string & pa
   ProfileParameter along = ProfileParameter::Distance;
   if (const json * a = DocumentReader::Get(radius, "along"))
   {
-    along = r.Choice(a, Member(path, "along"), { "distance", "parameter" }) == 0 ? ProfileParameter::Distance
-                                                                                 : ProfileParameter::Parameter;
+    along = r.Choice(a, JsonMember(path, "along"), { "distance", "parameter" }) == 0 ? ProfileParameter::Distance
+                                                                                     : ProfileParameter::Parameter;
   }
-  const std::string knotsPath = Member(path, "knots");
+  const std::string knotsPath = JsonMember(path, "knots");
   const json & knots =
     r.Array(DocumentReader::Get(radius, "knots"), knotsPath, 1, Unbounded, "a non-empty array of knots [s, r]");
   std::vector<std::pair<double, double>> pairs;
   for (std::size_t k = 0; k < knots.size(); ++k)
   {
-    const std::string knotPath = Element(knotsPath, k);
+    const std::string knotPath = JsonElement(knotsPath, k);
     const json & knot = r.Array(&knots[k], knotPath, 2, 2, "a knot [s, r]");
-    const double s = r.Number(&knot[0], Element(knotPath, 0), NumberRule::UnitClosed);
+    const double s = r.Number(&knot[0], JsonElement(knotPath, 0), NumberRule::UnitClosed);
     if (!pairs.empty() && !(s > pairs.back().first))
     {
       std::ostringstream previous;
       previous.precision(17);
       previous << pairs.back().first;
-      r.Fail(Element(knotPath, 0), "s greater than the previous knot's " + previous.str(), &knot[0]);
+      r.Fail(JsonElement(knotPath, 0), "s greater than the previous knot's " + previous.str(), &knot[0]);
     }
-    pairs.emplace_back(s, r.Number(&knot[1], Element(knotPath, 1), NumberRule::Positive));
+    pairs.emplace_back(s, r.Number(&knot[1], JsonElement(knotPath, 1), NumberRule::Positive));
   }
   try
   {
@@ -426,23 +330,24 @@ ParseSection(const DocumentReader & r, const json * value, const std::string & p
              "a section {\"shape\": \"circle\"} or {\"shape\": \"ellipse\", \"ratio\": b/a, \"angle_deg\": a}",
              { "shape", "ratio", "angle_deg" });
   CrossSectionSpec spec;
-  const auto shape = r.Choice(DocumentReader::Get(section, "shape"), Member(path, "shape"), { "circle", "ellipse" });
+  const auto shape =
+    r.Choice(DocumentReader::Get(section, "shape"), JsonMember(path, "shape"), { "circle", "ellipse" });
   if (shape == 0)
   {
     for (const char * key : { "ratio", "angle_deg" })
     {
       if (const json * extra = DocumentReader::Get(section, key))
       {
-        r.Fail(Member(path, key), "no " + std::string(key) + " for a circle (only an ellipse has one)", extra);
+        r.Fail(JsonMember(path, key), "no " + std::string(key) + " for a circle (only an ellipse has one)", extra);
       }
     }
     return spec;
   }
   spec.shape = CrossSectionSpec::Shape::Ellipse;
-  spec.ratio = r.Number(DocumentReader::Get(section, "ratio"), Member(path, "ratio"), NumberRule::UnitHalfOpen);
+  spec.ratio = r.Number(DocumentReader::Get(section, "ratio"), JsonMember(path, "ratio"), NumberRule::UnitHalfOpen);
   if (const json * angle = DocumentReader::Get(section, "angle_deg"))
   {
-    spec.angleDeg = r.Number(angle, Member(path, "angle_deg"), NumberRule::Finite);
+    spec.angleDeg = r.Number(angle, JsonMember(path, "angle_deg"), NumberRule::Finite);
   }
   return spec;
 }
@@ -458,8 +363,10 @@ ParseExpression(const DocumentReader & r, const json * value, const std::string 
     const auto & name = value->get_ref<const std::string &>();
     if (std::find(names.begin(), names.end(), name) == names.end())
     {
-      throw InputError(
-        r.File(), path, "unknown cylinder " + Quoted(name) + Suggestion(name, names, "this object's cylinders"));
+      throw InputError(r.File(),
+                       path,
+                       "unknown cylinder " + JsonQuoted(name) +
+                         NearestSuggestion(name, names, "this object's cylinders"));
     }
     return CsgExpression::Leaf(name);
   }
@@ -470,9 +377,9 @@ ParseExpression(const DocumentReader & r, const json * value, const std::string 
     operatorNames.push_back(entry.second);
   }
   const auto op =
-    OperatorNames[r.Choice(DocumentReader::Get(expression, "op"), Member(path, "op"), operatorNames)].first;
+    OperatorNames[r.Choice(DocumentReader::Get(expression, "op"), JsonMember(path, "op"), operatorNames)].first;
   const bool difference = op == CsgExpression::Op::Difference;
-  const std::string argsPath = Member(path, "args");
+  const std::string argsPath = JsonMember(path, "args");
   const json & args =
     r.Array(DocumentReader::Get(expression, "args"),
             argsPath,
@@ -482,7 +389,7 @@ ParseExpression(const DocumentReader & r, const json * value, const std::string 
   std::vector<CsgExpression> operands;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
-    operands.push_back(ParseExpression(r, &args[i], Element(argsPath, i), names));
+    operands.push_back(ParseExpression(r, &args[i], JsonElement(argsPath, i), names));
   }
   return CsgExpression::Make(op, std::move(operands));
 }
@@ -494,19 +401,19 @@ ParseCylinder(const DocumentReader & r, const json * value, const std::string & 
   const json & c = r.Object(value, path, "a cylinder object", { "name", "mu", "trajectory", "radius", "section" });
   CylinderSpec spec;
   const json * name = DocumentReader::Get(c, "name");
-  spec.name = name != nullptr ? r.String(name, Member(path, "name")) : "cylinder-" + std::to_string(index);
+  spec.name = name != nullptr ? r.String(name, JsonMember(path, "name")) : "cylinder-" + std::to_string(index);
   if (const json * mu = DocumentReader::Get(c, "mu"))
   {
-    spec.mu = r.Number(mu, Member(path, "mu"), NumberRule::NonNegative);
+    spec.mu = r.Number(mu, JsonMember(path, "mu"), NumberRule::NonNegative);
   }
   else if (!objectHasMu)
   {
-    r.Fail(Member(path, "mu"), "a non-negative number here or at " + Member(objectPath, "mu"), nullptr);
+    r.Fail(JsonMember(path, "mu"), "a non-negative number here or at " + JsonMember(objectPath, "mu"), nullptr);
   }
-  spec.trajectory = ParseTrajectory(r, DocumentReader::Get(c, "trajectory"), Member(path, "trajectory"));
+  spec.trajectory = ParseTrajectory(r, DocumentReader::Get(c, "trajectory"), JsonMember(path, "trajectory"));
   if (const json * radius = DocumentReader::Get(c, "radius"))
   {
-    spec.radius = ParseRadius(r, radius, Member(path, "radius"));
+    spec.radius = ParseRadius(r, radius, JsonMember(path, "radius"));
   }
   else if (!spec.trajectory.pointRadii.empty())
   {
@@ -515,11 +422,11 @@ ParseCylinder(const DocumentReader & r, const json * value, const std::string & 
   }
   else
   {
-    r.Fail(Member(path, "radius"), "a radius (required unless the centreline points are [x, y, z, r])", nullptr);
+    r.Fail(JsonMember(path, "radius"), "a radius (required unless the centreline points are [x, y, z, r])", nullptr);
   }
   if (const json * section = DocumentReader::Get(c, "section"))
   {
-    spec.section = ParseSection(r, section, Member(path, "section"));
+    spec.section = ParseSection(r, section, JsonMember(path, "section"));
   }
   return spec;
 }
@@ -531,25 +438,26 @@ ParseObject(const DocumentReader & r, const json * value, const std::string & pa
     r.Object(value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "cylinders", "expression" });
   SceneObject object;
   const json * name = DocumentReader::Get(o, "name");
-  object.name = name != nullptr ? r.String(name, Member(path, "name")) : "object-" + std::to_string(index);
+  object.name = name != nullptr ? r.String(name, JsonMember(path, "name")) : "object-" + std::to_string(index);
   if (const json * mu = DocumentReader::Get(o, "mu"))
   {
-    object.mu = r.Number(mu, Member(path, "mu"), NumberRule::NonNegative);
+    object.mu = r.Number(mu, JsonMember(path, "mu"), NumberRule::NonNegative);
   }
-  const std::string cylindersPath = Member(path, "cylinders");
+  const std::string cylindersPath = JsonMember(path, "cylinders");
   const json & cylinders =
     r.Array(DocumentReader::Get(o, "cylinders"), cylindersPath, 1, Unbounded, "a non-empty array of cylinders");
   std::vector<std::string> names;
   for (std::size_t j = 0; j < cylinders.size(); ++j)
   {
-    const std::string cylinderPath = Element(cylindersPath, j);
+    const std::string cylinderPath = JsonElement(cylindersPath, j);
     CylinderSpec cylinder = ParseCylinder(r, &cylinders[j], cylinderPath, j, path, object.mu.has_value());
     const auto previous = std::find(names.begin(), names.end(), cylinder.name);
     if (previous != names.end())
     {
       const json given(cylinder.name);
-      r.Fail(Member(cylinderPath, "name"),
-             "a name not already used by " + Element(cylindersPath, static_cast<std::size_t>(previous - names.begin())),
+      r.Fail(JsonMember(cylinderPath, "name"),
+             "a name not already used by " +
+               JsonElement(cylindersPath, static_cast<std::size_t>(previous - names.begin())),
              &given);
     }
     names.push_back(cylinder.name);
@@ -557,7 +465,7 @@ ParseObject(const DocumentReader & r, const json * value, const std::string & pa
   }
   if (const json * expression = DocumentReader::Get(o, "expression"))
   {
-    object.expression = ParseExpression(r, expression, Member(path, "expression"), names);
+    object.expression = ParseExpression(r, expression, JsonMember(path, "expression"), names);
   }
   return object;
 }
@@ -654,7 +562,7 @@ TrajectoryJson(const TrajectorySpec & spec, const std::string & cylinder)
   const bool withRadii = !spec.pointRadii.empty();
   if (withRadii && spec.pointRadii.size() != spec.points.size())
   {
-    throw std::invalid_argument("cylinder " + Quoted(cylinder) + ": " + std::to_string(spec.pointRadii.size()) +
+    throw std::invalid_argument("cylinder " + JsonQuoted(cylinder) + ": " + std::to_string(spec.pointRadii.size()) +
                                 " point radii for " + std::to_string(spec.points.size()) + " centreline points");
   }
   result["type"] = "centreline";
@@ -804,7 +712,7 @@ Print(const ordered_json & value, int indent, std::string & out)
     for (const auto & item : value.items())
     {
       pad(indent + 2);
-      out += Quoted(item.key()) + ": ";
+      out += JsonQuoted(item.key()) + ": ";
       Print(item.value(), indent + 2, out);
       out += ++i < value.size() ? ",\n" : "\n";
     }
@@ -873,7 +781,7 @@ public:
         frame.key = parsed.get<std::string>();
         if (!frame.keys.insert(frame.key).second)
         {
-          throw InputError(m_File, Path(), "key " + Quoted(frame.key) + " given twice");
+          throw InputError(m_File, Path(), "key " + JsonQuoted(frame.key) + " given twice");
         }
         break;
       }
@@ -908,7 +816,7 @@ private:
     std::string path;
     for (std::size_t i = 0; i + 1 < m_Frames.size(); ++i)
     {
-      path = m_Frames[i].isArray ? Element(path, m_Frames[i].next - 1) : Member(path, m_Frames[i].key);
+      path = m_Frames[i].isArray ? JsonElement(path, m_Frames[i].next - 1) : JsonMember(path, m_Frames[i].key);
     }
     return path;
   }
@@ -951,7 +859,7 @@ ParseSceneJson(const nlohmann::json & document, const std::string & file)
   const json * format = DocumentReader::Get(document, "format");
   if (format == nullptr || !format->is_string() || format->get_ref<const std::string &>() != SceneFormat)
   {
-    r.Fail("format", Quoted(SceneFormat), format);
+    r.Fail("format", JsonQuoted(SceneFormat), format);
   }
   r.Object(&document, "", "a scene document", { "format", "units", "objects", "views", "detector" });
   if (const json * units = DocumentReader::Get(document, "units"))
@@ -964,7 +872,7 @@ ParseSceneJson(const nlohmann::json & document, const std::string & file)
     r.Array(DocumentReader::Get(document, "objects"), "objects", 1, Unbounded, "a non-empty array of objects");
   for (std::size_t i = 0; i < objects.size(); ++i)
   {
-    result.scene.objects.push_back(ParseObject(r, &objects[i], Element("objects", i), i));
+    result.scene.objects.push_back(ParseObject(r, &objects[i], JsonElement("objects", i), i));
   }
   result.views = ParseViews(r, document);
   return result;
