@@ -178,6 +178,16 @@ EstimateSamples(const Projector & projector, const CompiledScene & scene)
   return 0;
 }
 
+std::uint64_t
+EstimateVolumeBytes(const Projector & projector, const CompiledScene & scene)
+{
+  if (const auto * voxel = dynamic_cast<const VoxelProjector *>(&projector))
+  {
+    return voxel->EstimateVolumeBytes(scene);
+  }
+  return 0;
+}
+
 void
 WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file)
 {

@@ -70,6 +70,10 @@ MakeProjector(const ProjectorOptions & options);
 std::uint64_t
 EstimateSamples(const Projector & projector, const CompiledScene & scene);
 
+/** The bytes of the voxel volume a render would allocate (voxel baseline), or 0 for other methods. */
+std::uint64_t
+EstimateVolumeBytes(const Projector & projector, const CompiledScene & scene);
+
 /** Write one view of a stack as an 8-bit PNG, windowing [low, high] to [0, 255]. */
 void
 WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file);

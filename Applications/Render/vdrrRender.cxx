@@ -8,10 +8,11 @@
 #include "vdrrViewsJson.h"
 
 #include "itkImageFileWriter.h"
-#include "itkMinimumMaximumImageCalculator.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -33,6 +34,7 @@ struct Options
   std::vector<unsigned> detectorSize{ 1024, 1024 };
   std::vector<double> detectorSpacing{ 0.2, 0.2 };
   double maxSamples = 2.0e10;
+  double maxMemory = 8.0e9;
 };
 
 void
@@ -44,6 +46,31 @@ RequirePositive(const std::string & option, double value)
     s << option << ": expected a positive number, got " << value;
     throw std::invalid_argument(s.str());
   }
+}
+
+/** The intensity shown black in the PNGs: that of the 99th percentile of the line integral over the
+ * pixels that see a vessel, so that the vessels have the contrast of a displayed angiogram instead
+ * of the faint grey a window down to the single densest crossing would give them. */
+float
+DisplayWindowLow(const vdrr::ProjectionStackType * lineIntegrals, double i0)
+{
+  const std::size_t n = lineIntegrals->GetBufferedRegion().GetNumberOfPixels();
+  const float * p = lineIntegrals->GetBufferPointer();
+  std::vector<float> vessel;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (p[i] > 0)
+    {
+      vessel.push_back(p[i]);
+    }
+  }
+  if (vessel.empty())
+  {
+    return static_cast<float>(0.5 * i0);
+  }
+  const auto percentile = vessel.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(vessel.size() - 1));
+  std::nth_element(vessel.begin(), percentile, vessel.end());
+  return static_cast<float>(i0 * std::exp(-static_cast<double>(*percentile)));
 }
 
 vdrr::ProjectionGeometry
@@ -88,6 +115,20 @@ Render(const Options & options)
   geometryOptions.sectionLength = options.sectionLength;
   const auto scene = vdrr::CompileScene(sceneFile.scene, options.scene, geometryOptions);
 
+  // Refuse absurd requests before any work: the images (the line-integral and intensity stacks,
+  // and the filter's copy) and, for the voxel baseline, its volume.
+  const auto & firstDetector = geometry.View(0).Detector();
+  const double imageBytes = 3.0 * 4.0 * firstDetector.size[0] * firstDetector.size[1] * geometry.NumberOfViews();
+  const double volumeBytes = static_cast<double>(vdrr::EstimateVolumeBytes(*projector, *scene));
+  if (imageBytes + volumeBytes > options.maxMemory)
+  {
+    std::ostringstream s;
+    s << "the render would need about " << (imageBytes + volumeBytes) / 1e9 << " GB (" << imageBytes / 1e9
+      << " GB of images" << (volumeBytes > 0 ? ", " + std::to_string(volumeBytes / 1e9) + " GB of voxels" : std::string())
+      << "), more than --max-memory " << options.maxMemory / 1e9 << " GB; "
+      << (volumeBytes > 0 ? "raise --voxel-size, " : "") << "use fewer views or pixels, or raise --max-memory";
+    throw std::invalid_argument(s.str());
+  }
   const std::uint64_t estimate = vdrr::EstimateSamples(*projector, *scene);
   if (static_cast<double>(estimate) > options.maxSamples)
   {
@@ -112,9 +153,7 @@ Render(const Options & options)
   vdrr::ProjectionStackType::Pointer lineIntegrals = filter->GetOutput();
   const vdrr::ProjectionStackType::Pointer intensity = vdrr::ComputeIntensity(lineIntegrals, options.i0, options.threads);
 
-  auto range = itk::MinimumMaximumImageCalculator<vdrr::ProjectionStackType>::New();
-  range->SetImage(intensity);
-  range->Compute();
+  const float displayLow = DisplayWindowLow(lineIntegrals, options.i0);
 
   // Everything is written under temporary names and renamed at the end: a failed run leaves no
   // partial output and never replaces an existing one.
@@ -136,10 +175,10 @@ Render(const Options & options)
   {
     std::ostringstream name;
     name << "view-" << std::setw(3) << std::setfill('0') << v << ".png";
-    // One window for every view, so that views are comparable: the darkest pixel of the stack is
-    // black and the unattenuated background I0 is white.
+    // One window for every view, so that views are comparable: the unattenuated background I0 is
+    // white and the densest 1% of vessel pixels black.
     outputs.Stage(out / name.str(), [&](const std::string & path) {
-      vdrr::WriteViewPng(intensity, v, range->GetMinimum(), static_cast<float>(options.i0), path);
+      vdrr::WriteViewPng(intensity, v, displayLow, static_cast<float>(options.i0), path);
     });
   }
   outputs.StageText(out / "views.json", vdrr::ViewsToJson(geometry).dump(2) + "\n");
@@ -189,6 +228,8 @@ main(int argc, char ** argv)
     app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
     app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
     app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
+    app.add_option("--max-memory", options.maxMemory, "Refuse renders that would need more bytes (images, voxels)")
+      ->capture_default_str();
     app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
       ->capture_default_str();
     try

@@ -61,5 +61,11 @@ vdrr_add_failure_test(NoViews "views"
   $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json -o ${OUT}/failure-NoViews)
 vdrr_add_failure_test(AbsurdDelta "--delta 1e-05 would test about"
   $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json --views ${V}/lca-small.views.json --delta 0.00001 -o ${OUT}/failure-AbsurdDelta)
+vdrr_add_failure_test(AbsurdVoxels "more than --max-memory 8 GB; raise --voxel-size"
+  $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json --views ${V}/lca-small.views.json --method voxel --voxel-size 0.01
+    -o ${OUT}/failure-AbsurdVoxels)
+vdrr_add_failure_test(AbsurdDetector "GB of images\\), more than --max-memory"
+  $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json --rtk-geometry ${T}/../../Modules/IO/Projection/test/Data/rtk-circular-2.xml
+    --detector-size 1000000 1000000 -o ${OUT}/failure-AbsurdDetector)
 vdrr_add_failure_test(NegativeDelta "--delta: expected a positive number, got -1"
   $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json --views ${V}/lca-small.views.json --delta -1 -o ${OUT}/failure-NegativeDelta)
