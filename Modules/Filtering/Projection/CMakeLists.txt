@@ -15,11 +15,12 @@ vdrr_add_module(NAME VesselDRRProjectors
     src/vdrrSectionBvh.cxx
     src/vdrrRaySection.cxx
   PUBLIC_DEPENDS VesselDRRGeometry VesselDRRProjection ${ITK_LIBRARIES})
-# The exact projector's ray–section test vectorises only when std::sqrt need not set errno, and
-# must round the same in every lane and instruction set (no fused multiply-add contraction), so that
-# sections sharing a plane agree on its crossing to the last bit.
+# The exact projector's ray–section test and the splatter's block projection vectorise only when
+# std::sqrt need not set errno, and must round the same in every lane and instruction set (no fused
+# multiply-add contraction): sections sharing a plane agree on its crossing to the last bit, and an
+# image does not depend on which instruction set the machine has.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/vdrrRaySection.cxx src/vdrrExactProjector.cxx
+  set_source_files_properties(src/vdrrRaySection.cxx src/vdrrExactProjector.cxx src/vdrrSplatter.cxx
     PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
 endif()
 if(VesselDRR_BUILD_TESTING)

@@ -4,6 +4,7 @@
 #include "vdrrProjectionGeometry.h"
 
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace vdrr
@@ -20,13 +21,33 @@ namespace vdrr
 class Splatter
 {
 public:
-  Splatter(const ProjectionGeometry & geometry, double rho, double weight);
+  /** \param parallelFor  runs body(i) for i in [0, n), possibly in parallel: used to build the
+   * per-view tables (one task per band of rows); empty means serially. */
+  using ParallelFor = std::function<void(std::size_t n, const std::function<void(std::size_t)> & body)>;
+  Splatter(const ProjectionGeometry & geometry, double rho, double weight, const ParallelFor & parallelFor = {});
 
   std::size_t PixelsPerView() const { return m_PixelsPerView; }
 
   /** Add the droplet at x to `image` (one view, row-major), only in rows [rowBegin, rowEnd). */
   void
   Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const;
+
+  /** Splat n droplets (positions xs, ys, zs; absorption mus) in order, as n calls of Splat would,
+   * with the same result to the last bit. The projection of the whole block is computed first, in a
+   * loop the compiler vectorises; the pixels then follow droplet by droplet. */
+  void
+  SplatBlock(std::size_t view,
+             const double * xs,
+             const double * ys,
+             const double * zs,
+             const float * mus,
+             std::size_t n,
+             float * image,
+             unsigned rowBegin,
+             unsigned rowEnd) const;
+
+  /** Droplets per SplatBlock call that the projector should use (its scratch arrays' size). */
+  static constexpr std::size_t BlockSize = 64;
 
 private:
   struct ViewData
@@ -43,6 +64,11 @@ private:
   };
   /** Droplets seen under a half-angle below asin(SmallAngle) use the per-view footprint bound. */
   static constexpr double SmallAngle = 0.02;
+
+  /** Add the footprint of one projected droplet (the pixel part of Splat). */
+  void
+  SplatPixels(const ViewData & d, double t, double ci, double cj, double radius, double wu, double wv, double w2,
+              double wn, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

@@ -169,7 +169,6 @@ PointSamplingProjector::Project(const CompiledScene & scene,
   const SceneMembership membership(scene, index, m_Exclusion);
   // METHOD.md §7: each droplet stands for a cell of volume δ³ while ∫ s(b) dA = (4/3)πρ³.
   const double weight = m_Delta * m_Delta * m_Delta / (4.0 / 3.0 * M_PI * rho * rho * rho);
-  const Splatter splatter(geometry, rho, weight);
 
   std::vector<int> order;
   std::vector<LatticeBox> boxes(sections.size());
@@ -196,6 +195,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
         body(i);
     }
   };
+  const Splatter splatter(geometry, rho, weight, parallel);
   const unsigned threads =
     threader ? std::max(1u, std::min(threader->GetNumberOfWorkUnits(), threader->GetMaximumNumberOfThreads())) : 1u;
   const std::size_t views = geometry.NumberOfViews();
@@ -270,12 +270,23 @@ PointSamplingProjector::Project(const CompiledScene & scene,
       const unsigned rowBegin = static_cast<unsigned>(static_cast<std::uint64_t>(rows) * band / bandsPerView);
       const unsigned rowEnd = static_cast<unsigned>(static_cast<std::uint64_t>(rows) * (band + 1) / bandsPerView);
       float * image = target.lineIntegrals + v * splatter.PixelsPerView();
+      double xs[Splatter::BlockSize], ys[Splatter::BlockSize], zs[Splatter::BlockSize];
+      float mus[Splatter::BlockSize];
       for (std::size_t b = 0; b < batch; ++b)
       {
-        for (const Droplet & d : accepted[b])
+        const std::vector<Droplet> & droplets = accepted[b];
+        for (std::size_t first = 0; first < droplets.size(); first += Splatter::BlockSize)
         {
-          const Eigen::Vector3d x(d.i * m_Delta, d.j * m_Delta, d.k * m_Delta);
-          splatter.Splat(v, x, d.mu, image, rowBegin, rowEnd);
+          const std::size_t count = std::min(Splatter::BlockSize, droplets.size() - first);
+          for (std::size_t k = 0; k < count; ++k)
+          {
+            const Droplet & d = droplets[first + k];
+            xs[k] = d.i * m_Delta;
+            ys[k] = d.j * m_Delta;
+            zs[k] = d.k * m_Delta;
+            mus[k] = d.mu;
+          }
+          splatter.SplatBlock(v, xs, ys, zs, mus, count, image, rowBegin, rowEnd);
         }
       }
     });

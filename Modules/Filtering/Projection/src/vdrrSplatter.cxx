@@ -25,7 +25,7 @@ CeilToInt(double x)
 }
 } // namespace
 
-Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weight)
+Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weight, const ParallelFor & parallelFor)
   : m_Rho(rho)
   , m_Rho2(rho * rho)
   , m_Weight(weight)
@@ -68,47 +68,108 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
     const double cosTilted = std::max(1e-3, std::cos(std::min(phi + alpha, 0.5 * M_PI)));
     d.footprintFactor = 1 / (std::cos(alpha) * cosTilted * cosTilted);
     d.inverseRayLength2.resize(static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows));
-    for (int j = 0; j < d.rows; ++j)
-    {
-      for (int i = 0; i < d.columns; ++i)
-      {
-        d.inverseRayLength2[static_cast<std::size_t>(j) * d.columns + i] =
-          static_cast<float>(1 / (view.PixelCentre(i, j) - d.source).squaredNorm());
-      }
-    }
     m_Views.push_back(std::move(d));
     m_PixelsPerView = static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows);
+  }
+  // 1/|P − S|² for every pixel centre P of every view, one task per (view, band of 64 rows).
+  constexpr int bandRows = 64;
+  const int bands = m_Views.empty() ? 0 : (m_Views.front().rows + bandRows - 1) / bandRows;
+  const auto fill = [this, bands](std::size_t task) {
+    ViewData & d = m_Views[task / bands];
+    const int band = static_cast<int>(task % bands);
+    const Eigen::Vector3d toOrigin = d.origin - d.source;
+    const Eigen::Vector3d stepU = d.su * d.u;
+    for (int j = band * bandRows; j < std::min(d.rows, (band + 1) * bandRows); ++j)
+    {
+      const Eigen::Vector3d rowStart = toOrigin + (j * d.sv) * d.v;
+      float * out = d.inverseRayLength2.data() + static_cast<std::size_t>(j) * d.columns;
+      for (int i = 0; i < d.columns; ++i)
+      {
+        out[i] = static_cast<float>(1 / (rowStart + i * stepU).squaredNorm());
+      }
+    }
+  };
+  const std::size_t tasks = m_Views.size() * static_cast<std::size_t>(bands);
+  if (parallelFor)
+  {
+    parallelFor(tasks, fill);
+  }
+  else
+  {
+    for (std::size_t task = 0; task < tasks; ++task)
+      fill(task);
   }
 }
 
 void
 Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const
 {
+  const float m = static_cast<float>(mu);
+  SplatBlock(view, &x.x(), &x.y(), &x.z(), &m, 1, image, rowBegin, rowEnd);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void
+Splatter::SplatBlock(std::size_t view,
+                     const double * xs,
+                     const double * ys,
+                     const double * zs,
+                     const float * mus,
+                     std::size_t n,
+                     float * image,
+                     unsigned rowBegin,
+                     unsigned rowEnd) const
+{
   const ViewData & d = m_Views[view];
-  const Eigen::Vector3d w = x - d.source;
-  const double wn = w.dot(d.normal);
-  if (wn == 0)
+  const std::size_t stride = (n == 1) ? 0 : 1; // Splat passes the three coordinates of one vector
+  double t[BlockSize], ci[BlockSize], cj[BlockSize], radius[BlockSize], wu[BlockSize], wv[BlockSize], w2[BlockSize],
+    wn[BlockSize];
+  for (std::size_t first = 0; first < n; first += BlockSize)
   {
-    return;
+    const std::size_t count = std::min(BlockSize, n - first);
+    // The projection of every droplet of the block: central projection H = S + t·w onto the
+    // detector plane, t the magnification at x; no branches, so the loop vectorises.
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const std::size_t e = (first + k) * stride;
+      const double x = xs[e] - d.source.x();
+      const double y = ys[e] - d.source.y();
+      const double z = zs[e] - d.source.z();
+      wn[k] = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
+      t[k] = d.planeDistance / wn[k];
+      wu[k] = x * d.u.x() + y * d.u.y() + z * d.u.z();
+      wv[k] = x * d.v.x() + y * d.v.y() + z * d.v.z();
+      w2[k] = x * x + y * y + z * z;
+      ci[k] = (wu[k] * t[k] - d.originU) * d.inverseSu;
+      cj[k] = (wv[k] * t[k] - d.originV) * d.inverseSv;
+      // Conservative projected radius: see SplatPixels for the case this bound does not cover.
+      radius[k] = t[k] * m_Rho * d.footprintFactor;
+    }
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      SplatPixels(d, t[k], ci[k], cj[k], radius[k], wu[k], wv[k], w2[k], wn[k], mus[(first + k) * stride], image,
+                  rowBegin, rowEnd);
+    }
   }
-  // Central projection onto the detector plane: H = S + t·w; t is the magnification at x.
-  const double t = d.planeDistance / wn;
+}
+
+void
+Splatter::SplatPixels(const ViewData & d, double t, double ci, double cj, double radius, double wu, double wv,
+                      double w2, double wn, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const
+{
   if (!(t > 1))
   {
-    return; // behind the source, or beyond the detector: no ray from source to pixel reaches it
+    return; // behind the source, or beyond the detector (or wn = 0): no ray from source to pixel reaches it
   }
-  // Conservative projected radius. The droplet subtends a half-angle α = asin(ρ/|w|); a ray inside
-  // that cone meets the plane within |H − S|·tan α / cos²(φ + α) = t·ρ / (cos α·cos²(φ + α)) of H,
-  // φ the ray's obliquity. In the common case (α below SmallAngle, since |w| ≥ |w·n|) the view's
-  // precomputed bound on 1/(cos α·cos²(φ + α)) over the whole detector serves, with no square root.
-  double radius;
-  if (m_Rho < SmallAngle * std::abs(wn))
+  // The droplet subtends a half-angle α = asin(ρ/|w|); a ray inside that cone meets the plane within
+  // |H − S|·tan α / cos²(φ + α) = t·ρ / (cos α·cos²(φ + α)) of H, φ the ray's obliquity. The block
+  // used the view's bound on 1/(cos α·cos²(φ + α)) over the whole detector, valid while α is below
+  // asin(SmallAngle) (|w| ≥ |w·n|); closer droplets get the exact value here.
+  if (!(m_Rho < SmallAngle * std::abs(wn)))
   {
-    radius = t * m_Rho * d.footprintFactor;
-  }
-  else
-  {
-    const double distance = w.norm();
+    const double distance = std::sqrt(w2);
     if (distance <= m_Rho)
     {
       return; // the source inside the droplet: a degenerate, unphysical configuration
@@ -120,28 +181,16 @@ Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * 
     const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
     radius = t * m_Rho / (cosAlpha * cosTilted * cosTilted);
   }
-  // Rows first: a task that owns a band of rows rejects most droplets here, cheaply.
-  const double wv = w.dot(d.v);
-  const double cj = (wv * t - d.originV) * d.inverseSv;
-  if (!(std::abs(cj) < 1.0e9))
+  if (!(std::abs(cj) < 1.0e9 && std::abs(ci) < 1.0e9))
   {
     return; // projects far off the detector (also keeps the integer conversions defined)
   }
+  // Rows first: a task that owns a band of rows rejects most droplets here, cheaply.
   const int j0 = std::max(static_cast<int>(rowBegin), CeilToInt(cj - radius * d.inverseSv));
   const int j1 = std::min(static_cast<int>(rowEnd) - 1, FloorToInt(cj + radius * d.inverseSv));
-  if (j0 > j1)
-  {
-    return;
-  }
-  const double wu = w.dot(d.u);
-  const double ci = (wu * t - d.originU) * d.inverseSu;
-  if (!(std::abs(ci) < 1.0e9))
-  {
-    return;
-  }
   const int i0 = std::max(0, CeilToInt(ci - radius * d.inverseSu));
   const int i1 = std::min(d.columns - 1, FloorToInt(ci + radius * d.inverseSu));
-  if (i0 > i1)
+  if (j0 > j1 || i0 > i1)
   {
     return;
   }
@@ -153,7 +202,7 @@ Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * 
   // handful of multiplications and no division.
   const double hu = t * wu;
   const double hv = t * wv;
-  const double h2 = t * t * w.squaredNorm();
+  const double h2 = t * t * w2;
   const double inverseT = wn * d.inversePlaneDistance; // 1/t without a second division
   const double inverseT2 = inverseT * inverseT;
   const double a = (h2 - hu * hu) * inverseT2;
