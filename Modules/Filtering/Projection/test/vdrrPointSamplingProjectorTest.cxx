@@ -19,61 +19,13 @@ Sections(double d)
   return o;
 }
 
-struct SideOnError
-{
-  double meanRelative = 0;
-  double maxRelative = 0;
-  int pixels = 0;
-};
-
-/** Point sampling of a straight cylinder (r = 2 mm) against 2μ√(r² − b²) on the detector column
- * whose rays are perpendicular to the axis. The axis is oblique to the lattice, as a vessel is:
- * a ray parallel to a lattice axis meets the droplets of each lattice line at one offset, so its
- * quadrature error does not average out (±5% at ρ = √3·δ whatever δ), while an oblique ray crosses
- * lattice lines at many offsets. Pixels within 2ρ of the silhouette are left out, where the
- * droplets' blur (ρ) dominates by construction. */
 SideOnError
 SideOn(double delta)
 {
-  const double r = 2.0;
-  const double mu = 0.02;
-  const Eigen::Vector3d centre(0.3, -0.2, 0.1);
-  const Eigen::Vector3d axis = Eigen::Vector3d(1, 0.37, 0.23).normalized();
-  const Eigen::Vector3d toSource = axis.cross(Eigen::Vector3d(0.2, 0.1, 1)).normalized();
-  const CompiledScene scene(
-    OneObject({ StraightCylinder("c", centre - 10 * axis, centre + 10 * axis, r, r, mu) }), Sections(0.5));
-  // Source 800 mm from the axis, detector 1200 mm from the source; the column u = 0 lies in the
-  // plane through the source perpendicular to the axis.
-  const Eigen::Vector3d source = centre + 800 * toSource;
-  const Eigen::Vector3d vAxis = toSource.cross(axis);
-  DetectorSpec detector;
-  detector.size = { 31, 101 };
-  detector.spacing = Eigen::Vector2d(0.06, 0.06);
-  const Eigen::Vector3d detectorCentre = source - 1200 * toSource;
-  const ProjectionView view = ProjectionView::FromExplicit(
-    "side-on", source, detectorCentre - 15 * 0.06 * axis - 50 * 0.06 * vAxis, axis, vAxis, detector);
-  const ProjectionGeometry geometry({ view });
   auto projector = PointSamplingProjector::New();
   projector->SetDelta(delta);
-  const std::vector<float> image = Render(*projector, scene, geometry, 2);
-  const double rho = projector->GetEffectiveDropletRadius();
-  SideOnError e;
-  for (unsigned j = 0; j < 101; ++j)
-  {
-    const Eigen::Vector3d direction = (view.PixelCentre(15, j) - source).normalized();
-    const double b = (centre - source - (centre - source).dot(direction) * direction).norm();
-    if (b > r - 2 * rho)
-    {
-      continue;
-    }
-    const double exact = 2 * mu * std::sqrt(r * r - b * b);
-    const double relative = std::abs(image[j * 31 + 15] - exact) / exact;
-    e.meanRelative += relative;
-    e.maxRelative = std::max(e.maxRelative, relative);
-    ++e.pixels;
-  }
-  e.meanRelative /= e.pixels;
-  return e;
+  // Within 2ρ of the silhouette the droplets' blur (ρ) dominates by construction.
+  return SideOnCylinderError(*projector, 2 * projector->GetEffectiveDropletRadius(), 10);
 }
 
 } // namespace

@@ -57,57 +57,14 @@ MuVolume(const VoxelImageType & volume)
   return sum * s[0] * s[1] * s[2];
 }
 
-struct SideOnError
-{
-  double meanRelative = 0;
-  double maxRelative = 0;
-  int pixels = 0;
-};
-
-/** The voxel projector on a straight cylinder (r = 2 mm, axis oblique to the voxel grid) against
- * 2μ√(r² − b²) on the detector column whose rays are perpendicular to the axis, as in the point
- * sampler's test. Pixels whose ray passes within `band` of the silhouette are left out: there the
- * chord is a few voxels long and partial volume plus linear interpolation blur the edge by
- * construction. */
+/** Within `band` of the silhouette the chord is a few voxels long and partial volume plus linear
+ * interpolation blur the edge by construction. */
 SideOnError
 SideOn(double voxelSize, double band)
 {
-  const double r = 2.0;
-  const double mu = 0.02;
-  const Eigen::Vector3d centre(0.3, -0.2, 0.1);
-  const Eigen::Vector3d axis = Eigen::Vector3d(1, 0.37, 0.23).normalized();
-  const Eigen::Vector3d toSource = axis.cross(Eigen::Vector3d(0.2, 0.1, 1)).normalized();
-  const CompiledScene scene(OneObject({ StraightCylinder("c", centre - 5 * axis, centre + 5 * axis, r, r, mu) }),
-                            Sections(0.5));
-  const Eigen::Vector3d source = centre + 800 * toSource;
-  const Eigen::Vector3d vAxis = toSource.cross(axis);
-  DetectorSpec detector;
-  detector.size = { 31, 101 };
-  detector.spacing = Eigen::Vector2d(0.06, 0.06);
-  const Eigen::Vector3d detectorCentre = source - 1200 * toSource;
-  const ProjectionView view = ProjectionView::FromExplicit(
-    "side-on", source, detectorCentre - 15 * 0.06 * axis - 50 * 0.06 * vAxis, axis, vAxis, detector);
-  const ProjectionGeometry geometry({ view });
   auto projector = VoxelProjector::New();
   projector->SetVoxelSize(voxelSize);
-  const std::vector<float> image = Render(*projector, scene, geometry, 2);
-  SideOnError e;
-  for (unsigned j = 0; j < 101; ++j)
-  {
-    const Eigen::Vector3d direction = (view.PixelCentre(15, j) - source).normalized();
-    const double b = (centre - source - (centre - source).dot(direction) * direction).norm();
-    if (b > r - band)
-    {
-      continue;
-    }
-    const double exact = 2 * mu * std::sqrt(r * r - b * b);
-    const double relative = std::abs(image[j * 31 + 15] - exact) / exact;
-    e.meanRelative += relative;
-    e.maxRelative = std::max(e.maxRelative, relative);
-    ++e.pixels;
-  }
-  e.meanRelative /= e.pixels;
-  return e;
+  return SideOnCylinderError(*projector, band, 5);
 }
 
 } // namespace
