@@ -20,7 +20,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 set(VesselDRR_ITK_COMPONENTS
   ITKCommon ITKImageIntensity ITKImageSources ITKImageGrid ITKImageFunction ITKImageStatistics
-  ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML)
+  ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML ITKIOSpatialObjects ITKSpatialObjects)
 find_package(ITK 5.2 REQUIRED COMPONENTS ${VesselDRR_ITK_COMPONENTS})
 include(${ITK_USE_FILE})
 
@@ -32,12 +32,14 @@ endif()
 
 include(GNUInstallDirs)
 include(CMake/VesselDRRModule.cmake)
+include(CMake/VesselDRRSanitizers.cmake)
 
 add_subdirectory(Modules/Core/Common)
 add_subdirectory(Modules/Core/Geometry)
 add_subdirectory(Modules/Core/Projection)
 add_subdirectory(Modules/IO/Projection)
 add_subdirectory(Modules/IO/Scene)
+add_subdirectory(Modules/IO/VesselFormats)
 add_subdirectory(Modules/Filtering/Projection)
 
 if(VesselDRR_BUILD_APPLICATIONS)

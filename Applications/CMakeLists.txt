@@ -3,7 +3,7 @@
 add_library(VesselDRRApplicationCommon STATIC Common/vdrrApplication.cxx)
 target_include_directories(VesselDRRApplicationCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Common)
 target_link_libraries(VesselDRRApplicationCommon PUBLIC
-  VesselDRRProjectors VesselDRRSceneIO VesselDRRProjectionIO CLI11::CLI11 ${ITK_LIBRARIES})
+  VesselDRRProjectors VesselDRRSceneIO VesselDRRVesselIO VesselDRRProjectionIO CLI11::CLI11 ${ITK_LIBRARIES})
 target_compile_options(VesselDRRApplicationCommon PRIVATE -Wall -Wextra -Wpedantic)
 
 function(vdrr_add_application name source)
@@ -16,4 +16,5 @@ endfunction()
 vdrr_add_application(vdrr-render Render/vdrrRender.cxx)
 vdrr_add_application(vdrr-inspect Inspect/vdrrInspect.cxx)
 vdrr_add_application(vdrr-bench Bench/vdrrBench.cxx)
+vdrr_add_application(vdrr-convert Convert/vdrrConvert.cxx)
 target_compile_definitions(vdrr-bench PRIVATE VDRR_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")

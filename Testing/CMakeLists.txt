@@ -59,6 +59,12 @@ set_tests_properties(Regression.lca-small.one-thread PROPERTIES LABELS regressio
 
 add_subdirectory(Applications)
 add_subdirectory(Accuracy)
+add_subdirectory(Property)
+add_subdirectory(BadInput)
+add_subdirectory(Formats)
 if(VesselDRR_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
+endif()
+if(VesselDRR_BUILD_FUZZERS)
+  add_subdirectory(Fuzz)
 endif()

@@ -2,7 +2,9 @@
 
 #include "vdrrExactProjector.h"
 #include "vdrrInputError.h"
+#include "vdrrJsonDiagnostics.h"
 #include "vdrrPointSamplingProjector.h"
+#include "vdrrVesselFormats.h"
 #include "vdrrVoxelProjector.h"
 
 #include "itkCommand.h"
@@ -13,10 +15,48 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 namespace vdrr
 {
+
+namespace
+{
+/** A message on one line: each run of white space holding a line break becomes one blank. */
+std::string
+OneLine(const std::string & message)
+{
+  std::string line;
+  bool pendingBreak = false;
+  for (const char c : message)
+  {
+    if (c == '\n' || c == '\r')
+    {
+      pendingBreak = true;
+      continue;
+    }
+    if (pendingBreak)
+    {
+      if (c == ' ' || c == '\t')
+      {
+        continue;
+      }
+      if (!line.empty() && line.back() != ' ')
+      {
+        line += ' ';
+      }
+      pendingBreak = false;
+    }
+    line += c;
+  }
+  while (!line.empty() && line.back() == ' ')
+  {
+    line.pop_back();
+  }
+  return line;
+}
+} // namespace
 
 int
 RunApplication(const char * program, const std::function<int()> & body)
@@ -28,11 +68,11 @@ RunApplication(const char * program, const std::function<int()> & body)
   catch (const itk::ExceptionObject & e)
   {
     // ITK's own description, without the file/line of the library source it came from.
-    std::cerr << program << ": error: " << e.GetDescription() << '\n';
+    std::cerr << program << ": error: " << OneLine(e.GetDescription()) << '\n';
   }
   catch (const std::exception & e)
   {
-    std::cerr << program << ": error: " << e.what() << '\n';
+    std::cerr << program << ": error: " << OneLine(e.what()) << '\n';
   }
   return 1;
 }
@@ -78,8 +118,43 @@ ProgressBar::~ProgressBar()
 SceneFile
 LoadScene(const std::string & file)
 {
-  return ReadSceneFile(file);
+  // By the file name's ending: .scene.json/.json, .tre (TubeTK), .swc, .csv (centreline table).
+  // Imported trees get the default μ (iodinated blood, DefaultVesselMu); an SWC file must name its
+  // unit in its header. vdrr-convert offers --mu and --swc-units and writes a scene.json to edit.
+  return ReadVesselFile(file);
 }
+
+namespace
+{
+/** For a scene file, the JSON path of the first cylinder whose geometry cannot be built (a hairpin
+ * tighter than the section length allows, say), so that the message names the field as the
+ * reader's do; "" for other formats, whose messages name the cylinder. Only called after a failure. */
+std::string
+FailingCylinderPath(const Scene & scene, const std::string & file, const SceneGeometryOptions & options)
+{
+  const std::string suffix = ".json";
+  if (file.size() < suffix.size() || file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
+  {
+    return "";
+  }
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+  {
+    const auto & cylinders = scene.objects[o].cylinders;
+    for (std::size_t c = 0; c < cylinders.size(); ++c)
+    {
+      try
+      {
+        GeneralizedCylinder(cylinders[c], 1.0, options.sectionLength).MakeSections();
+      }
+      catch (const std::invalid_argument &)
+      {
+        return JsonElement(JsonMember(JsonElement("objects", o), "cylinders"), c);
+      }
+    }
+  }
+  return "";
+}
+} // namespace
 
 std::shared_ptr<const CompiledScene>
 CompileScene(const Scene & scene, const std::string & file, const SceneGeometryOptions & options)
@@ -90,7 +165,7 @@ CompileScene(const Scene & scene, const std::string & file, const SceneGeometryO
   }
   catch (const std::invalid_argument & e)
   {
-    throw InputError(file, "", e.what());
+    throw InputError(file, FailingCylinderPath(scene, file, options), e.what());
   }
 }
 
@@ -101,7 +176,9 @@ RequirePositive(const char * option, double value)
 {
   if (!(value > 0) || !std::isfinite(value))
   {
-    throw std::invalid_argument(std::string(option) + ": expected a positive number, got " + std::to_string(value));
+    std::ostringstream s;
+    s << option << ": expected a positive number, got " << value;
+    throw std::invalid_argument(s.str());
   }
 }
 } // namespace
@@ -132,8 +209,9 @@ MakeProjector(const ProjectorOptions & options)
     RequirePositive("--delta", options.delta);
     if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
     {
-      throw std::invalid_argument("--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " +
-                                  std::to_string(options.dropletRadius));
+      std::ostringstream s;
+      s << "--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " << options.dropletRadius;
+      throw std::invalid_argument(s.str());
     }
     auto projector = PointSamplingProjector::New();
     projector->SetDelta(options.delta);

@@ -37,7 +37,9 @@ private:
   bool m_Active = false;
 };
 
-/** Read a scene file (`*.scene.json`); the readers of other formats plug in here. */
+/** Read a scene from any vessel format by the file name's ending (vdrr::ReadVesselFile):
+ * `*.scene.json`/`*.json`, TubeTK `.tre`, `.swc` (units from its header), `.csv` centreline
+ * tables; imported trees get μ = vdrr::DefaultVesselMu. */
 SceneFile
 LoadScene(const std::string & file);
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 
 namespace
 {
@@ -28,11 +30,15 @@ Inspect(const Options & options)
 {
   if (!(options.sectionLength > 0) || !std::isfinite(options.sectionLength))
   {
-    throw std::invalid_argument("--section-length: expected a positive number, got " + std::to_string(options.sectionLength));
+    std::ostringstream s;
+    s << "--section-length: expected a positive number, got " << options.sectionLength;
+    throw std::invalid_argument(s.str());
   }
   if (options.profileStep < 0 || !std::isfinite(options.profileStep))
   {
-    throw std::invalid_argument("--profile: expected a positive step, got " + std::to_string(options.profileStep));
+    std::ostringstream s;
+    s << "--profile: expected a positive step, got " << options.profileStep;
+    throw std::invalid_argument(s.str());
   }
   const vdrr::SceneFile file = vdrr::LoadScene(options.scene);
   vdrr::SceneGeometryOptions geometry;
@@ -43,6 +49,20 @@ Inspect(const Options & options)
   std::cout << std::setprecision(10);
   if (options.profileStep > 0)
   {
+    // A step far below the cylinders' lengths would print without end: refused before any row.
+    double rows = 0;
+    for (const auto & cylinder : cylinders)
+    {
+      rows += std::floor(cylinder.Length() / options.profileStep) + 2;
+    }
+    constexpr double maxRows = 1e7;
+    if (rows > maxRows)
+    {
+      std::ostringstream s;
+      s << "--profile " << options.profileStep << " would print about " << rows << " rows, more than " << maxRows
+        << "; raise --profile";
+      throw std::invalid_argument(s.str());
+    }
     std::cout << "object,cylinder,z,u,radius\n";
     for (std::size_t c = 0; c < cylinders.size(); ++c)
     {
@@ -99,7 +119,13 @@ main(int argc, char ** argv)
     }
     catch (const CLI::ParseError & e)
     {
-      return app.exit(e);
+      // --help is no error. Every other mistake becomes RunApplication's one line, not CLI11's
+      // message followed by its "Run with --help" line.
+      if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      {
+        return app.exit(e);
+      }
+      throw std::invalid_argument(std::string(e.what()) + " (see --help)");
     }
     return Inspect(options);
   });

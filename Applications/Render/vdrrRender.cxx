@@ -17,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace
 {
@@ -86,6 +87,23 @@ LoadGeometry(const Options & options, const vdrr::SceneFile & scene)
   }
   if (!options.rtkGeometry.empty())
   {
+    for (int i = 0; i < 2; ++i)
+    {
+      if (options.detectorSize[i] < 1 || options.detectorSize[i] > 1000000000u)
+      {
+        std::ostringstream s;
+        s << "--detector-size: expected two positive integers (columns rows), got " << options.detectorSize[0] << ' '
+          << options.detectorSize[1];
+        throw std::invalid_argument(s.str());
+      }
+      if (!(options.detectorSpacing[i] > 0) || !std::isfinite(options.detectorSpacing[i]))
+      {
+        std::ostringstream s;
+        s << "--detector-spacing: expected two positive numbers in mm, got " << options.detectorSpacing[0] << ' '
+          << options.detectorSpacing[1];
+        throw std::invalid_argument(s.str());
+      }
+    }
     vdrr::DetectorSpec detector;
     detector.size = { options.detectorSize[0], options.detectorSize[1] };
     detector.spacing = Eigen::Vector2d(options.detectorSpacing[0], options.detectorSpacing[1]);
@@ -109,7 +127,19 @@ Render(const Options & options)
   const vdrr::ProjectionGeometry geometry = LoadGeometry(options, sceneFile);
   if (!geometry.HasCommonDetector())
   {
-    throw std::invalid_argument("all views must share one detector size and spacing to form one projection stack");
+    unsigned differing = 1;
+    while (geometry.View(differing).Detector().size == geometry.View(0).Detector().size &&
+           geometry.View(differing).Detector().spacing == geometry.View(0).Detector().spacing)
+    {
+      ++differing;
+    }
+    // A views file names the view; the scene's own views may sit at either of two paths.
+    const bool ownFile = !options.views.empty();
+    throw vdrr::InputError(ownFile ? options.views : options.scene,
+                           ownFile ? "views[" + std::to_string(differing) + "].detector" : std::string("views"),
+                           "view " + std::to_string(differing) +
+                             "'s detector differs from views[0]'s: all views must share one detector size and "
+                             "spacing to form one projection stack");
   }
   vdrr::SceneGeometryOptions geometryOptions;
   geometryOptions.sectionLength = options.sectionLength;
@@ -238,7 +268,13 @@ main(int argc, char ** argv)
     }
     catch (const CLI::ParseError & e)
     {
-      return app.exit(e);
+      // --help is no error. Every other mistake becomes RunApplication's one line, not CLI11's
+      // message followed by its "Run with --help" line.
+      if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      {
+        return app.exit(e);
+      }
+      throw std::invalid_argument(std::string(e.what()) + " (see --help)");
     }
     return Render(options);
   });

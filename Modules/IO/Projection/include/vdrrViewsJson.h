@@ -9,6 +9,14 @@
 namespace vdrr
 {
 
+/** Parse the text of a JSON file more strictly than nlohmann does: a key given twice in one object
+ * is an error naming the object's JSON path (nlohmann would keep the last), and so is a number
+ * beyond the range of a double such as 1e400 (naming the member or element). Syntax errors read
+ * `file: invalid JSON: parse error at line L, column C: ...`. Throws vdrr::InputError. Shared by
+ * the views and scene readers. */
+nlohmann::json
+ParseJsonText(const std::string & text, const std::string & file);
+
 /** Parse a views document (FORMATS.md `*.views.json`, or the `views` block of a scene file).
  * \param document  the JSON object holding `detector` and `views`
  * \param file      file name for error messages

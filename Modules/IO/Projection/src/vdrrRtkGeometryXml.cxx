@@ -85,11 +85,18 @@ IsBlank(const std::string & text)
   return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c); });
 }
 
+/** An element's text for a message: trimmed, and each run of white space one blank, so that a
+ * <Matrix> of several rows still makes a one-line message. */
 std::string
-Shown(std::string text)
+Shown(const std::string & raw)
 {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  text = first == std::string::npos ? std::string() : text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+  std::string text;
+  std::istringstream words(raw);
+  std::string word;
+  while (words >> word)
+  {
+    text += (text.empty() ? "" : " ") + word;
+  }
   if (text.size() > 60)
   {
     text = text.substr(0, 57) + "...";
@@ -382,7 +389,12 @@ private:
     }
     char name[32];
     std::snprintf(name, sizeof name, "view-%03zu", index);
-    m_Geometry.AddView(ProjectionView::FromRtk(name, m_Parameters, m_Detector));
+    ProjectionView view = ProjectionView::FromRtk(name, m_Parameters, m_Detector);
+    if (const auto problem = view.FindProblem())
+    {
+      Fail(path, problem->field + ": " + problem->problem);
+    }
+    m_Geometry.AddView(std::move(view));
   }
 
   std::string m_File;

@@ -300,7 +300,7 @@ TEST_F(ViewsJson, ErrorsForUnreadableFiles)
 {
   std::string file;
   std::string message = ReadError("{ \"format\": ", &file);
-  EXPECT_EQ(message.rfind(file + ": not valid JSON", 0), 0u) << message;
+  EXPECT_EQ(message.rfind(file + ": invalid JSON: parse error at line 1, column", 0), 0u) << message;
   message = ReadError("[1, 2]", &file);
   EXPECT_EQ(message.rfind(file + ": expected an object", 0), 0u) << message;
   EXPECT_THROW(vdrr::ReadViewsFile(Path("missing.views.json")), vdrr::InputError);

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -304,10 +303,8 @@ ParseRadius(const DocumentReader & r, const json * value, const std::string & pa
     const double s = r.Number(&knot[0], JsonElement(knotPath, 0), NumberRule::UnitClosed);
     if (!pairs.empty() && !(s > pairs.back().first))
     {
-      std::ostringstream previous;
-      previous.precision(17);
-      previous << pairs.back().first;
-      r.Fail(JsonElement(knotPath, 0), "s greater than the previous knot's " + previous.str(), &knot[0]);
+      r.Fail(JsonElement(knotPath, 0), "s greater than the previous knot's " + ShownJsonValue(&knots[k - 1][0]),
+             &knot[0]);
     }
     pairs.emplace_back(s, r.Number(&knot[1], JsonElement(knotPath, 1), NumberRule::Positive));
   }
@@ -749,102 +746,6 @@ Print(const ordered_json & value, int indent, std::string & out)
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Text to JSON, with the checks nlohmann does not make.
-
-/** Rejects a key given twice in one object (nlohmann would silently keep the last), naming the
- * object's JSON path. Tracks the path through the parser's events. */
-class DuplicateKeyCheck
-{
-public:
-  explicit DuplicateKeyCheck(std::string file)
-    : m_File(std::move(file))
-  {}
-
-  bool operator()(int, json::parse_event_t event, json & parsed)
-  {
-    switch (event)
-    {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        Enter();
-        m_Frames.emplace_back();
-        m_Frames.back().isArray = event == json::parse_event_t::array_start;
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        m_Frames.pop_back();
-        break;
-      case json::parse_event_t::key:
-      {
-        Frame & frame = m_Frames.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second)
-        {
-          throw InputError(m_File, Path(), "key " + JsonQuoted(frame.key) + " given twice");
-        }
-        break;
-      }
-      case json::parse_event_t::value:
-        Enter();
-        break;
-    }
-    return true;
-  }
-
-private:
-  struct Frame
-  {
-    bool isArray = false;
-    std::size_t next = 0; ///< for arrays: index of the next element
-    std::string key;      ///< for objects: the current key
-    std::set<std::string> keys;
-  };
-
-  /** A value starts: in an array it takes the next index. */
-  void Enter()
-  {
-    if (!m_Frames.empty() && m_Frames.back().isArray)
-    {
-      ++m_Frames.back().next;
-    }
-  }
-
-  /** JSON path of the innermost open container. */
-  std::string Path() const
-  {
-    std::string path;
-    for (std::size_t i = 0; i + 1 < m_Frames.size(); ++i)
-    {
-      path = m_Frames[i].isArray ? JsonElement(path, m_Frames[i].next - 1) : JsonMember(path, m_Frames[i].key);
-    }
-    return path;
-  }
-
-  std::string m_File;
-  std::vector<Frame> m_Frames;
-};
-
-json
-ParseText(const std::string & text, const std::string & file)
-{
-  try
-  {
-    return json::parse(text, DuplicateKeyCheck(file));
-  }
-  catch (const json::parse_error & e)
-  {
-    // what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
-    std::string message = e.what();
-    const auto bracket = message.find("] ");
-    if (message.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
-    {
-      message = message.substr(bracket + 2);
-    }
-    throw InputError(file, "", "invalid JSON: " + message);
-  }
-}
-
 } // namespace
 
 SceneFile
@@ -897,7 +798,7 @@ ReadSceneFile(const std::string & file)
   {
     throw InputError(file, "", "read failed");
   }
-  return ParseSceneJson(ParseText(text.str(), file), file);
+  return ParseSceneJson(ParseJsonText(text.str(), file), file);
 }
 
 nlohmann::json

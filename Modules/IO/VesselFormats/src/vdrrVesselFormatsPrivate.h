@@ -1,0 +1,110 @@
+#ifndef vdrrVesselFormatsPrivate_h
+#define vdrrVesselFormatsPrivate_h
+
+// Pieces the text readers and writers of the vessel formats share; not installed.
+
+#include "vdrrScene.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+namespace detail
+{
+
+inline std::string
+Trim(const std::string & text)
+{
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos)
+  {
+    return {};
+  }
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+inline std::string
+Lower(std::string text)
+{
+  for (auto & c : text)
+  {
+    if (c >= 'A' && c <= 'Z')
+    {
+      c = static_cast<char>(c - 'A' + 'a');
+    }
+  }
+  return text;
+}
+
+/** A token as shown in a message: quoted and cut short. */
+inline std::string
+Shown(const std::string & token)
+{
+  std::string text = token.size() > 40 ? token.substr(0, 37) + "..." : token;
+  std::string quoted = "\"";
+  for (char c : text)
+  {
+    quoted += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
+  }
+  return quoted + "\"";
+}
+
+/** The whole token as a double, or false (empty, trailing characters, out of range). */
+inline bool
+ParseDouble(const std::string & token, double & value)
+{
+  if (token.empty())
+  {
+    return false;
+  }
+  const char * begin = token.c_str();
+  char * end = nullptr;
+  value = std::strtod(begin, &end);
+  return end == begin + token.size();
+}
+
+/** The whole token as an integer, or false. */
+inline bool
+ParseInteger(const std::string & token, long long & value)
+{
+  const char * begin = token.data();
+  const char * end = token.data() + token.size();
+  if (begin != end && *begin == '+')
+  {
+    ++begin;
+  }
+  const auto result = std::from_chars(begin, end, value);
+  return begin != end && result.ec == std::errc() && result.ptr == end;
+}
+
+/** The shortest text that reads back as the same double. */
+inline std::string
+FormatDouble(double value)
+{
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+/** A centreline cylinder with a radius per point, built from what the reader checked. */
+inline CylinderSpec
+MakeCentrelineCylinder(std::string name, std::vector<Eigen::Vector3d> points, std::vector<double> radii)
+{
+  CylinderSpec cylinder;
+  cylinder.name = std::move(name);
+  cylinder.trajectory.type = TrajectorySpec::Type::Centreline;
+  cylinder.trajectory.points = std::move(points);
+  cylinder.trajectory.pointRadii = std::move(radii);
+  cylinder.radiusFromPoints = true;
+  return cylinder;
+}
+
+} // namespace detail
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,108 @@
+# The bad-input corpus (Testing/Data/BadInput, one row per file in expected.tsv): every file, through
+# every application its row lists, must fail with exit status 1 and one line on stderr naming the file
+# and the field, and write nothing, neither into a fresh output directory nor into an existing one.
+# One test per file and application, so that a failure names the file.
+#
+# expected.tsv: file<TAB>regex<TAB>applications[<TAB>arguments], the regex a POSIX extended one that
+# the whole line on stderr must match, the applications `render` and/or `inspect`, the arguments
+# added to the command line. How a file is given depends on its ending (RunBadInput.sh): *.views.json
+# as --views and *.xml as --rtk-geometry, with Data/Scenes/lca.scene.json as the scene; anything else
+# as the scene, with Data/Views/lca-small.views.json as the views.
+find_program(VDRR_BASH bash REQUIRED)
+set(corpus ${PROJECT_SOURCE_DIR}/Testing/Data/BadInput)
+set(manifest ${corpus}/expected.tsv)
+set(runner ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.sh)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest})
+
+# The message regexes hold brackets and may hold semicolons, which a CMake list would not keep
+# apart: they are masked before the rows become a list (only the file and the applications are read here).
+file(READ ${manifest} text)
+string(REPLACE "[" "<" text "${text}")
+string(REPLACE "]" ">" text "${text}")
+string(REPLACE ";" "," text "${text}")
+string(REPLACE "\n" ";" rows "${text}")
+set(listed)
+foreach(row IN LISTS rows)
+  if(row STREQUAL "" OR row MATCHES "^#")
+    continue()
+  endif()
+  if(NOT row MATCHES "^([^\t]+)\t([^\t]+)\t([^\t]+)")
+    message(FATAL_ERROR "${manifest}: malformed row (file<TAB>regex<TAB>applications[<TAB>arguments]): ${row}")
+  endif()
+  set(file ${CMAKE_MATCH_1})
+  string(REPLACE "," ";" apps "${CMAKE_MATCH_3}")
+  if(NOT EXISTS ${corpus}/${file})
+    message(FATAL_ERROR "${manifest}: ${file} is not in ${corpus}")
+  endif()
+  list(APPEND listed ${file})
+  foreach(app IN LISTS apps)
+    set(name BadInput.${app}.${file})
+    add_test(NAME ${name}
+      COMMAND ${VDRR_BASH} ${runner} row ${manifest} ${file} ${app} $<TARGET_FILE:vdrr-render>
+        $<TARGET_FILE:vdrr-inspect> ${PROJECT_SOURCE_DIR} ${work}/${app}/${file})
+    set_tests_properties(${name} PROPERTIES LABELS badinput)
+  endforeach()
+endforeach()
+
+# Every file of the corpus has its expected error.
+file(GLOB present RELATIVE ${corpus} ${corpus}/*)
+list(REMOVE_ITEM present expected.tsv)
+foreach(file IN LISTS present)
+  if(NOT file IN_LIST listed)
+    message(FATAL_ERROR "${corpus}/${file} has no row in ${manifest}")
+  endif()
+endforeach()
+
+# Command-line mistakes: one line `<program>: error: ...`, exit status 1, nothing written.
+set(scene ${PROJECT_SOURCE_DIR}/Data/Scenes/lca.scene.json)
+set(views ${PROJECT_SOURCE_DIR}/Data/Views/lca-small.views.json)
+function(vdrr_add_usage_test name regex)
+  add_test(NAME BadInput.usage.${name}
+    COMMAND ${VDRR_BASH} ${runner} command "${regex}" ${work}/usage/${name} -- ${ARGN})
+  set_tests_properties(BadInput.usage.${name} PROPERTIES LABELS badinput)
+endfunction()
+set(render $<TARGET_FILE:vdrr-render>)
+set(inspect $<TARGET_FILE:vdrr-inspect>)
+vdrr_add_usage_test(render-unknown-option "^vdrr-render: error: .*--frobnicate"
+  ${render} ${scene} --views ${views} --frobnicate -o @OUT@)
+vdrr_add_usage_test(render-missing-value "^vdrr-render: error: .*--delta"
+  ${render} ${scene} --views ${views} -o @OUT@ --delta)
+vdrr_add_usage_test(render-negative-threads "^vdrr-render: error: .*--threads.*-1"
+  ${render} ${scene} --views ${views} --threads -1 -o @OUT@)
+vdrr_add_usage_test(render-delta-not-a-number "^vdrr-render: error: .*--delta.*abc"
+  ${render} ${scene} --views ${views} --delta abc -o @OUT@)
+vdrr_add_usage_test(render-missing-output "^vdrr-render: error: .*--output"
+  ${render} ${scene} --views ${views})
+vdrr_add_usage_test(render-missing-scene-file "^vdrr-render: error: .*no-such\\.scene\\.json"
+  ${render} ${work}/no-such.scene.json --views ${views} -o @OUT@)
+vdrr_add_usage_test(render-scene-is-directory "^vdrr-render: error: .*BadInput"
+  ${render} ${PROJECT_SOURCE_DIR}/Testing/Data/BadInput --views ${views} -o @OUT@)
+vdrr_add_usage_test(render-detector-size-one-value "^vdrr-render: error: .*--detector-size"
+  ${render} ${scene} --rtk-geometry ${PROJECT_SOURCE_DIR}/Modules/IO/Projection/test/Data/rtk-circular-2.xml
+    --detector-size 128 -o @OUT@)
+vdrr_add_usage_test(render-detector-size-zero "^vdrr-render: error: --detector-size: expected two positive integers \\(columns rows\\), got 0 0"
+  ${render} ${scene} --rtk-geometry ${PROJECT_SOURCE_DIR}/Modules/IO/Projection/test/Data/rtk-circular-2.xml
+    --detector-size 0 0 -o @OUT@)
+vdrr_add_usage_test(render-detector-spacing-negative "^vdrr-render: error: --detector-spacing: expected two positive numbers in mm, got -1 1"
+  ${render} ${scene} --rtk-geometry ${PROJECT_SOURCE_DIR}/Modules/IO/Projection/test/Data/rtk-circular-2.xml
+    --detector-spacing -1 1 -o @OUT@)
+vdrr_add_usage_test(render-views-and-rtk "^vdrr-render: error: .*--views and --rtk-geometry"
+  ${render} ${scene} --views ${views} --rtk-geometry ${PROJECT_SOURCE_DIR}/Modules/IO/Projection/test/Data/rtk-circular-2.xml
+    -o @OUT@)
+vdrr_add_usage_test(render-max-samples "^vdrr-render: error: .*more than --max-samples 1000"
+  ${render} ${scene} --views ${views} --max-samples 1000 -o @OUT@)
+vdrr_add_usage_test(inspect-unknown-option "^vdrr-inspect: error: .*--frobnicate"
+  ${inspect} ${scene} --frobnicate)
+vdrr_add_usage_test(inspect-profile-not-a-number "^vdrr-inspect: error: .*--profile.*abc"
+  ${inspect} ${scene} --profile abc)
+vdrr_add_usage_test(inspect-profile-step-absurd "^vdrr-inspect: error: --profile 1e-12 would print about .* rows, more than 1e\\+07; raise --profile"
+  ${inspect} ${scene} --profile 1e-12)
+vdrr_add_usage_test(inspect-no-scene "^vdrr-inspect: error: .*scene"
+  ${inspect})
+
+# --help is not an error: exit 0 and the usage on stdout.
+add_test(NAME BadInput.usage.render-help COMMAND ${render} --help)
+add_test(NAME BadInput.usage.inspect-help COMMAND ${inspect} --help)
+set_tests_properties(BadInput.usage.render-help BadInput.usage.inspect-help PROPERTIES LABELS badinput
+  PASS_REGULAR_EXPRESSION "Usage:")

@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<!DOCTYPE RTKGEOMETRY>
+<RTKThreeDCircularGeometry version="3">
+  <SourceToIsocenterDistance>1000</SourceToIsocenterDistance>
+    <Projection>
+    <GantryAngle>0</GantryAngle>
+    <Matrix>
+      -1536 0 0 0
+      0 -1536 0 0
+      0 0 1 -1000
+    </Matrix>
+  </Projection>
+</RTKThreeDCircularGeometry>

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<!DOCTYPE RTKGEOMETRY>
+<RTKThreeDCircularGeometry version="3">
+  <SourceToIsocenterDistance>one thousand</SourceToIsocenterDistance>
+  <SourceToDetectorDistance>1536</SourceToDetectorDistance>
+  <Projection>
+    <GantryAngle>0</GantryAngle>
+    <Matrix>
+      -1536 0 0 0
+      0 -1536 0 0
+      0 0 1 -1000
+    </Matrix>
+  </Projection>
+</RTKThreeDCircularGeometry>
