@@ -483,13 +483,9 @@ main(int argc, char ** argv)
     runApp->add_option("--image", runImage)->required();
     vdrr::AddProjectorOptions(*runApp, runProjector);
 
-    try
+    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
     {
-      app.parse(argc, argv);
-    }
-    catch (const CLI::ParseError & e)
-    {
-      return app.exit(e);
+      return *status;
     }
     if (*runApp)
       return RunOne(common, runProjector, runSize, runCount, runRepeats, runImage);

@@ -77,6 +77,24 @@ RunApplication(const char * program, const std::function<int()> & body)
   return 1;
 }
 
+std::optional<int>
+ParseCommandLine(CLI::App & app, int argc, char ** argv)
+{
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError & e)
+  {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+    {
+      return app.exit(e); // --help is no error
+    }
+    throw std::invalid_argument(std::string(e.what()) + " (see --help)");
+  }
+  return std::nullopt;
+}
+
 ProgressBar::ProgressBar(itk::ProcessObject * process, std::string label)
   : m_Process(process)
 {

@@ -12,6 +12,7 @@
 #include "itkProcessObject.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace vdrr
@@ -21,6 +22,12 @@ namespace vdrr
  * and exit status 1 (CONVENTIONS.md: errors are caught once, at main). */
 int
 RunApplication(const char * program, const std::function<int()> & body);
+
+/** Parse a command line. Returns an exit status when the program should stop at once (--help,
+ * which CLI11 prints), nothing when it should go on; any other mistake throws a one-line error for
+ * RunApplication, instead of CLI11's message followed by its "Run with --help" line. */
+std::optional<int>
+ParseCommandLine(CLI::App & app, int argc, char ** argv);
 
 /** A text progress bar on stderr for a process object, drawn only when stderr is a terminal. */
 class ProgressBar

@@ -90,18 +90,9 @@ main(int argc, char ** argv)
                  "Section length d in mm: the spacing of the points written for curves given otherwise")
     ->capture_default_str();
   return vdrr::RunApplication("vdrr-convert", [&] {
-    try
+    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
     {
-      app.parse(argc, argv);
-    }
-    catch (const CLI::ParseError & e)
-    {
-      // --help is no error; every other mistake is RunApplication's one line.
-      if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
-      {
-        return app.exit(e);
-      }
-      throw std::invalid_argument(std::string(e.what()) + " (see --help)");
+      return *status;
     }
     return Convert(options);
   });

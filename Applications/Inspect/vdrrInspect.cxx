@@ -113,19 +113,9 @@ main(int argc, char ** argv)
     app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
     app.add_option("--profile", options.profileStep,
                    "Print CSV object,cylinder,z,u,radius at z = 0, STEP, 2 STEP, ... and the end point");
-    try
+    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
     {
-      app.parse(argc, argv);
-    }
-    catch (const CLI::ParseError & e)
-    {
-      // --help is no error. Every other mistake becomes RunApplication's one line, not CLI11's
-      // message followed by its "Run with --help" line.
-      if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
-      {
-        return app.exit(e);
-      }
-      throw std::invalid_argument(std::string(e.what()) + " (see --help)");
+      return *status;
     }
     return Inspect(options);
   });

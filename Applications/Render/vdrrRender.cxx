@@ -262,19 +262,9 @@ main(int argc, char ** argv)
       ->capture_default_str();
     app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
       ->capture_default_str();
-    try
+    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
     {
-      app.parse(argc, argv);
-    }
-    catch (const CLI::ParseError & e)
-    {
-      // --help is no error. Every other mistake becomes RunApplication's one line, not CLI11's
-      // message followed by its "Run with --help" line.
-      if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
-      {
-        return app.exit(e);
-      }
-      throw std::invalid_argument(std::string(e.what()) + " (see --help)");
+      return *status;
     }
     return Render(options);
   });
