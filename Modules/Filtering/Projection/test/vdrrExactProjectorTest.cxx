@@ -22,13 +22,6 @@ using Op = CsgExpression::Op;
 namespace
 {
 
-SceneGeometryOptions
-Sections(double d)
-{
-  SceneGeometryOptions o;
-  o.sectionLength = d;
-  return o;
-}
 
 /** A 1×1 detector whose only pixel centre is `end`: the view's one ray runs from `source` to `end`. */
 ProjectionView
@@ -393,20 +386,13 @@ TEST(SectionBvh, ReturnsExactlyTheBoxesTheRayMeets)
 // 2√(r² − b²)/sin φ, here for a whole detector of rays around the side-on column.
 TEST(ExactProjector, StraightCylinderMatchesClosedForm)
 {
-  const double r = 2.0, mu = 0.02;
-  const Eigen::Vector3d centre(0.3, -0.2, 0.1);
-  const Eigen::Vector3d axis = Eigen::Vector3d(1, 0.37, 0.23).normalized();
-  const Eigen::Vector3d toSource = axis.cross(Eigen::Vector3d(0.2, 0.1, 1)).normalized();
-  const CompiledScene scene(OneObject({ StraightCylinder("c", centre - 10 * axis, centre + 10 * axis, r, r, mu) }),
-                            Sections(0.5));
-  const Eigen::Vector3d source = centre + 800 * toSource;
-  const Eigen::Vector3d vAxis = toSource.cross(axis);
-  DetectorSpec detector;
-  detector.size = { 31, 101 };
-  detector.spacing = Eigen::Vector2d(0.06, 0.06);
-  const Eigen::Vector3d detectorCentre = source - 1200 * toSource;
-  const ProjectionView view = ProjectionView::FromExplicit(
-    "side-on", source, detectorCentre - 15 * 0.06 * axis - 50 * 0.06 * vAxis, axis, vAxis, detector);
+  const SideOnCylinder c(10);
+  const double r = c.r, mu = c.mu;
+  const Eigen::Vector3d & centre = c.centre;
+  const Eigen::Vector3d & axis = c.axis;
+  const Eigen::Vector3d & source = c.source;
+  const CompiledScene & scene = c.scene;
+  const ProjectionView & view = c.view;
   auto projector = ExactProjector::New();
   const std::vector<float> image = Render(*projector, scene, ProjectionGeometry({ view }), 2);
   int inside = 0;

@@ -11,13 +11,6 @@ using namespace vdrr::test;
 namespace
 {
 
-SceneGeometryOptions
-Sections(double d)
-{
-  SceneGeometryOptions o;
-  o.sectionLength = d;
-  return o;
-}
 
 SideOnError
 SideOn(double delta)

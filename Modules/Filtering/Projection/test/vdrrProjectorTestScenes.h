@@ -89,35 +89,60 @@ struct SideOnError
   int pixels = 0;
 };
 
-/** A straight cylinder (r = 2 mm, μ = 0.02, length 2·halfLength) against 2μ√(r² − b²) on the
- * detector column whose rays are perpendicular to its axis. The axis is oblique to the lattice (and
- * voxel grid), as a vessel is: a ray parallel to a lattice axis meets each lattice line at one
- * offset, so a sampler's quadrature error would not average out along it. Source 800 mm from the
- * axis, detector 1200 mm from the source; the column u = 0 lies in the plane through the source
- * perpendicular to the axis. Pixels whose ray passes within `band` of the silhouette are left out,
- * where every sampling method blurs the edge by construction. */
+/** Section options with chord length d. */
+inline SceneGeometryOptions
+Sections(double d)
+{
+  SceneGeometryOptions o;
+  o.sectionLength = d;
+  return o;
+}
+
+/** A straight cylinder (r = 2 mm, μ = 0.02, length 2·halfLength) seen side-on. The axis is oblique
+ * to the lattice (and voxel grid), as a vessel is: a ray parallel to a lattice axis meets each
+ * lattice line at one offset, so a sampler's quadrature error would not average out along it.
+ * Source 800 mm from the axis, detector (31 × 101 pixels of 0.06 mm) 1200 mm from the source; its
+ * column 15 (u = 0) lies in the plane through the source perpendicular to the axis. */
+struct SideOnCylinder
+{
+  double r = 2.0;
+  double mu = 0.02;
+  Eigen::Vector3d centre{ 0.3, -0.2, 0.1 };
+  Eigen::Vector3d axis = Eigen::Vector3d(1, 0.37, 0.23).normalized();
+  Eigen::Vector3d source;
+  CompiledScene scene;
+  ProjectionView view;
+
+  explicit SideOnCylinder(double halfLength)
+    : source(centre + 800 * axis.cross(Eigen::Vector3d(0.2, 0.1, 1)).normalized())
+    , scene(OneObject({ StraightCylinder("c", centre - halfLength * axis, centre + halfLength * axis, r, r, mu) }),
+            Sections(0.5))
+  {
+    const Eigen::Vector3d toSource = (source - centre).normalized();
+    const Eigen::Vector3d vAxis = toSource.cross(axis);
+    DetectorSpec detector;
+    detector.size = { 31, 101 };
+    detector.spacing = Eigen::Vector2d(0.06, 0.06);
+    const Eigen::Vector3d detectorCentre = source - 1200 * toSource;
+    view = ProjectionView::FromExplicit(
+      "side-on", source, detectorCentre - 15 * 0.06 * axis - 50 * 0.06 * vAxis, axis, vAxis, detector);
+  }
+};
+
+/** The side-on cylinder's central column against 2μ√(r² − b²) (its rays are perpendicular to the
+ * axis). Pixels whose ray passes within `band` of the silhouette are left out, where every sampling
+ * method blurs the edge by construction. */
 inline SideOnError
 SideOnCylinderError(Projector & projector, double band, double halfLength)
 {
-  const double r = 2.0;
-  const double mu = 0.02;
-  const Eigen::Vector3d centre(0.3, -0.2, 0.1);
-  const Eigen::Vector3d axis = Eigen::Vector3d(1, 0.37, 0.23).normalized();
-  const Eigen::Vector3d toSource = axis.cross(Eigen::Vector3d(0.2, 0.1, 1)).normalized();
-  SceneGeometryOptions options;
-  options.sectionLength = 0.5;
-  const CompiledScene scene(
-    OneObject({ StraightCylinder("c", centre - halfLength * axis, centre + halfLength * axis, r, r, mu) }), options);
-  const Eigen::Vector3d source = centre + 800 * toSource;
-  const Eigen::Vector3d vAxis = toSource.cross(axis);
-  DetectorSpec detector;
-  detector.size = { 31, 101 };
-  detector.spacing = Eigen::Vector2d(0.06, 0.06);
-  const Eigen::Vector3d detectorCentre = source - 1200 * toSource;
-  const ProjectionView view = ProjectionView::FromExplicit(
-    "side-on", source, detectorCentre - 15 * 0.06 * axis - 50 * 0.06 * vAxis, axis, vAxis, detector);
+  const SideOnCylinder c(halfLength);
+  const double r = c.r;
+  const double mu = c.mu;
+  const Eigen::Vector3d & centre = c.centre;
+  const Eigen::Vector3d & source = c.source;
+  const ProjectionView & view = c.view;
   const ProjectionGeometry geometry({ view });
-  const std::vector<float> image = Render(projector, scene, geometry, 2);
+  const std::vector<float> image = Render(projector, c.scene, geometry, 2);
   SideOnError e;
   for (unsigned j = 0; j < 101; ++j)
   {

@@ -19,13 +19,6 @@ using namespace vdrr::test;
 namespace
 {
 
-SceneGeometryOptions
-Sections(double d)
-{
-  SceneGeometryOptions o;
-  o.sectionLength = d;
-  return o;
-}
 
 itk::MultiThreaderBase::Pointer
 Threader(unsigned workUnits)
