@@ -20,9 +20,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 set(VesselDRR_ITK_COMPONENTS
   ITKCommon ITKImageIntensity ITKImageSources ITKImageGrid ITKImageFunction ITKImageStatistics
-  ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML ITKIOSpatialObjects ITKSpatialObjects)
+  ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML ITKIOSpatialObjects ITKSpatialObjects
+  ITKImageNoise ITKSmoothing ITKImageFilterBase ITKThresholding)
 find_package(ITK 5.2 REQUIRED COMPONENTS ${VesselDRR_ITK_COMPONENTS})
 include(${ITK_USE_FILE})
+# OpenCV compares our images with real angiograms (quality: SSIM, PSNR).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs quality)
 
 if(VesselDRR_BUILD_TESTING)
   enable_testing()
@@ -41,6 +44,13 @@ add_subdirectory(Modules/IO/Projection)
 add_subdirectory(Modules/IO/Scene)
 add_subdirectory(Modules/IO/VesselFormats)
 add_subdirectory(Modules/Filtering/Projection)
+# Synthesis and analysis modules (issue 4); added while under construction.
+foreach(module Physics/XRay Filtering/Detector Synthesis/TreeGenerator Synthesis/Anatomy
+    Synthesis/Angiogram Analysis/Comparison)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Modules/${module}/CMakeLists.txt)
+    add_subdirectory(Modules/${module})
+  endif()
+endforeach()
 
 if(VesselDRR_BUILD_APPLICATIONS)
   find_package(CLI11 REQUIRED)

@@ -18,3 +18,18 @@ vdrr_add_application(vdrr-inspect Inspect/vdrrInspect.cxx)
 vdrr_add_application(vdrr-bench Bench/vdrrBench.cxx)
 vdrr_add_application(vdrr-convert Convert/vdrrConvert.cxx)
 target_compile_definitions(vdrr-bench PRIVATE VDRR_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+
+# Issue 4 applications; each is added once its module and source exist.
+foreach(app generate:Generate/vdrrGenerate.cxx:VesselDRRTreeGenerator
+    compare:Compare/vdrrCompare.cxx:VesselDRRComparison
+    angiogram:Angiogram/vdrrAngiogram.cxx:VesselDRRAngiogram
+    dataset:Dataset/vdrrDataset.cxx:VesselDRRAngiogram)
+  string(REPLACE ":" ";" parts ${app})
+  list(GET parts 0 name)
+  list(GET parts 1 source)
+  list(GET parts 2 library)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source} AND TARGET ${library})
+    vdrr_add_application(vdrr-${name} ${source})
+    target_link_libraries(vdrr-${name} PRIVATE ${library})
+  endif()
+endforeach()

@@ -133,13 +133,47 @@ ProgressBar::~ProgressBar()
   }
 }
 
+void
+AddImportOptions(CLI::App & app, ImportOptions & options)
+{
+  app.add_option("--mu", options.mu,
+                 "Attenuation of an imported tree in mm^-1 (.tre/.swc/.csv carry none; default 0.0975, iodinated blood)");
+  app.add_option("--swc-units", options.swcUnits, "Unit of an SWC input, mm or um; overrides its '# units:' header line");
+}
+
 SceneFile
-LoadScene(const std::string & file)
+LoadScene(const std::string & file, const ImportOptions & import)
 {
   // By the file name's ending: .scene.json/.json, .tre (TubeTK), .swc, .csv (centreline table).
-  // Imported trees get the default μ (iodinated blood, DefaultVesselMu); an SWC file must name its
-  // unit in its header. vdrr-convert offers --mu and --swc-units and writes a scene.json to edit.
-  return ReadVesselFile(file);
+  const VesselFormat format = VesselFormatOf(file);
+  VesselReadOptions read;
+  if (import.mu)
+  {
+    if (!(*import.mu >= 0) || !std::isfinite(*import.mu))
+    {
+      std::ostringstream s;
+      s << "--mu: expected a finite number >= 0 (mm^-1), got " << *import.mu;
+      throw std::invalid_argument(s.str());
+    }
+    if (format == VesselFormat::SceneJson)
+    {
+      throw std::invalid_argument("--mu: a scene file has its own mu; the option is for .tre, .swc and .csv input");
+    }
+    read.mu = *import.mu;
+  }
+  if (!import.swcUnits.empty())
+  {
+    read.swcUnits = ParseLengthUnit(import.swcUnits);
+    if (!read.swcUnits)
+    {
+      throw std::invalid_argument("--swc-units: expected mm or um, got '" + import.swcUnits + "'");
+    }
+    if (format != VesselFormat::Swc)
+    {
+      throw std::invalid_argument("--swc-units: the input is not an SWC file");
+    }
+  }
+  return ReadVesselFile(file, read);
 }
 
 namespace

@@ -44,11 +44,24 @@ private:
   bool m_Active = false;
 };
 
+/** How imported trees (.tre, .swc, .csv carry no μ, SWC may carry no unit) are read. */
+struct ImportOptions
+{
+  std::optional<double> mu; ///< mm^-1; absent: vdrr::DefaultVesselMu
+  std::string swcUnits;     ///< "mm" or "um"; empty: the SWC file's `# units:` header line
+};
+
+/** Add `--mu` and `--swc-units` to a command line. */
+void
+AddImportOptions(CLI::App & app, ImportOptions & options);
+
 /** Read a scene from any vessel format by the file name's ending (vdrr::ReadVesselFile):
- * `*.scene.json`/`*.json`, TubeTK `.tre`, `.swc` (units from its header), `.csv` centreline
- * tables; imported trees get μ = vdrr::DefaultVesselMu. */
+ * `*.scene.json`/`*.json`, TubeTK `.tre`, `.swc` (units from its header or --swc-units), `.csv`
+ * centreline tables; imported trees get μ = --mu or vdrr::DefaultVesselMu. The options are checked
+ * against the file (one-line errors: a negative μ, an unknown unit, --mu for a scene file,
+ * --swc-units for a file that is not SWC). */
 SceneFile
-LoadScene(const std::string & file);
+LoadScene(const std::string & file, const ImportOptions & import = {});
 
 /** Compile a scene, turning the geometry's std::invalid_argument into an InputError naming the file. */
 std::shared_ptr<const CompiledScene>

@@ -14,6 +14,7 @@ namespace
 struct Options
 {
   std::string scene;
+  vdrr::ImportOptions import;
   double sectionLength = 0.5;
   double profileStep = 0;
 };
@@ -40,7 +41,7 @@ Inspect(const Options & options)
     s << "--profile: expected a positive step, got " << options.profileStep;
     throw std::invalid_argument(s.str());
   }
-  const vdrr::SceneFile file = vdrr::LoadScene(options.scene);
+  const vdrr::SceneFile file = vdrr::LoadScene(options.scene, options.import);
   vdrr::SceneGeometryOptions geometry;
   geometry.sectionLength = options.sectionLength;
   const auto scene = vdrr::CompileScene(file.scene, options.scene, geometry);
@@ -111,6 +112,7 @@ main(int argc, char ** argv)
     CLI::App app{ "Describe a scene's generalised cylinders: length, sections and bounds, or radius profiles." };
     app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
     app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
+    vdrr::AddImportOptions(app, options.import);
     app.add_option("--profile", options.profileStep,
                    "Print CSV object,cylinder,z,u,radius at z = 0, STEP, 2 STEP, ... and the end point");
     if (const auto status = vdrr::ParseCommandLine(app, argc, argv))

@@ -25,6 +25,7 @@ namespace
 struct Options
 {
   std::string scene;
+  vdrr::ImportOptions import;
   std::string views;
   std::string rtkGeometry;
   std::string outputDirectory;
@@ -123,7 +124,7 @@ Render(const Options & options)
   RequirePositive("--i0", options.i0);
   vdrr::Projector::Pointer projector = vdrr::MakeProjector(options.projector);
   const auto start = std::chrono::steady_clock::now();
-  const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene);
+  const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene, options.import);
   const vdrr::ProjectionGeometry geometry = LoadGeometry(options, sceneFile);
   if (!geometry.HasCommonDetector())
   {
@@ -256,6 +257,7 @@ main(int argc, char ** argv)
     app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
     vdrr::AddProjectorOptions(app, options.projector);
     app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
+    vdrr::AddImportOptions(app, options.import);
     app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
     app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
     app.add_option("--max-memory", options.maxMemory, "Refuse renders that would need more bytes (images, voxels)")

@@ -69,3 +69,21 @@ vdrr_add_failure_test(AbsurdDetector "GB of images\\), more than --max-memory"
     --detector-size 1000000 1000000 -o ${OUT}/failure-AbsurdDetector)
 vdrr_add_failure_test(NegativeDelta "--delta: expected a positive number, got -1"
   $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json --views ${V}/lca-small.views.json --delta -1 -o ${OUT}/failure-NegativeDelta)
+
+# vdrr-render and vdrr-inspect read an SWC tree without a units header when --swc-units says it;
+# --mu and --swc-units are refused where they do not apply.
+add_test(NAME Render.SwcUnitsOption
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/swc-units
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${T}/BadInput/swc-no-units.swc;--swc-units;mm;--views;${V}/lca-small.views.json;--method;exact;-o;${OUT}/swc-units"
+    "-DEXPECT_FILES=line-integrals.mha;intensity.mha;view-000.png;view-001.png;views.json;geometry.xml"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Inspect.SwcUnitsOption COMMAND vdrr-inspect ${T}/BadInput/swc-no-units.swc --swc-units um --mu 0.05)
+set_tests_properties(Inspect.SwcUnitsOption PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "1 objects, 1 cylinders, [0-9]+ sections at d = 0.5 mm\nobject,cylinder,mu,length_mm,sections,min_x[^\n]*\n[^,]+,[^,]+,0.05,")
+set_tests_properties(Render.SwcUnitsOption PROPERTIES LABELS app)
+vdrr_add_failure_test(SwcUnitsNotSwc "--swc-units: the input is not an SWC file"
+  $<TARGET_FILE:vdrr-render> ${S}/lca.scene.json --swc-units mm --views ${V}/lca-small.views.json -o ${OUT}/failure-SwcUnitsNotSwc)
+vdrr_add_failure_test(MuForSceneFile "--mu: a scene file has its own mu"
+  $<TARGET_FILE:vdrr-inspect> ${S}/lca.scene.json --mu 0.1)
+vdrr_add_failure_test(SwcUnitsUnknown "--swc-units: expected mm or um, got 'furlong'"
+  $<TARGET_FILE:vdrr-render> ${T}/BadInput/swc-no-units.swc --swc-units furlong --views ${V}/lca-small.views.json -o ${OUT}/failure-SwcUnitsUnknown)
