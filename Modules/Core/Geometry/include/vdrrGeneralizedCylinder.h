@@ -42,7 +42,14 @@ public:
   double
   RadiusAtDistance(double z) const;
 
-  /** Sections with geometry filled in; cylinder/object/order are left to the caller. */
+  /** Multiplier of μ at distance z from the muScale profile (1 when the spec has none). */
+  double
+  MuScaleAtDistance(double z) const;
+
+  /** Whether the spec gave a muScale profile. */
+  bool HasMuScale() const { return m_MuScale.has_value(); }
+
+  /** Sections with geometry and muScale filled in; cylinder/object/order are left to the caller. */
   std::vector<Section>
   MakeSections() const;
 
@@ -52,6 +59,7 @@ private:
   std::shared_ptr<const Trajectory> m_Trajectory;
   ArcLengthTable m_Table;
   RadiusProfile m_Radius;
+  std::optional<RadiusProfile> m_MuScale;
   CrossSectionSpec m_CrossSection;
 };
 

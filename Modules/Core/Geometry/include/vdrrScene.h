@@ -55,6 +55,10 @@ struct CylinderSpec
   RadiusProfile radius;
   bool radiusFromPoints = false;
   CrossSectionSpec section;
+  /** Dimensionless multiplier of mu along the cylinder (a contrast bolus), piecewise linear with
+   * the radius profile's abscissa conventions (Distance: s = z/L; Parameter: s = u); absent means 1.
+   * Values must be finite and >= 0. Rendered piecewise constant per section (Section::muScale). */
+  std::optional<RadiusProfile> muScale;
 };
 
 /** A CSG expression over the cylinders of one object (FORMATS.md `expression`). */

@@ -26,6 +26,10 @@ struct Section
   double z1 = 0;                  ///< distance along the cylinder at p1
   double r1 = 0, r2 = 0;          ///< semi-major radius at the two ends
   double ratio = 1;               ///< semi-minor / semi-major
+  /** Multiplier of the cylinder's μ in this section: the cylinder's muScale profile at the
+   * section's mid-distance, so piecewise constant per section of length d (a bolus front is
+   * resolved to d, 0.5 mm by default). */
+  double muScale = 1;
   int cylinder = -1;              ///< index of the cylinder in the compiled scene
   int object = -1;                ///< index of the object in the scene
   int order = -1;                 ///< global rendering order (priority), 0 first

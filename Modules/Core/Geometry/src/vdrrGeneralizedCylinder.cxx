@@ -75,8 +75,20 @@ GeneralizedCylinder::GeneralizedCylinder(const CylinderSpec & spec, double mu, d
   , m_Trajectory(MakeTrajectory(spec.trajectory))
   , m_Table(*m_Trajectory, sectionLength)
   , m_Radius(spec.radius)
+  , m_MuScale(spec.muScale)
   , m_CrossSection(spec.section)
 {
+  if (m_MuScale)
+  {
+    for (const auto & [s, scale] : m_MuScale->Knots())
+    {
+      if (!std::isfinite(s) || !std::isfinite(scale) || scale < 0)
+      {
+        throw std::invalid_argument("cylinder '" + m_Name + "': muScale knot (" + std::to_string(s) + ", " +
+                                    std::to_string(scale) + ") must be finite with a scale >= 0");
+      }
+    }
+  }
   if (spec.radiusFromPoints)
   {
     // Per-point radii, interpolated in distance: knot k sits at z(u_k) / L.
@@ -107,6 +119,18 @@ GeneralizedCylinder::RadiusAtDistance(double z) const
   const double s = m_Radius.Along() == ProfileParameter::Distance ? z / m_Table.Length()
                                                                    : m_Table.ParameterAtDistance(z);
   return m_Radius.Evaluate(s);
+}
+
+double
+GeneralizedCylinder::MuScaleAtDistance(double z) const
+{
+  if (!m_MuScale)
+  {
+    return 1;
+  }
+  const double s = m_MuScale->Along() == ProfileParameter::Distance ? z / m_Table.Length()
+                                                                     : m_Table.ParameterAtDistance(z);
+  return m_MuScale->Evaluate(s);
 }
 
 std::vector<Section>
@@ -140,6 +164,8 @@ GeneralizedCylinder::MakeSections() const
     s.r1 = RadiusAtDistance(z[i]);
     s.r2 = RadiusAtDistance(z[i + 1]);
     s.ratio = ratio;
+    // One scale per section, taken at its middle: a section is the unit every projector renders.
+    s.muScale = MuScaleAtDistance(0.5 * (z[i] + z[i + 1]));
     // Ellipse orientation: the frame normal turned by the section angle about the tangent,
     // then made perpendicular to the chord axis that the interior test measures from.
     const Eigen::Vector3d turned = std::cos(angle) * normals[i] + std::sin(angle) * s.n1.cross(normals[i]);

@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace
@@ -279,4 +281,53 @@ TEST(RotationMinimizingFrame, StaysSmoothWhereTheFrenetFrameFlips)
       EXPECT_NEAR(c, std::cos(angle * M_PI / 180), 2e-3) << "angle " << angle << ", section " << i;
     }
   }
+}
+
+// A contrast bolus: muScale is sampled at each section's mid-distance (piecewise constant per
+// section), along distance or along the parameter as the profile says, and 1 when absent.
+TEST(MuScale, SectionsTakeTheProfileAtTheirMidDistance)
+{
+  const auto & [t0, t1] = SeedTangents[1]; // a slow start: u and z/L differ
+  vdrr::CylinderSpec spec = SeedTube(t0, t1, vdrr::ProfileParameter::Distance);
+  {
+    const vdrr::GeneralizedCylinder plain(spec, 0.02, 0.5);
+    EXPECT_FALSE(plain.HasMuScale());
+    for (const auto & s : plain.MakeSections())
+    {
+      EXPECT_EQ(s.muScale, 1.0);
+    }
+    EXPECT_EQ(plain.MuScaleAtDistance(17), 1.0);
+  }
+  for (auto along : { vdrr::ProfileParameter::Distance, vdrr::ProfileParameter::Parameter })
+  {
+    // A ramp from 0 to 1 over the middle half, constant beyond.
+    spec.muScale = vdrr::RadiusProfile({ { 0.25, 0.0 }, { 0.75, 1.0 } }, along);
+    const vdrr::GeneralizedCylinder g(spec, 0.02, 0.5);
+    EXPECT_TRUE(g.HasMuScale());
+    const auto sections = g.MakeSections();
+    ASSERT_EQ(sections.size(), 160u);
+    for (std::size_t i = 0; i < sections.size(); ++i)
+    {
+      const double z = sections[i].z1 + 0.25; // every section is 0.5 mm long here
+      const double s = along == vdrr::ProfileParameter::Distance ? z / 80 : g.Table().ParameterAtDistance(z);
+      const double expected = std::clamp((s - 0.25) / 0.5, 0.0, 1.0);
+      EXPECT_NEAR(sections[i].muScale, expected, 1e-12) << "section " << i;
+      EXPECT_EQ(sections[i].muScale, g.MuScaleAtDistance(z));
+    }
+    EXPECT_EQ(sections.front().muScale, 0.0);
+    EXPECT_EQ(sections.back().muScale, 1.0);
+  }
+}
+
+TEST(MuScale, RejectsNegativeAndNonFiniteScales)
+{
+  const auto & [t0, t1] = SeedTangents[0];
+  vdrr::CylinderSpec spec = SeedTube(t0, t1, vdrr::ProfileParameter::Distance);
+  for (double bad : { -0.5, std::nan(""), std::numeric_limits<double>::infinity() })
+  {
+    spec.muScale = vdrr::RadiusProfile({ { 0.0, 1.0 }, { 1.0, bad } }, vdrr::ProfileParameter::Distance);
+    EXPECT_THROW(vdrr::GeneralizedCylinder(spec, 0.02, 0.5), std::invalid_argument) << bad;
+  }
+  spec.muScale = vdrr::RadiusProfile({ { 0.0, 0.0 }, { 1.0, 2.5 } }, vdrr::ProfileParameter::Distance);
+  EXPECT_NO_THROW(vdrr::GeneralizedCylinder(spec, 0.02, 0.5));
 }

@@ -19,6 +19,21 @@ namespace vdrr
  * Σ μ·L is then exact up to round-off, the ground truth for the point-sampled estimate. A scene of
  * plain unions with one μ (a coronary tree) takes a fast path: μ times the length of the union.
  *
+ * A contrast bolus (Section::muScale) multiplies a cylinder's μ section by section. Where all of a
+ * cylinder's sections share one scale it is folded into the cylinder's μ (so one μ·scale over the
+ * whole scene still takes the fast path, and scale 1 changes nothing to the last bit); a cylinder
+ * whose scale varies contributes Σ_k μ·muScale_k × (its section k's interval minus what was claimed
+ * before, earlier sections of the same cylinder included), which is exact since the sections of a
+ * cylinder tile it.
+ *
+ * Labels (ProjectionTarget::firstHitDepth, firstHitCylinder) come from the ray through the pixel
+ * centre, also with supersampling (then traced once more, and not counted in the statistics): the
+ * smallest t of the ray in the rendered scene after CSG and priority, and the cylinder that gives
+ * the points just after it their μ by first-wins (so two cylinders entering at the same point give
+ * the label to the first in priority). They describe the geometry: μ and muScale play no part, so a
+ * lumen that the bolus has not reached is labelled like any other. With the source inside a vessel
+ * the depth is 0 and the label that vessel's.
+ *
  * Which sections a ray may meet comes from a candidate search (SetCandidateSearch). The default,
  * DetectorTiles, projects every section's box onto the detector once per view and bins it into
  * square tiles of pixels; the rays of a tile test its sections together, one vectorised lane per

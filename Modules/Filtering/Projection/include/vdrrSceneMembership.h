@@ -74,14 +74,15 @@ public:
     return -1;
   }
 
-  /** μ at x (mm⁻¹): that of the cylinder whose section renders x, 0 outside the scene. Without
+  /** μ at x (mm⁻¹): that of the cylinder whose section renders x times the section's muScale, 0
+   * outside the scene. Without
    * exclusion, the sum over every section that accepts x, as the debugging mode renders it. */
   double MuAt(const Eigen::Vector3d & x) const
   {
     if (m_Exclusion)
     {
       const int s = RenderingSection(x);
-      return s < 0 ? 0.0 : m_CylinderMu[m_Sections[s].cylinder];
+      return s < 0 ? 0.0 : m_CylinderMu[m_Sections[s].cylinder] * m_Sections[s].muScale;
     }
     double mu = 0;
     const auto [first, last] = m_Index.Candidates(x);
@@ -90,7 +91,7 @@ public:
       const Section & s = m_Sections[*c];
       if (s.rendered && s.Contains(x) && Accept(s, x))
       {
-        mu += m_CylinderMu[s.cylinder];
+        mu += m_CylinderMu[s.cylinder] * s.muScale;
       }
     }
     return mu;

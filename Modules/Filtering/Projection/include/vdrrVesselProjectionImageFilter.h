@@ -8,6 +8,7 @@
 #include "itkImage.h"
 #include "itkImageSource.h"
 
+#include <cstdint>
 #include <memory>
 
 namespace vdrr
@@ -24,6 +25,12 @@ namespace vdrr
  * on that number. Progress is reported through ITK's progress events.
  *
  * All views must share one detector size and spacing, since they form one image.
+ *
+ * Labels (ComputeLabelsOn(), exact projector only): two more outputs on the same grid, output 1 the
+ * depth of the first point of each pixel-centre ray inside the rendered scene (mm from the source,
+ * 0 where the ray misses) and output 2 the index into CompiledScene::Cylinders() of the cylinder
+ * that gives that point its μ (−1 where the ray misses); see ProjectionTarget. They exist only
+ * while labels are on; output 0, the line integrals, is the same either way.
  */
 class VesselProjectionImageFilter : public itk::ImageSource<itk::Image<float, 3>>
 {
@@ -34,6 +41,8 @@ public:
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
   using OutputImageType = itk::Image<float, 3>;
+  using DepthImageType = itk::Image<float, 3>;
+  using LabelImageType = itk::Image<std::int32_t, 3>;
   itkNewMacro(Self)
   itkTypeMacro(VesselProjectionImageFilter, itk::ImageSource);
 
@@ -47,6 +56,24 @@ public:
 
   itkSetObjectMacro(Projector, Projector);
   itkGetModifiableObjectMacro(Projector, Projector);
+
+  /** Also produce the first-hit depth (output 1) and cylinder label (output 2) images; off by
+   * default. Only the ExactProjector can: with another, Update() throws. */
+  void
+  SetComputeLabels(bool on);
+  itkGetConstMacro(ComputeLabels, bool);
+  itkBooleanMacro(ComputeLabels);
+
+  /** Output 1 and output 2; nullptr while labels are off. */
+  DepthImageType *
+  GetFirstHitDepthOutput();
+  LabelImageType *
+  GetFirstHitCylinderOutput();
+
+  /** Output 0 is the line-integral stack; 1 and 2 the labels (their image types). */
+  using Superclass::MakeOutput;
+  itk::ProcessObject::DataObjectPointer
+  MakeOutput(itk::ProcessObject::DataObjectPointerArraySizeType idx) override;
 
 protected:
   VesselProjectionImageFilter();
@@ -66,6 +93,7 @@ private:
   std::shared_ptr<const CompiledScene> m_Scene;
   ProjectionGeometry m_Geometry;
   Projector::Pointer m_Projector;
+  bool m_ComputeLabels = false;
 };
 
 } // namespace vdrr

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 
 namespace vdrr
 {
@@ -27,11 +29,20 @@ struct Hit
   int section;
 };
 
-/** A cylinder's merged intervals: pool[begin, end). */
+/** A cylinder's merged intervals, pool[begin, end), and its hits, hits[hitBegin, hitEnd) in section
+ * order. */
 struct Group
 {
   int cylinder;
   std::uint32_t begin, end;
+  std::uint32_t hitBegin, hitEnd;
+};
+
+/** The first point of a ray in the rendered scene (ProjectionTarget::firstHitDepth/Cylinder). */
+struct FirstHitLabel
+{
+  double depth = 0;
+  int cylinder = -1;
 };
 
 /** Per-task buffers, reused from ray to ray. */
@@ -254,11 +265,23 @@ public:
     , m_Data(data)
   {
     const auto & cylinders = scene.Cylinders();
+    const auto & sections = scene.Sections();
+    bool anyVarying = false;
     for (std::size_t c = 0; c < cylinders.size(); ++c)
     {
-      m_Mu.push_back(cylinders[c].Mu());
       const auto [first, last] = scene.CylinderSections(static_cast<int>(c));
-      m_Rendered.push_back(first < last ? scene.Sections()[first].rendered : false);
+      m_Rendered.push_back(first < last ? sections[first].rendered : false);
+      // A cylinder with one muScale throughout (the common case, scale 1) folds it into its μ and
+      // keeps the merged-interval path; only a bolus front inside it needs per-section weights.
+      const double scale = first < last ? sections[first].muScale : 1.0;
+      bool varying = false;
+      for (int i = first; i < last; ++i)
+      {
+        varying = varying || sections[i].muScale != scale;
+      }
+      anyVarying = anyVarying || varying;
+      m_Varying.push_back(varying ? 1 : 0);
+      m_Mu.push_back(varying ? cylinders[c].Mu() : cylinders[c].Mu() * scale);
     }
     m_AllPureUnion = true;
     for (const auto & o : scene.Objects())
@@ -268,7 +291,8 @@ public:
     }
     // One μ everywhere and nothing but unions: priority cannot change anything, the integral is μ
     // times the length of the union of all the intervals.
-    m_UniformMu = m_AllPureUnion && !m_Mu.empty() &&
+    // The muScale of every section is folded into m_Mu, so "one μ" includes one scale.
+    m_UniformMu = m_AllPureUnion && !m_Mu.empty() && !anyVarying &&
                   std::all_of(m_Mu.begin(), m_Mu.end(), [&](double mu) { return mu == m_Mu.front(); });
   }
 
@@ -277,11 +301,11 @@ public:
   /** `candidates(visit)` calls visit(section) for every section the ray may meet (any superset of
    * those it does meet; each once). */
   template<typename TCandidates>
-  double Integrate(const std::vector<RaySectionOrigin> & origins,
-                   const Eigen::Vector3d & direction,
-                   double tMax,
-                   TCandidates && candidates,
-                   Scratch & s) const
+  std::size_t Gather(const std::vector<RaySectionOrigin> & origins,
+                     const Eigen::Vector3d & direction,
+                     double tMax,
+                     TCandidates && candidates,
+                     Scratch & s) const
   {
     // Appending unconditionally and advancing by the outcome keeps the loop free of unpredictable
     // branches (about half the candidates are hits).
@@ -297,7 +321,7 @@ public:
         h.section = section;
         n += IntersectRaySection(m_Data[section], origins[section], direction, 0, tMax, h.tIn, h.tOut) ? 1 : 0;
       });
-    return Sum(s, n);
+    return n;
   }
 
   /** Σ μ·L over the first n intervals of s.hits (any order). */
@@ -312,6 +336,95 @@ public:
       return m_Mu.front() * UnionLength(s.hits.data(), s.hits.data() + n);
     }
     return Combine(s, n);
+  }
+
+  /** The first point of the first n intervals of s.hits (any order) in the rendered scene, and the
+   * cylinder that gives it its μ by first-wins. Geometry only: μ and muScale play no part. The
+   * cylinder is the one that claims the points just after the first point, so that a tie at the
+   * entry point (two cylinders entering together) goes to the first in priority order. */
+  void FirstHit(Scratch & s, std::size_t n, FirstHitLabel & label) const
+  {
+    label = FirstHitLabel {};
+    if (n == 0)
+    {
+      return;
+    }
+    if (m_AllPureUnion)
+    {
+      // Everything is rendered and priority is section order: the first point is the smallest
+      // entry, and of the sections entering there the lowest in order gives it its μ.
+      double t = std::numeric_limits<double>::infinity();
+      int order = std::numeric_limits<int>::max();
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const Hit & h = s.hits[i];
+        if (h.tIn < h.tOut && (h.tIn < t || (h.tIn == t && h.section < order)))
+        {
+          t = h.tIn;
+          order = h.section;
+        }
+      }
+      if (order != std::numeric_limits<int>::max())
+      {
+        label.depth = t;
+        label.cylinder = m_Scene.Sections()[order].cylinder;
+      }
+      return;
+    }
+    BuildGroups(s, n);
+    // The scene is the union of the objects' sets: the first point is the smallest start of any of
+    // them, and it belongs to the first object whose set starts there.
+    const std::vector<int> & cylinderObject = m_Scene.CylinderObject();
+    double t = std::numeric_limits<double>::infinity();
+    std::size_t firstGroup = 0, endGroup = 0;
+    for (std::size_t g = 0; g < s.groups.size();)
+    {
+      const int object = cylinderObject[s.groups[g].cylinder];
+      std::size_t end = g;
+      while (end < s.groups.size() && cylinderObject[s.groups[end].cylinder] == object)
+      {
+        ++end;
+      }
+      Evaluate(m_Scene.Objects()[object].expression, 0, s.object, s);
+      for (const Interval & i : s.object)
+      {
+        if (i.lo < i.hi)
+        {
+          if (i.lo < t)
+          {
+            t = i.lo;
+            firstGroup = g;
+            endGroup = end;
+          }
+          break;
+        }
+      }
+      g = end;
+    }
+    if (firstGroup < endGroup)
+    {
+      // Within that object, the first rendered cylinder that contains the points just after t.
+      int cylinder = -1;
+      for (std::size_t g = firstGroup; g < endGroup && cylinder < 0; ++g)
+      {
+        const Group & group = s.groups[g];
+        if (!m_Rendered[group.cylinder])
+        {
+          continue;
+        }
+        for (std::uint32_t i = group.begin; i < group.end; ++i)
+        {
+          if (s.pool[i].lo <= t && t < s.pool[i].hi)
+          {
+            cylinder = group.cylinder;
+            break;
+          }
+        }
+      }
+      label.depth = t;
+      label.cylinder = cylinder;
+    }
+    ResetGroups(s);
   }
 
 private:
@@ -353,9 +466,10 @@ private:
     return length + (hi - lo);
   }
 
-  double Combine(Scratch & s, std::size_t hits) const
+  /** Per cylinder: its sections' intervals, merged (sections are in cylinder order, METHOD.md §6);
+   * the hits are left sorted by section. */
+  void BuildGroups(Scratch & s, std::size_t hits) const
   {
-    // Per cylinder: its sections' intervals, merged (sections are in cylinder order, METHOD.md §6).
     SmallSort(s.hits.data(), s.hits.data() + hits, [](const Hit & a, const Hit & b) { return a.section < b.section; });
     const std::vector<Section> & sections = m_Scene.Sections();
     s.pool.clear();
@@ -364,6 +478,7 @@ private:
     {
       const int cylinder = sections[s.hits[i].section].cylinder;
       const auto begin = static_cast<std::uint32_t>(s.pool.size());
+      const auto hitBegin = static_cast<std::uint32_t>(i);
       for (; i < hits && sections[s.hits[i].section].cylinder == cylinder; ++i)
       {
         s.pool.push_back({ s.hits[i].tIn, s.hits[i].tOut });
@@ -374,8 +489,67 @@ private:
       last = MergeSorted(first, last);
       s.pool.resize(static_cast<std::size_t>(last - s.pool.data()));
       s.groupOf[cylinder] = static_cast<int>(s.groups.size());
-      s.groups.push_back({ cylinder, begin, static_cast<std::uint32_t>(s.pool.size()) });
+      s.groups.push_back(
+        { cylinder, begin, static_cast<std::uint32_t>(s.pool.size()), hitBegin, static_cast<std::uint32_t>(i) });
     }
+  }
+
+  static void ResetGroups(Scratch & s)
+  {
+    for (const Group & group : s.groups)
+    {
+      s.groupOf[group.cylinder] = -1;
+    }
+  }
+
+  /** A cylinder whose sections differ in muScale, in a plain union: Σ_k μ·muScale_k × (interval_k
+   * minus what is covered), taking its sections in order so that where two of them overlap (a tight
+   * bend) the first claims the points, as SceneMembership has it; `covered` grows by each. */
+  double ClaimSections(const Group & group, Scratch & s) const
+  {
+    const std::vector<Section> & sections = m_Scene.Sections();
+    const double mu = m_Mu[group.cylinder];
+    double p = 0;
+    for (std::uint32_t i = group.hitBegin; i < group.hitEnd; ++i)
+    {
+      const Interval interval { s.hits[i].tIn, s.hits[i].tOut };
+      if (!(interval.lo < interval.hi))
+      {
+        continue;
+      }
+      const double free = (interval.hi - interval.lo) - OverlapLength(&interval, 1, s.covered.data(), s.covered.size());
+      p += mu * sections[s.hits[i].section].muScale * free;
+      Unite(s.covered.data(), s.covered.size(), &interval, 1, s.next);
+      s.covered.swap(s.next);
+    }
+    return p;
+  }
+
+  /** The same within a CSG object: Σ_k μ·muScale_k × |available ∩ interval_k|, removing each
+   * section's interval from `available` in turn. */
+  double ClaimAvailable(const Group & group, Scratch & s) const
+  {
+    const std::vector<Section> & sections = m_Scene.Sections();
+    const double mu = m_Mu[group.cylinder];
+    double p = 0;
+    for (std::uint32_t i = group.hitBegin; i < group.hitEnd && !s.available.empty(); ++i)
+    {
+      const Interval interval { s.hits[i].tIn, s.hits[i].tOut };
+      if (!(interval.lo < interval.hi))
+      {
+        continue;
+      }
+      p += mu * sections[s.hits[i].section].muScale *
+           OverlapLength(s.available.data(), s.available.size(), &interval, 1);
+      Subtract(s.available.data(), s.available.size(), &interval, 1, s.next);
+      s.available.swap(s.next);
+    }
+    return p;
+  }
+
+  double Combine(Scratch & s, std::size_t hits) const
+  {
+    BuildGroups(s, hits);
 
     // First-wins priority: `covered` is everything claimed by earlier cylinders and objects.
     const std::vector<int> & cylinderObject = m_Scene.CylinderObject();
@@ -395,6 +569,11 @@ private:
         for (; g < end; ++g)
         {
           const Group & group = s.groups[g];
+          if (m_Varying[group.cylinder])
+          {
+            p += ClaimSections(group, s);
+            continue;
+          }
           const Interval * c = s.pool.data() + group.begin;
           const std::size_t n = group.end - group.begin;
           p += m_Mu[group.cylinder] * (Length(c, n) - OverlapLength(c, n, s.covered.data(), s.covered.size()));
@@ -417,6 +596,11 @@ private:
           {
             continue;
           }
+          if (m_Varying[group.cylinder])
+          {
+            p += ClaimAvailable(group, s);
+            continue;
+          }
           const Interval * c = s.pool.data() + group.begin;
           const std::size_t n = group.end - group.begin;
           p += m_Mu[group.cylinder] * OverlapLength(s.available.data(), s.available.size(), c, n);
@@ -431,10 +615,7 @@ private:
         }
       }
     }
-    for (const Group & group : s.groups)
-    {
-      s.groupOf[group.cylinder] = -1;
-    }
+    ResetGroups(s);
     return p;
   }
 
@@ -481,7 +662,8 @@ private:
 
   const CompiledScene & m_Scene;
   const std::vector<RaySectionData> & m_Data;
-  std::vector<double> m_Mu;
+  std::vector<double> m_Mu;      ///< per cylinder: μ, times its muScale unless that varies
+  std::vector<char> m_Varying;   ///< per cylinder: its sections differ in muScale
   std::vector<char> m_Rendered;
   bool m_AllPureUnion = true;
   bool m_UniformMu = false;
@@ -699,6 +881,16 @@ ExactProjector::Project(const CompiledScene & scene,
   {
     return;
   }
+  const bool labels = target.firstHitDepth || target.firstHitCylinder;
+  if (labels)
+  {
+    // Every pixel starts as a miss; those whose ray meets the scene are overwritten.
+    const std::size_t all = views * geometry.View(0).Detector().size[0] * geometry.View(0).Detector().size[1];
+    if (target.firstHitDepth)
+      std::fill(target.firstHitDepth, target.firstHitDepth + all, 0.0f);
+    if (target.firstHitCylinder)
+      std::fill(target.firstHitCylinder, target.firstHitCylinder + all, std::int32_t { -1 });
+  }
 
   std::vector<Eigen::AlignedBox3d> boxes;
   boxes.reserve(sections.size());
@@ -745,6 +937,8 @@ ExactProjector::Project(const CompiledScene & scene,
     const Eigen::Vector3d w = view.VAxis() * view.Detector().spacing[1];
     const Eigen::Vector3d detectorOrigin = view.DetectorOrigin();
     float * image = target.lineIntegrals + v * pixelsPerView;
+    float * depthImage = target.firstHitDepth ? target.firstHitDepth + v * pixelsPerView : nullptr;
+    std::int32_t * cylinderImage = target.firstHitCylinder ? target.firstHitCylinder + v * pixelsPerView : nullptr;
 
     // One task per band of tileSize rows: the tiles of a band are set up once for all its rays.
     const auto traceBand = [&](std::size_t band)
@@ -759,7 +953,10 @@ ExactProjector::Project(const CompiledScene & scene,
       for (unsigned columnBegin = 0; columnBegin < columns; columnBegin += tileSize)
       {
         const unsigned columnEnd = std::min(columns, columnBegin + tileSize);
-        const auto [first, last] = tiles.Tile(columnBegin, rowBegin);
+        // Not a structured binding: C++17 does not let the ray lambda below capture one.
+        const std::pair<const DetectorTiles::Entry *, const DetectorTiles::Entry *> tile = tiles.Tile(columnBegin, rowBegin);
+        const DetectorTiles::Entry * const first = tile.first;
+        const DetectorTiles::Entry * const last = tile.second;
         const std::size_t everywhere = tiles.Everywhere().size();
         const std::size_t candidates = static_cast<std::size_t>(last - first) + everywhere;
         if (!useBvh)
@@ -786,10 +983,67 @@ ExactProjector::Project(const CompiledScene & scene,
             scratch.hits.resize(candidates);
           }
         }
+        // One ray through the continuous pixel index (ii, jj), rowStart = its row's offset from the
+        // source. Work::value: 1 the line integral, 2 the first-hit label, 3 both.
+        const auto traceRay =
+          [&](const Eigen::Vector3d & rowStart, double ii, double jj, auto work, FirstHitLabel * label) -> double
+        {
+          constexpr int mode = decltype(work)::value;
+          Eigen::Vector3d d = rowStart + ii * u;
+          const double length = d.norm();
+          if (!(length > 0))
+          {
+            return 0;
+          }
+          d *= 1 / length;
+          std::size_t n = 0;
+          if (useBvh)
+          {
+            const BvhRay ray(source, d, 0, length);
+            n = integrator.Gather(
+              origins, d, length, [&](auto && visit) { bvh.Traverse(ray, visit); }, scratch);
+          }
+          else
+          {
+            // Only a ray whose detector point lies in some footprint can meet a section.
+            bool any = everywhere > 0;
+            for (const DetectorTiles::Entry * e = first; e != last && !any; ++e)
+            {
+              any = ii >= e->u0 && ii <= e->u1 && jj >= e->v0 && jj <= e->v1;
+            }
+            if (!any)
+            {
+              return 0;
+            }
+            block.Intersect(d, 0, length, tIn.data(), tOut.data(), hitMask.data());
+            // Gather the hits (a few of the lanes) through the bit mask.
+            for (std::size_t word = 0; word < hitMask.size(); ++word)
+            {
+              for (std::uint64_t mask = hitMask[word]; mask != 0; mask &= mask - 1)
+              {
+                const std::size_t c = 64 * word + static_cast<std::size_t>(CountTrailingZeros(mask));
+                scratch.hits[n++] = { tIn[c], tOut[c], block.Section(c) };
+              }
+            }
+          }
+          double p = 0;
+          if constexpr ((mode & 1) != 0)
+          {
+            p = integrator.Sum(scratch, n);
+          }
+          if constexpr ((mode & 2) != 0)
+          {
+            integrator.FirstHit(scratch, n, *label);
+          }
+          return p;
+        };
         for (unsigned row = rowBegin; row < rowEnd; ++row)
         {
           for (unsigned i = columnBegin; i < columnEnd; ++i)
           {
+            // With k = 1 the one ray is the pixel-centre ray (ii = i, jj = row exactly) and gives the
+            // label too; otherwise the label comes from an extra ray through the pixel centre.
+            FirstHitLabel label;
             double sum = 0;
             for (unsigned b = 0; b < k; ++b)
             {
@@ -798,44 +1052,9 @@ ExactProjector::Project(const CompiledScene & scene,
               for (unsigned a = 0; a < k; ++a)
               {
                 const double ii = static_cast<double>(i) + (a + 0.5) * inverseK - 0.5;
-                Eigen::Vector3d d = rowStart + ii * u;
-                const double length = d.norm();
-                if (!(length > 0))
-                {
-                  continue;
-                }
-                d *= 1 / length;
-                double p = 0;
-                if (useBvh)
-                {
-                  const BvhRay ray(source, d, 0, length);
-                  p = integrator.Integrate(
-                    origins, d, length, [&](auto && visit) { bvh.Traverse(ray, visit); }, scratch);
-                }
-                else
-                {
-                  // Only a ray whose detector point lies in some footprint can meet a section.
-                  bool any = everywhere > 0;
-                  for (const DetectorTiles::Entry * e = first; e != last && !any; ++e)
-                  {
-                    any = ii >= e->u0 && ii <= e->u1 && jj >= e->v0 && jj <= e->v1;
-                  }
-                  if (any)
-                  {
-                    block.Intersect(d, 0, length, tIn.data(), tOut.data(), hitMask.data());
-                    // Gather the hits (a few of the lanes) through the bit mask.
-                    std::size_t n = 0;
-                    for (std::size_t word = 0; word < hitMask.size(); ++word)
-                    {
-                      for (std::uint64_t mask = hitMask[word]; mask != 0; mask &= mask - 1)
-                      {
-                        const std::size_t c = 64 * word + static_cast<std::size_t>(CountTrailingZeros(mask));
-                        scratch.hits[n++] = { tIn[c], tOut[c], block.Section(c) };
-                      }
-                    }
-                    p = integrator.Sum(scratch, n);
-                  }
-                }
+                const double p = labels && k == 1
+                                   ? traceRay(rowStart, ii, jj, std::integral_constant<int, 3> {}, &label)
+                                   : traceRay(rowStart, ii, jj, std::integral_constant<int, 1> {}, nullptr);
                 if (p > 0)
                 {
                   ++bandHits;
@@ -843,7 +1062,21 @@ ExactProjector::Project(const CompiledScene & scene,
                 sum += p;
               }
             }
-            image[static_cast<std::size_t>(row) * columns + i] = static_cast<float>(sum * averaging);
+            const std::size_t pixel = static_cast<std::size_t>(row) * columns + i;
+            image[pixel] = static_cast<float>(sum * averaging);
+            if (labels)
+            {
+              if (k != 1)
+              {
+                const double jj = static_cast<double>(row);
+                const Eigen::Vector3d rowStart = (detectorOrigin - source) + jj * w;
+                traceRay(rowStart, static_cast<double>(i), jj, std::integral_constant<int, 2> {}, &label);
+              }
+              if (depthImage)
+                depthImage[pixel] = static_cast<float>(label.depth);
+              if (cylinderImage)
+                cylinderImage[pixel] = label.cylinder;
+            }
           }
         }
       }

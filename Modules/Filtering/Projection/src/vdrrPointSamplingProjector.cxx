@@ -153,6 +153,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
                                 const ProjectionGeometry & geometry,
                                 const ProjectionTarget & target)
 {
+  RefuseLabels(target, "point-sampling projector");
   if (!(m_Delta > 0) || !std::isfinite(m_Delta))
   {
     throw std::invalid_argument("delta must be a positive number");
@@ -227,7 +228,8 @@ PointSamplingProjector::Project(const CompiledScene & scene,
     parallel(batch, [&](std::size_t b) {
       const Section & s = sections[order[next + b]];
       const LatticeBox & box = boxes[s.order];
-      const float mu = static_cast<float>(scene.Cylinders()[s.cylinder].Mu());
+      // The section that claims a point gives it its μ, bolus included (Section::muScale).
+      const float mu = static_cast<float>(scene.Cylinders()[s.cylinder].Mu() * s.muScale);
       std::vector<Droplet> & out = accepted[b];
       std::uint64_t n = 0;
       const double offsetBound = s.AxisOffsetBound();

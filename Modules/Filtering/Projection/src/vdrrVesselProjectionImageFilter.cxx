@@ -11,6 +11,50 @@ VesselProjectionImageFilter::VesselProjectionImageFilter()
 }
 
 void
+VesselProjectionImageFilter::SetComputeLabels(bool on)
+{
+  if (on == m_ComputeLabels)
+  {
+    return;
+  }
+  m_ComputeLabels = on;
+  if (on)
+  {
+    this->SetNumberOfRequiredOutputs(3);
+    this->SetNthOutput(1, this->MakeOutput(1));
+    this->SetNthOutput(2, this->MakeOutput(2));
+  }
+  else
+  {
+    this->SetNumberOfRequiredOutputs(1);
+    this->SetNumberOfIndexedOutputs(1);
+  }
+  this->Modified();
+}
+
+itk::ProcessObject::DataObjectPointer
+VesselProjectionImageFilter::MakeOutput(itk::ProcessObject::DataObjectPointerArraySizeType idx)
+{
+  if (idx == 2)
+  {
+    return LabelImageType::New().GetPointer();
+  }
+  return Superclass::MakeOutput(idx); // 0 and 1: float images
+}
+
+VesselProjectionImageFilter::DepthImageType *
+VesselProjectionImageFilter::GetFirstHitDepthOutput()
+{
+  return m_ComputeLabels ? dynamic_cast<DepthImageType *>(this->GetOutput(1)) : nullptr;
+}
+
+VesselProjectionImageFilter::LabelImageType *
+VesselProjectionImageFilter::GetFirstHitCylinderOutput()
+{
+  return m_ComputeLabels ? dynamic_cast<LabelImageType *>(this->ProcessObject::GetOutput(2)) : nullptr;
+}
+
+void
 VesselProjectionImageFilter::SetScene(std::shared_ptr<const CompiledScene> scene)
 {
   m_Scene = std::move(scene);
@@ -57,13 +101,31 @@ VesselProjectionImageFilter::GenerateOutputInformation()
   OutputImageType::DirectionType direction;
   direction.SetIdentity();
   output->SetDirection(direction);
+  // The label images share the stack's grid.
+  for (unsigned idx = 1; idx < this->GetNumberOfIndexedOutputs(); ++idx)
+  {
+    auto * image = dynamic_cast<itk::ImageBase<3> *>(this->ProcessObject::GetOutput(idx));
+    if (image)
+    {
+      image->SetLargestPossibleRegion(region);
+      image->SetSpacing(spacing);
+      image->SetOrigin(origin);
+      image->SetDirection(direction);
+    }
+  }
 }
 
 void
 VesselProjectionImageFilter::EnlargeOutputRequestedRegion(itk::DataObject * output)
 {
   Superclass::EnlargeOutputRequestedRegion(output);
-  output->SetRequestedRegionToLargestPossibleRegion();
+  for (unsigned idx = 0; idx < this->GetNumberOfIndexedOutputs(); ++idx)
+  {
+    if (itk::DataObject * o = this->ProcessObject::GetOutput(idx))
+    {
+      o->SetRequestedRegionToLargestPossibleRegion();
+    }
+  }
 }
 
 void
@@ -89,6 +151,17 @@ VesselProjectionImageFilter::GenerateData()
   ProjectionTarget target;
   target.lineIntegrals = output->GetBufferPointer();
   target.threader = threader;
+  if (m_ComputeLabels)
+  {
+    DepthImageType * depth = this->GetFirstHitDepthOutput();
+    LabelImageType * cylinder = this->GetFirstHitCylinderOutput();
+    depth->SetBufferedRegion(depth->GetLargestPossibleRegion());
+    depth->Allocate();
+    cylinder->SetBufferedRegion(cylinder->GetLargestPossibleRegion());
+    cylinder->Allocate();
+    target.firstHitDepth = depth->GetBufferPointer();
+    target.firstHitCylinder = cylinder->GetBufferPointer();
+  }
   target.progress = [this](double fraction) { this->UpdateProgress(static_cast<float>(fraction)); };
   this->UpdateProgress(0.0f);
   try
@@ -126,6 +199,7 @@ VesselProjectionImageFilter::PrintSelf(std::ostream & os, itk::Indent indent) co
     os << indent.GetNextIndent() << view.Name() << ": source " << view.Source().transpose() << ", detector origin "
        << view.DetectorOrigin().transpose() << '\n';
   }
+  os << indent << "ComputeLabels: " << (m_ComputeLabels ? "On" : "Off") << '\n';
   os << indent << "Projector: ";
   if (m_Projector)
   {

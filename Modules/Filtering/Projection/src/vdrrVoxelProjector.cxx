@@ -96,6 +96,7 @@ VoxelProjector::Project(const CompiledScene & scene,
                         const ProjectionGeometry & geometry,
                         const ProjectionTarget & target)
 {
+  RefuseLabels(target, "voxel projector");
   m_Statistics = ProjectorStatistics {};
   m_VoxelizationStatistics = VoxelizationStatistics {};
   m_VoxelizationSeconds = m_ProjectionSeconds = 0;

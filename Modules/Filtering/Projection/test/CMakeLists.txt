@@ -2,4 +2,5 @@ vdrr_add_gtest(NAME VesselDRRProjectorsTests
   SOURCES vdrrPointSamplingProjectorTest.cxx vdrrVesselProjectionImageFilterTest.cxx
     vdrrVoxelProjectorTest.cxx
     vdrrExactProjectorTest.cxx
+    vdrrBolusAndLabelsTest.cxx
   LIBS VesselDRRProjectors)

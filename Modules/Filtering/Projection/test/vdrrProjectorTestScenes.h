@@ -2,11 +2,14 @@
 #define vdrrProjectorTestScenes_h
 
 // Small scenes and geometries shared by the projector tests.
+#include "vdrrExactProjector.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
 #include "vdrrProjector.h"
 
 #include "itkMultiThreaderBase.h"
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -160,6 +163,61 @@ SideOnCylinderError(Projector & projector, double band, double halfLength)
   }
   e.meanRelative /= e.pixels;
   return e;
+}
+
+/** A 1×1 detector whose only pixel centre is `end`: the view's one ray runs from `source` to `end`. */
+inline ProjectionView
+RayView(const Eigen::Vector3d & source, const Eigen::Vector3d & end)
+{
+  const Eigen::Vector3d d = (end - source).normalized();
+  Eigen::Index least = 0;
+  d.cwiseAbs().minCoeff(&least);
+  const Eigen::Vector3d u = d.cross(Eigen::Vector3d::Unit(least)).normalized();
+  const Eigen::Vector3d v = d.cross(u);
+  DetectorSpec detector;
+  detector.size = { 1, 1 };
+  detector.spacing = Eigen::Vector2d(1, 1);
+  return ProjectionView::FromExplicit("ray", source, end, u, v, detector);
+}
+
+struct Ray
+{
+  Eigen::Vector3d source, end;
+};
+
+/** Line integrals along the given rays, by the exact projector (one 1×1 view per ray). */
+inline std::vector<double>
+Integrals(const CompiledScene & scene, const std::vector<Ray> & rays, unsigned workUnits = 2)
+{
+  std::vector<ProjectionView> views;
+  for (const Ray & r : rays)
+  {
+    views.push_back(RayView(r.source, r.end));
+  }
+  auto projector = ExactProjector::New();
+  const std::vector<float> image = Render(*projector, scene, ProjectionGeometry(views), workUnits);
+  return std::vector<double>(image.begin(), image.end());
+}
+
+/** A ray along direction d through point x, from 800 mm before x to 400 mm after it. */
+inline Ray
+Through(const Eigen::Vector3d & x, const Eigen::Vector3d & d)
+{
+  const Eigen::Vector3d u = d.normalized();
+  return { x - 800 * u, x + 400 * u };
+}
+
+/** |a − b| <= tol·|b|, with an absolute floor for values near zero. */
+inline ::testing::AssertionResult
+Near(double actual, double expected, double relative, double absolute = 1e-12)
+{
+  const double error = std::abs(actual - expected);
+  if (error <= relative * std::abs(expected) + absolute)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "got " << actual << ", expected " << expected << " (relative error "
+                                       << error / std::abs(expected) << ")";
 }
 
 } // namespace vdrr::test
