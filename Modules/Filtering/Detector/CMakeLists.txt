@@ -1,0 +1,12 @@
+# Filtering/Detector: what the detector and the display do to the transmitted beam: scatter,
+# quantum (Poisson) noise, the detector's blur, electronic noise (DetectorImageFilter), and the
+# clinical XA display: log, window/level, gamma, edge enhancement to 8 or 16 bits
+# (XADisplayImageFilter). Seeded and independent of the number of threads.
+vdrr_add_module(NAME VesselDRRDetector
+  SOURCES
+    src/vdrrDetectorModel.cxx
+    src/vdrrXADisplay.cxx
+  PUBLIC_DEPENDS VesselDRRXRay ${ITK_LIBRARIES})
+if(VesselDRR_BUILD_TESTING)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,362 @@
+#include "vdrrDetectorModel.h"
+
+#include "vdrrInputError.h"
+
+#include "itkDiscreteGaussianImageFilter.h"
+#include "itkImageRegionConstIterator.h"
+#include "itkImageRegionIterator.h"
+#include "itkMultiThreaderBase.h"
+#include "itkProgressReporter.h"
+#include "itkSmoothingRecursiveGaussianImageFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace vdrr
+{
+
+namespace
+{
+
+// SplitMix64's finaliser (Steele, Lea and Flood 2014): a bijective 64-bit mix.
+inline std::uint64_t
+Mix64(std::uint64_t z)
+{
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// A counter-based stream: the state starts from a hash of (seed, stream, pixel) and each draw is
+// the mix of the next counter value, so a pixel's numbers depend on its key alone.
+class PixelRandom
+{
+public:
+  explicit PixelRandom(std::uint64_t key)
+    : m_State(Mix64(key))
+  {}
+
+  /** Uniform in (0, 1): never 0, so logarithms are finite. */
+  double
+  Uniform()
+  {
+    m_State += 0x9E3779B97F4A7C15ULL;
+    return (static_cast<double>(Mix64(m_State) >> 11) + 0.5) * 0x1.0p-53;
+  }
+
+  double
+  Normal()
+  {
+    // Box–Muller; one of the pair is used, which keeps a pixel's draw independent of the others.
+    const double u1 = Uniform();
+    const double u2 = Uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+
+private:
+  std::uint64_t m_State;
+};
+
+enum Stream : std::uint64_t
+{
+  QuantumStream = 1,
+  ElectronicStream = 2
+};
+
+inline std::uint64_t
+PixelKey(std::uint32_t seed, Stream stream, std::uint64_t pixel)
+{
+  return Mix64((static_cast<std::uint64_t>(seed) << 2 | stream) + 0x632BE59BD9B4E019ULL) ^ pixel;
+}
+
+// ln k!: a table below 256, Stirling's series above (error < 1e-15 relative there).
+double
+LogFactorial(double k)
+{
+  static const std::array<double, 256> table = [] {
+    std::array<double, 256> t{};
+    for (std::size_t i = 1; i < t.size(); ++i)
+    {
+      t[i] = t[i - 1] + std::log(static_cast<double>(i));
+    }
+    return t;
+  }();
+  if (k < 256)
+  {
+    return table[static_cast<std::size_t>(k)];
+  }
+  const double inv = 1.0 / k;
+  const double inv2 = inv * inv;
+  return k * std::log(k) - k + 0.5 * std::log(2.0 * M_PI * k) +
+         inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0)));
+}
+
+double
+Poisson(double mean, PixelRandom & random)
+{
+  if (!(mean > 0))
+  {
+    return 0;
+  }
+  if (mean < 10)
+  {
+    // Inversion by multiplication of uniforms (Knuth): exact, about mean + 1 draws.
+    const double limit = std::exp(-mean);
+    double       product = random.Uniform();
+    double       k = 0;
+    while (product > limit)
+    {
+      product *= random.Uniform();
+      k += 1;
+    }
+    return k;
+  }
+  // PTRS: W. Hörmann, "The transformed rejection method for generating Poisson random variables",
+  // Insurance: Mathematics and Economics 12 (1993) 39–45. Exact; about 1.1 iterations per draw.
+  const double slam = std::sqrt(mean);
+  const double logMean = std::log(mean);
+  const double b = 0.931 + 2.53 * slam;
+  const double a = -0.059 + 0.02483 * b;
+  const double invAlpha = 1.1239 + 1.1328 / (b - 3.4);
+  const double vr = 0.9277 - 3.6224 / (b - 2);
+  for (;;)
+  {
+    const double u = random.Uniform() - 0.5;
+    const double v = random.Uniform();
+    const double us = 0.5 - std::fabs(u);
+    const double k = std::floor((2 * a / us + b) * u + mean + 0.43);
+    if (us >= 0.07 && v <= vr)
+    {
+      return k;
+    }
+    if (k < 0 || (us < 0.013 && v > us))
+    {
+      continue;
+    }
+    if (std::log(v) + std::log(invAlpha) - std::log(a / (us * us) + b) <= -mean + k * logMean - LogFactorial(k))
+    {
+      return k;
+    }
+  }
+}
+
+void
+Require(bool ok, const char * field, const char * expected, double value)
+{
+  if (!ok)
+  {
+    std::ostringstream problem;
+    problem << "expected " << expected << ", got " << value;
+    throw InputError("", field, problem.str());
+  }
+}
+
+using ImageType = itk::Image<float, 2>;
+
+ImageType::Pointer
+Gaussian(const ImageType * image, double sigmaMm, unsigned workUnits, bool recursive)
+{
+  ImageType::Pointer result;
+  if (recursive)
+  {
+    // Wide kernels (scatter): the recursive filter costs the same for any sigma.
+    auto filter = itk::SmoothingRecursiveGaussianImageFilter<ImageType, ImageType>::New();
+    filter->SetInput(image);
+    filter->SetSigma(sigmaMm);
+    filter->SetNumberOfWorkUnits(workUnits);
+    filter->Update();
+    result = filter->GetOutput();
+  }
+  else
+  {
+    // Narrow kernels (the PSF, about a pixel): the sampled Gaussian is accurate where the recursive
+    // approximation is not, and its normalised kernel conserves the mean.
+    auto filter = itk::DiscreteGaussianImageFilter<ImageType, ImageType>::New();
+    filter->SetInput(image);
+    filter->SetVariance(sigmaMm * sigmaMm);
+    filter->SetUseImageSpacing(true);
+    filter->SetMaximumError(1e-4);
+    filter->SetMaximumKernelWidth(128);
+    filter->SetNumberOfWorkUnits(workUnits);
+    filter->Update();
+    result = filter->GetOutput();
+  }
+  result->DisconnectPipeline();
+  return result;
+}
+
+} // namespace
+
+double
+CounterBasedPoisson(double mean, std::uint64_t key)
+{
+  PixelRandom random(key);
+  return Poisson(mean, random);
+}
+
+void
+ValidateDetectorParameters(const DetectorParameters & p)
+{
+  Require(p.photonsPerPixel >= 0 && std::isfinite(p.photonsPerPixel), "detector.photonsPerPixel",
+          "a number of quanta >= 0", p.photonsPerPixel);
+  Require(p.scatterFraction >= 0 && p.scatterFraction < 1, "detector.scatterFraction", "a fraction in [0, 1)",
+          p.scatterFraction);
+  Require(p.scatterSigmaMm > 0 && std::isfinite(p.scatterSigmaMm), "detector.scatterSigmaMm", "a sigma > 0 mm",
+          p.scatterSigmaMm);
+  Require(p.blurSigmaMm >= 0 && std::isfinite(p.blurSigmaMm), "detector.blurSigmaMm", "a sigma >= 0 mm",
+          p.blurSigmaMm);
+  Require(p.electronicNoise >= 0 && std::isfinite(p.electronicNoise), "detector.electronicNoise",
+          "an rms >= 0 quanta", p.electronicNoise);
+}
+
+DetectorImageFilter::DetectorImageFilter()
+{
+  this->SetNumberOfRequiredInputs(1);
+}
+
+void
+DetectorImageFilter::SetParameters(const DetectorParameters & parameters)
+{
+  ValidateDetectorParameters(parameters);
+  m_Parameters = parameters;
+  this->Modified();
+}
+
+void
+DetectorImageFilter::GenerateInputRequestedRegion()
+{
+  Superclass::GenerateInputRequestedRegion();
+  if (auto * input = const_cast<ImageType *>(this->GetInput()))
+  {
+    input->SetRequestedRegionToLargestPossibleRegion();
+  }
+}
+
+void
+DetectorImageFilter::EnlargeOutputRequestedRegion(itk::DataObject * output)
+{
+  Superclass::EnlargeOutputRequestedRegion(output);
+  output->SetRequestedRegionToLargestPossibleRegion();
+}
+
+void
+DetectorImageFilter::GenerateData()
+{
+  const ImageType *              input = this->GetInput();
+  const ImageType::RegionType    region = input->GetLargestPossibleRegion();
+  const DetectorParameters &     p = m_Parameters;
+  const unsigned                 workUnits = this->GetNumberOfWorkUnits();
+  itk::ProgressReporter          progress(this, 0, 4);
+
+  // The primary, checked, and its sum (in scan order: the same on every run).
+  double sumPrimary = 0;
+  for (itk::ImageRegionConstIterator<ImageType> it(input, region); !it.IsAtEnd(); ++it)
+  {
+    const double t = it.Get();
+    if (!(t >= 0) || !std::isfinite(t))
+    {
+      std::ostringstream problem;
+      problem << "expected a transmission >= 0 at every pixel, got " << t << " at pixel " << it.GetIndex();
+      throw InputError("", "transmission", problem.str());
+    }
+    sumPrimary += t;
+  }
+
+  // Expected signal relative to I0: T + S.
+  auto expected = ImageType::New();
+  expected->CopyInformation(input);
+  expected->SetRegions(region);
+  expected->Allocate();
+  m_ScatterScale = 0;
+  if (p.scatterFraction > 0 && sumPrimary > 0)
+  {
+    const ImageType::Pointer blurred = Gaussian(input, p.scatterSigmaMm, workUnits, true);
+    double                   sumBlurred = 0;
+    for (itk::ImageRegionConstIterator<ImageType> it(blurred, region); !it.IsAtEnd(); ++it)
+    {
+      sumBlurred += std::max(0.0f, it.Get()); // the recursive filter can ring slightly below 0
+    }
+    // Σ kB / Σ (kB + T) = SF  ⇔  k = SF/(1 − SF) · ΣT / ΣB.
+    m_ScatterScale = sumBlurred > 0 ? p.scatterFraction / (1 - p.scatterFraction) * sumPrimary / sumBlurred : 0;
+    itk::ImageRegionConstIterator<ImageType> in(input, region);
+    itk::ImageRegionConstIterator<ImageType> b(blurred, region);
+    for (itk::ImageRegionIterator<ImageType> out(expected, region); !out.IsAtEnd(); ++out, ++in, ++b)
+    {
+      out.Set(static_cast<float>(in.Get() + m_ScatterScale * std::max(0.0f, b.Get())));
+    }
+  }
+  else
+  {
+    itk::ImageRegionConstIterator<ImageType> in(input, region);
+    for (itk::ImageRegionIterator<ImageType> out(expected, region); !out.IsAtEnd(); ++out, ++in)
+    {
+      out.Set(in.Get());
+    }
+  }
+  progress.CompletedPixel();
+
+  // Quantum noise, per pixel from its own key.
+  const bool noisy = p.photonsPerPixel > 0;
+  auto       threader = this->GetMultiThreader();
+  threader->SetNumberOfWorkUnits(workUnits);
+  const auto   width = static_cast<std::uint64_t>(region.GetSize(0));
+  const auto   start = region.GetIndex();
+  auto         pixelNumber = [&](const ImageType::IndexType & index) {
+    return static_cast<std::uint64_t>(index[1] - start[1]) * width + static_cast<std::uint64_t>(index[0] - start[0]);
+  };
+  if (noisy)
+  {
+    threader->template ParallelizeImageRegion<2>(
+      region,
+      [&](const ImageType::RegionType & piece) {
+        for (itk::ImageRegionIterator<ImageType> it(expected, piece); !it.IsAtEnd(); ++it)
+        {
+          PixelRandom random(PixelKey(p.seed, QuantumStream, pixelNumber(it.GetIndex())));
+          it.Set(static_cast<float>(Poisson(p.photonsPerPixel * it.Get(), random)));
+        }
+      },
+      nullptr);
+  }
+  progress.CompletedPixel();
+
+  ImageType::Pointer detected = expected;
+  if (p.blurSigmaMm > 0)
+  {
+    detected = Gaussian(expected, p.blurSigmaMm, workUnits, false);
+  }
+  progress.CompletedPixel();
+
+  if (noisy && p.electronicNoise > 0)
+  {
+    threader->template ParallelizeImageRegion<2>(
+      region,
+      [&](const ImageType::RegionType & piece) {
+        for (itk::ImageRegionIterator<ImageType> it(detected, piece); !it.IsAtEnd(); ++it)
+        {
+          PixelRandom random(PixelKey(p.seed, ElectronicStream, pixelNumber(it.GetIndex())));
+          it.Set(static_cast<float>(it.Get() + p.electronicNoise * random.Normal()));
+        }
+      },
+      nullptr);
+  }
+  progress.CompletedPixel();
+
+  this->GraftOutput(detected);
+}
+
+void
+DetectorImageFilter::PrintSelf(std::ostream & os, itk::Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "PhotonsPerPixel: " << m_Parameters.photonsPerPixel << '\n'
+     << indent << "ScatterFraction: " << m_Parameters.scatterFraction << '\n'
+     << indent << "ScatterSigmaMm: " << m_Parameters.scatterSigmaMm << '\n'
+     << indent << "BlurSigmaMm: " << m_Parameters.blurSigmaMm << '\n'
+     << indent << "ElectronicNoise: " << m_Parameters.electronicNoise << '\n'
+     << indent << "Seed: " << m_Parameters.seed << '\n'
+     << indent << "ScatterScale: " << m_ScatterScale << '\n';
+}
+
+} // namespace vdrr

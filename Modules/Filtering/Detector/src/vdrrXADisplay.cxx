@@ -1,0 +1,204 @@
+#include "vdrrXADisplay.h"
+
+#include "vdrrInputError.h"
+
+#include "itkImageRegionConstIterator.h"
+#include "itkImageRegionIterator.h"
+#include "itkProgressReporter.h"
+#include "itkSmoothingRecursiveGaussianImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace vdrr
+{
+
+namespace
+{
+
+void
+Require(bool ok, const char * field, const char * expected, double value)
+{
+  if (!ok)
+  {
+    std::ostringstream problem;
+    problem << "expected " << expected << ", got " << value;
+    throw InputError("", field, problem.str());
+  }
+}
+
+} // namespace
+
+double
+Percentile(std::vector<double> & values, double p)
+{
+  Require(!values.empty(), "display", "a non-empty image", 0);
+  Require(p >= 0 && p <= 100, "display.percentile", "a percentile in [0, 100]", p);
+  const double      rank = p / 100.0 * static_cast<double>(values.size() - 1);
+  const auto        lower = static_cast<std::size_t>(std::floor(rank));
+  const double      fraction = rank - static_cast<double>(lower);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lower), values.end());
+  const double low = values[lower];
+  if (fraction == 0 || lower + 1 >= values.size())
+  {
+    return low;
+  }
+  const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lower) + 1, values.end());
+  return low + fraction * (high - low);
+}
+
+template <typename TOutputImage>
+void
+XADisplayImageFilter<TOutputImage>::GenerateInputRequestedRegion()
+{
+  Superclass::GenerateInputRequestedRegion();
+  if (auto * input = const_cast<InputImageType *>(this->GetInput()))
+  {
+    input->SetRequestedRegionToLargestPossibleRegion();
+  }
+}
+
+template <typename TOutputImage>
+void
+XADisplayImageFilter<TOutputImage>::EnlargeOutputRequestedRegion(itk::DataObject * output)
+{
+  Superclass::EnlargeOutputRequestedRegion(output);
+  output->SetRequestedRegionToLargestPossibleRegion();
+}
+
+template <typename TOutputImage>
+void
+XADisplayImageFilter<TOutputImage>::GenerateData()
+{
+  Require(m_BlackPercentile >= 0 && m_BlackPercentile < m_WhitePercentile && m_WhitePercentile <= 100,
+          "display.blackPercentile", "0 <= black percentile < white percentile <= 100", m_BlackPercentile);
+  Require(m_Gamma > 0 && std::isfinite(m_Gamma), "display.gamma", "a gamma > 0", m_Gamma);
+  Require(m_OutputMinimum >= 0 && m_OutputMinimum < m_OutputMaximum && m_OutputMaximum <= 1, "display.outputMinimum",
+          "0 <= output minimum < output maximum <= 1", m_OutputMinimum);
+  Require(m_EdgeEnhancement >= 0 && std::isfinite(m_EdgeEnhancement), "display.edgeEnhancement",
+          "a strength >= 0", m_EdgeEnhancement);
+  Require(m_EdgeEnhancementSigmaMm > 0 && std::isfinite(m_EdgeEnhancementSigmaMm), "display.edgeEnhancementSigmaMm",
+          "a sigma > 0 mm", m_EdgeEnhancementSigmaMm);
+  if (m_UseFixedWindow)
+  {
+    Require(m_BlackLevel > 0 && m_WhiteLevel > m_BlackLevel, "display.blackLevel", "0 < black level < white level",
+            m_BlackLevel);
+  }
+
+  const InputImageType *              input = this->GetInput();
+  const typename InputImageType::RegionType region = input->GetLargestPossibleRegion();
+  itk::ProgressReporter               progress(this, 0, 3);
+
+  // 1. Log, with non-positive values at the smallest positive one.
+  double floor = std::numeric_limits<double>::infinity();
+  for (itk::ImageRegionConstIterator<InputImageType> it(input, region); !it.IsAtEnd(); ++it)
+  {
+    const double n = it.Get();
+    Require(!std::isnan(n), "display.input", "a number at every pixel", n);
+    if (n > 0)
+    {
+      floor = std::min(floor, n);
+    }
+  }
+  if (!std::isfinite(floor))
+  {
+    floor = 1;
+  }
+  auto logImage = InputImageType::New();
+  logImage->CopyInformation(input);
+  logImage->SetRegions(region);
+  logImage->Allocate();
+  {
+    itk::ImageRegionConstIterator<InputImageType> in(input, region);
+    for (itk::ImageRegionIterator<InputImageType> out(logImage, region); !out.IsAtEnd(); ++out, ++in)
+    {
+      out.Set(static_cast<float>(std::log(std::max(static_cast<double>(in.Get()), floor))));
+    }
+  }
+  progress.CompletedPixel();
+
+  // 2. Unsharp mask in the log domain.
+  if (m_EdgeEnhancement > 0)
+  {
+    auto smooth = itk::SmoothingRecursiveGaussianImageFilter<InputImageType, InputImageType>::New();
+    smooth->SetInput(logImage);
+    smooth->SetSigma(m_EdgeEnhancementSigmaMm);
+    smooth->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+    smooth->Update();
+    itk::ImageRegionConstIterator<InputImageType> blurred(smooth->GetOutput(), region);
+    for (itk::ImageRegionIterator<InputImageType> it(logImage, region); !it.IsAtEnd(); ++it, ++blurred)
+    {
+      const double l = it.Get();
+      it.Set(static_cast<float>(l + m_EdgeEnhancement * (l - blurred.Get())));
+    }
+  }
+  progress.CompletedPixel();
+
+  // 3. Window.
+  double black = 0;
+  double white = 0;
+  if (m_UseFixedWindow)
+  {
+    black = std::log(m_BlackLevel);
+    white = std::log(m_WhiteLevel);
+  }
+  else
+  {
+    std::vector<double> values;
+    values.reserve(region.GetNumberOfPixels());
+    for (itk::ImageRegionConstIterator<InputImageType> it(logImage, region); !it.IsAtEnd(); ++it)
+    {
+      values.push_back(it.Get());
+    }
+    black = Percentile(values, m_BlackPercentile);
+    white = Percentile(values, m_WhitePercentile);
+  }
+  m_AppliedBlackLevel = std::exp(black);
+  m_AppliedWhiteLevel = std::exp(white);
+
+  // 4–5. Gamma and quantisation.
+  OutputImageType * output = this->GetOutput();
+  output->CopyInformation(input);
+  output->SetBufferedRegion(region);
+  output->Allocate();
+  const double maximum = static_cast<double>(std::numeric_limits<OutputPixelType>::max());
+  itk::ImageRegionConstIterator<InputImageType> in(logImage, region);
+  for (itk::ImageRegionIterator<OutputImageType> out(output, region); !out.IsAtEnd(); ++out, ++in)
+  {
+    double v = white > black ? (in.Get() - black) / (white - black) : 0.5;
+    v = std::clamp(v, 0.0, 1.0);
+    if (m_Gamma != 1)
+    {
+      v = std::pow(v, m_Gamma);
+    }
+    v = m_OutputMinimum + (m_OutputMaximum - m_OutputMinimum) * v;
+    out.Set(static_cast<OutputPixelType>(std::lround(v * maximum)));
+  }
+  progress.CompletedPixel();
+}
+
+template <typename TOutputImage>
+void
+XADisplayImageFilter<TOutputImage>::PrintSelf(std::ostream & os, itk::Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "BlackPercentile: " << m_BlackPercentile << '\n'
+     << indent << "WhitePercentile: " << m_WhitePercentile << '\n'
+     << indent << "UseFixedWindow: " << m_UseFixedWindow << '\n'
+     << indent << "BlackLevel: " << m_BlackLevel << '\n'
+     << indent << "WhiteLevel: " << m_WhiteLevel << '\n'
+     << indent << "Gamma: " << m_Gamma << '\n'
+     << indent << "OutputMinimum: " << m_OutputMinimum << '\n'
+     << indent << "OutputMaximum: " << m_OutputMaximum << '\n'
+     << indent << "EdgeEnhancement: " << m_EdgeEnhancement << '\n'
+     << indent << "EdgeEnhancementSigmaMm: " << m_EdgeEnhancementSigmaMm << '\n'
+     << indent << "AppliedBlackLevel: " << m_AppliedBlackLevel << '\n'
+     << indent << "AppliedWhiteLevel: " << m_AppliedWhiteLevel << '\n';
+}
+
+template class XADisplayImageFilter<itk::Image<unsigned char, 2>>;
+template class XADisplayImageFilter<itk::Image<unsigned short, 2>>;
+
+} // namespace vdrr

@@ -1,0 +1,13 @@
+# Physics/XRay: the X-ray physics behind a realistic angiogram: NIST mass attenuation coefficients
+# of the materials a cardiac angiogram sees (blood, iodine, soft tissue, bone, filters), a tungsten
+# tube spectrum (kVp, filtration, half-value layer), and the polychromatic combination of
+# per-material line integrals I/I0 = Σ_E w(E)·exp(−Σ_m (μ/ρ)_m(E)·t_m). No ITK: plain numbers.
+vdrr_add_module(NAME VesselDRRXRay
+  SOURCES
+    src/vdrrMaterials.cxx
+    src/vdrrSpectrum.cxx
+    src/vdrrPolychromatic.cxx
+  PUBLIC_DEPENDS VesselDRRCommon)
+if(VesselDRR_BUILD_TESTING)
+  add_subdirectory(test)
+endif()
