@@ -1,0 +1,288 @@
+#ifndef vdrrThoraxPhantom_h
+#define vdrrThoraxPhantom_h
+
+#include "vdrrEigen.h"
+#include "vdrrGeneralizedCylinder.h"
+#include "vdrrProjectionGeometry.h"
+#include "vdrrScene.h"
+
+#include "itkImage.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** The materials a ThoraxPhantom renders, one mass-thickness image each (g/cm² = ∫ρ dl).
+ *
+ * - SoftTissue, id "soft_tissue": water-equivalent soft tissue (muscle, fat, blood, heart,
+ *   mediastinum, liver) at ThoraxOptions::softTissueDensity, and the lungs as the same tissue at
+ *   the low density ThoraxOptions::lungDensity (air spaces carry no mass).
+ * - Bone, id "bone": cortical bone (ICRU cortical bone composition) at
+ *   ThoraxOptions::corticalBoneDensity. Trabecular bone (vertebral bodies, rib marrow) and the
+ *   vertebrae's posterior elements are not a material of their own: each is taken as a volume
+ *   mixture of cortical bone and soft tissue with the given effective density ρ_eff, i.e. a bone
+ *   volume fraction f = (ρ_eff − ρ_soft)/(ρ_cortical − ρ_soft). Along a ray of length L inside it
+ *   the bone image gets f·ρ_cortical·L and the soft-tissue image (1 − f)·ρ_soft·L. This keeps the
+ *   total mass right and the mineral's attenuation in the bone material's μ/ρ; it ignores that red
+ *   marrow is a little denser than water and that the mineral fraction is not quite cortical bone.
+ *
+ * The physics module maps these ids to its attenuation tables. */
+enum class ThoraxMaterial
+{
+  SoftTissue = 0,
+  Bone = 1
+};
+
+/** "soft_tissue" or "bone". */
+const char *
+MaterialId(ThoraxMaterial material);
+
+/** A ray parameter interval [enter, exit] (mm along a unit direction); empty when exit <= enter. */
+struct LineInterval
+{
+  double enter = 0;
+  double exit = 0;
+
+  bool IsEmpty() const { return !(exit > enter); }
+  double Length() const { return IsEmpty() ? 0.0 : exit - enter; }
+  /** The part inside [tMin, tMax]. */
+  LineInterval
+  Clipped(double tMin, double tMax) const;
+};
+
+/** Length of (∪ include) \ (∪ exclude) for a few intervals on one line. */
+double
+LengthOfDifference(std::vector<LineInterval> include, std::vector<LineInterval> exclude);
+
+/** \class EllipsoidShape
+ * \brief A solid ellipsoid: centre, three orthonormal axes (the columns of `axes`) and semi-axes. */
+class EllipsoidShape
+{
+public:
+  EllipsoidShape() = default;
+  EllipsoidShape(const Eigen::Vector3d & centre, const Eigen::Matrix3d & axes, const Eigen::Vector3d & semiAxes);
+
+  /** Where the line origin + t·direction (direction of unit length) is inside: the roots of a
+   * quadratic in t. */
+  LineInterval
+  Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
+  bool
+  Contains(const Eigen::Vector3d & point) const;
+
+  const Eigen::Vector3d & Centre() const { return m_Centre; }
+  const Eigen::Matrix3d & Axes() const { return m_Axes; }
+  const Eigen::Vector3d & SemiAxes() const { return m_SemiAxes; }
+
+private:
+  Eigen::Vector3d m_Centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d m_Axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d m_SemiAxes = Eigen::Vector3d::Ones();
+  /** Rows are axis_k / a_k: maps p − centre to the unit-sphere frame. */
+  Eigen::Matrix3d m_ToUnit = Eigen::Matrix3d::Identity();
+};
+
+/** \class EllipticCylinderShape
+ * \brief A solid elliptic cylinder along the z axis, capped by the planes z = zMin and z = zMax. */
+class EllipticCylinderShape
+{
+public:
+  EllipticCylinderShape() = default;
+  EllipticCylinderShape(const Eigen::Vector2d & centreXY, const Eigen::Vector2d & semiAxes, double zMin, double zMax);
+
+  LineInterval
+  Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
+  bool
+  Contains(const Eigen::Vector3d & point) const;
+
+  const Eigen::Vector2d & CentreXY() const { return m_Centre; }
+  const Eigen::Vector2d & SemiAxes() const { return m_SemiAxes; }
+  double ZMin() const { return m_ZMin; }
+  double ZMax() const { return m_ZMax; }
+
+private:
+  Eigen::Vector2d m_Centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d m_SemiAxes = Eigen::Vector2d::Ones();
+  double m_ZMin = -1;
+  double m_ZMax = 1;
+};
+
+/** An isotropic Gaussian bump of density, δρ·exp(−|p − c|²/(2σ²)): a smooth low-frequency
+ * variation of soft-tissue thickness. Its integral along a whole line at distance d from c is
+ * δρ·σ·√(2π)·exp(−d²/(2σ²)); along the source–pixel segment the phantom integrates it exactly
+ * with erf. Bumps are centred inside the body but their tails are not clipped to it. */
+struct DensityBump
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double sigma = 40;   ///< mm
+  double density = 0;  ///< g/cm³ at the centre, positive or negative
+};
+
+/** \struct ThoraxOptions
+ * \brief The anatomy of a ThoraxPhantom: sizes in mm, densities in g/cm³, positions in patient
+ * coordinates (LPS: x toward the patient's left, y toward the back, z toward the head) with the
+ * heart centred at the origin (FORMATS.md "C-arm angles": the isocentre is the origin).
+ *
+ * Default values are an average adult: a 340 × 240 mm chest whose centre lies 25 mm to the right
+ * of and 35 mm behind the heart's, twelve thoracic vertebrae and twelve pairs of ribs. `scale`
+ * scales everything except the heart about the heart centre (the coronary tree lives on the heart,
+ * so the heart is given exactly). `seed` draws the small anatomical variation (sizes and positions
+ * jittered by a few per cent or millimetres, times `variation`) and the soft-tissue texture. */
+struct ThoraxOptions
+{
+  std::uint64_t seed = 1;
+  double scale = 1.0;     ///< patient size, > 0
+  double variation = 1.0; ///< multiplies every random jitter, >= 0 (0: the mean anatomy, still textured)
+
+  // Densities, g/cm³.
+  double softTissueDensity = 1.0;
+  double lungDensity = 0.26;
+  double corticalBoneDensity = 1.92;
+  double trabecularBoneDensity = 1.2;     ///< vertebral bodies and rib marrow (a bone/soft mixture)
+  double posteriorElementDensity = 1.5;   ///< pedicles, transverse and spinous processes (mixture)
+
+  // Body: elliptic cylinder along z.
+  Eigen::Vector3d bodyCentre{ -25, 35, 0 }; ///< its z is the middle of the cylinder
+  Eigen::Vector2d bodySemiAxes{ 170, 120 }; ///< along x (width) and y (depth)
+  double bodyHalfLength = 300;
+
+  // Heart: soft tissue that displaces lung; not scaled by `scale`. Axes: e1 = the long axis
+  // (base → apex, semi-axis heartSemiAxes[0]), e2 = normalize(e1 × ẑ) (heartSemiAxes[1]),
+  // e3 = e1 × e2 (heartSemiAxes[2]).
+  Eigen::Vector3d heartCentre{ 0, 0, 0 };
+  Eigen::Vector3d heartLongAxis{ 0.55, -0.45, -0.70 };
+  Eigen::Vector3d heartSemiAxes{ 60, 45, 40 };
+
+  // Lungs: two axis-aligned ellipsoids at lungDensity, either side of the mediastinum; the heart
+  // and the diaphragm domes are cut out of them.
+  double lungLateralOffset = 92; ///< centre's |x| from the body centre
+  double lungPosteriorOffset = 8; ///< centre's y from the body centre
+  double lungCentreZ = 20;
+  Eigen::Vector3d lungSemiAxes{ 66, 88, 150 };
+
+  // Diaphragm: two dome-shaped ellipsoids (the abdomen and the liver below the right dome, the
+  // spleen and stomach below the left one, all soft tissue); their tops bound the lungs below.
+  double rightDomeTopZ = -35;
+  double leftDomeTopZ = -55;
+  double domeLateralOffset = 70; ///< dome centre's |x| from the body centre
+  Eigen::Vector3d domeSemiAxes{ 115, 125, 90 };
+
+  // Spine: thoracic vertebral bodies as short elliptic cylinders along z (cortical shell around a
+  // trabecular core), with optional pedicles, transverse and spinous processes.
+  unsigned vertebrae = 12;
+  double vertebralRadius = 18;      ///< lateral semi-axis at mid-spine (T1 smaller, T12 larger)
+  double vertebralDepthRatio = 0.8; ///< antero-posterior / lateral
+  double vertebralHeight = 22;      ///< at mid-spine
+  double intervertebralGap = 5;     ///< disc height (soft tissue)
+  double corticalShell = 1.5;       ///< thickness of the cortical shell of bodies and ribs
+  double spineY = 100;              ///< y of the vertebral bodies' centres at mid-spine
+  double spineTopZ = 170;           ///< top of T1
+  double kyphosis = 12;             ///< how far the ends of the thoracic spine come forward, mm
+  bool posteriorElements = true;
+
+  // Ribs: one pair per vertebra level (up to `vertebrae`), tubes of elliptical section.
+  unsigned ribPairs = 12;
+  double ribRadius = 5.5;   ///< semi-axis across the rib (cranio-caudal)
+  double ribRatio = 0.6;    ///< thickness / height of the section
+  double ribInset = 22;     ///< how far inside the body wall the ribs run
+  double ribSlope = 30;     ///< drop toward the front: ribSlope·Δφ^1.25 mm, Δφ (rad) from the back
+
+  // Soft-tissue texture: random Gaussian density bumps inside the body.
+  unsigned textureBumps = 16;
+  double textureDensity = 0.06;             ///< largest |δρ|, g/cm³
+  Eigen::Vector2d textureSigma{ 25, 60 };   ///< range of σ, mm
+
+  /** Section length of the bone cylinders (SceneGeometryOptions::sectionLength), mm. */
+  double boneSectionLength = 2.0;
+
+  /** Throws vdrr::InputError naming the field (`thorax.body_semi_axes[1]`) and the value unless
+   * every number is finite and every size, density and count is in range. */
+  void
+  Validate() const;
+};
+
+class ThoraxRandom;
+
+/** \class ThoraxPhantom
+ * \brief Background anatomy of a chest for synthetic angiograms, rendered as one mass-thickness
+ * image per material (ThoraxMaterial).
+ *
+ * Soft tissue is made of analytic quadrics (the body's capped elliptic cylinder, the lungs, the
+ * heart and the diaphragm domes as ellipsoids) whose chords along each ray are found in closed
+ * form, plus Gaussian density bumps integrated in closed form. The skeleton is a vdrr::Scene of
+ * generalised cylinders (BoneScene()) rendered with the ExactProjector, with μ = 0.1·ρ per mm so
+ * that the line integral Σ μ·L is the bone mass thickness in g/cm²; the soft tissue the bone
+ * displaces is taken out of the soft-tissue image.
+ *
+ * Rays run from the view's source to each pixel centre (k×k sub-pixel rays with supersampling k,
+ * as the ExactProjector samples them). Images are columns × rows × views with the layout, origin
+ * and spacing of VesselProjectionImageFilter's output. Work is split by (view, row) and every pixel
+ * is computed on its own, so the images do not depend on the number of work units.
+ */
+class ThoraxPhantom
+{
+public:
+  using ImageType = itk::Image<float, 3>;
+
+  /** Validates the options (InputError) and builds the anatomy, drawing its variation from the seed. */
+  explicit ThoraxPhantom(const ThoraxOptions & options);
+
+  const ThoraxOptions & Options() const { return m_Options; }
+
+  /** Material ids in image order: {"soft_tissue", "bone"}. */
+  std::vector<std::string>
+  Materials() const;
+
+  /** Mass-thickness images (g/cm²), one per material in Materials() order. All views must share one
+   * detector (ProjectionGeometry::HasCommonDetector); supersampling >= 1. Throws
+   * std::invalid_argument otherwise. */
+  std::vector<ImageType::Pointer>
+  Project(const ProjectionGeometry & geometry, unsigned supersampling = 1) const;
+
+  /** Soft-tissue mass thickness (g/cm²) of the analytic part (body, lungs, heart, diaphragm,
+   * texture) along the segment from `from` to `to`, bone displacement not subtracted. */
+  double
+  SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const;
+
+  /** The skeleton: objects in priority order (trabecular cores, posterior elements, cortical
+   * bone), μ per mm = 0.1 × bone volume fraction × corticalBoneDensity. */
+  const Scene & BoneScene() const { return m_BoneScene; }
+  const CompiledScene & CompiledBoneScene() const { return *m_CompiledBoneScene; }
+
+  const EllipticCylinderShape & Body() const { return m_Body; }
+  const EllipsoidShape & Heart() const { return m_Heart; }
+  /** Right lung, then left lung. */
+  const std::array<EllipsoidShape, 2> & Lungs() const { return m_Lungs; }
+  /** Right dome, then left dome. */
+  const std::array<EllipsoidShape, 2> & DiaphragmDomes() const { return m_Domes; }
+  const std::vector<DensityBump> & TextureBumps() const { return m_Bumps; }
+  /** Centre of each vertebral body, T1 first. */
+  const std::vector<Eigen::Vector3d> & VertebralCentres() const { return m_VertebralCentres; }
+
+  /** Work units for the analytic part and the bone projector; 0 (the default) leaves ITK's default. */
+  void SetNumberOfWorkUnits(unsigned n) { m_NumberOfWorkUnits = n; }
+  unsigned GetNumberOfWorkUnits() const { return m_NumberOfWorkUnits; }
+
+private:
+  void
+  BuildSkeleton(ThoraxRandom & random);
+
+  ThoraxOptions m_Options;
+  EllipticCylinderShape m_Body;
+  EllipsoidShape m_Heart;
+  std::array<EllipsoidShape, 2> m_Lungs;
+  std::array<EllipsoidShape, 2> m_Domes;
+  std::vector<DensityBump> m_Bumps;
+  std::vector<Eigen::Vector3d> m_VertebralCentres;
+  Scene m_BoneScene;
+  std::shared_ptr<const CompiledScene> m_CompiledBoneScene;
+  unsigned m_NumberOfWorkUnits = 0;
+};
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,837 @@
+#include "vdrrThoraxPhantom.h"
+
+#include "vdrrExactProjector.h"
+#include "vdrrInputError.h"
+#include "vdrrVesselProjectionImageFilter.h"
+
+#include "itkMultiThreaderBase.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace vdrr
+{
+
+const char *
+MaterialId(ThoraxMaterial material)
+{
+  switch (material)
+  {
+    case ThoraxMaterial::SoftTissue:
+      return "soft_tissue";
+    case ThoraxMaterial::Bone:
+      return "bone";
+  }
+  return "unknown";
+}
+
+LineInterval
+LineInterval::Clipped(double tMin, double tMax) const
+{
+  return LineInterval{ std::max(enter, tMin), std::min(exit, tMax) };
+}
+
+namespace
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+constexpr double Pi = 3.14159265358979323846;
+
+/** Sorted, merged, non-empty pieces. */
+std::vector<LineInterval>
+Merge(std::vector<LineInterval> pieces)
+{
+  pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const LineInterval & i) { return i.IsEmpty(); }),
+               pieces.end());
+  std::sort(pieces.begin(), pieces.end(),
+            [](const LineInterval & a, const LineInterval & b) { return a.enter < b.enter; });
+  std::vector<LineInterval> merged;
+  for (const LineInterval & p : pieces)
+  {
+    if (!merged.empty() && p.enter <= merged.back().exit)
+    {
+      merged.back().exit = std::max(merged.back().exit, p.exit);
+    }
+    else
+    {
+      merged.push_back(p);
+    }
+  }
+  return merged;
+}
+
+/** Roots of a t² + b t + c = 0 as an interval (the quadric's inside when a > 0), by the form that
+ * does not cancel (Numerical Recipes' q = −(b + sgn(b)√Δ)/2). */
+LineInterval
+QuadraticInterval(double a, double b, double c)
+{
+  const double discriminant = b * b - 4 * a * c;
+  if (!(discriminant > 0) || !(a > 0))
+  {
+    return LineInterval{ 0, 0 };
+  }
+  const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+  double t1 = q / a;
+  double t2 = q != 0 ? c / q : -t1;
+  if (t1 > t2)
+  {
+    std::swap(t1, t2);
+  }
+  return LineInterval{ t1, t2 };
+}
+
+} // namespace
+
+double
+LengthOfDifference(std::vector<LineInterval> include, std::vector<LineInterval> exclude)
+{
+  const std::vector<LineInterval> in = Merge(std::move(include));
+  const std::vector<LineInterval> out = Merge(std::move(exclude));
+  double length = 0;
+  for (const LineInterval & piece : in)
+  {
+    double kept = piece.Length();
+    for (const LineInterval & hole : out)
+    {
+      kept -= piece.Clipped(hole.enter, hole.exit).Length();
+    }
+    length += std::max(0.0, kept);
+  }
+  return length;
+}
+
+EllipsoidShape::EllipsoidShape(const Eigen::Vector3d & centre,
+                               const Eigen::Matrix3d & axes,
+                               const Eigen::Vector3d & semiAxes)
+  : m_Centre(centre)
+  , m_Axes(axes)
+  , m_SemiAxes(semiAxes)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    m_ToUnit.row(k) = axes.col(k).transpose() / semiAxes[k];
+  }
+}
+
+LineInterval
+EllipsoidShape::Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const
+{
+  // In the frame where the ellipsoid is the unit sphere the line stays a line: |q0 + t·qd|² = 1.
+  const Eigen::Vector3d q0 = m_ToUnit * (origin - m_Centre);
+  const Eigen::Vector3d qd = m_ToUnit * direction;
+  return QuadraticInterval(qd.squaredNorm(), 2 * q0.dot(qd), q0.squaredNorm() - 1);
+}
+
+bool
+EllipsoidShape::Contains(const Eigen::Vector3d & point) const
+{
+  return (m_ToUnit * (point - m_Centre)).squaredNorm() <= 1;
+}
+
+EllipticCylinderShape::EllipticCylinderShape(const Eigen::Vector2d & centreXY,
+                                             const Eigen::Vector2d & semiAxes,
+                                             double zMin,
+                                             double zMax)
+  : m_Centre(centreXY)
+  , m_SemiAxes(semiAxes)
+  , m_ZMin(zMin)
+  , m_ZMax(zMax)
+{}
+
+LineInterval
+EllipticCylinderShape::Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const
+{
+  LineInterval side{ -Infinity, Infinity };
+  const Eigen::Vector2d q0((origin.x() - m_Centre.x()) / m_SemiAxes.x(), (origin.y() - m_Centre.y()) / m_SemiAxes.y());
+  const Eigen::Vector2d qd(direction.x() / m_SemiAxes.x(), direction.y() / m_SemiAxes.y());
+  const double a = qd.squaredNorm();
+  if (a > 0)
+  {
+    side = QuadraticInterval(a, 2 * q0.dot(qd), q0.squaredNorm() - 1);
+  }
+  else if (q0.squaredNorm() > 1)
+  {
+    return LineInterval{ 0, 0 }; // parallel to the axis, outside
+  }
+  LineInterval slab{ -Infinity, Infinity };
+  if (direction.z() != 0)
+  {
+    const double t1 = (m_ZMin - origin.z()) / direction.z();
+    const double t2 = (m_ZMax - origin.z()) / direction.z();
+    slab = LineInterval{ std::min(t1, t2), std::max(t1, t2) };
+  }
+  else if (origin.z() < m_ZMin || origin.z() > m_ZMax)
+  {
+    return LineInterval{ 0, 0 };
+  }
+  return side.Clipped(slab.enter, slab.exit);
+}
+
+bool
+EllipticCylinderShape::Contains(const Eigen::Vector3d & point) const
+{
+  const double x = (point.x() - m_Centre.x()) / m_SemiAxes.x();
+  const double y = (point.y() - m_Centre.y()) / m_SemiAxes.y();
+  return x * x + y * y <= 1 && point.z() >= m_ZMin && point.z() <= m_ZMax;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Options
+
+namespace
+{
+
+std::string
+Number(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+void
+RequireFinite(const std::string & field, double value)
+{
+  if (!std::isfinite(value))
+  {
+    throw InputError("", field, "expected a finite number, got " + Number(value));
+  }
+}
+
+void
+RequirePositive(const std::string & field, double value)
+{
+  if (!std::isfinite(value) || !(value > 0))
+  {
+    throw InputError("", field, "expected a positive number, got " + Number(value));
+  }
+}
+
+void
+RequireNonNegative(const std::string & field, double value)
+{
+  if (!std::isfinite(value) || value < 0)
+  {
+    throw InputError("", field, "expected a non-negative number, got " + Number(value));
+  }
+}
+
+template <int N>
+void
+RequirePositive(const std::string & field, const Eigen::Matrix<double, N, 1> & value)
+{
+  for (int i = 0; i < N; ++i)
+  {
+    RequirePositive(field + "[" + std::to_string(i) + "]", value[i]);
+  }
+}
+
+template <int N>
+void
+RequireFinite(const std::string & field, const Eigen::Matrix<double, N, 1> & value)
+{
+  for (int i = 0; i < N; ++i)
+  {
+    RequireFinite(field + "[" + std::to_string(i) + "]", value[i]);
+  }
+}
+
+void
+RequireMixture(const std::string & field, double value, double soft, double cortical)
+{
+  if (!std::isfinite(value) || value < soft || value > cortical)
+  {
+    throw InputError("", field,
+                     "expected a density between soft_tissue_density (" + Number(soft) + ") and cortical_bone_density (" +
+                       Number(cortical) + "), got " + Number(value));
+  }
+}
+
+} // namespace
+
+void
+ThoraxOptions::Validate() const
+{
+  RequirePositive("thorax.scale", scale);
+  RequireNonNegative("thorax.variation", variation);
+  RequirePositive("thorax.soft_tissue_density", softTissueDensity);
+  RequireNonNegative("thorax.lung_density", lungDensity);
+  if (lungDensity > softTissueDensity)
+  {
+    throw InputError("", "thorax.lung_density",
+                     "expected at most soft_tissue_density (" + Number(softTissueDensity) + "), got " +
+                       Number(lungDensity));
+  }
+  RequirePositive("thorax.cortical_bone_density", corticalBoneDensity);
+  if (!(corticalBoneDensity > softTissueDensity))
+  {
+    throw InputError("", "thorax.cortical_bone_density",
+                     "expected more than soft_tissue_density (" + Number(softTissueDensity) + "), got " +
+                       Number(corticalBoneDensity));
+  }
+  RequireMixture("thorax.trabecular_bone_density", trabecularBoneDensity, softTissueDensity, corticalBoneDensity);
+  RequireMixture("thorax.posterior_element_density", posteriorElementDensity, softTissueDensity, corticalBoneDensity);
+
+  RequireFinite("thorax.body_centre", bodyCentre);
+  RequirePositive("thorax.body_semi_axes", bodySemiAxes);
+  RequirePositive("thorax.body_half_length", bodyHalfLength);
+  RequireFinite("thorax.heart_centre", heartCentre);
+  RequireFinite("thorax.heart_long_axis", heartLongAxis);
+  if (!(heartLongAxis.norm() > 0))
+  {
+    throw InputError("", "thorax.heart_long_axis", "expected a non-zero vector, got (0, 0, 0)");
+  }
+  RequirePositive("thorax.heart_semi_axes", heartSemiAxes);
+  RequireNonNegative("thorax.lung_lateral_offset", lungLateralOffset);
+  RequireFinite("thorax.lung_posterior_offset", lungPosteriorOffset);
+  RequireFinite("thorax.lung_centre_z", lungCentreZ);
+  RequirePositive("thorax.lung_semi_axes", lungSemiAxes);
+  RequireFinite("thorax.right_dome_top_z", rightDomeTopZ);
+  RequireFinite("thorax.left_dome_top_z", leftDomeTopZ);
+  RequireNonNegative("thorax.dome_lateral_offset", domeLateralOffset);
+  RequirePositive("thorax.dome_semi_axes", domeSemiAxes);
+
+  if (vertebrae < 1 || vertebrae > 24)
+  {
+    throw InputError("", "thorax.vertebrae", "expected 1 to 24 vertebrae, got " + std::to_string(vertebrae));
+  }
+  RequirePositive("thorax.vertebral_radius", vertebralRadius);
+  RequirePositive("thorax.vertebral_depth_ratio", vertebralDepthRatio);
+  if (vertebralDepthRatio > 1)
+  {
+    throw InputError("", "thorax.vertebral_depth_ratio", "expected a ratio in (0, 1], got " + Number(vertebralDepthRatio));
+  }
+  RequirePositive("thorax.vertebral_height", vertebralHeight);
+  RequireNonNegative("thorax.intervertebral_gap", intervertebralGap);
+  RequirePositive("thorax.cortical_shell", corticalShell);
+  // T1, the smallest body, is 0.85 of the mid-spine size; its core must keep a positive size.
+  const double smallestBody = 0.8 * std::min(vertebralRadius * vertebralDepthRatio, 0.5 * vertebralHeight);
+  if (!(corticalShell < smallestBody))
+  {
+    throw InputError("", "thorax.cortical_shell",
+                     "expected less than " + Number(smallestBody) + " mm (the smallest vertebral body), got " +
+                       Number(corticalShell));
+  }
+  RequireFinite("thorax.spine_y", spineY);
+  RequireFinite("thorax.spine_top_z", spineTopZ);
+  RequireNonNegative("thorax.kyphosis", kyphosis);
+  if (ribPairs > vertebrae)
+  {
+    throw InputError("", "thorax.rib_pairs",
+                     "expected at most one pair per vertebra (" + std::to_string(vertebrae) + "), got " +
+                       std::to_string(ribPairs));
+  }
+  RequirePositive("thorax.rib_radius", ribRadius);
+  RequirePositive("thorax.rib_ratio", ribRatio);
+  if (ribRatio > 1)
+  {
+    throw InputError("", "thorax.rib_ratio", "expected a ratio in (0, 1], got " + Number(ribRatio));
+  }
+  if (!(0.9 * ribRadius * ribRatio > corticalShell))
+  {
+    throw InputError("", "thorax.cortical_shell",
+                     "expected less than the ribs' half-thickness " + Number(0.9 * ribRadius * ribRatio) + " mm, got " +
+                       Number(corticalShell));
+  }
+  RequireNonNegative("thorax.rib_inset", ribInset);
+  if (!(ribInset < 0.5 * std::min(bodySemiAxes.x(), bodySemiAxes.y())))
+  {
+    throw InputError("", "thorax.rib_inset",
+                     "expected less than half the smaller body semi-axis, got " + Number(ribInset));
+  }
+  RequireNonNegative("thorax.rib_slope", ribSlope);
+  RequireNonNegative("thorax.texture_density", textureDensity);
+  RequirePositive("thorax.texture_sigma", textureSigma);
+  if (textureSigma[0] > textureSigma[1])
+  {
+    throw InputError("", "thorax.texture_sigma",
+                     "expected [smallest, largest], got [" + Number(textureSigma[0]) + ", " + Number(textureSigma[1]) + "]");
+  }
+  RequirePositive("thorax.bone_section_length", boneSectionLength);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Anatomy
+
+/** The seed's stream: mt19937_64 (its output sequence is fixed by the C++ standard) with our own
+ * uniform and normal transforms, so that a seed makes the same anatomy with any standard library. */
+class ThoraxRandom
+{
+public:
+  ThoraxRandom(std::uint64_t seed, double variation)
+    : m_Engine(seed)
+    , m_Variation(variation)
+  {}
+
+  /** Uniform in [0, 1). */
+  double
+  Uniform()
+  {
+    return static_cast<double>(m_Engine() >> 11) * 0x1.0p-53;
+  }
+  double
+  Uniform(double a, double b)
+  {
+    return a + (b - a) * Uniform();
+  }
+  /** Standard normal by Box–Muller, clamped to ±2.5 so that no draw makes a monster. */
+  double
+  Normal()
+  {
+    const double u1 = 1 - Uniform(); // (0, 1]
+    const double u2 = Uniform();
+    const double z = std::sqrt(-2 * std::log(u1)) * std::cos(2 * Pi * u2);
+    return std::clamp(z, -2.5, 2.5);
+  }
+  /** A jitter of standard deviation `sd`, times the options' variation. */
+  double
+  Jitter(double sd)
+  {
+    return m_Variation * sd * Normal();
+  }
+  /** 1 + a relative jitter. */
+  double
+  Factor(double relativeSd)
+  {
+    return 1 + Jitter(relativeSd);
+  }
+
+private:
+  std::mt19937_64 m_Engine;
+  double m_Variation;
+};
+
+namespace
+{
+
+/** The cross-section angle (CrossSectionSpec::angleDeg) that turns an ellipse's major axis toward
+ * `desired` at the start of a cylinder whose first tangent is `tangent`: the rotation-minimising
+ * frame starts from the coordinate axis least aligned with the tangent (RotationMinimizingNormals),
+ * and the angle is measured from that normal about the tangent. */
+double
+SectionAngleToward(const Eigen::Vector3d & tangent, const Eigen::Vector3d & desired)
+{
+  const Eigen::Vector3d t = tangent.normalized();
+  Eigen::Index least = 0;
+  t.cwiseAbs().minCoeff(&least);
+  Eigen::Vector3d n = Eigen::Vector3d::Unit(least);
+  n = (n - n.dot(t) * t).normalized();
+  const Eigen::Vector3d b = t.cross(n);
+  return std::atan2(desired.dot(b), desired.dot(n)) * 180 / Pi;
+}
+
+CylinderSpec
+StraightCylinder(std::string name,
+                 const Eigen::Vector3d & p0,
+                 const Eigen::Vector3d & p1,
+                 double radius,
+                 double ratio,
+                 const Eigen::Vector3d & majorToward)
+{
+  CylinderSpec c;
+  c.name = std::move(name);
+  c.trajectory.type = TrajectorySpec::Type::Hermite;
+  c.trajectory.p0 = p0;
+  c.trajectory.p1 = p1;
+  c.trajectory.t0 = p1 - p0;
+  c.trajectory.t1 = p1 - p0;
+  c.radius = RadiusProfile(radius);
+  if (ratio < 1)
+  {
+    c.section.shape = CrossSectionSpec::Shape::Ellipse;
+    c.section.ratio = ratio;
+    c.section.angleDeg = SectionAngleToward(p1 - p0, majorToward);
+  }
+  return c;
+}
+
+CylinderSpec
+CurvedCylinder(std::string name,
+               std::vector<Eigen::Vector3d> points,
+               double radius,
+               double ratio,
+               const Eigen::Vector3d & majorToward)
+{
+  CylinderSpec c;
+  c.name = std::move(name);
+  c.trajectory.type = TrajectorySpec::Type::Centreline;
+  c.trajectory.points = std::move(points);
+  c.radius = RadiusProfile(radius);
+  if (ratio < 1)
+  {
+    const auto trajectory = MakeTrajectory(c.trajectory);
+    c.section.shape = CrossSectionSpec::Shape::Ellipse;
+    c.section.ratio = ratio;
+    c.section.angleDeg = SectionAngleToward(trajectory->Derivative(0), majorToward);
+  }
+  return c;
+}
+
+} // namespace
+
+ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
+  : m_Options(options)
+{
+  m_Options.Validate();
+  const ThoraxOptions & o = m_Options;
+  ThoraxRandom random(o.seed, o.variation);
+  const double s = o.scale;
+  const Eigen::Vector3d & h = o.heartCentre;
+  // Positions are scaled about the heart centre; sizes by s.
+  const auto place = [&](const Eigen::Vector3d & p) -> Eigen::Vector3d { return h + s * (p - h); };
+
+  // Body.
+  const Eigen::Vector3d bodyCentre =
+    place(o.bodyCentre) + s * Eigen::Vector3d(random.Jitter(4), random.Jitter(4), 0);
+  const Eigen::Vector2d bodySemi(s * o.bodySemiAxes.x() * random.Factor(0.03), s * o.bodySemiAxes.y() * random.Factor(0.03));
+  m_Body = EllipticCylinderShape(bodyCentre.head<2>(), bodySemi, bodyCentre.z() - s * o.bodyHalfLength,
+                                 bodyCentre.z() + s * o.bodyHalfLength);
+
+  // Heart: given exactly.
+  {
+    const Eigen::Vector3d e1 = o.heartLongAxis.normalized();
+    Eigen::Vector3d e2 = e1.cross(Eigen::Vector3d::UnitZ());
+    e2 = e2.norm() > 1e-9 ? e2.normalized() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d e3 = e1.cross(e2);
+    Eigen::Matrix3d axes;
+    axes << e1, e2, e3;
+    m_Heart = EllipsoidShape(h, axes, o.heartSemiAxes);
+  }
+
+  // Lungs and diaphragm domes: index 0 is the right side (x < body centre), 1 the left.
+  for (int side = 0; side < 2; ++side)
+  {
+    const double sign = side == 0 ? -1.0 : 1.0;
+    const Eigen::Vector3d lungMean(o.bodyCentre.x() + sign * o.lungLateralOffset, o.bodyCentre.y() + o.lungPosteriorOffset,
+                                   o.lungCentreZ);
+    const Eigen::Vector3d lungCentre = place(lungMean) + (bodyCentre - place(o.bodyCentre)) +
+                                       s * Eigen::Vector3d(random.Jitter(4), random.Jitter(4), random.Jitter(5));
+    Eigen::Vector3d lungSemi = s * o.lungSemiAxes;
+    for (int k = 0; k < 3; ++k)
+    {
+      lungSemi[k] *= random.Factor(0.04);
+    }
+    m_Lungs[side] = EllipsoidShape(lungCentre, Eigen::Matrix3d::Identity(), lungSemi);
+
+    const double top = side == 0 ? o.rightDomeTopZ : o.leftDomeTopZ;
+    Eigen::Vector3d domeSemi = s * o.domeSemiAxes;
+    for (int k = 0; k < 3; ++k)
+    {
+      domeSemi[k] *= random.Factor(0.04);
+    }
+    const double domeTop = place(Eigen::Vector3d(0, 0, top)).z() + s * random.Jitter(6);
+    const Eigen::Vector3d domeCentre(bodyCentre.x() + sign * s * o.domeLateralOffset, bodyCentre.y(), domeTop - domeSemi.z());
+    m_Domes[side] = EllipsoidShape(domeCentre, Eigen::Matrix3d::Identity(), domeSemi);
+  }
+
+  BuildSkeleton(random);
+
+  // Texture: drawn after the anatomy, and independent of `variation`.
+  m_Bumps.clear();
+  for (unsigned b = 0; b < o.textureBumps; ++b)
+  {
+    DensityBump bump;
+    double x = 0, y = 0;
+    do
+    {
+      x = random.Uniform(-1, 1);
+      y = random.Uniform(-1, 1);
+    } while (x * x + y * y > 1);
+    bump.centre = Eigen::Vector3d(bodyCentre.x() + 0.75 * bodySemi.x() * x, bodyCentre.y() + 0.75 * bodySemi.y() * y,
+                                  h.z() + s * random.Uniform(-150, 150));
+    bump.sigma = s * random.Uniform(o.textureSigma[0], o.textureSigma[1]);
+    bump.density = o.textureDensity * random.Uniform(-1, 1);
+    m_Bumps.push_back(bump);
+  }
+
+  SceneGeometryOptions geometryOptions;
+  geometryOptions.sectionLength = o.boneSectionLength;
+  m_CompiledBoneScene = std::make_shared<const CompiledScene>(m_BoneScene, geometryOptions);
+}
+
+void
+ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
+{
+  const ThoraxOptions & o = m_Options;
+  const double s = o.scale;
+  const Eigen::Vector3d & h = o.heartCentre;
+  const auto fraction = [&](double density)
+  { return (density - o.softTissueDensity) / (o.corticalBoneDensity - o.softTissueDensity); };
+  // μ per mm whose line integral over mm is the bone mass thickness in g/cm² (0.1 cm per mm).
+  const auto mu = [&](double density) { return 0.1 * o.corticalBoneDensity * fraction(density); };
+
+  SceneObject trabecular{ "trabecular_bone", mu(o.trabecularBoneDensity), {}, std::nullopt };
+  SceneObject posterior{ "posterior_elements", mu(o.posteriorElementDensity), {}, std::nullopt };
+  SceneObject cortical{ "cortical_bone", mu(o.corticalBoneDensity), {}, std::nullopt };
+
+  const unsigned n = o.vertebrae;
+  // The spine lies on the body's midline.
+  const double spineX = m_Body.CentreXY().x() + s * random.Jitter(1.5);
+  const double spineY = h.y() + s * (o.spineY - h.y()) + s * random.Jitter(3);
+  const double shell = s * o.corticalShell;
+  const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ez = Eigen::Vector3d::UnitZ();
+
+  // Vertebral bodies, stacked downward from the top of T1; the thoracic spine grows toward T12.
+  struct Level
+  {
+    Eigen::Vector3d centre;
+    double radius, depth, height;
+  };
+  std::vector<Level> levels;
+  double top = h.z() + s * (o.spineTopZ - h.z());
+  for (unsigned k = 0; k < n; ++k)
+  {
+    const double along = n > 1 ? static_cast<double>(k) / (n - 1) : 0.5;
+    Level level;
+    level.radius = s * o.vertebralRadius * (0.85 + 0.3 * along) * random.Factor(0.03);
+    level.depth = level.radius * o.vertebralDepthRatio;
+    level.height = s * o.vertebralHeight * (0.85 + 0.3 * along) * random.Factor(0.03);
+    level.centre = Eigen::Vector3d(spineX + s * random.Jitter(1), spineY, top - 0.5 * level.height);
+    levels.push_back(level);
+    top -= level.height + s * o.intervertebralGap * random.Factor(0.1);
+  }
+  // Thoracic kyphosis: the ends of the spine come forward (toward −y).
+  const double zMid = 0.5 * (levels.front().centre.z() + levels.back().centre.z());
+  const double zHalf = std::max(1e-9, 0.5 * (levels.front().centre.z() - levels.back().centre.z()));
+  for (Level & level : levels)
+  {
+    const double t = (level.centre.z() - zMid) / zHalf;
+    level.centre.y() -= s * o.kyphosis * t * t;
+  }
+  m_VertebralCentres.clear();
+  for (unsigned k = 0; k < n; ++k)
+  {
+    const Level & L = levels[k];
+    m_VertebralCentres.push_back(L.centre);
+    const std::string id = "T" + std::to_string(k + 1);
+    const Eigen::Vector3d half = 0.5 * L.height * ez;
+    cortical.cylinders.push_back(
+      StraightCylinder(id + "_body", L.centre - half, L.centre + half, L.radius, o.vertebralDepthRatio, ex));
+    const Eigen::Vector3d coreHalf = (0.5 * L.height - shell) * ez;
+    trabecular.cylinders.push_back(StraightCylinder(id + "_core", L.centre - coreHalf, L.centre + coreHalf,
+                                                    L.radius - shell, (L.depth - shell) / (L.radius - shell), ex));
+    if (o.posteriorElements)
+    {
+      const double r = L.radius;
+      const double back = L.centre.y() + L.depth;
+      const double zp = L.centre.z() + 0.1 * L.height;
+      for (const double sign : { -1.0, 1.0 })
+      {
+        const std::string sideName = sign < 0 ? "_right" : "_left";
+        // Pedicles run backward from the body; seen end-on in a PA view they make the vertebra's "eyes".
+        const Eigen::Vector3d pedicle0(L.centre.x() + sign * 0.55 * r, back - 0.3 * L.depth, zp);
+        const Eigen::Vector3d pedicle1(L.centre.x() + sign * 0.6 * r, back + 0.6 * r, zp);
+        posterior.cylinders.push_back(
+          StraightCylinder(id + "_pedicle" + sideName, pedicle0, pedicle1, 0.3 * r, 0.65, ez));
+        const Eigen::Vector3d transverse1(L.centre.x() + sign * 1.6 * r, back + 0.5 * r, zp + 0.05 * L.height);
+        posterior.cylinders.push_back(
+          StraightCylinder(id + "_transverse" + sideName, pedicle1, transverse1, 0.25 * r, 1.0, ez));
+      }
+      const Eigen::Vector3d lamina0(L.centre.x() - 0.6 * r, back + 0.6 * r, zp);
+      const Eigen::Vector3d lamina1(L.centre.x() + 0.6 * r, back + 0.6 * r, zp);
+      posterior.cylinders.push_back(StraightCylinder(id + "_lamina", lamina0, lamina1, 0.22 * r, 0.6, ez));
+      const Eigen::Vector3d spinous0(L.centre.x(), back + 0.7 * r, zp);
+      const Eigen::Vector3d spinous1(L.centre.x(), back + 1.6 * r, zp - 1.1 * L.height);
+      posterior.cylinders.push_back(StraightCylinder(id + "_spinous", spinous0, spinous1, 0.22 * r, 1.0, ez));
+    }
+  }
+
+  // Ribs: from the side of the vertebral body through the tip of the transverse process, then
+  // around the body wall (an ellipse ribInset inside it, narrower for the upper ribs), dropping
+  // toward the front by ribSlope·Δφ^1.25 (Δφ in radians from the back).
+  const Eigen::Vector2d bodyCentre = m_Body.CentreXY();
+  const Eigen::Vector2d wall = m_Body.SemiAxes() - Eigen::Vector2d::Constant(s * o.ribInset);
+  static const double widths[] = { 0.5, 0.7, 0.82, 0.9, 0.96 };
+  for (unsigned k = 0; k < o.ribPairs; ++k)
+  {
+    const Level & L = levels[k];
+    const double width = k < 5 ? widths[k] : (k >= 10 ? 0.97 : 1.0);
+    // Where the bony rib ends toward the front: ribs 1–7 reach the costal cartilages, 8–12 stop
+    // further back (the floating ribs 11 and 12 laterally).
+    static const double endDeg[] = { -40, -50, -50, -50, -50, -50, -50, -35, -20, -5, 15, 35 };
+    const double phiEnd = (k < 12 ? endDeg[k] : 35) * Pi / 180;
+    const double phiStart = 70 * Pi / 180;
+    for (const double sign : { -1.0, 1.0 })
+    {
+      const std::string name = "rib" + std::to_string(k + 1) + (sign < 0 ? "_right" : "_left");
+      const double slope = s * o.ribSlope * random.Factor(0.08);
+      const double z0 = L.centre.z() + s * random.Jitter(2);
+      const double a = wall.x() * width * random.Factor(0.02);
+      const double b = wall.y() * std::min(1.0, 0.35 + width) * random.Factor(0.02);
+      // The ellipse's y centre moves back for the narrow upper ribs so that they still reach the spine.
+      const double cy = bodyCentre.y() + (wall.y() - b);
+      std::vector<Eigen::Vector3d> points;
+      const double r = L.radius;
+      points.emplace_back(L.centre.x() + sign * 0.9 * r, L.centre.y() + 0.2 * L.depth, z0);
+      points.emplace_back(L.centre.x() + sign * 1.7 * r, L.centre.y() + L.depth + 0.55 * r, z0);
+      const double step = 10 * Pi / 180;
+      const int count = static_cast<int>(std::ceil((phiStart - phiEnd) / step));
+      for (int i = 0; i <= count; ++i)
+      {
+        const double phi = phiStart - (phiStart - phiEnd) * i / count;
+        const double x = bodyCentre.x() + sign * a * std::cos(phi);
+        const double y = cy + b * std::sin(phi);
+        // Keep the arc outside the neck: skip points that would fold back toward the spine.
+        if (sign * (x - points.back().x()) <= 0 && i == 0)
+        {
+          continue;
+        }
+        const double dphi = phiStart - phi;
+        points.emplace_back(x, y, z0 - slope * std::pow(dphi, 1.25));
+      }
+      // The flat of the rib faces the body wall: its section's long axis is (about) cranio-caudal.
+      const double radius = s * o.ribRadius * random.Factor(0.05);
+      cortical.cylinders.push_back(CurvedCylinder(name, points, radius, o.ribRatio, ez));
+      trabecular.cylinders.push_back(CurvedCylinder(name + "_marrow", points, radius - shell,
+                                                    (radius * o.ribRatio - shell) / (radius - shell), ez));
+    }
+  }
+
+  m_BoneScene = Scene();
+  m_BoneScene.objects.push_back(std::move(trabecular));
+  if (!posterior.cylinders.empty())
+  {
+    m_BoneScene.objects.push_back(std::move(posterior));
+  }
+  m_BoneScene.objects.push_back(std::move(cortical));
+}
+
+std::vector<std::string>
+ThoraxPhantom::Materials() const
+{
+  return { MaterialId(ThoraxMaterial::SoftTissue), MaterialId(ThoraxMaterial::Bone) };
+}
+
+double
+ThoraxPhantom::SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const
+{
+  const Eigen::Vector3d segment = to - from;
+  const double length = segment.norm();
+  if (!(length > 0))
+  {
+    return 0;
+  }
+  const Eigen::Vector3d d = segment / length;
+  const LineInterval body = m_Body.Intersect(from, d).Clipped(0, length);
+  double mass = 0; // g/cm³ · mm
+  if (!body.IsEmpty())
+  {
+    // Lungs (inside the body) less the heart and what lies below the diaphragm.
+    const std::vector<LineInterval> lungs{ m_Lungs[0].Intersect(from, d).Clipped(body.enter, body.exit),
+                                           m_Lungs[1].Intersect(from, d).Clipped(body.enter, body.exit) };
+    double lungLength = 0;
+    if (!lungs[0].IsEmpty() || !lungs[1].IsEmpty())
+    {
+      lungLength = LengthOfDifference(lungs, { m_Heart.Intersect(from, d), m_Domes[0].Intersect(from, d),
+                                               m_Domes[1].Intersect(from, d) });
+    }
+    mass = m_Options.softTissueDensity * body.Length() - (m_Options.softTissueDensity - m_Options.lungDensity) * lungLength;
+  }
+  // Gaussian bumps, integrated in closed form over the segment:
+  // ∫₀ᴸ exp(−((t − t₀)² + δ²)/(2σ²)) dt = exp(−δ²/(2σ²))·σ·√(π/2)·[erf((L − t₀)/(σ√2)) + erf(t₀/(σ√2))].
+  for (const DensityBump & bump : m_Bumps)
+  {
+    const Eigen::Vector3d c = bump.centre - from;
+    const double t0 = c.dot(d);
+    const double distance2 = std::max(0.0, c.squaredNorm() - t0 * t0);
+    const double inverse = 1 / (bump.sigma * std::sqrt(2.0));
+    const double across = std::exp(-distance2 * inverse * inverse);
+    if (across < 1e-12)
+    {
+      continue;
+    }
+    mass += bump.density * across * bump.sigma * std::sqrt(Pi / 2) *
+            (std::erf((length - t0) * inverse) + std::erf(t0 * inverse));
+  }
+  return std::max(0.0, 0.1 * mass); // mm → cm
+}
+
+std::vector<ThoraxPhantom::ImageType::Pointer>
+ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampling) const
+{
+  if (supersampling < 1)
+  {
+    throw std::invalid_argument("ThoraxPhantom::Project: supersampling must be at least 1, got 0");
+  }
+  if (geometry.NumberOfViews() == 0)
+  {
+    throw std::invalid_argument("ThoraxPhantom::Project: the projection geometry has no views");
+  }
+  if (!geometry.HasCommonDetector())
+  {
+    throw std::invalid_argument(
+      "ThoraxPhantom::Project: all views of one projection stack must share one detector size and spacing");
+  }
+  geometry.Validate();
+
+  // Bone through the exact projector; its output fixes the stack's layout.
+  auto projector = ExactProjector::New();
+  projector->SetSupersampling(supersampling);
+  auto filter = VesselProjectionImageFilter::New();
+  filter->SetScene(m_CompiledBoneScene);
+  filter->SetGeometry(geometry);
+  filter->SetProjector(projector);
+  if (m_NumberOfWorkUnits > 0)
+  {
+    filter->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
+  }
+  filter->Update();
+  ImageType::Pointer bone = filter->GetOutput();
+  bone->DisconnectPipeline();
+
+  ImageType::Pointer soft = ImageType::New();
+  soft->CopyInformation(bone);
+  soft->SetRegions(bone->GetLargestPossibleRegion());
+  soft->Allocate();
+
+  const DetectorSpec & detector = geometry.View(0).Detector();
+  const std::size_t columns = detector.size[0];
+  const std::size_t rows = detector.size[1];
+  const std::size_t views = geometry.NumberOfViews();
+  const double inverseK = 1.0 / supersampling;
+  const double averaging = inverseK * inverseK;
+  // Bone displaces soft tissue volume for volume: a bone mass thickness t_b is a bone volume
+  // fraction times ρ_cortical along the ray, and takes ρ_soft·t_b/ρ_cortical out of the soft tissue.
+  const double displaced = m_Options.softTissueDensity / m_Options.corticalBoneDensity;
+  float * softBuffer = soft->GetBufferPointer();
+  const float * boneBuffer = bone->GetBufferPointer();
+
+  const auto traceRow = [&](std::size_t task)
+  {
+    const std::size_t v = task / rows;
+    const std::size_t row = task % rows;
+    const ProjectionView & view = geometry.View(v);
+    const Eigen::Vector3d source = view.Source();
+    for (std::size_t i = 0; i < columns; ++i)
+    {
+      double sum = 0;
+      for (unsigned b = 0; b < supersampling; ++b)
+      {
+        const double jj = static_cast<double>(row) + (b + 0.5) * inverseK - 0.5;
+        for (unsigned a = 0; a < supersampling; ++a)
+        {
+          const double ii = static_cast<double>(i) + (a + 0.5) * inverseK - 0.5;
+          sum += SoftTissueMassThickness(source, view.PixelCentre(ii, jj));
+        }
+      }
+      const std::size_t index = (v * rows + row) * columns + i;
+      const double value = sum * averaging - displaced * boneBuffer[index];
+      softBuffer[index] = static_cast<float>(std::max(0.0, value));
+    }
+  };
+  itk::MultiThreaderBase::Pointer threader = itk::MultiThreaderBase::New();
+  if (m_NumberOfWorkUnits > 0)
+  {
+    threader->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
+  }
+  threader->ParallelizeArray(
+    0, views * rows, [&traceRow](itk::SizeValueType task) { traceRow(task); }, nullptr);
+
+  return { soft, bone };
+}
+
+} // namespace vdrr

@@ -1,0 +1,283 @@
+#include "vdrrThoraxPhantom.h"
+
+#include "vdrrInputError.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+using namespace vdrr;
+
+namespace
+{
+
+ProjectionGeometry
+CArmGeometry(double primary, double secondary, unsigned pixels, double spacing)
+{
+  DetectorSpec detector;
+  detector.size = { pixels, pixels };
+  detector.spacing = Eigen::Vector2d(spacing, spacing);
+  ProjectionGeometry geometry;
+  geometry.AddView(ProjectionView::FromCArm("view", CArmAngles{ primary, secondary, 1100, 750 }, detector));
+  return geometry;
+}
+
+/** The mean anatomy, without texture: positions and sizes are the options' own. */
+ThoraxOptions
+PlainOptions()
+{
+  ThoraxOptions options;
+  options.variation = 0;
+  options.textureBumps = 0;
+  return options;
+}
+
+bool
+SameImages(const std::vector<ThoraxPhantom::ImageType::Pointer> & a,
+           const std::vector<ThoraxPhantom::ImageType::Pointer> & b)
+{
+  if (a.size() != b.size())
+    return false;
+  for (std::size_t m = 0; m < a.size(); ++m)
+  {
+    const std::size_t n = a[m]->GetLargestPossibleRegion().GetNumberOfPixels();
+    if (n != b[m]->GetLargestPossibleRegion().GetNumberOfPixels() ||
+        std::memcmp(a[m]->GetBufferPointer(), b[m]->GetBufferPointer(), n * sizeof(float)) != 0)
+      return false;
+  }
+  return true;
+}
+
+} // namespace
+
+TEST(ThoraxShapes, EllipsoidChordsMatchClosedForms)
+{
+  const Eigen::Vector3d c(1, 2, 3);
+  const EllipsoidShape aligned(c, Eigen::Matrix3d::Identity(), Eigen::Vector3d(30, 20, 10));
+  // Along x at y offset 5: 2a·√(1 − y²/b²).
+  EXPECT_NEAR(aligned.Intersect(c + Eigen::Vector3d(-100, 5, 0), Eigen::Vector3d::UnitX()).Length(),
+              2 * 30 * std::sqrt(1 - 25.0 / 400), 1e-9);
+  EXPECT_TRUE(aligned.Intersect(c + Eigen::Vector3d(-100, 20.5, 0), Eigen::Vector3d::UnitX()).IsEmpty());
+
+  const Eigen::Matrix3d axes = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  const Eigen::Vector3d semi(60, 45, 40);
+  const EllipsoidShape rotated(c, axes, semi);
+  // Along the first axis, offset along the second: 2a₁·√(1 − (δ/a₂)²).
+  const double offset = 17;
+  const Eigen::Vector3d origin = c - 200 * axes.col(0) + offset * axes.col(1);
+  EXPECT_NEAR(rotated.Intersect(origin, axes.col(0)).Length(), 2 * 60 * std::sqrt(1 - std::pow(offset / 45, 2)), 1e-9);
+  // Through the centre in any direction d: 2 / √(Σ (d·e_k)²/a_k²).
+  const Eigen::Vector3d d = Eigen::Vector3d(0.3, -0.8, 0.52).normalized();
+  double q = 0;
+  for (int k = 0; k < 3; ++k)
+    q += std::pow(d.dot(axes.col(k)) / semi[k], 2);
+  const LineInterval through = rotated.Intersect(c - 500 * d, d);
+  EXPECT_NEAR(through.Length(), 2 / std::sqrt(q), 1e-9);
+  EXPECT_NEAR(0.5 * (through.enter + through.exit), 500, 1e-9);
+  EXPECT_TRUE(rotated.Contains(c));
+  EXPECT_FALSE(rotated.Contains(c + 61 * axes.col(0)));
+}
+
+TEST(ThoraxShapes, CappedEllipticCylinderChordsMatchClosedForms)
+{
+  const EllipticCylinderShape cylinder(Eigen::Vector2d(-25, 35), Eigen::Vector2d(170, 120), -300, 300);
+  // Across the axis along y at x offset 40 from the centre: 2b·√(1 − x²/a²).
+  EXPECT_NEAR(cylinder.Intersect(Eigen::Vector3d(15, 900, 10), -Eigen::Vector3d::UnitY()).Length(),
+              2 * 120 * std::sqrt(1 - 1600.0 / (170 * 170)), 1e-9);
+  // Along the axis: the caps, 2H.
+  EXPECT_NEAR(cylinder.Intersect(Eigen::Vector3d(0, 0, -1000), Eigen::Vector3d::UnitZ()).Length(), 600, 1e-9);
+  EXPECT_TRUE(cylinder.Intersect(Eigen::Vector3d(200, 0, -1000), Eigen::Vector3d::UnitZ()).IsEmpty());
+  // Oblique through the centre in the xz plane: 2·min(a/sinθ, H/cosθ), once through the side and
+  // once through the caps.
+  const Eigen::Vector3d centre(-25, 35, 0);
+  for (const double theta : { 0.1, 0.3, 1.2 })
+  {
+    const Eigen::Vector3d d(std::sin(theta), 0, std::cos(theta));
+    const double expected = 2 * std::min(170 / std::sin(theta), 300 / std::cos(theta));
+    EXPECT_NEAR(cylinder.Intersect(centre - 2000 * d, d).Length(), expected, 1e-9) << theta;
+  }
+  // From inside, clipped to the ray: a.
+  EXPECT_NEAR(cylinder.Intersect(centre, Eigen::Vector3d::UnitX()).Clipped(0, 1e9).Length(), 170, 1e-9);
+  // Parallel to the caps but outside them.
+  EXPECT_TRUE(cylinder.Intersect(Eigen::Vector3d(-1000, 0, 301), Eigen::Vector3d::UnitX()).IsEmpty());
+}
+
+TEST(ThoraxShapes, LengthOfDifference)
+{
+  EXPECT_DOUBLE_EQ(LengthOfDifference({ { 0, 10 } }, { { 2, 3 }, { 2.5, 4 } }), 8);
+  EXPECT_DOUBLE_EQ(LengthOfDifference({ { 0, 10 }, { 5, 12 } }, { { -1, 1 } }), 11);
+  EXPECT_DOUBLE_EQ(LengthOfDifference({ { 0, 10 } }, { { -5, 20 } }), 0);
+  EXPECT_DOUBLE_EQ(LengthOfDifference({ { 3, 1 } }, {}), 0);
+}
+
+TEST(ThoraxPhantom, MaterialsAndBoneScene)
+{
+  const ThoraxPhantom phantom(PlainOptions());
+  EXPECT_EQ(phantom.Materials(), (std::vector<std::string>{ "soft_tissue", "bone" }));
+  EXPECT_STREQ(MaterialId(ThoraxMaterial::Bone), "bone");
+  const Scene & scene = phantom.BoneScene();
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(scene.objects[0].name, "trabecular_bone");
+  EXPECT_EQ(scene.objects[2].name, "cortical_bone");
+  // μ per mm = 0.1 × bone fraction × 1.92: cortical 0.192; trabecular 1.2 g/cm³ is a fifth bone.
+  EXPECT_NEAR(*scene.objects[2].mu, 0.192, 1e-12);
+  EXPECT_NEAR(*scene.objects[0].mu, 0.1 * 1.92 * (1.2 - 1.0) / (1.92 - 1.0), 1e-12);
+  // 12 bodies (shell + core) with 6 posterior parts each, 12 pairs of ribs (cortex + marrow).
+  EXPECT_EQ(scene.NumberOfCylinders(), 12u * 8u + 24u * 2u);
+  EXPECT_EQ(phantom.VertebralCentres().size(), 12u);
+}
+
+TEST(ThoraxPhantom, SoftTissueAlongClosedFormRays)
+{
+  const ThoraxOptions options = PlainOptions();
+  const ThoraxPhantom phantom(options);
+  // PA central ray (x = z = 0): between the lungs and below nothing: the body's depth there.
+  const double cx = options.bodyCentre.x(), a = options.bodySemiAxes.x(), b = options.bodySemiAxes.y();
+  const double depth = 2 * b * std::sqrt(1 - cx * cx / (a * a));
+  EXPECT_NEAR(phantom.SoftTissueMassThickness(Eigen::Vector3d(0, 750, 0), Eigen::Vector3d(0, -350, 0)),
+              0.1 * options.softTissueDensity * depth, 1e-9);
+  // Through the middle of the left lung, above the dome and beside the heart.
+  const double x = cx + options.lungLateralOffset, z = 60;
+  const double body = 2 * b * std::sqrt(1 - std::pow((x - cx) / a, 2));
+  const double lung = 2 * options.lungSemiAxes.y() *
+                      std::sqrt(1 - std::pow((z - options.lungCentreZ) / options.lungSemiAxes.z(), 2));
+  EXPECT_NEAR(phantom.SoftTissueMassThickness(Eigen::Vector3d(x, 750, z), Eigen::Vector3d(x, -350, z)),
+              0.1 * (options.softTissueDensity * body - (options.softTissueDensity - options.lungDensity) * lung), 1e-9);
+  // A Gaussian bump alone adds δρ·σ·√(2π) at its centre (the segment spans many σ).
+  ThoraxOptions bumpy = options;
+  bumpy.textureBumps = 1;
+  const ThoraxPhantom textured(bumpy);
+  const DensityBump & bump = textured.TextureBumps().front();
+  const Eigen::Vector3d from = bump.centre + Eigen::Vector3d(0, 700, 0), to = bump.centre - Eigen::Vector3d(0, 700, 0);
+  EXPECT_NEAR(textured.SoftTissueMassThickness(from, to) - phantom.SoftTissueMassThickness(from, to),
+              0.1 * bump.density * bump.sigma * std::sqrt(2 * M_PI), 1e-9);
+}
+
+TEST(ThoraxPhantom, PaViewLayoutBoundsAndSpine)
+{
+  ThoraxPhantom phantom(ThoraxOptions{});
+  const unsigned n = 96;
+  const double spacing = 1.6; // 154 mm, as the angiograms' detector
+  const ProjectionGeometry geometry = CArmGeometry(0, 0, n, spacing);
+  const auto images = phantom.Project(geometry);
+  ASSERT_EQ(images.size(), 2u);
+  for (const auto & image : images)
+  {
+    const auto size = image->GetLargestPossibleRegion().GetSize();
+    EXPECT_EQ(size[0], n);
+    EXPECT_EQ(size[1], n);
+    EXPECT_EQ(size[2], 1u);
+    EXPECT_DOUBLE_EQ(image->GetSpacing()[0], spacing);
+    EXPECT_DOUBLE_EQ(image->GetOrigin()[0], -0.5 * (n - 1) * spacing);
+    for (std::size_t p = 0; p < std::size_t{ n } * n; ++p)
+    {
+      const float value = image->GetBufferPointer()[p];
+      ASSERT_TRUE(std::isfinite(value) && value >= 0) << p;
+    }
+  }
+  const float * soft = images[0]->GetBufferPointer();
+  const float * bone = images[1]->GetBufferPointer();
+  // Centre: about the chest's depth of water (24 cm), less lung, more or less texture.
+  const std::size_t centre = (n / 2) * n + n / 2;
+  EXPECT_GT(soft[centre], 18.0);
+  EXPECT_LT(soft[centre], 27.0);
+
+  // The spine: project T7's centre; the columns around it carry far more bone than the rest.
+  const Eigen::Vector3d t7 = phantom.VertebralCentres()[6];
+  const Eigen::Vector3d q = geometry.View(0).ProjectionMatrix() * t7.homogeneous();
+  const double column = q.x() / q.z(), row = q.y() / q.z();
+  ASSERT_GT(row, 0);
+  ASSERT_LT(row, n - 1.0);
+  const double magnification = 1100.0 / q.z();
+  const double halfWidth = 18 * magnification / spacing; // vertebral radius in pixels
+  std::vector<double> columnMean(n, 0);
+  for (unsigned j = 0; j < n; ++j)
+    for (unsigned i = 0; i < n; ++i)
+      columnMean[i] += bone[j * n + i] / n;
+  const auto brightest = std::max_element(columnMean.begin(), columnMean.end()) - columnMean.begin();
+  EXPECT_LT(std::abs(brightest - column), halfWidth) << "brightest column " << brightest << ", spine at " << column;
+  std::vector<double> sorted = columnMean;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_GT(columnMean[static_cast<std::size_t>(std::lround(column))], 3 * sorted[n / 2]);
+  // Along T7's row the body's bone thickness is that of about a vertebral body of trabecular bone.
+  const double atSpine = bone[static_cast<std::size_t>(std::lround(row)) * n + std::lround(column)];
+  EXPECT_GT(atSpine, 1.0);
+  EXPECT_LT(atSpine, 6.0);
+}
+
+TEST(ThoraxPhantom, DeterministicAndSeeded)
+{
+  const ProjectionGeometry geometry = CArmGeometry(30, 0, 24, 6.0);
+  ThoraxOptions options;
+  options.seed = 7;
+  const auto a = ThoraxPhantom(options).Project(geometry);
+  const auto b = ThoraxPhantom(options).Project(geometry);
+  EXPECT_TRUE(SameImages(a, b));
+  options.seed = 8;
+  const auto c = ThoraxPhantom(options).Project(geometry);
+  EXPECT_FALSE(SameImages(a, c));
+}
+
+TEST(ThoraxPhantom, IndependentOfWorkUnits)
+{
+  const ProjectionGeometry geometry = CArmGeometry(-30, 20, 32, 4.8);
+  ThoraxPhantom phantom(ThoraxOptions{});
+  phantom.SetNumberOfWorkUnits(1);
+  const auto one = phantom.Project(geometry, 2);
+  phantom.SetNumberOfWorkUnits(5);
+  const auto five = phantom.Project(geometry, 2);
+  EXPECT_TRUE(SameImages(one, five));
+}
+
+TEST(ThoraxPhantom, ScaleGrowsTheChest)
+{
+  ThoraxOptions small = PlainOptions(), large = PlainOptions();
+  large.scale = 1.2;
+  const Eigen::Vector3d from(0, 900, 0), to(0, -500, 0);
+  EXPECT_NEAR(ThoraxPhantom(large).SoftTissueMassThickness(from, to) / ThoraxPhantom(small).SoftTissueMassThickness(from, to),
+              1.2, 1e-9);
+  // The heart does not scale.
+  EXPECT_EQ(ThoraxPhantom(large).Heart().SemiAxes(), small.heartSemiAxes);
+}
+
+TEST(ThoraxPhantom, RejectsBadOptions)
+{
+  const auto fieldOf = [](const ThoraxOptions & options) -> std::string
+  {
+    try
+    {
+      ThoraxPhantom phantom(options);
+    }
+    catch (const InputError & e)
+    {
+      return e.Field() + " | " + e.what();
+    }
+    return "";
+  };
+  ThoraxOptions o;
+  o.scale = -3;
+  EXPECT_NE(fieldOf(o).find("thorax.scale | "), std::string::npos);
+  EXPECT_NE(fieldOf(o).find("got -3"), std::string::npos);
+  o = ThoraxOptions{};
+  o.bodySemiAxes.y() = std::nan("");
+  EXPECT_EQ(fieldOf(o).rfind("thorax.body_semi_axes[1]", 0), 0u);
+  o = ThoraxOptions{};
+  o.trabecularBoneDensity = 2.5;
+  EXPECT_EQ(fieldOf(o).rfind("thorax.trabecular_bone_density", 0), 0u);
+  o = ThoraxOptions{};
+  o.ribPairs = 13;
+  EXPECT_EQ(fieldOf(o).rfind("thorax.rib_pairs", 0), 0u);
+  o = ThoraxOptions{};
+  o.corticalShell = 5;
+  EXPECT_EQ(fieldOf(o).rfind("thorax.cortical_shell", 0), 0u);
+  o = ThoraxOptions{};
+  o.heartLongAxis = Eigen::Vector3d::Zero();
+  EXPECT_EQ(fieldOf(o).rfind("thorax.heart_long_axis", 0), 0u);
+
+  const ThoraxPhantom phantom(PlainOptions());
+  EXPECT_THROW(phantom.Project(CArmGeometry(0, 0, 8, 1), 0), std::invalid_argument);
+  EXPECT_THROW(phantom.Project(ProjectionGeometry{}), std::invalid_argument);
+}
