@@ -1,0 +1,117 @@
+// vdrr-generate: a coronary-like vessel tree grown by rules (Murray's law, optimal branching
+// angles, tortuosity) on an ellipsoidal heart, written as a scene and, optionally, its topology.
+#include "vdrrApplication.h"
+#include "vdrrAtomicFile.h"
+#include "vdrrSceneJson.h"
+#include "vdrrTreeGenerator.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+
+struct Options
+{
+  std::string preset = "lca";
+  std::string seed = "1";
+  std::string output;
+  std::string topology;
+  vdrr::TreeGeneratorOptions tree;
+};
+
+/** CLI11 would wrap "-3" round to 2^64 - 3 for an unsigned option: read the digits ourselves. */
+std::uint64_t
+ParseSeed(const std::string & text)
+{
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  errno = 0;
+  const unsigned long long value = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE)
+  {
+    throw std::invalid_argument("--seed: expected an integer in [0, 18446744073709551615], got '" + text + "'");
+  }
+  return value;
+}
+
+void
+CheckDirectory(const char * option, const std::string & file)
+{
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+  {
+    throw std::invalid_argument(std::string(option) + ": directory '" + parent.string() + "' does not exist");
+  }
+}
+
+int
+Generate(Options options)
+{
+  options.tree.preset = vdrr::ParseTreePreset(options.preset);
+  options.tree.seed = ParseSeed(options.seed);
+  if (!(options.tree.mu > 0) || !std::isfinite(options.tree.mu))
+  {
+    std::ostringstream message;
+    message << "--mu: expected a positive number, got " << options.tree.mu;
+    throw std::invalid_argument(message.str());
+  }
+  CheckDirectory("--output", options.output);
+  if (!options.topology.empty())
+  {
+    CheckDirectory("--topology", options.topology);
+  }
+  const vdrr::GeneratedTree tree = vdrr::GenerateTree(options.tree);
+  // Refuse a tree the projectors could not slice before writing anything.
+  vdrr::CompileScene(tree.scene, options.output, vdrr::SceneGeometryOptions{});
+  vdrr::StagedOutputs outputs;
+  outputs.Stage(options.output, [&](const std::string & path) { vdrr::WriteSceneFile(tree.scene, path); });
+  if (!options.topology.empty())
+  {
+    outputs.StageText(options.topology, vdrr::TopologyToJson(tree).dump(2) + "\n");
+  }
+  outputs.Commit();
+  std::cout << options.output << ": " << tree.segments.size() << " segments (" << vdrr::ToString(options.tree.preset)
+            << ", seed " << options.tree.seed << ")\n";
+  return 0;
+}
+
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  return vdrr::RunApplication("vdrr-generate", [&]() -> int {
+    Options options;
+    CLI::App app{ "Grow a coronary-like vessel tree on an ellipsoidal heart and write it as a scene" };
+    app.add_option("--preset", options.preset, "lca | rca | random")->capture_default_str();
+    app.add_option("--seed", options.seed, "random seed, 0 to 2^64 - 1 (same seed, same tree)")->capture_default_str();
+    app.add_option("-o,--output", options.output, "output *.scene.json")->required();
+    app.add_option("--topology", options.topology, "also write the per-segment table (JSON)");
+    app.add_option("--murray-exponent", options.tree.murrayExponent, "gamma of r0^g = r1^g + r2^g")
+      ->capture_default_str()
+      ->check(CLI::Range(2.0, 4.0));
+    app.add_option("--tortuosity", options.tree.tortuosity, "curvature noise amplitude, 1/mm")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.2));
+    app.add_option("--min-radius", options.tree.minimumRadius, "no side branch thinner than this, mm")
+      ->capture_default_str()
+      ->check(CLI::Range(0.2, 1.5));
+    app.add_option("--max-depth", options.tree.maximumDepth, "highest side-branch order")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 8));
+    app.add_option("--mu", options.tree.mu, "attenuation of the tree, 1/mm")
+      ->capture_default_str();
+    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+    {
+      return *status;
+    }
+    return Generate(options);
+  });
+}

@@ -1,0 +1,163 @@
+#ifndef vdrrTreeGenerator_h
+#define vdrrTreeGenerator_h
+
+#include "vdrrScene.h"
+
+#include "vdrrEigen.h"
+#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** Which tree to grow: a left coronary artery (LM, LAD with diagonals, LCX with obtuse marginals),
+ * a right coronary artery (RV branches, acute marginal, PDA and PLB at the crux), or a random tree
+ * grown by the same rules from a random ostium. */
+enum class TreePreset
+{
+  Lca,
+  Rca,
+  Random
+};
+
+/** "lca" | "rca" | "random"; anything else throws std::invalid_argument naming the value. */
+TreePreset
+ParseTreePreset(const std::string & text);
+const char *
+ToString(TreePreset preset);
+
+struct TreeGeneratorOptions
+{
+  TreePreset preset = TreePreset::Lca;
+  std::uint64_t seed = 1;
+  /** γ of Murray's law r0^γ = r1^γ + r2^γ, in [2, 4] (3: Murray's cube law; 2: area preserving). */
+  double murrayExponent = 3.0;
+  /** Amplitude of the random curvature (mm^-1) that makes the vessels wiggle, in [0, 0.2]. */
+  double tortuosity = 0.06;
+  /** No side branch is started thinner than this (mm), in [0.2, 1.5]. */
+  double minimumRadius = 0.5;
+  /** Highest side-branch order (LAD 0, LCX and the diagonals 1, their branches 2, ...), in [0, 8]. */
+  int maximumDepth = 4;
+  /** μ of the tree's object, mm^-1 (the same figure as vdrr::DefaultVesselMu). */
+  double mu = 0.0975;
+  /** Centrelines lie on the epicardium ellipsoid inflated by this much (mm), in [0, 5]. */
+  double surfaceOffset = 1.0;
+};
+
+/** The epicardium the trees lie on: an ellipsoid centred at the origin (the C-arm isocentre) in
+ * patient LPS coordinates. Axis 0 is the long axis, base → apex, along normalize(0.55, −0.45, −0.70)
+ * (toward the patient's left, anterior and inferior); axis 1 is the anterior direction made
+ * perpendicular to it; axis 2 = axis 1 × axis 0 points to the patient's left (the lateral wall). */
+struct HeartEllipsoid
+{
+  Eigen::Matrix3d axes;        ///< columns: long axis, anterior axis, lateral axis (orthonormal)
+  Eigen::Vector3d semiAxes;    ///< 60, 40, 45 mm
+  static HeartEllipsoid
+  Default();
+};
+
+/** One cylinder of the generated tree with its place in the topology.
+ *
+ * Every bifurcation is a parent's END and the START of exactly two children: the continuation of
+ * the parent vessel (sideBranch false) and the side branch. Vessels are split at their
+ * bifurcations into pieces named `<vessel>-1`, `<vessel>-2`, ... (a vessel of one piece is named
+ * `<vessel>`). The index of a segment is also its cylinder's index in the scene's one object,
+ * and parents come before their children. */
+struct TreeSegment
+{
+  std::string name;    ///< cylinder name: "LM", "LAD-2", "D1", "OM1.1", "PDA", "S004-1", ...
+  std::string vessel;  ///< the vessel the piece belongs to: "LAD", "D1", "OM1.1", "S004", ...
+  int parent = -1;     ///< index of the parent segment, -1 for the root
+  std::vector<int> children; ///< none (a terminal segment) or two: continuation first
+  int parentPoint = -1;      ///< index of the parent's centreline point where this segment starts (its last)
+  double parentDistance = 0; ///< distance along the parent where it starts (the parent's length)
+  bool sideBranch = false;   ///< false for the root and continuations
+  int generation = 0;        ///< bifurcations between the root and this segment
+  int order = 0;             ///< side-branch order: a continuation keeps its parent's, a side branch adds one
+  double branchAngleDeg = 0; ///< angle between the parent's end direction and this segment's start direction
+  double startRadius = 0;    ///< mm, the first point's radius as written
+  double endRadius = 0;      ///< mm, the last point's radius as written
+  /** Arc length (mm) of the centreline as the scene defines it: the centripetal Catmull–Rom
+   * curve through the points (vdrr::CentrelineTrajectory), integrated by Gauss–Legendre quadrature
+   * (error far below 1e-6 mm). */
+  double length = 0;
+  /** Arc length (mm) from the tree's ostium (the root's first point) to this segment's start. */
+  double distanceFromRoot = 0;
+  /** Arc length from the ostium to each centreline point (same quadrature); the last equals
+   * distanceFromRoot + length. */
+  std::vector<double> pointDistances;
+};
+
+struct GeneratedTree
+{
+  TreeGeneratorOptions options;
+  /** One object "tree" (μ = options.mu, no expression: the union), one cylinder per segment:
+   * a centreline with a radius per point. */
+  Scene scene;
+  std::vector<TreeSegment> segments;
+};
+
+/** The half-size (mm) of the neighbourhood of a bifurcation whose parent end radius is r0 in which
+ * the parent and its two children may overlap: 4 r0 + 2. The generator keeps every pair of
+ * centreline samples of different segments at least the sum of their radii apart, except pairs
+ * of segments that share a bifurcation when both samples lie within this distance of it. */
+double
+JunctionNeighbourhood(double parentEndRadius);
+
+/** Grow a tree. The same options give the same tree, byte for byte once written (one
+ * std::mt19937_64 stream, uniform variates made from its raw 64-bit output here rather than by
+ * the standard library's distributions, whose results differ between implementations; the
+ * libm functions used (sin, cos, exp, log, pow, atan2) must agree too, as they do on one platform).
+ *
+ * Rules:
+ * - Murray's law r0^γ = r1^γ + r2^γ at every bifurcation: a side branch takes r2 = k r0 (k drawn
+ *   per branch), the continuation r1 = (r0^γ − r2^γ)^(1/γ) exactly; the radii are written in full
+ *   precision, so the law holds in the file to round-off.
+ * - Branching angles: Murray's (1926) optimum for minimum lumen volume,
+ *   cos θ1 = (r0^4 + r1^4 − r2^4) / (2 r0^2 r1^2) for the continuation and
+ *   cos θ2 = (r0^4 + r2^4 − r1^4) / (2 r0^2 r2^2) for the side branch, on either side of the
+ *   parent's direction in the plane tangent to the heart.
+ * - Vessels are walked over the ellipsoid in 1 mm steps, each step projected back onto the surface,
+ *   steered along the grooves (LAD, PDA: interventricular; LCX, RCA, PLB: atrioventricular) or
+ *   toward their territory (diagonals, marginals, RV branches) and turned by a smooth seeded
+ *   curvature (two sinusoids of random wavelength and phase, amplitude `tortuosity`); curvature
+ *   is capped at 1 / max(6 mm, 3 r), and a piece's first step keeps the branching direction.
+ * - Radii taper exponentially along each piece, at the rate that brings the vessel to its next
+ *   target (the RCA's radius at the crux, else its terminal radius, 0.42–0.62 mm drawn per
+ *   vessel) after the Murray drops of its planned branches, at most 4 % per mm.
+ * - Vessels grow depth first: at a bifurcation the side branch and all its branches grow before
+ *   the continuation, so the grooves that guided vessels will follow are reserved ahead of them
+ *   and kept clear. A step that would bring a vessel closer to another segment than the sum of
+ *   the radii plus 0.5 mm ends the vessel there (pairs of segments that share a bifurcation are
+ *   exempt while both points are within JunctionNeighbourhood − 1 mm of it); nearby segments push
+ *   it aside before that. A side branch that ends shorter than max(8 mm, 35 % of its plan), or
+ *   that would leave the continuation no room to pass, is taken back, and its parent goes on
+ *   unbranched.
+ *
+ * Ranges (the tests check them over 100 seeds per preset; mm, diameters = 2 r; the ranges the
+ * tests measured are in the module's test output):
+ * - LM: ostium diameter 4.2–4.8, length 6–13; LAD proximal diameter 3.2–4.2;
+ *   RCA proximal diameter 3.7–4.2.
+ * - Every terminal segment's end diameter 0.8–1.3; every radius within 0.4–2.4.
+ * - Vessel lengths (all pieces): LAD 85–150, LCX 40–95, RCA to the crux 80–150, PDA 20–80;
+ *   every segment 1–150 long. Radii never increase along a segment.
+ *
+ * Throws std::invalid_argument for options out of range. */
+GeneratedTree
+GenerateTree(const TreeGeneratorOptions & options);
+
+/** The per-segment table as JSON ("vesseldrr-tree-topology/1"): preset, seed, Murray exponent and
+ * one entry per segment with the fields of TreeSegment (parent also by name). */
+nlohmann::ordered_json
+TopologyToJson(const GeneratedTree & tree);
+
+/** Arc length of a centreline trajectory at each of its points (0 at the first), by Gauss–Legendre
+ * quadrature of |t'(u)| over each span of the curve vdrr::MakeTrajectory builds from it. */
+std::vector<double>
+CentrelineArcLengths(const TrajectorySpec & spec);
+
+} // namespace vdrr
+
+#endif
