@@ -1,0 +1,50 @@
+vdrr_add_gtest(NAME VesselDRRComparisonTests
+  SOURCES vdrrVesselnessTest.cxx vdrrImageStatisticsTest.cxx vdrrRealismReportTest.cxx
+  LIBS VesselDRRComparison)
+# Real angiograms live beside the project, never in it; the tests that read them skip without them.
+target_compile_definitions(VesselDRRComparisonTests PRIVATE
+  VDRR_REFERENCE_ANGIOGRAM_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-angiograms")
+
+if(VesselDRR_BUILD_APPLICATIONS)
+  set(D ${CMAKE_CURRENT_SOURCE_DIR}/Data)
+  set(OUT ${CMAKE_CURRENT_BINARY_DIR})
+  set(CHECK ${PROJECT_SOURCE_DIR}/Testing/Applications/CheckRun.cmake)
+  # Two drawn angiogram-like images (test/Data/drawn, made by vdrrRealismReportTest's DrawTestImages).
+  add_test(NAME Compare.Pair
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-pair
+      "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${D}/drawn/lines-a.png;${D}/drawn/lines-b.png;-o;${OUT}/compare-pair/report.json;--panel;${OUT}/compare-pair/panel.png"
+      "-DEXPECT_FILES=report.json;panel.png"
+      "-DEXPECT_STDOUT=^vdrr-compare: lines-a.png vs lines-b.png: SSIM [0-9.]+, PSNR [0-9.]+ dB, NCC"
+      -P ${CHECK})
+  add_test(NAME Compare.Realism
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-realism
+      "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${D}/drawn;${D}/drawn/lines-a.png;-o;${OUT}/compare-realism/report.json;--markdown;${OUT}/compare-realism/table.md;--panel;${OUT}/compare-realism/panel.png"
+      "-DEXPECT_FILES=report.json;table.md;panel.png"
+      "-DEXPECT_STDOUT=^vdrr-compare: 1 synthetic vs 2 reference images: 19 of 19 statistics in the reference range"
+      -P ${CHECK})
+  set_tests_properties(Compare.Pair Compare.Realism PROPERTIES LABELS app)
+
+  # Bad input: one line naming the file, exit status 1, no output files.
+  function(vdrr_add_compare_failure_test name regex)
+    add_test(NAME Compare.Failure.${name}
+      COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-failure-${name} -DEXPECT_FAILURE=1 "-DEXPECT_STDERR=${regex}"
+        "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${ARGN};-o;${OUT}/compare-failure-${name}/report.json;--panel;${OUT}/compare-failure-${name}/panel.png"
+        -P ${CHECK})
+    set_tests_properties(Compare.Failure.${name} PROPERTIES LABELS app)
+  endfunction()
+  vdrr_add_compare_failure_test(MissingImage "^vdrr-compare: error: .*missing\\.png: no such file$"
+    ${D}/drawn/lines-a.png ${D}/missing.png)
+  vdrr_add_compare_failure_test(Unreadable "^vdrr-compare: error: .*not-an-image\\.png: cannot read the image"
+    ${D}/not-an-image.png ${D}/drawn/lines-a.png)
+  vdrr_add_compare_failure_test(FloatImage
+    "^vdrr-compare: error: .*float\\.tiff: expected an 8- or 16-bit unsigned image, got 32-bit float$"
+    ${D}/drawn/lines-a.png ${D}/float.tiff)
+  vdrr_add_compare_failure_test(NoReferences "^vdrr-compare: error: .*no-images: no images"
+    --reference-dir ${D}/no-images ${D}/drawn/lines-a.png)
+  vdrr_add_compare_failure_test(MissingReferenceDir "^vdrr-compare: error: .*absent-dir: no such directory$"
+    --reference-dir ${D}/absent-dir ${D}/drawn/lines-a.png)
+  vdrr_add_compare_failure_test(BadSyntheticInReferenceMode "^vdrr-compare: error: .*float\\.tiff: expected an 8"
+    --reference-dir ${D}/drawn ${D}/float.tiff)
+  vdrr_add_compare_failure_test(OneImage "^vdrr-compare: error: expected two images A B"
+    ${D}/drawn/lines-a.png)
+endif()
