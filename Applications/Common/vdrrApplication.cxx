@@ -6,6 +6,8 @@
 #include "vdrrPointSamplingProjector.h"
 #include "vdrrVesselFormats.h"
 #include "vdrrVoxelProjector.h"
+#include "vdrrRtkGeometryXml.h"
+#include "vdrrViewsJson.h"
 
 #include "itkCommand.h"
 #include "itkExtractImageFilter.h"
@@ -174,6 +176,91 @@ LoadScene(const std::string & file, const ImportOptions & import)
     }
   }
   return ReadVesselFile(file, read);
+}
+
+void
+AddViewOptions(CLI::App & app, ViewOptions & options)
+{
+  app.add_option("--views", options.views, "Views file (*.views.json); default: the scene's own views")
+    ->check(CLI::ExistingFile);
+  app.add_option("--rtk-geometry", options.rtkGeometry, "RTK geometry XML (RTKThreeDCircularGeometry)")
+    ->check(CLI::ExistingFile);
+  app.add_option("--detector-size", options.detectorSize, "Detector columns rows, for --rtk-geometry")
+    ->expected(2)
+    ->capture_default_str();
+  app.add_option("--detector-spacing", options.detectorSpacing, "Detector pixel spacing in mm, for --rtk-geometry")
+    ->expected(2)
+    ->capture_default_str();
+}
+
+namespace
+{
+
+ProjectionGeometry
+ReadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName)
+{
+  if (!options.views.empty() && !options.rtkGeometry.empty())
+  {
+    throw std::invalid_argument("--views and --rtk-geometry are mutually exclusive");
+  }
+  if (!options.views.empty())
+  {
+    return ReadViewsFile(options.views);
+  }
+  if (!options.rtkGeometry.empty())
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      if (options.detectorSize[i] < 1 || options.detectorSize[i] > 1000000000u)
+      {
+        std::ostringstream s;
+        s << "--detector-size: expected two positive integers (columns rows), got " << options.detectorSize[0] << ' '
+          << options.detectorSize[1];
+        throw std::invalid_argument(s.str());
+      }
+      if (!(options.detectorSpacing[i] > 0) || !std::isfinite(options.detectorSpacing[i]))
+      {
+        std::ostringstream s;
+        s << "--detector-spacing: expected two positive numbers in mm, got " << options.detectorSpacing[0] << ' '
+          << options.detectorSpacing[1];
+        throw std::invalid_argument(s.str());
+      }
+    }
+    DetectorSpec detector;
+    detector.size = { options.detectorSize[0], options.detectorSize[1] };
+    detector.spacing = Eigen::Vector2d(options.detectorSpacing[0], options.detectorSpacing[1]);
+    return ReadRtkGeometryFile(options.rtkGeometry, detector);
+  }
+  if (scene.views)
+  {
+    return *scene.views;
+  }
+  throw InputError(sceneFileName, "views", "the scene has no views: give --views or --rtk-geometry");
+}
+
+} // namespace
+
+ProjectionGeometry
+LoadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName)
+{
+  ProjectionGeometry geometry = ReadGeometry(options, scene, sceneFileName);
+  if (!geometry.HasCommonDetector())
+  {
+    unsigned differing = 1;
+    while (geometry.View(differing).Detector().size == geometry.View(0).Detector().size &&
+           geometry.View(differing).Detector().spacing == geometry.View(0).Detector().spacing)
+    {
+      ++differing;
+    }
+    // A views file names the view; the scene's own views may sit at either of two paths.
+    const bool ownFile = !options.views.empty();
+    throw InputError(ownFile ? options.views : sceneFileName,
+                     ownFile ? "views[" + std::to_string(differing) + "].detector" : std::string("views"),
+                     "view " + std::to_string(differing) +
+                       "'s detector differs from views[0]'s: all views must share one detector size and "
+                       "spacing to form one projection stack");
+  }
+  return geometry;
 }
 
 namespace

@@ -14,6 +14,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace vdrr
 {
@@ -62,6 +63,24 @@ AddImportOptions(CLI::App & app, ImportOptions & options);
  * --swc-units for a file that is not SWC). */
 SceneFile
 LoadScene(const std::string & file, const ImportOptions & import = {});
+
+/** Where the views come from: a views file, an RTK geometry with a detector, or the scene itself. */
+struct ViewOptions
+{
+  std::string views;
+  std::string rtkGeometry;
+  std::vector<unsigned> detectorSize{ 1024, 1024 };
+  std::vector<double> detectorSpacing{ 0.2, 0.2 };
+};
+
+/** Add `--views`, `--rtk-geometry`, `--detector-size` and `--detector-spacing` to a command line. */
+void
+AddViewOptions(CLI::App & app, ViewOptions & options);
+
+/** The views the options name, or the scene's own (`sceneFileName` for messages). All views must
+ * share one detector, since they form one projection stack: one-line errors name the file and view. */
+ProjectionGeometry
+LoadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName);
 
 /** Compile a scene, turning the geometry's std::invalid_argument into an InputError naming the file. */
 std::shared_ptr<const CompiledScene>

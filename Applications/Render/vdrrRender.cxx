@@ -26,15 +26,12 @@ struct Options
 {
   std::string scene;
   vdrr::ImportOptions import;
-  std::string views;
-  std::string rtkGeometry;
+  vdrr::ViewOptions views;
   std::string outputDirectory;
   vdrr::ProjectorOptions projector;
   double sectionLength = 0.5;
   double i0 = 1.0e4;
   unsigned threads = 0;
-  std::vector<unsigned> detectorSize{ 1024, 1024 };
-  std::vector<double> detectorSpacing{ 0.2, 0.2 };
   double maxSamples = 2.0e10;
   double maxMemory = 8.0e9;
 };
@@ -75,48 +72,6 @@ DisplayWindowLow(const vdrr::ProjectionStackType * lineIntegrals, double i0)
   return static_cast<float>(i0 * std::exp(-static_cast<double>(*percentile)));
 }
 
-vdrr::ProjectionGeometry
-LoadGeometry(const Options & options, const vdrr::SceneFile & scene)
-{
-  if (!options.views.empty() && !options.rtkGeometry.empty())
-  {
-    throw std::invalid_argument("--views and --rtk-geometry are mutually exclusive");
-  }
-  if (!options.views.empty())
-  {
-    return vdrr::ReadViewsFile(options.views);
-  }
-  if (!options.rtkGeometry.empty())
-  {
-    for (int i = 0; i < 2; ++i)
-    {
-      if (options.detectorSize[i] < 1 || options.detectorSize[i] > 1000000000u)
-      {
-        std::ostringstream s;
-        s << "--detector-size: expected two positive integers (columns rows), got " << options.detectorSize[0] << ' '
-          << options.detectorSize[1];
-        throw std::invalid_argument(s.str());
-      }
-      if (!(options.detectorSpacing[i] > 0) || !std::isfinite(options.detectorSpacing[i]))
-      {
-        std::ostringstream s;
-        s << "--detector-spacing: expected two positive numbers in mm, got " << options.detectorSpacing[0] << ' '
-          << options.detectorSpacing[1];
-        throw std::invalid_argument(s.str());
-      }
-    }
-    vdrr::DetectorSpec detector;
-    detector.size = { options.detectorSize[0], options.detectorSize[1] };
-    detector.spacing = Eigen::Vector2d(options.detectorSpacing[0], options.detectorSpacing[1]);
-    return vdrr::ReadRtkGeometryFile(options.rtkGeometry, detector);
-  }
-  if (scene.views)
-  {
-    return *scene.views;
-  }
-  throw vdrr::InputError(options.scene, "views", "the scene has no views: give --views or --rtk-geometry");
-}
-
 int
 Render(const Options & options)
 {
@@ -125,23 +80,7 @@ Render(const Options & options)
   vdrr::Projector::Pointer projector = vdrr::MakeProjector(options.projector);
   const auto start = std::chrono::steady_clock::now();
   const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene, options.import);
-  const vdrr::ProjectionGeometry geometry = LoadGeometry(options, sceneFile);
-  if (!geometry.HasCommonDetector())
-  {
-    unsigned differing = 1;
-    while (geometry.View(differing).Detector().size == geometry.View(0).Detector().size &&
-           geometry.View(differing).Detector().spacing == geometry.View(0).Detector().spacing)
-    {
-      ++differing;
-    }
-    // A views file names the view; the scene's own views may sit at either of two paths.
-    const bool ownFile = !options.views.empty();
-    throw vdrr::InputError(ownFile ? options.views : options.scene,
-                           ownFile ? "views[" + std::to_string(differing) + "].detector" : std::string("views"),
-                           "view " + std::to_string(differing) +
-                             "'s detector differs from views[0]'s: all views must share one detector size and "
-                             "spacing to form one projection stack");
-  }
+  const vdrr::ProjectionGeometry geometry = vdrr::LoadGeometry(options.views, sceneFile, options.scene);
   vdrr::SceneGeometryOptions geometryOptions;
   geometryOptions.sectionLength = options.sectionLength;
   const auto scene = vdrr::CompileScene(sceneFile.scene, options.scene, geometryOptions);
@@ -246,14 +185,7 @@ main(int argc, char ** argv)
     Options options;
     CLI::App app{ "Render a vessel scene into line-integral and intensity projection stacks, one image per view." };
     app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
-    app.add_option("--views", options.views, "Views file (*.views.json); default: the scene's own views")
-      ->check(CLI::ExistingFile);
-    app.add_option("--rtk-geometry", options.rtkGeometry, "RTK geometry XML (RTKThreeDCircularGeometry)")
-      ->check(CLI::ExistingFile);
-    app.add_option("--detector-size", options.detectorSize, "Detector columns rows, for --rtk-geometry")
-      ->expected(2)->capture_default_str();
-    app.add_option("--detector-spacing", options.detectorSpacing, "Detector pixel spacing in mm, for --rtk-geometry")
-      ->expected(2)->capture_default_str();
+    vdrr::AddViewOptions(app, options.views);
     app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
     vdrr::AddProjectorOptions(app, options.projector);
     app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();

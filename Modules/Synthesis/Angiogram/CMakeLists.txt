@@ -1,0 +1,18 @@
+# Synthesis/Angiogram: the imaging chain from a vessel tree to displayed, labelled X-ray frames:
+# contrast (a bolus along the tree), cardiac motion, anatomy, polychromatic physics, detector,
+# display, and the label outputs (mask, label map, depth, projected centrelines).
+vdrr_add_module(NAME VesselDRRAngiogram
+  SOURCES
+    src/vdrrVesselTree.cxx
+    src/vdrrContrastBolus.cxx
+    src/vdrrCardiacMotion.cxx
+    src/vdrrCentrelineProjection.cxx
+    src/vdrrAngiogramRenderer.cxx
+    src/vdrrAngiogramOutputs.cxx
+    src/vdrrAngiogramOptions.cxx
+    src/vdrrAngiogramRun.cxx
+  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRAnatomy VesselDRRXRay VesselDRRDetector nlohmann_json::nlohmann_json
+    ${ITK_LIBRARIES})
+if(VesselDRR_BUILD_TESTING)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,45 @@
+#ifndef vdrrAngiogramOutputs_h
+#define vdrrAngiogramOutputs_h
+
+#include "vdrrAngiogramRenderer.h"
+#include "vdrrAtomicFile.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** File names of one frame's outputs in a directory; `prefix` is "" for a single frame and
+ * "frame-007-" in a sequence. */
+struct AngiogramFileNames
+{
+  std::string prefix;
+  std::string Image(unsigned view) const;       ///< 8-bit display, `view-000.png`
+  std::string Mask(unsigned view) const;        ///< 8-bit, 255 on vessels, `view-000-mask.png`
+  std::string Labels(unsigned view) const;      ///< 16-bit, cylinder index + 1, `view-000-labels.png`
+  std::string Depth(unsigned view) const;       ///< float mm, `view-000-depth.mha`
+  std::string Centrelines(unsigned view) const; ///< JSON with the 3×4 matrix, `view-000-centrelines.json`
+  std::string Iodine() const;                   ///< float stack, g/cm², `iodine.mha`
+};
+
+/** Stage (write under temporary names, for StagedOutputs::Commit) one frame: the displayed images,
+ * the iodine stack, and with labels the mask, label map, depth and projected centrelines per view. */
+void
+StageAngiogramFrame(StagedOutputs & outputs,
+                    const std::filesystem::path & directory,
+                    const AngiogramFileNames & names,
+                    const AngiogramRenderer::Frame & frame,
+                    const std::vector<AngiogramRenderer::DisplayImageType::Pointer> & images,
+                    const CompiledScene & vessels,
+                    const ProjectionGeometry & geometry);
+
+/** Write a 2-D image with ITK (the file name's extension picks the format) to `file`. */
+template <typename TImage>
+void
+WriteImage(const TImage * image, const std::string & file);
+
+} // namespace vdrr
+
+#endif

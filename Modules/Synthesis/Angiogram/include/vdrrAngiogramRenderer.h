@@ -1,0 +1,140 @@
+#ifndef vdrrAngiogramRenderer_h
+#define vdrrAngiogramRenderer_h
+
+#include "vdrrDetectorModel.h"
+#include "vdrrGeneralizedCylinder.h"
+#include "vdrrPolychromatic.h"
+#include "vdrrProjectionGeometry.h"
+#include "vdrrThoraxPhantom.h"
+
+#include "itkImage.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+namespace vdrr
+{
+
+/** Everything between a vessel tree and a displayed frame except the tree and the views. */
+struct AngiogramParameters
+{
+  // Beam. energyKeV > 0 makes it monochromatic; otherwise a tungsten spectrum (Spectrum::Tungsten).
+  double energyKeV = 0;
+  double kVp = 80;
+  double filtrationAlMm = 3.5;
+  double filtrationCuMm = 0.2;
+  double spectrumBinKeV = 2;
+  DetectorResponse response = DetectorResponse::EnergyIntegrating;
+  // Patient: the thorax phantom behind and around the heart, and/or a uniform water slab.
+  bool anatomy = true;
+  ThoraxOptions thorax;
+  double waterSlabMm = 0;
+  // Detector. Automatic exposure control, as a C-arm does it: photons per pixel without the
+  // patient are chosen so that the median pixel of each view receives `detectorQuanta` quanta.
+  // detector.photonsPerPixel is then ignored; 0 noise-free.
+  double detectorQuanta = 800;
+  DetectorParameters detector;
+  bool noise = true;
+  // Display (XADisplayImageFilter): log, window by percentiles, gamma, unsharp masking.
+  double blackPercentile = 0.5;
+  double whitePercentile = 99.5;
+  double gamma = 1;
+  double displayMinimum = 0.08; ///< grey level (fraction of full scale) shown for the black percentile
+  double displayMaximum = 0.80; ///< and for the white one: clinical frames keep off both ends
+  double edgeEnhancement = 0;
+  double edgeEnhancementSigmaMm = 1;
+  // Vessel rendering (ExactProjector).
+  unsigned supersampling = 2;
+  double sectionLength = 0.5;
+  unsigned workUnits = 0; ///< 0: ITK's default
+
+  /** Throws std::invalid_argument naming the field when a value is impossible. */
+  void
+  Validate() const;
+};
+
+/** How a frame is exposed and windowed. A C-arm holds both during a run, so that the image does
+ * not pump as the contrast comes and goes: a sequence takes them from one frame and fixes them. */
+struct AngiogramDisplaySettings
+{
+  double photonsPerPixel = -1;                ///< < 0: the exposure control's (PhotonsPerPixel)
+  std::optional<std::array<double, 2>> window; ///< black and white levels in quanta; none: percentiles
+};
+
+/** \class AngiogramRenderer
+ * \brief The imaging chain of a synthetic X-ray angiogram, from a vessel scene to displayed frames.
+ *
+ * 1. The vessels are a scene whose μ is iodine mass per mm (ContrastBolus: FillWithContrast or
+ *    ApplyBolus), so the exact projector's line integral is the iodine mass thickness in g/cm².
+ *    The lumen's blood itself is counted as the soft tissue it lies in (blood and soft tissue
+ *    attenuate within 2% of each other), so only the iodine is added.
+ * 2. The thorax phantom gives soft-tissue and bone mass thickness per view; they do not change
+ *    between frames and are projected once, when the renderer is made.
+ * 3. The physics combine the three over the spectrum: T = Σ_E w(E) exp(−Σ_m (μ/ρ)_m(E) t_m)
+ *    (PolychromaticModel; iodine, ICRU soft tissue, ICRU cortical bone).
+ * 4. The detector turns T into quanta (scatter, Poisson noise, blur; DetectorImageFilter) and the
+ *    display into an 8-bit frame (log, window, gamma, edge enhancement; XADisplayImageFilter).
+ * Labels come from the same exact-projector pass as the iodine: first-hit depth and cylinder.
+ */
+class AngiogramRenderer
+{
+public:
+  using StackType = itk::Image<float, 3>;
+  using LabelStackType = itk::Image<std::int32_t, 3>;
+  using DisplayImageType = itk::Image<unsigned char, 2>;
+
+  /** What one render of the vessels gives, every image columns × rows × views. */
+  struct Frame
+  {
+    StackType::Pointer iodine;       ///< g/cm²
+    StackType::Pointer transmission; ///< I/I0 through patient and vessels, before the detector
+    StackType::Pointer depth;        ///< mm from the source to the first vessel point; 0 off vessels
+    LabelStackType::Pointer labels;  ///< cylinder index of that point; −1 off vessels
+  };
+
+  AngiogramRenderer(const AngiogramParameters & parameters, const ProjectionGeometry & geometry);
+
+  const AngiogramParameters & Parameters() const { return m_Parameters; }
+  const ProjectionGeometry & Geometry() const { return m_Geometry; }
+  const PolychromaticModel & Physics() const { return *m_Physics; }
+  /** Soft tissue and bone mass thickness (g/cm²); empty stacks of zeros without anatomy. */
+  const std::vector<StackType::Pointer> & Anatomy() const { return m_Anatomy; }
+
+  /** Render the vessels (μ in iodine g/cm² per mm) through every view; labels when asked. */
+  Frame
+  Render(const CompiledScene & vessels, bool labels) const;
+
+  /** Photons per pixel without the patient that the exposure control gives view `view`. */
+  double
+  PhotonsPerPixel(const Frame & frame, unsigned view) const;
+
+  using DisplaySettings = AngiogramDisplaySettings;
+
+  struct DisplayedView
+  {
+    DisplayImageType::Pointer image;
+    double photonsPerPixel = 0;
+    std::array<double, 2> window{ { 0, 0 } }; ///< the levels applied
+  };
+
+  /** One view through the detector and the display; `seed` draws its noise. */
+  DisplayedView
+  Display(const Frame & frame, unsigned view, std::uint32_t seed, const DisplaySettings & settings = {}) const;
+
+private:
+  AngiogramParameters m_Parameters;
+  ProjectionGeometry m_Geometry;
+  std::unique_ptr<PolychromaticModel> m_Physics;
+  std::vector<StackType::Pointer> m_Anatomy;
+};
+
+/** One view of a stack as a 2-D image with the stack's in-plane origin and spacing. */
+template <typename TPixel>
+typename itk::Image<TPixel, 2>::Pointer
+ExtractView(const itk::Image<TPixel, 3> * stack, unsigned view);
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,52 @@
+#ifndef vdrrCardiacMotion_h
+#define vdrrCardiacMotion_h
+
+#include "vdrrScene.h"
+
+namespace vdrr
+{
+
+/** The heart the coronary tree lies on, in patient LPS coordinates with the isocentre at the origin
+ * (the generator's and the thorax phantom's convention): an ellipsoid centred at `centre` with its
+ * long axis from base to apex along `longAxis`, `longSemiAxis` mm from centre to apex. */
+struct HeartGeometry
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d longAxis = Eigen::Vector3d(0.55, -0.45, -0.70).normalized();
+  double longSemiAxis = 60;
+};
+
+/** Contraction of the epicardial surface the coronaries ride on, between end diastole (0) and end
+ * systole (1). Typical adult figures: the base descends toward the nearly fixed apex by 10–15% of
+ * the long axis, the epicardial radius shrinks by 10–15%, and the apex twists against the base by
+ * about 10° (left-ventricular torsion). */
+struct CardiacMotionParameters
+{
+  double heartRate = 70;               ///< beats per minute
+  double systoleFraction = 0.35;       ///< fraction of the cycle from end diastole to end systole
+  double longitudinalShortening = 0.12;
+  double radialContraction = 0.12;
+  double twistDeg = 10;                ///< apex relative to base at end systole
+
+  /** Throws std::invalid_argument naming the field when a value is impossible. */
+  void
+  Validate() const;
+};
+
+/** Contraction in [0, 1] at `time` s (end diastole at t = 0): a raised cosine up to end systole, and
+ * a slower raised cosine back over diastole; smooth and periodic. */
+double
+CardiacContraction(const CardiacMotionParameters & motion, double time);
+
+/** Where a point at end diastole is at contraction `k` in [0, 1]. */
+Eigen::Vector3d
+DeformPoint(const Eigen::Vector3d & x, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion);
+
+/** The scene moved with the heart: centreline points and Hermite end points are deformed, Hermite
+ * tangents mapped by the deformation's Jacobian; radii and μ are kept. */
+Scene
+DeformScene(const Scene & scene, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion);
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,240 @@
+#include "vdrrAngiogramRenderer.h"
+
+#include "vdrrExactProjector.h"
+#include "vdrrSpectrum.h"
+#include "vdrrVesselProjectionImageFilter.h"
+#include "vdrrXADisplay.h"
+
+#include "itkImageRegionConstIterator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vdrr
+{
+
+namespace
+{
+
+void
+Require(bool ok, const char * field, double value, const char * what)
+{
+  if (!ok)
+  {
+    std::ostringstream s;
+    s << field << ": expected " << what << ", got " << value;
+    throw std::invalid_argument(s.str());
+  }
+}
+
+bool
+Finite(double v)
+{
+  return std::isfinite(v);
+}
+
+} // namespace
+
+void
+AngiogramParameters::Validate() const
+{
+  Require(Finite(energyKeV) && energyKeV >= 0, "energy_kev", energyKeV, "0 (a spectrum) or an energy in [10, 150] keV");
+  Require(Finite(detectorQuanta) && detectorQuanta >= 0 && detectorQuanta <= 1e9, "detector_quanta", detectorQuanta,
+          "quanta per pixel in [0, 1e9]");
+  Require(Finite(waterSlabMm) && waterSlabMm >= 0 && waterSlabMm <= 1000, "water_slab_mm", waterSlabMm,
+          "a thickness in [0, 1000] mm");
+  Require(Finite(blackPercentile) && blackPercentile >= 0 && blackPercentile < 100, "black_percentile",
+          blackPercentile, "a percentile in [0, 100)");
+  Require(Finite(whitePercentile) && whitePercentile > blackPercentile && whitePercentile <= 100, "white_percentile",
+          whitePercentile, "a percentile above the black one and at most 100");
+  Require(Finite(gamma) && gamma > 0 && gamma <= 10, "gamma", gamma, "a value in (0, 10]");
+  Require(Finite(displayMinimum) && displayMinimum >= 0 && displayMinimum < 1, "display_minimum", displayMinimum,
+          "a grey level in [0, 1)");
+  Require(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1, "display_maximum",
+          displayMaximum, "a grey level above display_minimum and at most 1");
+  Require(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10, "edge_enhancement",
+          edgeEnhancement, "a strength in [0, 10]");
+  Require(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0, "edge_enhancement_sigma_mm",
+          edgeEnhancementSigmaMm, "a positive size in mm");
+  Require(supersampling >= 1 && supersampling <= 8, "supersampling", supersampling, "an integer in [1, 8]");
+  Require(Finite(sectionLength) && sectionLength > 0, "section_length", sectionLength, "a positive length in mm");
+  ValidateDetectorParameters(detector);
+  if (anatomy)
+  {
+    thorax.Validate();
+  }
+}
+
+template <typename TPixel>
+typename itk::Image<TPixel, 2>::Pointer
+ExtractView(const itk::Image<TPixel, 3> * stack, unsigned view)
+{
+  using SliceType = itk::Image<TPixel, 2>;
+  const auto size3 = stack->GetLargestPossibleRegion().GetSize();
+  if (view >= size3[2])
+  {
+    throw std::out_of_range("ExtractView: no such view");
+  }
+  auto slice = SliceType::New();
+  typename SliceType::SizeType size;
+  size[0] = size3[0];
+  size[1] = size3[1];
+  slice->SetRegions(typename SliceType::RegionType(size));
+  typename SliceType::SpacingType spacing;
+  typename SliceType::PointType origin;
+  for (unsigned d = 0; d < 2; ++d)
+  {
+    spacing[d] = stack->GetSpacing()[d];
+    origin[d] = stack->GetOrigin()[d];
+  }
+  slice->SetSpacing(spacing);
+  slice->SetOrigin(origin);
+  slice->Allocate();
+  const std::size_t n = size[0] * size[1];
+  std::copy_n(stack->GetBufferPointer() + view * n, n, slice->GetBufferPointer());
+  return slice;
+}
+
+template itk::Image<float, 2>::Pointer ExtractView<float>(const itk::Image<float, 3> *, unsigned);
+template itk::Image<std::int32_t, 2>::Pointer ExtractView<std::int32_t>(const itk::Image<std::int32_t, 3> *, unsigned);
+
+AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, const ProjectionGeometry & geometry)
+  : m_Parameters(parameters)
+  , m_Geometry(geometry)
+{
+  m_Parameters.Validate();
+  m_Geometry.Validate();
+  if (m_Geometry.NumberOfViews() == 0 || !m_Geometry.HasCommonDetector())
+  {
+    throw std::invalid_argument("views: an angiogram needs at least one view, all with one detector size and spacing");
+  }
+  const Spectrum spectrum =
+    m_Parameters.energyKeV > 0
+      ? Spectrum::Monochromatic(m_Parameters.energyKeV)
+      : Spectrum::Tungsten(m_Parameters.kVp, m_Parameters.filtrationAlMm, m_Parameters.filtrationCuMm,
+                           m_Parameters.spectrumBinKeV);
+  m_Physics = std::make_unique<PolychromaticModel>(
+    spectrum, std::vector<Material>{ Material::Iodine, Material::SoftTissue, Material::CorticalBone },
+    m_Parameters.response);
+  if (m_Parameters.anatomy)
+  {
+    ThoraxPhantom phantom(m_Parameters.thorax);
+    phantom.SetNumberOfWorkUnits(m_Parameters.workUnits);
+    m_Anatomy = phantom.Project(m_Geometry, m_Parameters.supersampling);
+  }
+}
+
+AngiogramRenderer::Frame
+AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
+{
+  auto projector = ExactProjector::New();
+  projector->SetSupersampling(m_Parameters.supersampling);
+  auto filter = VesselProjectionImageFilter::New();
+  // The filter keeps a shared pointer; the caller keeps the scene alive for the call.
+  filter->SetScene(std::shared_ptr<const CompiledScene>(&vessels, [](const CompiledScene *) {}));
+  filter->SetGeometry(m_Geometry);
+  filter->SetProjector(projector);
+  filter->SetComputeLabels(labels);
+  if (m_Parameters.workUnits > 0)
+  {
+    filter->SetNumberOfWorkUnits(m_Parameters.workUnits);
+  }
+  filter->Update();
+
+  Frame frame;
+  frame.iodine = filter->GetOutput();
+  frame.iodine->DisconnectPipeline();
+  if (labels)
+  {
+    frame.depth = filter->GetFirstHitDepthOutput();
+    frame.labels = filter->GetFirstHitCylinderOutput();
+    frame.depth->DisconnectPipeline();
+    frame.labels->DisconnectPipeline();
+  }
+
+  const std::size_t n = frame.iodine->GetLargestPossibleRegion().GetNumberOfPixels();
+  // Soft tissue: the phantom's plus the slab (as soft tissue, ρ = 1); bone: the phantom's.
+  std::vector<float> soft(n, static_cast<float>(0.1 * m_Parameters.waterSlabMm));
+  std::vector<float> bone(n, 0.0f);
+  if (!m_Anatomy.empty())
+  {
+    const float * s = m_Anatomy[0]->GetBufferPointer();
+    const float * b = m_Anatomy[1]->GetBufferPointer();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      soft[i] += s[i];
+      bone[i] = b[i];
+    }
+  }
+  frame.transmission = StackType::New();
+  frame.transmission->CopyInformation(frame.iodine);
+  frame.transmission->SetRegions(frame.iodine->GetLargestPossibleRegion());
+  frame.transmission->Allocate();
+  const float * materials[] = { frame.iodine->GetBufferPointer(), soft.data(), bone.data() };
+  m_Physics->Transmission(materials, n, frame.transmission->GetBufferPointer());
+  return frame;
+}
+
+double
+AngiogramRenderer::PhotonsPerPixel(const Frame & frame, unsigned view) const
+{
+  if (!m_Parameters.noise || m_Parameters.detectorQuanta == 0)
+  {
+    return 0;
+  }
+  const auto size = frame.transmission->GetLargestPossibleRegion().GetSize();
+  const std::size_t n = size[0] * size[1];
+  const float * t = frame.transmission->GetBufferPointer() + view * n;
+  std::vector<float> values(t, t + n);
+  std::nth_element(values.begin(), values.begin() + n / 2, values.end());
+  const double median = std::max(1e-12, static_cast<double>(values[n / 2]));
+  return m_Parameters.detectorQuanta / median;
+}
+
+AngiogramRenderer::DisplayedView
+AngiogramRenderer::Display(const Frame & frame, unsigned view, std::uint32_t seed, const DisplaySettings & settings) const
+{
+  const double photonsPerPixel = settings.photonsPerPixel < 0 ? PhotonsPerPixel(frame, view) : settings.photonsPerPixel;
+  auto transmission = ExtractView<float>(frame.transmission.GetPointer(), view);
+  DetectorParameters detector = m_Parameters.detector;
+  detector.photonsPerPixel = m_Parameters.noise ? photonsPerPixel : 0;
+  if (!m_Parameters.noise)
+  {
+    detector.electronicNoise = 0;
+  }
+  detector.seed = seed;
+  auto detect = DetectorImageFilter::New();
+  detect->SetInput(transmission);
+  detect->SetParameters(detector);
+  auto display = XADisplay8ImageFilter::New();
+  display->SetInput(detect->GetOutput());
+  display->SetBlackPercentile(m_Parameters.blackPercentile);
+  display->SetWhitePercentile(m_Parameters.whitePercentile);
+  display->SetGamma(m_Parameters.gamma);
+  display->SetOutputMinimum(m_Parameters.displayMinimum);
+  display->SetOutputMaximum(m_Parameters.displayMaximum);
+  display->SetEdgeEnhancement(m_Parameters.edgeEnhancement);
+  display->SetEdgeEnhancementSigmaMm(m_Parameters.edgeEnhancementSigmaMm);
+  if (settings.window)
+  {
+    display->UseFixedWindowOn();
+    display->SetBlackLevel((*settings.window)[0]);
+    display->SetWhiteLevel((*settings.window)[1]);
+  }
+  if (m_Parameters.workUnits > 0)
+  {
+    detect->SetNumberOfWorkUnits(m_Parameters.workUnits);
+    display->SetNumberOfWorkUnits(m_Parameters.workUnits);
+  }
+  display->Update();
+  DisplayedView out;
+  out.image = display->GetOutput();
+  out.image->DisconnectPipeline();
+  out.photonsPerPixel = photonsPerPixel;
+  out.window = { { display->GetAppliedBlackLevel(), display->GetAppliedWhiteLevel() } };
+  return out;
+}
+
+} // namespace vdrr

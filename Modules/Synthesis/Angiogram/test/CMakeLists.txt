@@ -1,0 +1,4 @@
+vdrr_add_gtest(NAME VesselDRRAngiogramTests
+  SOURCES vdrrVesselTreeTest.cxx vdrrContrastBolusTest.cxx vdrrCardiacMotionTest.cxx vdrrAngiogramLabelsTest.cxx
+    vdrrAngiogramRendererTest.cxx
+  LIBS VesselDRRAngiogram VesselDRRSceneIO)

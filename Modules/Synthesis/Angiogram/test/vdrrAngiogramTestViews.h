@@ -1,0 +1,32 @@
+#ifndef vdrrAngiogramTestViews_h
+#define vdrrAngiogramTestViews_h
+
+#include "vdrrProjectionGeometry.h"
+
+namespace vdrr::test
+{
+
+/** Two clinical-looking views of the coronary tree on a small detector. */
+inline ProjectionGeometry
+CoronaryViews(unsigned pixels, double spacing)
+{
+  DetectorSpec detector;
+  detector.size = { pixels, pixels };
+  detector.spacing = Eigen::Vector2d(spacing, spacing);
+  CArmAngles lao;
+  lao.primaryDeg = 30;
+  lao.secondaryDeg = 20;
+  lao.sid = 1100;
+  lao.sod = 750;
+  CArmAngles rao = lao;
+  rao.primaryDeg = -30;
+  rao.secondaryDeg = -20;
+  ProjectionGeometry geometry;
+  geometry.AddView(ProjectionView::FromCArm("LAO30_CRA20", lao, detector));
+  geometry.AddView(ProjectionView::FromCArm("RAO30_CAU20", rao, detector));
+  return geometry;
+}
+
+} // namespace vdrr::test
+
+#endif
