@@ -11,7 +11,8 @@ vdrr_add_module(NAME VesselDRRAngiogram
     src/vdrrAngiogramOutputs.cxx
     src/vdrrAngiogramOptions.cxx
     src/vdrrAngiogramRun.cxx
-  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRAnatomy VesselDRRXRay VesselDRRDetector nlohmann_json::nlohmann_json
+    src/vdrrDataset.cxx
+  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRSceneIO VesselDRRVesselIO VesselDRRTreeGenerator VesselDRRAnatomy VesselDRRXRay VesselDRRDetector nlohmann_json::nlohmann_json
     ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

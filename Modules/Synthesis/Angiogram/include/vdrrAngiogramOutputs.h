@@ -16,6 +16,8 @@ namespace vdrr
 struct AngiogramFileNames
 {
   std::string prefix;
+  /** false: one view per directory, and the label files drop the `view-NNN-` part (`mask.png`). */
+  bool numberViews = true;
   std::string Image(unsigned view) const;       ///< 8-bit display, `view-000.png`
   std::string Mask(unsigned view) const;        ///< 8-bit, 255 on vessels, `view-000-mask.png`
   std::string Labels(unsigned view) const;      ///< 16-bit, cylinder index + 1, `view-000-labels.png`
@@ -34,6 +36,16 @@ StageAngiogramFrame(StagedOutputs & outputs,
                     const std::vector<AngiogramRenderer::DisplayImageType::Pointer> & images,
                     const CompiledScene & vessels,
                     const ProjectionGeometry & geometry);
+
+/** Stage one view's labels: mask, label map, depth and projected centrelines. */
+void
+StageAngiogramViewLabels(StagedOutputs & outputs,
+                         const std::filesystem::path & directory,
+                         const AngiogramFileNames & names,
+                         const AngiogramRenderer::Frame & frame,
+                         unsigned view,
+                         const CompiledScene & vessels,
+                         const ProjectionGeometry & geometry);
 
 /** Write a 2-D image with ITK (the file name's extension picks the format) to `file`. */
 template <typename TImage>

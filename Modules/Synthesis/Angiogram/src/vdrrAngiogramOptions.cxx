@@ -2,6 +2,7 @@
 
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrJsonObjectReader.h"
 
 #include <cmath>
 #include <functional>
@@ -33,100 +34,8 @@ SequenceParameters::Validate() const
 namespace
 {
 
-/** Reads one JSON object's members into fields, refusing unknown keys and bad values. */
-class ObjectReader
-{
-public:
-  ObjectReader(const nlohmann::json & object, std::string file, std::string path)
-    : m_Object(object)
-    , m_File(std::move(file))
-    , m_Path(std::move(path))
-  {
-    if (!m_Object.is_object())
-    {
-      throw InputError(m_File, m_Path, "expected an object, got " + ShownJsonValue(&m_Object));
-    }
-  }
-
-  void Number(const char * key, double & field, double lo, double hi, const char * what)
-  {
-    m_Known.push_back(key);
-    const auto it = m_Object.find(key);
-    if (it == m_Object.end())
-    {
-      return;
-    }
-    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < lo || it->get<double>() > hi)
-    {
-      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
-    }
-    field = it->get<double>();
-  }
-
-  template <typename TUnsigned>
-  void Count(const char * key, TUnsigned & field, double lo, double hi, const char * what)
-  {
-    m_Known.push_back(key);
-    const auto it = m_Object.find(key);
-    if (it == m_Object.end())
-    {
-      return;
-    }
-    if (!it->is_number_integer() || it->get<double>() < lo || it->get<double>() > hi)
-    {
-      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
-    }
-    field = static_cast<TUnsigned>(it->get<std::int64_t>());
-  }
-
-  void Boolean(const char * key, bool & field)
-  {
-    m_Known.push_back(key);
-    const auto it = m_Object.find(key);
-    if (it == m_Object.end())
-    {
-      return;
-    }
-    if (!it->is_boolean())
-    {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected true or false, got " + ShownJsonValue(&*it));
-    }
-    field = it->get<bool>();
-  }
-
-  void Object(const char * key, const std::function<void(ObjectReader &)> & read)
-  {
-    m_Known.push_back(key);
-    const auto it = m_Object.find(key);
-    if (it == m_Object.end())
-    {
-      return;
-    }
-    ObjectReader inner(*it, m_File, JsonMember(m_Path, key));
-    read(inner);
-    inner.Finish();
-  }
-
-  /** Refuse keys no call above asked for. */
-  void Finish() const
-  {
-    for (const auto & [key, value] : m_Object.items())
-    {
-      if (std::find(m_Known.begin(), m_Known.end(), key) == m_Known.end())
-      {
-        throw InputError(m_File, JsonMember(m_Path, key), "unknown key" + NearestSuggestion(key, m_Known, "known keys"));
-      }
-    }
-  }
-
-private:
-  const nlohmann::json & m_Object;
-  std::string m_File;
-  std::string m_Path;
-  std::vector<std::string> m_Known;
-};
-
 constexpr double Huge = 1e300;
+using detail::ObjectReader;
 
 } // namespace
 

@@ -13,8 +13,12 @@ namespace
 {
 
 std::string
-Numbered(const std::string & prefix, unsigned view, const char * suffix)
+Numbered(const std::string & prefix, unsigned view, const char * suffix, bool numbered = true)
 {
+  if (!numbered)
+  {
+    return prefix + (suffix[0] == '-' ? suffix + 1 : suffix);
+  }
   char number[16];
   std::snprintf(number, sizeof(number), "%03u", view);
   return prefix + "view-" + number + suffix;
@@ -30,22 +34,22 @@ AngiogramFileNames::Image(unsigned view) const
 std::string
 AngiogramFileNames::Mask(unsigned view) const
 {
-  return Numbered(prefix, view, "-mask.png");
+  return Numbered(prefix, view, "-mask.png", numberViews);
 }
 std::string
 AngiogramFileNames::Labels(unsigned view) const
 {
-  return Numbered(prefix, view, "-labels.png");
+  return Numbered(prefix, view, "-labels.png", numberViews);
 }
 std::string
 AngiogramFileNames::Depth(unsigned view) const
 {
-  return Numbered(prefix, view, "-depth.mha");
+  return Numbered(prefix, view, "-depth.mha", numberViews);
 }
 std::string
 AngiogramFileNames::Centrelines(unsigned view) const
 {
-  return Numbered(prefix, view, "-centrelines.json");
+  return Numbered(prefix, view, "-centrelines.json", numberViews);
 }
 std::string
 AngiogramFileNames::Iodine() const
@@ -87,9 +91,23 @@ StageAngiogramFrame(StagedOutputs & outputs,
   {
     return;
   }
+  for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
+  {
+    StageAngiogramViewLabels(outputs, directory, names, frame, v, vessels, geometry);
+  }
+}
+
+void
+StageAngiogramViewLabels(StagedOutputs & outputs,
+                         const std::filesystem::path & directory,
+                         const AngiogramFileNames & names,
+                         const AngiogramRenderer::Frame & frame,
+                         unsigned v,
+                         const CompiledScene & vessels,
+                         const ProjectionGeometry & geometry)
+{
   using MaskType = itk::Image<unsigned char, 2>;
   using LabelType = itk::Image<unsigned short, 2>;
-  for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
   {
     const auto cylinders = ExtractView<std::int32_t>(frame.labels.GetPointer(), v);
     auto mask = MaskType::New();

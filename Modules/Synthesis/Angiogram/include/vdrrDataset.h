@@ -1,0 +1,75 @@
+#ifndef vdrrDataset_h
+#define vdrrDataset_h
+
+#include "vdrrAngiogramOptions.h"
+#include "vdrrTreeGenerator.h"
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** Views drawn at random, C-arm style, the same for every tree of a dataset. */
+struct RandomViews
+{
+  unsigned count = 10;
+  std::uint64_t seed = 1;
+  std::array<double, 2> primaryDeg{ { -45, 60 } };   ///< RAO < 0 < LAO
+  std::array<double, 2> secondaryDeg{ { -35, 35 } }; ///< caudal < 0 < cranial
+  std::array<double, 2> sid{ { 950, 1200 } };
+  std::array<double, 2> sod{ { 700, 800 } };
+  DetectorSpec detector{ { { 512, 512 } }, Eigen::Vector2d(0.308, 0.308) };
+};
+
+/** A dataset manifest (`vdrr-dataset MANIFEST`): trees × views × noise draws. */
+struct DatasetManifest
+{
+  std::string file; ///< where it was read from, for messages and relative paths
+  // Trees: generated (preset, count, first seed) or given as files.
+  TreePreset preset = TreePreset::Lca;
+  unsigned trees = 10;
+  std::uint64_t firstSeed = 1;
+  std::vector<std::string> treeFiles;
+  // Views: drawn, or a views file.
+  std::optional<RandomViews> randomViews;
+  std::string viewsFile;
+  unsigned noiseDraws = 10;
+  AngiogramSettings imaging;
+  bool anatomyPerTree = true; ///< each tree gets its own patient (anatomy seed = tree seed)
+};
+
+/** Read and check a manifest; every problem is a vdrr::InputError naming the file and JSON path. */
+DatasetManifest
+ReadDatasetManifest(const std::string & file);
+
+/** The views of a manifest (drawn deterministically from its seed, or read from its file). */
+ProjectionGeometry
+DatasetViews(const DatasetManifest & manifest);
+
+/** What a dataset run did. */
+struct DatasetSummary
+{
+  std::size_t images = 0;      ///< images the dataset holds
+  std::size_t rendered = 0;    ///< images rendered by this run
+  std::size_t skipped = 0;     ///< images found finished and kept
+};
+
+/** Progress of a dataset run: items (tree × view) done of all, images done. */
+using DatasetProgress = std::function<void(std::size_t itemsDone, std::size_t items, std::size_t imagesDone)>;
+
+/** Render the dataset into `directory`: `tree-TTT/tree.scene.json` (and `topology.json` for a
+ * generated tree), `tree-TTT/view-VVV/image-NN.png` for every noise draw with the view's labels
+ * beside them (`mask.png`, `labels.png`, `depth.mha`, `centrelines.json`, `iodine.mha`), and
+ * `index.csv` listing every image with its tree, view, noise seed and imaging parameters, plus
+ * `manifest.json` (the manifest as run). Resumable: an item (a tree's view) whose `done` marker
+ * exists is kept; an interrupted item leaves no files (staged outputs) and is redone. */
+DatasetSummary
+RunDataset(const DatasetManifest & manifest, const std::filesystem::path & directory, const DatasetProgress & progress = {});
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,331 @@
+#include "vdrrDataset.h"
+
+#include "vdrrAngiogramOutputs.h"
+#include "vdrrJsonObjectReader.h"
+#include "vdrrSceneJson.h"
+#include "vdrrVesselFormats.h"
+#include "vdrrViewsJson.h"
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace vdrr
+{
+
+namespace
+{
+
+using detail::ObjectReader;
+
+std::string
+Numbered(const char * stem, std::size_t n, int width = 3)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%s-%0*zu", stem, width, n);
+  return text;
+}
+
+/** A uniform double in [0, 1) from the generator's raw bits, the same on every standard library. */
+double
+Uniform(std::mt19937_64 & random)
+{
+  return static_cast<double>(random() >> 11) * 0x1.0p-53;
+}
+
+std::uint32_t
+NoiseSeed(const DatasetManifest & m, std::size_t tree, std::size_t view, std::size_t draw)
+{
+  // Distinct for every image of a dataset up to 1000 views and 1000 draws per tree.
+  return static_cast<std::uint32_t>(m.imaging.seed + 1000000ull * tree + 1000ull * view + draw);
+}
+
+std::filesystem::path
+Resolve(const std::string & manifestFile, const std::string & path)
+{
+  const std::filesystem::path p(path);
+  return p.is_absolute() ? p : std::filesystem::path(manifestFile).parent_path() / p;
+}
+
+} // namespace
+
+DatasetManifest
+ReadDatasetManifest(const std::string & file)
+{
+  std::ifstream in(file);
+  if (!in)
+  {
+    throw InputError(file, "", "cannot open the file");
+  }
+  nlohmann::json document;
+  try
+  {
+    document = nlohmann::json::parse(in);
+  }
+  catch (const nlohmann::json::parse_error & e)
+  {
+    throw InputError(file, "", std::string("not valid JSON: ") + e.what());
+  }
+  DatasetManifest m;
+  m.file = file;
+  ObjectReader r(document, file, "");
+  std::string format = "vesseldrr-dataset/1";
+  r.String("format", format);
+  if (format != "vesseldrr-dataset/1")
+  {
+    throw InputError(file, "format", "expected \"vesseldrr-dataset/1\", got " + JsonQuoted(format));
+  }
+  r.Count("noise_draws", m.noiseDraws, 1, 1000, "a number of noise draws in [1, 1000]");
+  r.Boolean("anatomy_per_tree", m.anatomyPerTree);
+  if (!r.Has("trees"))
+  {
+    throw InputError(file, "trees", "missing: give {\"preset\", \"count\", \"first_seed\"} or {\"files\": [...]}");
+  }
+  r.Object("trees", [&](ObjectReader & t) {
+    std::string preset = ToString(m.preset);
+    t.String("preset", preset);
+    try
+    {
+      m.preset = ParseTreePreset(preset);
+    }
+    catch (const std::invalid_argument & e)
+    {
+      throw InputError(file, "trees.preset", e.what());
+    }
+    t.Count("count", m.trees, 1, 100000, "a number of trees in [1, 100000]");
+    t.Count("first_seed", m.firstSeed, 0, 1.8e19, "a non-negative integer seed");
+    t.Strings("files", m.treeFiles);
+    if (t.Has("files") && (t.Has("preset") || t.Has("count") || t.Has("first_seed")))
+    {
+      throw InputError(file, "trees.files", "give either files or preset/count/first_seed, not both");
+    }
+  });
+  if (!m.treeFiles.empty())
+  {
+    m.trees = static_cast<unsigned>(m.treeFiles.size());
+  }
+  if (!r.Has("views"))
+  {
+    throw InputError(file, "views", "missing: give {\"file\": \"x.views.json\"} or {\"random\": {...}}");
+  }
+  r.Object("views", [&](ObjectReader & v) {
+    v.String("file", m.viewsFile);
+    if (v.Has("random"))
+    {
+      RandomViews random;
+      v.Object("random", [&](ObjectReader & x) {
+        x.Count("count", random.count, 1, 1000, "a number of views in [1, 1000]");
+        x.Count("seed", random.seed, 0, 1.8e19, "a non-negative integer seed");
+        x.Pair("primary_deg", random.primaryDeg, -180, 180, "[min, max] degrees within [-180, 180]");
+        x.Pair("secondary_deg", random.secondaryDeg, -90, 90, "[min, max] degrees within [-90, 90]");
+        x.Pair("sid", random.sid, 1, 1e5, "[min, max] mm");
+        x.Pair("sod", random.sod, 1, 1e5, "[min, max] mm");
+        x.Object("detector", [&](ObjectReader & d) {
+          std::array<double, 2> size{ { double(random.detector.size[0]), double(random.detector.size[1]) } };
+          std::array<double, 2> spacing{ { random.detector.spacing.x(), random.detector.spacing.y() } };
+          d.Pair("size", size, 1, 16384, "[columns, rows] in [1, 16384] with columns <= rows");
+          d.Pair("spacing", spacing, 1e-3, 100, "[u, v] mm in [0.001, 100] with u <= v");
+          if (size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+          {
+            throw InputError(file, "views.random.detector.size", "expected whole numbers of pixels");
+          }
+          random.detector.size = { static_cast<unsigned>(size[0]), static_cast<unsigned>(size[1]) };
+          random.detector.spacing = Eigen::Vector2d(spacing[0], spacing[1]);
+        });
+      });
+      if (!(random.sod[1] < random.sid[0]))
+      {
+        std::ostringstream s;
+        s << "the isocentre must lie between source and detector: every sod (up to " << random.sod[1]
+          << " mm) must be below every sid (from " << random.sid[0] << " mm)";
+        throw InputError(file, "views.random.sod", s.str());
+      }
+      m.randomViews = random;
+    }
+    if (m.viewsFile.empty() == !m.randomViews)
+    {
+      throw InputError(file, "views", "give exactly one of \"file\" and \"random\"");
+    }
+  });
+  if (r.Has("imaging"))
+  {
+    m.imaging = ParseAngiogramSettings(document["imaging"], file, "imaging");
+  }
+  r.Known("imaging");
+  r.Finish();
+  if (m.imaging.sequence.frames != 0)
+  {
+    throw InputError(file, "imaging.sequence.frames", "a dataset renders still frames: expected 0");
+  }
+  // Refuse absurd requests before any work.
+  const ProjectionGeometry views = DatasetViews(m);
+  const auto & detector = views.View(0).Detector();
+  const double pixels = double(detector.size[0]) * detector.size[1] * views.NumberOfViews() * m.trees * m.noiseDraws;
+  if (pixels > 1e11)
+  {
+    std::ostringstream s;
+    s << "the dataset would hold " << pixels << " pixels, more than 1e11; make fewer trees, views or draws";
+    throw InputError(file, "trees", s.str());
+  }
+  return m;
+}
+
+ProjectionGeometry
+DatasetViews(const DatasetManifest & m)
+{
+  if (!m.viewsFile.empty())
+  {
+    return ReadViewsFile(Resolve(m.file, m.viewsFile).string());
+  }
+  const RandomViews & r = *m.randomViews;
+  std::mt19937_64 random(r.seed);
+  const auto draw = [&](const std::array<double, 2> & range) { return range[0] + (range[1] - range[0]) * Uniform(random); };
+  ProjectionGeometry geometry;
+  for (unsigned v = 0; v < r.count; ++v)
+  {
+    CArmAngles angles;
+    angles.primaryDeg = draw(r.primaryDeg);
+    angles.secondaryDeg = draw(r.secondaryDeg);
+    angles.sid = draw(r.sid);
+    angles.sod = draw(r.sod);
+    char name[64];
+    std::snprintf(name, sizeof(name), "%s%.0f_%s%.0f", angles.primaryDeg >= 0 ? "LAO" : "RAO", std::abs(angles.primaryDeg),
+                  angles.secondaryDeg >= 0 ? "CRA" : "CAU", std::abs(angles.secondaryDeg));
+    geometry.AddView(ProjectionView::FromCArm(name, angles, r.detector));
+  }
+  geometry.Validate();
+  return geometry;
+}
+
+DatasetSummary
+RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, const DatasetProgress & progress)
+{
+  const ProjectionGeometry geometry = DatasetViews(m);
+  const unsigned views = static_cast<unsigned>(geometry.NumberOfViews());
+  std::filesystem::create_directories(directory);
+  DatasetSummary summary;
+  const std::size_t items = std::size_t(m.trees) * views;
+  std::size_t itemsDone = 0;
+  std::ostringstream index;
+  index << "image,tree,tree_seed,tree_source,view,view_name,primary_deg,secondary_deg,sid_mm,sod_mm,noise_draw,noise_seed,"
+           "kvp,energy_kev,concentration_mg_per_ml,detector_quanta,scatter_fraction,anatomy_seed,mask,labels,depth,"
+           "centrelines\n";
+  for (unsigned t = 0; t < m.trees; ++t)
+  {
+    const std::filesystem::path treeDir = directory / Numbered("tree", t);
+    std::filesystem::create_directories(treeDir);
+    const std::uint64_t treeSeed = m.firstSeed + t;
+    const std::string source = m.treeFiles.empty() ? ToString(m.preset) : m.treeFiles[t];
+    AngiogramSettings settings = m.imaging;
+    if (m.anatomyPerTree)
+    {
+      settings.imaging.thorax.seed = m.treeFiles.empty() ? treeSeed : t + 1;
+    }
+    const auto viewDir = [&](unsigned v) { return treeDir / Numbered("view", v); };
+    for (unsigned v = 0; v < views; ++v)
+    {
+      const CArmAngles angles = geometry.View(v).CArm().value_or(CArmAngles{});
+      for (unsigned n = 0; n < m.noiseDraws; ++n)
+      {
+        const std::string rel = Numbered("tree", t) + "/" + Numbered("view", v) + "/";
+        index << rel << Numbered("image", n, 2) << ".png," << t << ',' << (m.treeFiles.empty() ? std::to_string(treeSeed) : "")
+              << ',' << source << ',' << v << ',' << geometry.View(v).Name() << ',' << angles.primaryDeg << ','
+              << angles.secondaryDeg << ',' << angles.sid << ',' << angles.sod << ',' << n << ',' << NoiseSeed(m, t, v, n)
+              << ',' << settings.imaging.kVp << ',' << settings.imaging.energyKeV << ',' << settings.concentration << ','
+              << settings.imaging.detectorQuanta << ',' << settings.imaging.detector.scatterFraction << ','
+              << (settings.imaging.anatomy ? std::to_string(settings.imaging.thorax.seed) : "") << ',' << rel
+              << "mask.png," << rel << "labels.png," << rel << "depth.mha," << rel << "centrelines.json\n";
+      }
+    }
+    std::vector<unsigned> todo;
+    for (unsigned v = 0; v < views; ++v)
+    {
+      if (std::filesystem::exists(viewDir(v) / "done"))
+      {
+        summary.skipped += m.noiseDraws;
+        ++itemsDone;
+      }
+      else
+      {
+        todo.push_back(v);
+      }
+    }
+    summary.images += std::size_t(views) * m.noiseDraws;
+    if (todo.empty())
+    {
+      if (progress)
+        progress(itemsDone, items, summary.rendered + summary.skipped);
+      continue;
+    }
+    // The tree: generated (and written once, with its topology) or read.
+    Scene scene;
+    const std::filesystem::path sceneFile = treeDir / "tree.scene.json";
+    if (m.treeFiles.empty())
+    {
+      TreeGeneratorOptions options;
+      options.preset = m.preset;
+      options.seed = treeSeed;
+      const GeneratedTree tree = GenerateTree(options);
+      scene = tree.scene;
+      if (!std::filesystem::exists(sceneFile))
+      {
+        StagedOutputs treeFiles;
+        treeFiles.StageText(sceneFile, SceneToJson(tree.scene).dump(2) + "\n");
+        treeFiles.StageText(treeDir / "topology.json", TopologyToJson(tree).dump(2) + "\n");
+        treeFiles.Commit();
+      }
+    }
+    else
+    {
+      scene = ReadVesselFile(Resolve(m.file, m.treeFiles[t]).string()).scene;
+    }
+    SceneGeometryOptions geometryOptions;
+    geometryOptions.sectionLength = settings.imaging.sectionLength;
+    const AngiogramRenderer renderer(settings.imaging, geometry);
+    const CompiledScene compiled(FillWithContrast(scene, settings.concentration), geometryOptions);
+    const auto frame = renderer.Render(compiled, settings.labels);
+    for (const unsigned v : todo)
+    {
+      const std::filesystem::path dir = viewDir(v);
+      std::filesystem::create_directories(dir);
+      StagedOutputs outputs;
+      for (unsigned n = 0; n < m.noiseDraws; ++n)
+      {
+        const auto image = renderer.Display(frame, v, NoiseSeed(m, t, v, n)).image;
+        outputs.Stage(dir / (Numbered("image", n, 2) + ".png"), [&](const std::string & path) { WriteImage(image.GetPointer(), path); });
+      }
+      AngiogramFileNames names;
+      names.numberViews = false;
+      if (settings.labels)
+      {
+        StageAngiogramViewLabels(outputs, dir, names, frame, v, compiled, geometry);
+      }
+      const auto iodine = ExtractView<float>(frame.iodine.GetPointer(), v);
+      outputs.Stage(dir / "iodine.mha", [&](const std::string & path) { WriteImage(iodine.GetPointer(), path); });
+      outputs.Commit();
+      // The marker last: an item without it is redone whole on the next run.
+      WriteTextFileAtomically(dir / "done", std::to_string(m.noiseDraws) + " images\n");
+      summary.rendered += m.noiseDraws;
+      ++itemsDone;
+      if (progress)
+        progress(itemsDone, items, summary.rendered + summary.skipped);
+    }
+  }
+  StagedOutputs finals;
+  finals.StageText(directory / "index.csv", index.str());
+  finals.StageText(directory / "views.json", ViewsToJson(geometry).dump(2) + "\n");
+  nlohmann::json run;
+  run["format"] = "vesseldrr-dataset/1";
+  run["trees"] = m.treeFiles.empty() ? nlohmann::json{ { "preset", ToString(m.preset) }, { "count", m.trees }, { "first_seed", m.firstSeed } }
+                                     : nlohmann::json{ { "files", m.treeFiles } };
+  run["views"] = { { "file", "views.json" } };
+  run["noise_draws"] = m.noiseDraws;
+  run["anatomy_per_tree"] = m.anatomyPerTree;
+  run["imaging"] = AngiogramSettingsToJson(m.imaging);
+  finals.StageText(directory / "manifest.json", run.dump(2) + "\n");
+  finals.Commit();
+  return summary;
+}
+
+} // namespace vdrr
