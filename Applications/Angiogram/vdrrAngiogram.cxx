@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace
 {
@@ -72,6 +73,12 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
   if (options.noLabels)
     settings.labels = false;
   settings.imaging.workUnits = options.threads;
+  if (!(settings.concentration >= 0 && settings.concentration <= 1000))
+  {
+    std::ostringstream s;
+    s << "--concentration: expected a concentration in [0, 1000] mg iodine/ml, got " << settings.concentration;
+    throw std::invalid_argument(s.str());
+  }
   try
   {
     settings.imaging.Validate();

@@ -87,3 +87,54 @@ vdrr_add_failure_test(MuForSceneFile "--mu: a scene file has its own mu"
   $<TARGET_FILE:vdrr-inspect> ${S}/lca.scene.json --mu 0.1)
 vdrr_add_failure_test(SwcUnitsUnknown "--swc-units: expected mm or um, got 'furlong'"
   $<TARGET_FILE:vdrr-render> ${T}/BadInput/swc-no-units.swc --swc-units furlong --views ${V}/lca-small.views.json -o ${OUT}/failure-SwcUnitsUnknown)
+
+# vdrr-generate, vdrr-angiogram and vdrr-dataset (issue 4): the documented outputs, a run of frames,
+# a resumed dataset, and one-line failures.
+if(TARGET vdrr-angiogram AND TARGET vdrr-dataset AND TARGET vdrr-generate)
+  add_test(NAME Generate.LcaTree
+    COMMAND vdrr-generate --preset lca --seed 4 -o ${OUT}/generated-lca.scene.json --topology ${OUT}/generated-lca.topology.json)
+  set_tests_properties(Generate.LcaTree PROPERTIES LABELS app FIXTURES_SETUP generated-tree
+    PASS_REGULAR_EXPRESSION "generated-lca.scene.json: [0-9]+ segments \\(lca, seed 4\\)")
+  add_test(NAME Angiogram.StillWithLabels
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram
+      "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${OUT}/generated-lca.scene.json;--views;${V}/lca-small.views.json;--quanta;300;-o;${OUT}/angiogram"
+      "-DEXPECT_FILES=view-000.png;view-001.png;view-000-mask.png;view-000-labels.png;view-000-depth.mha;view-000-centrelines.json;view-001-centrelines.json;iodine.mha;views.json;settings.json"
+      "-DEXPECT_STDOUT=^vdrr-angiogram: 1 frame × 2 views, 128x128, 80[.0-9]* kVp"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+  # The settings it wrote reproduce the run.
+  add_test(NAME Angiogram.SettingsRoundTrip
+    COMMAND ${VDRR_ITK_TEST_DRIVER}
+      --compare ${OUT}/angiogram-again/view-001.png ${OUT}/angiogram/view-001.png
+      --compareIntensityTolerance 0 --compareNumberOfPixelsTolerance 0 --compareRadiusTolerance 0
+      $<TARGET_FILE:vdrr-angiogram> ${OUT}/generated-lca.scene.json --views ${V}/lca-small.views.json
+        --settings ${OUT}/angiogram/settings.json -o ${OUT}/angiogram-again)
+  set_tests_properties(Angiogram.StillWithLabels PROPERTIES LABELS app FIXTURES_REQUIRED generated-tree
+    FIXTURES_SETUP angiogram-still)
+  set_tests_properties(Angiogram.SettingsRoundTrip PROPERTIES LABELS app FIXTURES_REQUIRED "generated-tree;angiogram-still")
+  add_test(NAME Angiogram.RunWithBolusAndMotion
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-run
+      "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--frames;3;--frame-rate;2;--motion;--no-anatomy;-o;${OUT}/angiogram-run"
+      "-DEXPECT_FILES=frame-000-view-000.png;frame-002-view-001.png;frame-001-view-000-mask.png;frame-002-iodine.mha;frames.csv;views.json;settings.json"
+      "-DEXPECT_STDOUT=^vdrr-angiogram: 3 frames × 2 views"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+  set_tests_properties(Angiogram.RunWithBolusAndMotion PROPERTIES LABELS app)
+  vdrr_add_failure_test(AngiogramConcentration "--concentration: expected a concentration in \\[0, 1000\\] mg iodine/ml, got -5"
+    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --concentration -5 -o ${OUT}/failure-AngiogramConcentration)
+  vdrr_add_failure_test(AngiogramSettingsAndOptions "--kvp: give either --settings or the imaging options, not both"
+    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --settings ${T}/angiogram.settings.json --kvp 90 -o ${OUT}/failure-AngiogramSettingsAndOptions)
+  vdrr_add_failure_test(AngiogramBadQuanta "options: detector_quanta: expected quanta per pixel in \\[0, 1e9\\], got -1"
+    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --quanta -1 -o ${OUT}/failure-AngiogramBadQuanta)
+
+  # A dataset, then the same command again: everything is kept, nothing rendered twice.
+  add_test(NAME Dataset.Small
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/dataset
+      "-DCOMMAND=$<TARGET_FILE:vdrr-dataset>;${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json;-o;${OUT}/dataset"
+      "-DEXPECT_FILES=index.csv;manifest.json;views.json;tree-000/tree.scene.json;tree-000/topology.json;tree-001/view-001/image-01.png;tree-001/view-001/mask.png;tree-001/view-001/labels.png;tree-001/view-001/depth.mha;tree-001/view-001/centrelines.json;tree-001/view-001/done"
+      "-DEXPECT_STDOUT=^vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+  add_test(NAME Dataset.Resume
+    COMMAND $<TARGET_FILE:vdrr-dataset> ${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json -o ${OUT}/dataset)
+  set_tests_properties(Dataset.Small PROPERTIES LABELS app FIXTURES_SETUP dataset)
+  set_tests_properties(Dataset.Resume PROPERTIES LABELS app FIXTURES_REQUIRED dataset
+    PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(0 rendered, 8 kept\\)")
+endif()
