@@ -138,3 +138,38 @@ if(TARGET vdrr-angiogram AND TARGET vdrr-dataset AND TARGET vdrr-generate)
   set_tests_properties(Dataset.Resume PROPERTIES LABELS app FIXTURES_REQUIRED dataset
     PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(0 rendered, 8 kept\\)")
 endif()
+
+# Data/Angiograms: the committed samples are what `Tools/run angiograms` makes (bit for bit), and
+# vdrr-compare reads them, pairwise and against the reference angiograms when those are present.
+if(TARGET vdrr-angiogram AND TARGET vdrr-generate AND TARGET vdrr-compare)
+  set(A ${PROJECT_SOURCE_DIR}/Data/Angiograms)
+  add_test(NAME Angiograms.SampleTree
+    COMMAND vdrr-generate --preset lca --seed 1 -o ${OUT}/sample-lca.scene.json)
+  set_tests_properties(Angiograms.SampleTree PROPERTIES LABELS app FIXTURES_SETUP sample-tree)
+  add_test(NAME Angiograms.SamplesAreReproducible
+    COMMAND ${VDRR_ITK_TEST_DRIVER}
+      --compare ${OUT}/sample-lca/view-000.png ${A}/lca-rao28-cau18.png
+      --compareIntensityTolerance 0 --compareNumberOfPixelsTolerance 0 --compareRadiusTolerance 0
+      $<TARGET_FILE:vdrr-angiogram> ${OUT}/sample-lca.scene.json --views ${V}/lca-clinical.views.json --seed 1
+        --no-labels -o ${OUT}/sample-lca)
+  set_tests_properties(Angiograms.SamplesAreReproducible PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree)
+  add_test(NAME Compare.SampleFrames
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples
+      "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/compare-samples/report.json;--panel;${OUT}/compare-samples/panel.png"
+      "-DEXPECT_FILES=report.json;panel.png"
+      "-DEXPECT_STDOUT=SSIM"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+  set_tests_properties(Compare.SampleFrames PROPERTIES LABELS app)
+  set(references ${PROJECT_SOURCE_DIR}/../shared/reference-angiograms)
+  if(EXISTS ${references}/README.md)
+    add_test(NAME Compare.SamplesAgainstReferences
+      COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-references
+        "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${references};${A}/lca-rao28-cau18.png;${A}/lca-lao42-cau42.png;${A}/lca-run-frame-010.png;-o;${OUT}/compare-references/report.json;--markdown;${OUT}/compare-references/table.md"
+        "-DEXPECT_FILES=report.json;table.md"
+        "-DEXPECT_STDOUT=^vdrr-compare: 3 synthetic vs [0-9]+ reference images: [0-9]+ of 19 statistics in the reference range"
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+    set_tests_properties(Compare.SamplesAgainstReferences PROPERTIES LABELS app)
+  else()
+    message(STATUS "../shared/reference-angiograms is absent: Compare.SamplesAgainstReferences is not added")
+  endif()
+endif()

@@ -51,3 +51,8 @@ if(TARGET VesselDRRVesselIO)
   vdrr_add_fuzzer(vdrrSwcFuzzer SOURCES vdrrSwcFuzzer.cxx LIBS VesselDRRVesselIO)
   vdrr_add_fuzzer(vdrrCsvFuzzer SOURCES vdrrCsvFuzzer.cxx LIBS VesselDRRVesselIO)
 endif()
+
+# Dataset manifests and their imaging settings (Modules/Synthesis/Angiogram).
+if(TARGET VesselDRRAngiogram)
+  vdrr_add_fuzzer(vdrrDatasetManifestFuzzer SOURCES vdrrDatasetManifestFuzzer.cxx LIBS VesselDRRAngiogram DICT json.dict)
+endif()

@@ -209,6 +209,11 @@ Compile(const CsgExpression & e, const std::map<std::string, int> & index, const
   {
     throw std::invalid_argument("object '" + objectName + "': '" + ToString(e.op) + "' has no arguments");
   }
+  // As the scene reader has it: a difference subtracts something (args[0] minus the rest).
+  if (e.op == CsgExpression::Op::Difference && e.args.size() < 2)
+  {
+    throw std::invalid_argument("object '" + objectName + "': 'difference' needs at least 2 arguments (args[0] minus the rest)");
+  }
   for (const auto & a : e.args)
   {
     c.args.push_back(Compile(a, index, objectName));

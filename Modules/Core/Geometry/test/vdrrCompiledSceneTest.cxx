@@ -137,6 +137,8 @@ TEST(CompiledScene, BadExpressionsAreRejected)
                std::invalid_argument)
     << "D belongs to the other object";
   EXPECT_THROW(vdrr::CompiledScene(TwoObjects(CsgExpression::Make(Op::Intersection, {})), {}), std::invalid_argument);
+  // A difference subtracts something, as the scene reader requires too.
+  EXPECT_THROW(vdrr::CompiledScene(TwoObjects(CsgExpression::Make(Op::Difference, { L("A") })), {}), std::invalid_argument);
 }
 
 TEST(CompiledScene, PureUnionFlag)

@@ -1,5 +1,7 @@
 #include "vdrrRaySection.h"
 
+#include "vdrrTargetClones.h"
+
 namespace vdrr
 {
 
@@ -89,7 +91,7 @@ Lane(const double * f, std::size_t m, std::size_t i)
  * instruction): one lane per section, no branches. Restrict-qualified parameters tell the compiler
  * that the outputs do not alias the fields. */
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
+VDRR_TARGET_CLONES
 #endif
 void
 IntersectLanes(const double * __restrict f,
@@ -115,7 +117,7 @@ IntersectLanes(const double * __restrict f,
 
 /** Bit i of the mask where lane i is a hit, for lanes [0, n), n <= 64. */
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
+VDRR_TARGET_CLONES
 #endif
 std::uint64_t
 HitMask(const double * __restrict tIn, const double * __restrict tOut, std::size_t n)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "vdrrTargetClones.h"
+
 namespace vdrr
 {
 
@@ -109,7 +111,7 @@ Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * 
 }
 
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
+VDRR_TARGET_CLONES
 #endif
 void
 Splatter::SplatBlock(std::size_t view,

@@ -140,7 +140,7 @@ struct ThoraxOptions
 
   // Densities, g/cm³.
   double softTissueDensity = 1.0;
-  double lungDensity = 0.26;
+  double lungDensity = 0.30;
   double corticalBoneDensity = 1.92;
   double trabecularBoneDensity = 1.2;     ///< vertebral bodies and rib marrow (a bone/soft mixture)
   double posteriorElementDensity = 1.5;   ///< pedicles, transverse and spinous processes (mixture)
@@ -159,10 +159,10 @@ struct ThoraxOptions
 
   // Lungs: two axis-aligned ellipsoids at lungDensity, either side of the mediastinum; the heart
   // and the diaphragm domes are cut out of them.
-  double lungLateralOffset = 92; ///< centre's |x| from the body centre
+  double lungLateralOffset = 95; ///< centre's |x| from the body centre
   double lungPosteriorOffset = 8; ///< centre's y from the body centre
   double lungCentreZ = 20;
-  Eigen::Vector3d lungSemiAxes{ 66, 88, 150 };
+  Eigen::Vector3d lungSemiAxes{ 55, 88, 150 };
 
   // Diaphragm: two dome-shaped ellipsoids (the abdomen and the liver below the right dome, the
   // spleen and stomach below the left one, all soft tissue); their tops bound the lungs below.
@@ -178,7 +178,7 @@ struct ThoraxOptions
   double vertebralDepthRatio = 0.8; ///< antero-posterior / lateral
   double vertebralHeight = 22;      ///< at mid-spine
   double intervertebralGap = 5;     ///< disc height (soft tissue)
-  double corticalShell = 1.5;       ///< thickness of the cortical shell of bodies and ribs
+  double corticalShell = 1.0;       ///< thickness of the cortical shell of bodies and ribs
   double spineY = 100;              ///< y of the vertebral bodies' centres at mid-spine
   double spineTopZ = 170;           ///< top of T1
   double kyphosis = 12;             ///< how far the ends of the thoracic spine come forward, mm
@@ -187,14 +187,14 @@ struct ThoraxOptions
   // Ribs: one pair per vertebra level (up to `vertebrae`), tubes of elliptical section.
   unsigned ribPairs = 12;
   double ribRadius = 5.5;   ///< semi-axis across the rib (cranio-caudal)
-  double ribRatio = 0.6;    ///< thickness / height of the section
+  double ribRatio = 0.5;    ///< thickness / height of the section
   double ribInset = 22;     ///< how far inside the body wall the ribs run
   double ribSlope = 30;     ///< drop toward the front: ribSlope·Δφ^1.25 mm, Δφ (rad) from the back
 
   // Soft-tissue texture: random Gaussian density bumps inside the body.
-  unsigned textureBumps = 16;
+  unsigned textureBumps = 32;
   double textureDensity = 0.06;             ///< largest |δρ|, g/cm³
-  Eigen::Vector2d textureSigma{ 25, 60 };   ///< range of σ, mm
+  Eigen::Vector2d textureSigma{ 15, 50 };   ///< range of σ, mm
 
   /** Section length of the bone cylinders (SceneGeometryOptions::sectionLength), mm. */
   double boneSectionLength = 2.0;

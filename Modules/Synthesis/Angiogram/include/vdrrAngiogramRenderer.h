@@ -34,17 +34,21 @@ struct AngiogramParameters
   // Detector. Automatic exposure control, as a C-arm does it: photons per pixel without the
   // patient are chosen so that the median pixel of each view receives `detectorQuanta` quanta.
   // detector.photonsPerPixel is then ignored; 0 noise-free.
-  double detectorQuanta = 800;
-  DetectorParameters detector;
+  double detectorQuanta = 200;
+  // Clinical cardiac defaults (the DetectorParameters defaults are those of a bare panel): with a
+  // grid a chest still gives a scatter fraction of 0.4-0.5, and the panel's and focal spot's blur
+  // at the heart's magnification is about 0.35 mm. Fields: photonsPerPixel (ignored, see above),
+  // scatterFraction, scatterSigmaMm, blurSigmaMm, electronicNoise, seed.
+  DetectorParameters detector{ 2000, 0.45, 40, 0.35, 0, 0 };
   bool noise = true;
   // Display (XADisplayImageFilter): log, window by percentiles, gamma, unsharp masking.
   double blackPercentile = 0.5;
   double whitePercentile = 99.5;
-  double gamma = 1;
-  double displayMinimum = 0.08; ///< grey level (fraction of full scale) shown for the black percentile
-  double displayMaximum = 0.80; ///< and for the white one: clinical frames keep off both ends
-  double edgeEnhancement = 0;
-  double edgeEnhancementSigmaMm = 1;
+  double gamma = 1.2;
+  double displayMinimum = 0.18; ///< grey level (fraction of full scale) shown for the black percentile
+  double displayMaximum = 0.76; ///< and for the white one: clinical frames keep off both ends
+  double edgeEnhancement = 4;          ///< the unsharp masking of cardiac systems' image processing
+  double edgeEnhancementSigmaMm = 8;
   // Vessel rendering (ExactProjector).
   unsigned supersampling = 2;
   double sectionLength = 0.5;

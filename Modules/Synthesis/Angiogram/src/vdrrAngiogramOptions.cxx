@@ -115,6 +115,17 @@ ParseAngiogramSettings(const nlohmann::json & document, const std::string & file
     s.imaging.Validate();
     s.sequence.Validate();
   }
+  catch (const InputError & e)
+  {
+    // The detector's and the anatomy's own checks name their field but no file.
+    std::string what = e.what();
+    const std::string anonymous = "<input>: ";
+    if (what.rfind(anonymous, 0) == 0)
+    {
+      what.erase(0, anonymous.size());
+    }
+    throw InputError(file, path, what);
+  }
   catch (const std::invalid_argument & e)
   {
     throw InputError(file, path, e.what());
