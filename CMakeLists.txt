@@ -18,6 +18,8 @@ option(VesselDRR_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+# RTK geometry XML is parsed with expat directly (libexpat-dev comes with libinsighttoolkit5-dev).
+find_package(EXPAT REQUIRED)
 set(VesselDRR_ITK_COMPONENTS
   ITKCommon ITKImageIntensity ITKImageSources ITKImageGrid ITKImageFunction ITKImageStatistics
   ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML ITKIOSpatialObjects ITKSpatialObjects

@@ -30,24 +30,6 @@ struct Options
   unsigned threads = 0;
 };
 
-nlohmann::json
-ReadJsonFile(const std::string & file)
-{
-  std::ifstream in(file);
-  if (!in)
-  {
-    throw vdrr::InputError(file, "", "cannot open the file");
-  }
-  try
-  {
-    return nlohmann::json::parse(in);
-  }
-  catch (const nlohmann::json::parse_error & e)
-  {
-    throw vdrr::InputError(file, "", std::string("not valid JSON: ") + e.what());
-  }
-}
-
 int
 Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
 {
@@ -56,7 +38,7 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
   if (!options.settingsFile.empty())
   {
     // The file's values, then the options given on the command line on top of them.
-    vdrr::AngiogramSettings fromFile = vdrr::ParseAngiogramSettings(ReadJsonFile(options.settingsFile), options.settingsFile, "");
+    vdrr::AngiogramSettings fromFile = vdrr::ParseAngiogramSettings(vdrr::ReadJsonDocument(options.settingsFile), options.settingsFile, "");
     settings = fromFile;
     for (const CLI::Option * option : imagingOptions)
     {

@@ -1,9 +1,9 @@
 # IO/Projection: reading and writing projection geometries: `*.views.json` (FORMATS.md) and RTK's
-# geometry XML (RTKThreeDCircularGeometry version 3) through ITK's XML support.
+# geometry XML (RTKThreeDCircularGeometry version 3), parsed with expat (the XML parser ITK uses).
 vdrr_add_module(NAME VesselDRRProjectionIO
   SOURCES src/vdrrViewsJson.cxx src/vdrrRtkGeometryXml.cxx
   PUBLIC_DEPENDS VesselDRRProjection nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS ${ITK_LIBRARIES})
+  PRIVATE_DEPENDS EXPAT::EXPAT ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

@@ -3,7 +3,7 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 
-#include <itkXMLFile.h>
+#include <expat.h>
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +11,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <type_traits>
 #include <iomanip>
 #include <map>
 #include <optional>
@@ -124,86 +129,92 @@ struct XmlElement
 
 /** Gathers an XML file into XmlElements with ITK's expat-based reader. The callbacks only collect:
  * judging the content waits until the parser is done, so no exception crosses expat's C frames. */
-class XmlElementReader : public itk::XMLReader<XmlElement>
+/** Builds the element tree from expat's callbacks. */
+struct XmlTreeBuilder
 {
-public:
-  ITK_DISALLOW_COPY_AND_MOVE(XmlElementReader);
-  using Self = XmlElementReader;
-  using Superclass = itk::XMLReader<XmlElement>;
-  using Pointer = itk::SmartPointer<Self>;
+  XmlElement root;
+  std::vector<XmlElement *> open;
+  bool complete = false;
 
-  int
-  CanReadFile(const char * name) override
+  static void
+  Start(void * self, const char * name, const char ** attributes)
   {
-    std::error_code error;
-    return std::filesystem::is_regular_file(name, error) ? 1 : 0;
-  }
-
-  void
-  StartElement(const char * name, const char ** attributes) override
-  {
-    XmlElement * element = &m_Root;
-    if (!m_Open.empty())
+    auto & b = *static_cast<XmlTreeBuilder *>(self);
+    XmlElement * element = &b.root;
+    if (!b.open.empty())
     {
       // Only the innermost open element grows, so the pointers to its ancestors stay valid.
-      m_Open.back()->children.emplace_back();
-      element = &m_Open.back()->children.back();
+      b.open.back()->children.emplace_back();
+      element = &b.open.back()->children.back();
     }
     element->name = name;
     for (const char ** a = attributes; a[0] != nullptr; a += 2)
     {
       element->attributes[a[0]] = a[1];
     }
-    m_Open.push_back(element);
+    b.open.push_back(element);
   }
 
-  void
-  EndElement(const char *) override
+  static void
+  End(void * self, const char *)
   {
-    m_Open.pop_back();
-    m_Complete = m_Open.empty();
+    auto & b = *static_cast<XmlTreeBuilder *>(self);
+    b.open.pop_back();
+    b.complete = b.open.empty();
   }
 
-  void
-  CharacterDataHandler(const char * data, int length) override
+  static void
+  Text(void * self, const char * data, int length)
   {
-    if (!m_Open.empty())
+    auto & b = *static_cast<XmlTreeBuilder *>(self);
+    if (!b.open.empty())
     {
-      m_Open.back()->text.append(data, static_cast<std::size_t>(length));
+      b.open.back()->text.append(data, static_cast<std::size_t>(length));
     }
   }
-
-  /** ITK's reader does not tell expat where the file ends, so a truncated file has to be caught here. */
-  bool
-  Complete() const
-  {
-    return m_Complete;
-  }
-
-  const XmlElement &
-  Root() const
-  {
-    return m_Root;
-  }
-
-  /** What itkSimpleNewMacro does, spelled out because the macro trips -Wpedantic and clang-format. */
-  static Pointer
-  New()
-  {
-    Pointer reader = new Self;
-    reader->UnRegister(); // a LightObject starts with one reference, and the smart pointer took another
-    return reader;
-  }
-
-protected:
-  XmlElementReader() = default;
-  ~XmlElementReader() override = default;
-
-private:
-  XmlElement m_Root;
-  std::vector<XmlElement *> m_Open;
-  bool m_Complete = false;
 };
+
+/** The document's element tree, parsed by expat directly. ITK's XMLReader (ITK 5.2) leaks its
+ * expat parser whenever a document is malformed (found by Testing/Fuzz/vdrrRtkGeometryXmlFuzzer,
+ * which ran out of memory), and does not tell expat where the file ends; here the parser is freed
+ * on every path and the whole file is parsed as the final buffer, so truncation is expat's error. */
+XmlElement
+ParseXmlFile(const std::string & file)
+{
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+  {
+    throw InputError(file, "", "cannot open the file for reading");
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  constexpr std::size_t largest = 64u << 20;
+  if (text.size() > largest || text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+  {
+    throw InputError(file, "", "not a readable XML file: larger than 64 MiB, more than any RTK geometry needs");
+  }
+  const std::unique_ptr<std::remove_pointer_t<XML_Parser>, decltype(&XML_ParserFree)> parser(XML_ParserCreate(nullptr),
+                                                                                            XML_ParserFree);
+  if (!parser)
+  {
+    throw std::bad_alloc();
+  }
+  XmlTreeBuilder builder;
+  XML_SetUserData(parser.get(), &builder);
+  XML_SetElementHandler(parser.get(), &XmlTreeBuilder::Start, &XmlTreeBuilder::End);
+  XML_SetCharacterDataHandler(parser.get(), &XmlTreeBuilder::Text);
+  if (XML_Parse(parser.get(), text.data(), static_cast<int>(text.size()), 1) == XML_STATUS_ERROR)
+  {
+    std::ostringstream s;
+    s << "not a readable XML file: " << XML_ErrorString(XML_GetErrorCode(parser.get())) << " at line "
+      << XML_GetCurrentLineNumber(parser.get()) << ", column " << XML_GetCurrentColumnNumber(parser.get()) + 1;
+    throw InputError(file, "", s.str());
+  }
+  if (!builder.complete)
+  {
+    throw InputError(file, "", "not a readable XML file: no root element");
+  }
+  return std::move(builder.root);
+}
 
 /** Reads one RTK geometry document the way RTK's reader does: every parameter element sets the
  * current value wherever it appears, and each <Projection> takes the values current at its end, so a
@@ -416,38 +427,12 @@ WriteElement(std::ostream & out, const std::string & indent, const char * name, 
 ProjectionGeometry
 ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector)
 {
-  const auto reader = XmlElementReader::New();
-  if (!reader->CanReadFile(file.c_str()))
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error))
   {
     throw InputError(file, "", "cannot open the file for reading");
   }
-  reader->SetFilename(file);
-  try
-  {
-    reader->GenerateOutputInformation();
-  }
-  catch (const itk::ExceptionObject & e)
-  {
-    // ITK's message is expat's, followed by the file name, which InputError already gives.
-    std::string description = e.GetDescription();
-    description.erase(description.find_last_not_of(" \n") + 1);
-    if (description.size() > file.size() &&
-        description.compare(description.size() - file.size(), file.size(), file) == 0)
-    {
-      description.erase(description.size() - file.size());
-      description.erase(description.find_last_not_of(' ') + 1);
-    }
-    throw InputError(file, "", "not a readable XML file: " + description);
-  }
-  if (!reader->Complete())
-  {
-    throw InputError(file,
-                     "",
-                     reader->Root().name.empty()
-                       ? "not a readable XML file: no root element"
-                       : "not a readable XML file: it ends before its root element is closed");
-  }
-  return RtkGeometryParser(file, detector).Parse(reader->Root());
+  return RtkGeometryParser(file, detector).Parse(ParseXmlFile(file));
 }
 
 void

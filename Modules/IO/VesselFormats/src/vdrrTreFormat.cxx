@@ -2,6 +2,7 @@
 
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
+#include "vdrrJsonDiagnostics.h"
 #include "vdrrVesselFormatsPrivate.h"
 
 #include "itkGroupSpatialObject.h"
@@ -10,6 +11,8 @@
 #include "metaScene.h"
 #include "metaTube.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -104,7 +107,8 @@ namespace
 {
 /** Header fields that ITK 5.2's MetaIO does not check and then crashes or hangs on (found by
  * Testing/Fuzz/vdrrTreFuzzer): an empty PointDim (segmentation fault in MetaTube::M_Read), an
- * NDims that is not 2 or 3 (an endless loop for negative values), an absurd NPoints. Every line of
+ * NDims that is not 2 or 3 (an endless loop for negative values), an absurd NPoints, a PointDim
+ * word that is not a plain field name (a heap overflow in MetaTube::M_Read). Every line of
  * the form `NDims = …`, `PointDim = …` or `NPoints = …` is checked before MetaIO reads the file;
  * binary point data may sit between headers, but it cannot spell such a line by accident in a way
  * that matters: a false match can only reject a file, never let a bad one through. */
@@ -141,6 +145,23 @@ CheckMetaIOHeaderFields(const std::string & file)
     }
     if (key == "PointDim")
     {
+      // Field names such as x, y, z, r, v1x, red: MetaIO copies them into fixed buffers and reads
+      // past a word it cannot terminate (a heap overflow in MetaTube::M_Read on bytes above 127).
+      std::istringstream words(value);
+      std::string word;
+      std::size_t count = 0;
+      while (words >> word)
+      {
+        const bool plain = word.size() <= 16 && std::all_of(word.begin(), word.end(), [](unsigned char c) {
+                             return std::isalnum(c) || c == '_';
+                           });
+        if (!plain || ++count > 64)
+        {
+          throw InputError(file, field,
+                           "expected point field names (letters, digits, _; at most 16 characters, at most 64 names), got " +
+                             JsonQuoted(value.substr(0, 40)));
+        }
+      }
       continue;
     }
     char * end = nullptr;

@@ -53,20 +53,7 @@ Resolve(const std::string & manifestFile, const std::string & path)
 DatasetManifest
 ReadDatasetManifest(const std::string & file)
 {
-  std::ifstream in(file);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open the file");
-  }
-  nlohmann::json document;
-  try
-  {
-    document = nlohmann::json::parse(in);
-  }
-  catch (const nlohmann::json::parse_error & e)
-  {
-    throw InputError(file, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json document = ReadJsonDocument(file);
   DatasetManifest m;
   m.file = file;
   ObjectReader r(document, file, "");
