@@ -66,9 +66,10 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
     settings.imaging.Validate();
     settings.sequence.Validate();
   }
-  catch (const std::invalid_argument & e)
+  catch (const vdrr::InputError & e)
   {
-    throw std::invalid_argument(std::string("options: ") + e.what());
+    // Named by the settings key the option sets (`--quanta` is detector.quanta).
+    throw std::invalid_argument("options: " + e.Field() + ": " + e.Problem());
   }
   const vdrr::SceneFile scene = vdrr::LoadScene(options.scene, options.import);
   const vdrr::ProjectionGeometry geometry = vdrr::LoadGeometry(options.views, scene, options.scene);

@@ -122,7 +122,7 @@ if(TARGET vdrr-angiogram AND TARGET vdrr-dataset AND TARGET vdrr-generate)
     $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --concentration -5 -o ${OUT}/failure-AngiogramConcentration)
   vdrr_add_failure_test(AngiogramSettingsAndOptions "--kvp: give either --settings or the imaging options, not both"
     $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --settings ${T}/angiogram.settings.json --kvp 90 -o ${OUT}/failure-AngiogramSettingsAndOptions)
-  vdrr_add_failure_test(AngiogramBadQuanta "options: detector_quanta: expected quanta per pixel in \\[0, 1e9\\], got -1"
+  vdrr_add_failure_test(AngiogramBadQuanta "options: detector.quanta: expected quanta per pixel in \\[0, 1e9\\], got -1"
     $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --quanta -1 -o ${OUT}/failure-AngiogramBadQuanta)
 
   # A dataset, then the same command again: everything is kept, nothing rendered twice.

@@ -19,10 +19,21 @@ public:
     : std::runtime_error(Compose(file, field, problem))
     , m_File(file)
     , m_Field(field)
+    , m_Problem(problem)
   {}
 
   const std::string & File() const { return m_File; }
   const std::string & Field() const { return m_Field; }
+  const std::string & Problem() const { return m_Problem; }
+
+  /** The same problem in `file`, with the field moved under `path` (a JSON path; "" for the top):
+   * for checks made on parameters before anyone knew which file they came from. */
+  InputError
+  In(const std::string & file, const std::string & path) const
+  {
+    const std::string field = path.empty() ? m_Field : m_Field.empty() ? path : path + "." + m_Field;
+    return InputError(file, field, m_Problem);
+  }
 
 private:
   static std::string
@@ -40,7 +51,21 @@ private:
 
   std::string m_File;
   std::string m_Field;
+  std::string m_Problem;
 };
+
+/** Check a parameter that no file has named yet (a struct's Validate()): unless `ok`, throws
+ * InputError("", field, "expected <expected>, got <value>"); readers re-home it with In(). */
+inline void
+RequireParameter(bool ok, const std::string & field, const char * expected, double value)
+{
+  if (!ok)
+  {
+    std::ostringstream problem;
+    problem << "expected " << expected << ", got " << value;
+    throw InputError("", field, problem.str());
+  }
+}
 
 } // namespace vdrr
 

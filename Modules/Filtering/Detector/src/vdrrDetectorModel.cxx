@@ -142,17 +142,6 @@ Poisson(double mean, PixelRandom & random)
   }
 }
 
-void
-Require(bool ok, const char * field, const char * expected, double value)
-{
-  if (!ok)
-  {
-    std::ostringstream problem;
-    problem << "expected " << expected << ", got " << value;
-    throw InputError("", field, problem.str());
-  }
-}
-
 using ImageType = itk::Image<float, 2>;
 
 ImageType::Pointer
@@ -199,15 +188,15 @@ CounterBasedPoisson(double mean, std::uint64_t key)
 void
 ValidateDetectorParameters(const DetectorParameters & p)
 {
-  Require(p.photonsPerPixel >= 0 && std::isfinite(p.photonsPerPixel), "detector.photonsPerPixel",
+  RequireParameter(p.photonsPerPixel >= 0 && std::isfinite(p.photonsPerPixel), "detector.photonsPerPixel",
           "a number of quanta >= 0", p.photonsPerPixel);
-  Require(p.scatterFraction >= 0 && p.scatterFraction < 1, "detector.scatterFraction", "a fraction in [0, 1)",
+  RequireParameter(p.scatterFraction >= 0 && p.scatterFraction < 1, "detector.scatterFraction", "a fraction in [0, 1)",
           p.scatterFraction);
-  Require(p.scatterSigmaMm > 0 && std::isfinite(p.scatterSigmaMm), "detector.scatterSigmaMm", "a sigma > 0 mm",
+  RequireParameter(p.scatterSigmaMm > 0 && std::isfinite(p.scatterSigmaMm), "detector.scatterSigmaMm", "a sigma > 0 mm",
           p.scatterSigmaMm);
-  Require(p.blurSigmaMm >= 0 && std::isfinite(p.blurSigmaMm), "detector.blurSigmaMm", "a sigma >= 0 mm",
+  RequireParameter(p.blurSigmaMm >= 0 && std::isfinite(p.blurSigmaMm), "detector.blurSigmaMm", "a sigma >= 0 mm",
           p.blurSigmaMm);
-  Require(p.electronicNoise >= 0 && std::isfinite(p.electronicNoise), "detector.electronicNoise",
+  RequireParameter(p.electronicNoise >= 0 && std::isfinite(p.electronicNoise), "detector.electronicNoise",
           "an rms >= 0 quanta", p.electronicNoise);
 }
 

@@ -15,27 +15,11 @@
 namespace vdrr
 {
 
-namespace
-{
-
-void
-Require(bool ok, const char * field, const char * expected, double value)
-{
-  if (!ok)
-  {
-    std::ostringstream problem;
-    problem << "expected " << expected << ", got " << value;
-    throw InputError("", field, problem.str());
-  }
-}
-
-} // namespace
-
 double
 Percentile(std::vector<double> & values, double p)
 {
-  Require(!values.empty(), "display", "a non-empty image", 0);
-  Require(p >= 0 && p <= 100, "display.percentile", "a percentile in [0, 100]", p);
+  RequireParameter(!values.empty(), "display", "a non-empty image", 0);
+  RequireParameter(p >= 0 && p <= 100, "display.percentile", "a percentile in [0, 100]", p);
   const double      rank = p / 100.0 * static_cast<double>(values.size() - 1);
   const auto        lower = static_cast<std::size_t>(std::floor(rank));
   const double      fraction = rank - static_cast<double>(lower);
@@ -72,18 +56,18 @@ template <typename TOutputImage>
 void
 XADisplayImageFilter<TOutputImage>::GenerateData()
 {
-  Require(m_BlackPercentile >= 0 && m_BlackPercentile < m_WhitePercentile && m_WhitePercentile <= 100,
+  RequireParameter(m_BlackPercentile >= 0 && m_BlackPercentile < m_WhitePercentile && m_WhitePercentile <= 100,
           "display.blackPercentile", "0 <= black percentile < white percentile <= 100", m_BlackPercentile);
-  Require(m_Gamma > 0 && std::isfinite(m_Gamma), "display.gamma", "a gamma > 0", m_Gamma);
-  Require(m_OutputMinimum >= 0 && m_OutputMinimum < m_OutputMaximum && m_OutputMaximum <= 1, "display.outputMinimum",
+  RequireParameter(m_Gamma > 0 && std::isfinite(m_Gamma), "display.gamma", "a gamma > 0", m_Gamma);
+  RequireParameter(m_OutputMinimum >= 0 && m_OutputMinimum < m_OutputMaximum && m_OutputMaximum <= 1, "display.outputMinimum",
           "0 <= output minimum < output maximum <= 1", m_OutputMinimum);
-  Require(m_EdgeEnhancement >= 0 && std::isfinite(m_EdgeEnhancement), "display.edgeEnhancement",
+  RequireParameter(m_EdgeEnhancement >= 0 && std::isfinite(m_EdgeEnhancement), "display.edgeEnhancement",
           "a strength >= 0", m_EdgeEnhancement);
-  Require(m_EdgeEnhancementSigmaMm > 0 && std::isfinite(m_EdgeEnhancementSigmaMm), "display.edgeEnhancementSigmaMm",
+  RequireParameter(m_EdgeEnhancementSigmaMm > 0 && std::isfinite(m_EdgeEnhancementSigmaMm), "display.edgeEnhancementSigmaMm",
           "a sigma > 0 mm", m_EdgeEnhancementSigmaMm);
   if (m_UseFixedWindow)
   {
-    Require(m_BlackLevel > 0 && m_WhiteLevel > m_BlackLevel, "display.blackLevel", "0 < black level < white level",
+    RequireParameter(m_BlackLevel > 0 && m_WhiteLevel > m_BlackLevel, "display.blackLevel", "0 < black level < white level",
             m_BlackLevel);
   }
 
@@ -96,7 +80,7 @@ XADisplayImageFilter<TOutputImage>::GenerateData()
   for (itk::ImageRegionConstIterator<InputImageType> it(input, region); !it.IsAtEnd(); ++it)
   {
     const double n = it.Get();
-    Require(!std::isnan(n), "display.input", "a number at every pixel", n);
+    RequireParameter(!std::isnan(n), "display.input", "a number at every pixel", n);
     if (n > 0)
     {
       floor = std::min(floor, n);

@@ -18,18 +18,10 @@ namespace vdrr
 void
 SequenceParameters::Validate() const
 {
-  const auto require = [](bool ok, const char * field, double value, const char * what) {
-    if (!ok)
-    {
-      std::ostringstream s;
-      s << "sequence." << field << ": expected " << what << ", got " << value;
-      throw std::invalid_argument(s.str());
-    }
-  };
-  require(frames <= 10000, "frames", frames, "at most 10000 frames");
-  require(std::isfinite(frameRate) && frameRate > 0 && frameRate <= 1000, "frame_rate", frameRate,
-          "a rate in (0, 1000] frames per second");
-  require(std::isfinite(startTime), "start_time", startTime, "a finite time in s");
+  RequireParameter(frames <= 10000, "sequence.frames", "at most 10000 frames", frames);
+  RequireParameter(std::isfinite(frameRate) && frameRate > 0 && frameRate <= 1000, "sequence.frame_rate",
+                   "a rate in (0, 1000] frames per second", frameRate);
+  RequireParameter(std::isfinite(startTime), "sequence.start_time", "a finite time in s", startTime);
   bolus.Validate();
   cardiac.Validate();
 }
@@ -120,14 +112,8 @@ ParseAngiogramSettings(const nlohmann::json & document, const std::string & file
   }
   catch (const InputError & e)
   {
-    // The detector's and the anatomy's own checks name their field but no file.
-    std::string what = e.what();
-    const std::string anonymous = "<input>: ";
-    if (what.rfind(anonymous, 0) == 0)
-    {
-      what.erase(0, anonymous.size());
-    }
-    throw InputError(file, path, what);
+    // The parameters' own checks name their field but no file.
+    throw e.In(file, path);
   }
   catch (const std::invalid_argument & e)
   {

@@ -1,6 +1,7 @@
 #include "vdrrAngiogramRenderer.h"
 
 #include "vdrrExactProjector.h"
+#include "vdrrInputError.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrXADisplay.h"
@@ -8,6 +9,8 @@
 #include "itkImageRegionConstIterator.h"
 
 #include <algorithm>
+#include "vdrrInputError.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -17,17 +20,6 @@ namespace vdrr
 
 namespace
 {
-
-void
-Require(bool ok, const char * field, double value, const char * what)
-{
-  if (!ok)
-  {
-    std::ostringstream s;
-    s << field << ": expected " << what << ", got " << value;
-    throw std::invalid_argument(s.str());
-  }
-}
 
 bool
 Finite(double v)
@@ -40,26 +32,18 @@ Finite(double v)
 void
 AngiogramParameters::Validate() const
 {
-  Require(Finite(energyKeV) && energyKeV >= 0, "energy_kev", energyKeV, "0 (a spectrum) or an energy in [10, 150] keV");
-  Require(Finite(detectorQuanta) && detectorQuanta >= 0 && detectorQuanta <= 1e9, "detector_quanta", detectorQuanta,
-          "quanta per pixel in [0, 1e9]");
-  Require(Finite(waterSlabMm) && waterSlabMm >= 0 && waterSlabMm <= 1000, "water_slab_mm", waterSlabMm,
-          "a thickness in [0, 1000] mm");
-  Require(Finite(blackPercentile) && blackPercentile >= 0 && blackPercentile < 100, "black_percentile",
-          blackPercentile, "a percentile in [0, 100)");
-  Require(Finite(whitePercentile) && whitePercentile > blackPercentile && whitePercentile <= 100, "white_percentile",
-          whitePercentile, "a percentile above the black one and at most 100");
-  Require(Finite(gamma) && gamma > 0 && gamma <= 10, "gamma", gamma, "a value in (0, 10]");
-  Require(Finite(displayMinimum) && displayMinimum >= 0 && displayMinimum < 1, "display_minimum", displayMinimum,
-          "a grey level in [0, 1)");
-  Require(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1, "display_maximum",
-          displayMaximum, "a grey level above display_minimum and at most 1");
-  Require(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10, "edge_enhancement",
-          edgeEnhancement, "a strength in [0, 10]");
-  Require(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0, "edge_enhancement_sigma_mm",
-          edgeEnhancementSigmaMm, "a positive size in mm");
-  Require(supersampling >= 1 && supersampling <= 8, "supersampling", supersampling, "an integer in [1, 8]");
-  Require(Finite(sectionLength) && sectionLength > 0, "section_length", sectionLength, "a positive length in mm");
+  RequireParameter(Finite(energyKeV) && energyKeV >= 0, "beam.energy_kev", "0 (a spectrum) or an energy in [10, 150] keV", energyKeV);
+  RequireParameter(Finite(detectorQuanta) && detectorQuanta >= 0 && detectorQuanta <= 1e9, "detector.quanta", "quanta per pixel in [0, 1e9]", detectorQuanta);
+  RequireParameter(Finite(waterSlabMm) && waterSlabMm >= 0 && waterSlabMm <= 1000, "anatomy.water_slab_mm", "a thickness in [0, 1000] mm", waterSlabMm);
+  RequireParameter(Finite(blackPercentile) && blackPercentile >= 0 && blackPercentile < 100, "display.black_percentile", "a percentile in [0, 100)", blackPercentile);
+  RequireParameter(Finite(whitePercentile) && whitePercentile > blackPercentile && whitePercentile <= 100, "display.white_percentile", "a percentile above the black one and at most 100", whitePercentile);
+  RequireParameter(Finite(gamma) && gamma > 0 && gamma <= 10, "display.gamma", "a value in (0, 10]", gamma);
+  RequireParameter(Finite(displayMinimum) && displayMinimum >= 0 && displayMinimum < 1, "display.output_minimum", "a grey level in [0, 1)", displayMinimum);
+  RequireParameter(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1, "display.output_maximum", "a grey level above output_minimum and at most 1", displayMaximum);
+  RequireParameter(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10, "display.edge_enhancement", "a strength in [0, 10]", edgeEnhancement);
+  RequireParameter(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0, "display.edge_sigma_mm", "a positive size in mm", edgeEnhancementSigmaMm);
+  RequireParameter(supersampling >= 1 && supersampling <= 8, "supersampling", "an integer in [1, 8]", supersampling);
+  RequireParameter(Finite(sectionLength) && sectionLength > 0, "section_length_mm", "a positive length in mm", sectionLength);
   ValidateDetectorParameters(detector);
   if (anatomy)
   {

@@ -1,6 +1,8 @@
 #include "vdrrCardiacMotion.h"
 
 #include <algorithm>
+#include "vdrrInputError.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -13,31 +15,16 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-void
-Require(bool ok, const char * field, double value, const char * what)
-{
-  if (!ok)
-  {
-    std::ostringstream s;
-    s << "motion." << field << ": expected " << what << ", got " << value;
-    throw std::invalid_argument(s.str());
-  }
-}
-
 } // namespace
 
 void
 CardiacMotionParameters::Validate() const
 {
-  Require(std::isfinite(heartRate) && heartRate > 0 && heartRate <= 300, "heart_rate", heartRate,
-          "a rate in (0, 300] beats per minute");
-  Require(std::isfinite(systoleFraction) && systoleFraction > 0 && systoleFraction < 1, "systole_fraction",
-          systoleFraction, "a fraction in (0, 1)");
-  Require(std::isfinite(longitudinalShortening) && longitudinalShortening >= 0 && longitudinalShortening < 0.5,
-          "longitudinal_shortening", longitudinalShortening, "a fraction in [0, 0.5)");
-  Require(std::isfinite(radialContraction) && radialContraction >= 0 && radialContraction < 0.5, "radial_contraction",
-          radialContraction, "a fraction in [0, 0.5)");
-  Require(std::isfinite(twistDeg) && std::abs(twistDeg) <= 45, "twist_deg", twistDeg, "an angle within ±45°");
+  RequireParameter(std::isfinite(heartRate) && heartRate > 0 && heartRate <= 300, "motion.heart_rate", "a rate in (0, 300] beats per minute", heartRate);
+  RequireParameter(std::isfinite(systoleFraction) && systoleFraction > 0 && systoleFraction < 1, "motion.systole_fraction", "a fraction in (0, 1)", systoleFraction);
+  RequireParameter(std::isfinite(longitudinalShortening) && longitudinalShortening >= 0 && longitudinalShortening < 0.5, "motion.longitudinal_shortening", "a fraction in [0, 0.5)", longitudinalShortening);
+  RequireParameter(std::isfinite(radialContraction) && radialContraction >= 0 && radialContraction < 0.5, "motion.radial_contraction", "a fraction in [0, 0.5)", radialContraction);
+  RequireParameter(std::isfinite(twistDeg) && std::abs(twistDeg) <= 45, "motion.twist_deg", "an angle within ±45°", twistDeg);
 }
 
 double

@@ -1,5 +1,7 @@
 #include "vdrrContrastBolus.h"
 
+#include "vdrrInputError.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -10,17 +12,6 @@ namespace vdrr
 namespace
 {
 
-void
-Require(bool ok, const char * field, double value, const char * what)
-{
-  if (!ok)
-  {
-    std::ostringstream s;
-    s << "bolus." << field << ": expected " << what << ", got " << value;
-    throw std::invalid_argument(s.str());
-  }
-}
-
 // mg/ml to the μ (mm^-1) whose line integral is mass thickness in g/cm²: c/1000 g/cm³ × 0.1 cm/mm.
 constexpr double MassThicknessPerMm = 1e-4;
 
@@ -30,15 +21,13 @@ void
 BolusParameters::Validate() const
 {
   const auto finite = [](double v) { return std::isfinite(v); };
-  Require(finite(peakConcentration) && peakConcentration > 0 && peakConcentration <= 1000, "peak_concentration",
-          peakConcentration, "a concentration in (0, 1000] mg/ml");
-  Require(finite(arrivalTime), "arrival_time", arrivalTime, "a finite time in s");
-  Require(finite(injectionDuration) && injectionDuration >= 0, "injection_duration", injectionDuration,
-          "a duration >= 0 s");
-  Require(finite(velocity) && velocity > 0, "velocity", velocity, "a positive speed in mm/s");
-  Require(finite(riseTime) && riseTime > 0, "rise_time", riseTime, "a positive time in s");
-  Require(finite(dispersion) && dispersion >= 0, "dispersion", dispersion, "a value >= 0 s/mm");
-  Require(finite(washoutTime) && washoutTime > 0, "washout_time", washoutTime, "a positive time in s");
+  RequireParameter(finite(peakConcentration) && peakConcentration > 0 && peakConcentration <= 1000, "bolus.peak_concentration", "a concentration in (0, 1000] mg/ml", peakConcentration);
+  RequireParameter(finite(arrivalTime), "bolus.arrival_time", "a finite time in s", arrivalTime);
+  RequireParameter(finite(injectionDuration) && injectionDuration >= 0, "bolus.injection_duration", "a duration >= 0 s", injectionDuration);
+  RequireParameter(finite(velocity) && velocity > 0, "bolus.velocity", "a positive speed in mm/s", velocity);
+  RequireParameter(finite(riseTime) && riseTime > 0, "bolus.rise_time", "a positive time in s", riseTime);
+  RequireParameter(finite(dispersion) && dispersion >= 0, "bolus.dispersion", "a value >= 0 s/mm", dispersion);
+  RequireParameter(finite(washoutTime) && washoutTime > 0, "bolus.washout_time", "a positive time in s", washoutTime);
 }
 
 double

@@ -1,6 +1,7 @@
 #include "vdrrAngiogramRenderer.h"
 #include "vdrrAngiogramTestViews.h"
 #include "vdrrContrastBolus.h"
+#include "vdrrInputError.h"
 #include "vdrrMaterials.h"
 #include "vdrrSceneJson.h"
 
@@ -101,8 +102,8 @@ TEST(AngiogramRenderer, RefusesImpossibleParameters)
   vdrr::AngiogramParameters parameters;
   parameters.anatomy = false;
   parameters.detectorQuanta = -1;
-  EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), std::invalid_argument);
+  EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), vdrr::InputError);
   parameters.detectorQuanta = 100;
   parameters.whitePercentile = 0.1;
-  EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), std::invalid_argument);
+  EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), vdrr::InputError);
 }

@@ -1,4 +1,5 @@
 #include "vdrrContrastBolus.h"
+#include "vdrrInputError.h"
 
 #include <gtest/gtest.h>
 
@@ -54,5 +55,5 @@ TEST(ContrastBolus, ProfilesFollowTheTree)
   EXPECT_LT(sections.back().muScale, 0.01);
 
   bolus.velocity = -1;
-  EXPECT_THROW(vdrr::ApplyBolus(scene, tree, bolus, t), std::invalid_argument);
+  EXPECT_THROW(vdrr::ApplyBolus(scene, tree, bolus, t), vdrr::InputError);
 }
