@@ -103,81 +103,6 @@ ClosestOnPolyline(const Tube & tube, const Eigen::Vector3d & x)
 }
 } // namespace
 
-namespace
-{
-/** Header fields that ITK 5.2's MetaIO does not check and then crashes or hangs on (found by
- * Testing/Fuzz/vdrrTreFuzzer): an empty PointDim (segmentation fault in MetaTube::M_Read), an
- * NDims that is not 2 or 3 (an endless loop for negative values), an absurd NPoints, a PointDim
- * word that is not a plain field name (a heap overflow in MetaTube::M_Read). Every line of
- * the form `NDims = …`, `PointDim = …` or `NPoints = …` is checked before MetaIO reads the file;
- * binary point data may sit between headers, but it cannot spell such a line by accident in a way
- * that matters: a false match can only reject a file, never let a bad one through. */
-void
-CheckMetaIOHeaderFields(const std::string & file)
-{
-  std::ifstream in(file, std::ios::binary);
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number)
-  {
-    const std::size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos)
-    {
-      continue;
-    }
-    const std::size_t separator = line.find_first_of("=:", start);
-    if (separator == std::string::npos)
-    {
-      continue;
-    }
-    std::string key = line.substr(start, separator - start);
-    key.erase(key.find_last_not_of(" \t") + 1);
-    if (key != "NDims" && key != "PointDim" && key != "NPoints")
-    {
-      continue;
-    }
-    std::string value = line.substr(separator + 1);
-    value.erase(0, value.find_first_not_of(" \t"));
-    value.erase(value.find_last_not_of(" \t\r") + 1);
-    const std::string field = "line " + std::to_string(number) + ", " + key;
-    if (value.empty())
-    {
-      throw InputError(file, field, "expected a value, got nothing");
-    }
-    if (key == "PointDim")
-    {
-      // Field names such as x, y, z, r, v1x, red: MetaIO copies them into fixed buffers and reads
-      // past a word it cannot terminate (a heap overflow in MetaTube::M_Read on bytes above 127).
-      std::istringstream words(value);
-      std::string word;
-      std::size_t count = 0;
-      while (words >> word)
-      {
-        const bool plain = word.size() <= 16 && std::all_of(word.begin(), word.end(), [](unsigned char c) {
-                             return std::isalnum(c) || c == '_';
-                           });
-        if (!plain || ++count > 64)
-        {
-          throw InputError(file, field,
-                           "expected point field names (letters, digits, _; at most 16 characters, at most 64 names), got " +
-                             JsonQuoted(value.substr(0, 40)));
-        }
-      }
-      continue;
-    }
-    char * end = nullptr;
-    const long long n = std::strtoll(value.c_str(), &end, 10);
-    const bool integer = end != value.c_str() && *end == '\0';
-    if (key == "NDims" && (!integer || n < 2 || n > 3))
-    {
-      throw InputError(file, field, "expected 2 or 3, got " + value.substr(0, 40));
-    }
-    if (key == "NPoints" && (!integer || n < 0 || n > 10'000'000))
-    {
-      throw InputError(file, field, "expected a number of points from 0 to 10000000, got " + value.substr(0, 40));
-    }
-  }
-}
-} // namespace
 
 Scene
 ReadTreFile(const std::string & file, const VesselReadOptions & options)
@@ -192,7 +117,7 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
   // object keeps its (not yet computed, identity) world transform. So the MetaScene ITK reads is
   // read here directly, with ITK's MetaIO, and the transforms are composed along the ParentIDs
   // as ITK documents them: world = parent's world ∘ (x -> TransformMatrix·x + Offset).
-  CheckMetaIOHeaderFields(file);
+  detail::CheckMetaIOStructure(file);
   MetaScene meta;
   {
     CapturedErrorStream captured;

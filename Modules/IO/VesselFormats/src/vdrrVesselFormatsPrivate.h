@@ -104,6 +104,16 @@ MakeCentrelineCylinder(std::string name, std::vector<Eigen::Vector3d> points, st
   return cylinder;
 }
 
+/** The structure of a MetaIO (.tre) file, checked in full before ITK 5.2's MetaIO parser reads it,
+ * because that parser crashes, overflows or loops on malformed headers (Testing/Fuzz/vdrrTreFuzzer
+ * found five ways): a Scene header, then Group and Tube objects, each header line `Key = value` in
+ * printable ASCII; the numeric fields MetaIO parses (NDims 2 or 3, NObjects, IDs, TransformMatrix,
+ * Offset, CenterOfRotation, ElementSpacing, Color, NPoints) with the right count of finite numbers;
+ * PointDim plain names including x, y, z and r; NPoints × PointDim point values (ASCII numbers or
+ * 32-bit floats) present; NObjects objects. Throws vdrr::InputError naming the line and field. */
+void
+CheckMetaIOStructure(const std::string & file);
+
 } // namespace detail
 } // namespace vdrr
 
