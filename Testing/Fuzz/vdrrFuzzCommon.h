@@ -104,7 +104,7 @@ AcceptOrReject(const char * reader, TReader && read)
 /** Inputs are small, but a few numbers can describe a vessel kilometres long: at most this many
  * sections are made, and at most this many centreline points are sliced (slicing marches 4096 steps
  * per point), so that one input cannot run past libFuzzer's -timeout or -rss_limit_mb. */
-constexpr double MaxSections = 1e5;
+constexpr double MaxSections = 2e4; // a 61 m vessel of 61,000 sections took over 10 s under ASan (-O1)
 constexpr std::size_t MaxCentrelinePoints = 2000;
 /** A coarse section length: the geometry code runs the same way at any d, only more often. */
 constexpr double FuzzSectionLength = 1.0;
