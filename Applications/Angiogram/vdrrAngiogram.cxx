@@ -37,7 +37,8 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
   vdrr::AngiogramSettings settings = options.settings;
   if (!options.settingsFile.empty())
   {
-    // The file's values, then the options given on the command line on top of them.
+    // The file's values alone: an imaging option or flag beside --settings is refused, so that a
+    // settings file always reproduces its run.
     vdrr::AngiogramSettings fromFile = vdrr::ParseAngiogramSettings(vdrr::ReadJsonDocument(options.settingsFile), options.settingsFile, "");
     settings = fromFile;
     for (const CLI::Option * option : imagingOptions)

@@ -137,6 +137,11 @@ if(TARGET vdrr-angiogram AND TARGET vdrr-dataset AND TARGET vdrr-generate)
   set_tests_properties(Dataset.Small PROPERTIES LABELS app FIXTURES_SETUP dataset)
   set_tests_properties(Dataset.Resume PROPERTIES LABELS app FIXTURES_REQUIRED dataset
     PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(0 rendered, 8 kept\\)")
+  # The same dataset with another exposure: every view was made with the old one and is made again.
+  add_test(NAME Dataset.ResumeRedoesWhatChanged
+    COMMAND $<TARGET_FILE:vdrr-dataset> ${T}/small-changed.dataset.json -o ${OUT}/dataset)
+  set_tests_properties(Dataset.ResumeRedoesWhatChanged PROPERTIES LABELS app FIXTURES_REQUIRED dataset
+    DEPENDS Dataset.Resume PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)")
 endif()
 
 # Data/Angiograms: the committed samples are what `Tools/run angiograms` makes (bit for bit), and

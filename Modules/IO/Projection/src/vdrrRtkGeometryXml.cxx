@@ -127,19 +127,30 @@ struct XmlElement
   std::vector<XmlElement> children;
 };
 
-/** Gathers an XML file into XmlElements with ITK's expat-based reader. The callbacks only collect:
- * judging the content waits until the parser is done, so no exception crosses expat's C frames. */
-/** Builds the element tree from expat's callbacks. */
+/** Builds the element tree from expat's callbacks. They only collect: judging the content waits
+ * until the parser is done, so no exception crosses expat's C frames. */
 struct XmlTreeBuilder
 {
+  /** An RTK geometry nests three deep; a document nested far deeper is refused before its tree
+   * (destroyed recursively) could exhaust the stack. */
+  static constexpr std::size_t MaximumDepth = 64;
+
+  XML_Parser parser = nullptr;
   XmlElement root;
   std::vector<XmlElement *> open;
   bool complete = false;
+  bool tooDeep = false;
 
   static void
   Start(void * self, const char * name, const char ** attributes)
   {
     auto & b = *static_cast<XmlTreeBuilder *>(self);
+    if (b.open.size() >= MaximumDepth)
+    {
+      b.tooDeep = true;
+      XML_StopParser(b.parser, XML_FALSE);
+      return;
+    }
     XmlElement * element = &b.root;
     if (!b.open.empty())
     {
@@ -159,6 +170,10 @@ struct XmlTreeBuilder
   End(void * self, const char *)
   {
     auto & b = *static_cast<XmlTreeBuilder *>(self);
+    if (b.open.empty()) // the element refused for its depth was never opened
+    {
+      return;
+    }
     b.open.pop_back();
     b.complete = b.open.empty();
   }
@@ -199,11 +214,17 @@ ParseXmlFile(const std::string & file)
     throw std::bad_alloc();
   }
   XmlTreeBuilder builder;
+  builder.parser = parser.get();
   XML_SetUserData(parser.get(), &builder);
   XML_SetElementHandler(parser.get(), &XmlTreeBuilder::Start, &XmlTreeBuilder::End);
   XML_SetCharacterDataHandler(parser.get(), &XmlTreeBuilder::Text);
   if (XML_Parse(parser.get(), text.data(), static_cast<int>(text.size()), 1) == XML_STATUS_ERROR)
   {
+    if (builder.tooDeep)
+    {
+      throw InputError(file, "", "not a readable XML file: elements nested more than " +
+                                   std::to_string(XmlTreeBuilder::MaximumDepth) + " deep");
+    }
     std::ostringstream s;
     s << "not a readable XML file: " << XML_ErrorString(XML_GetErrorCode(parser.get())) << " at line "
       << XML_GetCurrentLineNumber(parser.get()) << ", column " << XML_GetCurrentColumnNumber(parser.get()) + 1;

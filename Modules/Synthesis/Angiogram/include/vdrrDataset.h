@@ -65,8 +65,12 @@ using DatasetProgress = std::function<void(std::size_t itemsDone, std::size_t it
  * generated tree), `tree-TTT/view-VVV/image-NN.png` for every noise draw with the view's labels
  * beside them (`mask.png`, `labels.png`, `depth.mha`, `centrelines.json`, `iodine.mha`), and
  * `index.csv` listing every image with its tree, view, noise seed and imaging parameters, plus
- * `manifest.json` (the manifest as run). Resumable: an item (a tree's view) whose `done` marker
- * exists is kept; an interrupted item leaves no files (staged outputs) and is redone. */
+ * `manifest.json` (the manifest as run). Resumable: an item (a tree's view) is kept when its `done`
+ * marker records the tree, view, noise seeds and imaging settings the manifest asks for now, and
+ * made again otherwise (a changed manifest redoes what it changed). An interrupted item has no
+ * marker: its files are written under hidden temporary names (StagedOutputs), which a run killed by a
+ * signal may leave behind and the next run removes before redoing the item. Noise seeds are
+ * seed + 10^6·tree + 1000·view + draw (32 bits), distinct for up to 4000 trees and 1000 views. */
 DatasetSummary
 RunDataset(const DatasetManifest & manifest, const std::filesystem::path & directory, const DatasetProgress & progress = {});
 

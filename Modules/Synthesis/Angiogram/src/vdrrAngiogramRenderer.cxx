@@ -1,7 +1,6 @@
 #include "vdrrAngiogramRenderer.h"
 
 #include "vdrrExactProjector.h"
-#include "vdrrInputError.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrXADisplay.h"

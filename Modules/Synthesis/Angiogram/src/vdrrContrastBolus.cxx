@@ -79,8 +79,8 @@ ApplyBolus(const Scene & scene, const VesselTree & tree, const BolusParameters &
       for (std::size_t k = 0; k <= n; ++k)
       {
         const double s = static_cast<double>(k) / static_cast<double>(n);
-        const double c = BolusConcentration(bolus, branch.distanceFromRoot + s * length, time);
-        knots.emplace_back(s, c / bolus.peakConcentration);
+        const double concentration = BolusConcentration(bolus, branch.distanceFromRoot + s * length, time);
+        knots.emplace_back(s, concentration / bolus.peakConcentration);
       }
       cylinder.muScale = RadiusProfile(std::move(knots), ProfileParameter::Distance);
     }

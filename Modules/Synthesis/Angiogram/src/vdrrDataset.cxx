@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -39,6 +41,48 @@ NoiseSeed(const DatasetManifest & m, std::size_t tree, std::size_t view, std::si
 {
   // Distinct for every image of a dataset up to 1000 views and 1000 draws per tree.
   return static_cast<std::uint32_t>(m.imaging.seed + 1000000ull * tree + 1000ull * view + draw);
+}
+
+/** What an item (a tree's view) was made from: a `done` marker holding anything else is stale, and
+ * the item is made again. */
+std::string
+ItemFingerprint(const DatasetManifest & m, const std::string & treeSource, std::uint64_t treeSeed,
+                const AngiogramSettings & settings, const ProjectionView & view, std::size_t tree, std::size_t v)
+{
+  nlohmann::json j;
+  j["tree"] = { { "source", treeSource }, { "seed", treeSeed } };
+  ProjectionGeometry one;
+  one.AddView(view);
+  j["view"] = ViewsToJson(one);
+  j["noise_draws"] = m.noiseDraws;
+  j["first_noise_seed"] = NoiseSeed(m, tree, v, 0);
+  j["imaging"] = AngiogramSettingsToJson(settings);
+  return j.dump() + "\n";
+}
+
+/** Hidden temporaries a killed run left in a directory (StagedOutputs names them `.tmp-*`). */
+void
+RemoveTemporaries(const std::filesystem::path & directory)
+{
+  std::error_code error;
+  if (!std::filesystem::is_directory(directory, error))
+  {
+    return;
+  }
+  for (const auto & entry : std::filesystem::directory_iterator(directory, error))
+  {
+    if (entry.path().filename().string().rfind(".tmp-", 0) == 0)
+    {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
+}
+
+std::string
+ReadSmallFile(const std::filesystem::path & file)
+{
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 std::filesystem::path
@@ -80,7 +124,8 @@ ReadDatasetManifest(const std::string & file)
     {
       throw InputError(file, "trees.preset", e.what());
     }
-    t.Count("count", m.trees, 1, 100000, "a number of trees in [1, 100000]");
+    // Noise seeds are seed + 10^6·tree + 1000·view + draw in 32 bits: distinct up to 4294 trees.
+    t.Count("count", m.trees, 1, 4000, "a number of trees in [1, 4000]");
     t.Count("first_seed", m.firstSeed, 0, 1.8e19, "a non-negative integer seed");
     t.Strings("files", m.treeFiles);
     if (t.Has("files") && (t.Has("preset") || t.Has("count") || t.Has("first_seed")))
@@ -90,7 +135,19 @@ ReadDatasetManifest(const std::string & file)
   });
   if (!m.treeFiles.empty())
   {
+    if (m.treeFiles.size() > 4000)
+    {
+      throw InputError(file, "trees.files", "expected at most 4000 trees, got " + std::to_string(m.treeFiles.size()));
+    }
     m.trees = static_cast<unsigned>(m.treeFiles.size());
+    for (std::size_t i = 0; i < m.treeFiles.size(); ++i)
+    {
+      std::error_code error;
+      if (!std::filesystem::is_regular_file(Resolve(file, m.treeFiles[i]), error))
+      {
+        throw InputError(file, JsonElement("trees.files", i), "no such file: " + JsonQuoted(m.treeFiles[i]));
+      }
+    }
   }
   if (!r.Has("views"))
   {
@@ -111,8 +168,8 @@ ReadDatasetManifest(const std::string & file)
         x.Object("detector", [&](ObjectReader & d) {
           std::array<double, 2> size{ { double(random.detector.size[0]), double(random.detector.size[1]) } };
           std::array<double, 2> spacing{ { random.detector.spacing.x(), random.detector.spacing.y() } };
-          d.Pair("size", size, 1, 16384, "[columns, rows] in [1, 16384] with columns <= rows");
-          d.Pair("spacing", spacing, 1e-3, 100, "[u, v] mm in [0.001, 100] with u <= v");
+          d.Two("size", size, 1, 16384, "[columns, rows], each in [1, 16384]");
+          d.Two("spacing", spacing, 1e-3, 100, "[u, v] mm, each in [0.001, 100]");
           if (size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
           {
             throw InputError(file, "views.random.detector.size", "expected whole numbers of pixels");
@@ -147,6 +204,14 @@ ReadDatasetManifest(const std::string & file)
   }
   // Refuse absurd requests before any work.
   const ProjectionGeometry views = DatasetViews(m);
+  if (views.NumberOfViews() > 1000)
+  {
+    throw InputError(file, "views", "expected at most 1000 views, got " + std::to_string(views.NumberOfViews()));
+  }
+  if (!views.HasCommonDetector())
+  {
+    throw InputError(file, "views.file", "all views must share one detector size and spacing");
+  }
   const auto & detector = views.View(0).Detector();
   const double pixels = double(detector.size[0]) * detector.size[1] * views.NumberOfViews() * m.trees * m.noiseDraws;
   if (pixels > 1e11)
@@ -212,23 +277,41 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     const auto viewDir = [&](unsigned v) { return treeDir / Numbered("view", v); };
     for (unsigned v = 0; v < views; ++v)
     {
-      const CArmAngles angles = geometry.View(v).CArm().value_or(CArmAngles{});
+      const auto & carm = geometry.View(v).CArm();
+      const auto angle = [&](double CArmAngles::*member) {
+        std::ostringstream text;
+        if (carm)
+        {
+          text << (*carm).*member;
+        }
+        return text.str();
+      };
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
         const std::string rel = Numbered("tree", t) + "/" + Numbered("view", v) + "/";
         index << rel << Numbered("image", n, 2) << ".png," << t << ',' << (m.treeFiles.empty() ? std::to_string(treeSeed) : "")
-              << ',' << source << ',' << v << ',' << geometry.View(v).Name() << ',' << angles.primaryDeg << ','
-              << angles.secondaryDeg << ',' << angles.sid << ',' << angles.sod << ',' << n << ',' << NoiseSeed(m, t, v, n)
+              << ',' << source << ',' << v << ',' << geometry.View(v).Name() << ',' << angle(&CArmAngles::primaryDeg) << ','
+              << angle(&CArmAngles::secondaryDeg) << ',' << angle(&CArmAngles::sid) << ',' << angle(&CArmAngles::sod)
+              << ',' << n << ',' << NoiseSeed(m, t, v, n)
               << ',' << settings.imaging.kVp << ',' << settings.imaging.energyKeV << ',' << settings.concentration << ','
               << settings.imaging.detectorQuanta << ',' << settings.imaging.detector.scatterFraction << ','
-              << (settings.imaging.anatomy ? std::to_string(settings.imaging.thorax.seed) : "") << ',' << rel
-              << "mask.png," << rel << "labels.png," << rel << "depth.mha," << rel << "centrelines.json\n";
+              << (settings.imaging.anatomy ? std::to_string(settings.imaging.thorax.seed) : "");
+        if (settings.labels)
+        {
+          index << ',' << rel << "mask.png," << rel << "labels.png," << rel << "depth.mha," << rel << "centrelines.json\n";
+        }
+        else
+        {
+          index << ",,,,\n";
+        }
       }
     }
     std::vector<unsigned> todo;
     for (unsigned v = 0; v < views; ++v)
     {
-      if (std::filesystem::exists(viewDir(v) / "done"))
+      const std::filesystem::path marker = viewDir(v) / "done";
+      if (std::filesystem::exists(marker) &&
+          ReadSmallFile(marker) == ItemFingerprint(m, source, treeSeed, settings, geometry.View(v), t, v))
       {
         summary.skipped += m.noiseDraws;
         ++itemsDone;
@@ -255,10 +338,11 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       options.seed = treeSeed;
       const GeneratedTree tree = GenerateTree(options);
       scene = tree.scene;
-      if (!std::filesystem::exists(sceneFile))
+      const std::string sceneText = SceneToJson(tree.scene).dump(2) + "\n";
+      if (!std::filesystem::exists(sceneFile) || ReadSmallFile(sceneFile) != sceneText)
       {
         StagedOutputs treeFiles;
-        treeFiles.StageText(sceneFile, SceneToJson(tree.scene).dump(2) + "\n");
+        treeFiles.StageText(sceneFile, sceneText);
         treeFiles.StageText(treeDir / "topology.json", TopologyToJson(tree).dump(2) + "\n");
         treeFiles.Commit();
       }
@@ -270,12 +354,24 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     SceneGeometryOptions geometryOptions;
     geometryOptions.sectionLength = settings.imaging.sectionLength;
     const AngiogramRenderer renderer(settings.imaging, geometry);
-    const CompiledScene compiled(FillWithContrast(scene, settings.concentration), geometryOptions);
+    std::optional<CompiledScene> compiledTree;
+    try
+    {
+      compiledTree.emplace(FillWithContrast(scene, settings.concentration), geometryOptions);
+    }
+    catch (const std::invalid_argument & e)
+    {
+      // A tree that cannot be built (a bend too tight for its radius), named as the user gave it.
+      throw InputError(m.treeFiles.empty() ? (treeDir / "tree.scene.json").string() : Resolve(m.file, m.treeFiles[t]).string(),
+                       "", e.what());
+    }
+    const CompiledScene & compiled = *compiledTree;
     const auto frame = renderer.Render(compiled, settings.labels);
     for (const unsigned v : todo)
     {
       const std::filesystem::path dir = viewDir(v);
       std::filesystem::create_directories(dir);
+      RemoveTemporaries(dir);
       StagedOutputs outputs;
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
@@ -292,7 +388,7 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       outputs.Stage(dir / "iodine.mha", [&](const std::string & path) { WriteImage(iodine.GetPointer(), path); });
       outputs.Commit();
       // The marker last: an item without it is redone whole on the next run.
-      WriteTextFileAtomically(dir / "done", std::to_string(m.noiseDraws) + " images\n");
+      WriteTextFileAtomically(dir / "done", ItemFingerprint(m, source, treeSeed, settings, geometry.View(v), t, v));
       summary.rendered += m.noiseDraws;
       ++itemsDone;
       if (progress)
@@ -305,7 +401,14 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
   nlohmann::json run;
   run["format"] = "vesseldrr-dataset/1";
   run["trees"] = m.treeFiles.empty() ? nlohmann::json{ { "preset", ToString(m.preset) }, { "count", m.trees }, { "first_seed", m.firstSeed } }
-                                     : nlohmann::json{ { "files", m.treeFiles } };
+                                     : nlohmann::json{ { "files", [&] {
+                                         std::vector<std::string> files;
+                                         for (const auto & f : m.treeFiles)
+                                         {
+                                           files.push_back(std::filesystem::absolute(Resolve(m.file, f)).string());
+                                         }
+                                         return files;
+                                       }() } };
   run["views"] = { { "file", "views.json" } };
   run["noise_draws"] = m.noiseDraws;
   run["anatomy_per_tree"] = m.anatomyPerTree;

@@ -149,6 +149,25 @@ public:
   /** Accept `key`, read by someone else. */
   void Known(const char * key) { m_Known.push_back(key); }
 
+  /** Two numbers, each in [lo, hi]. */
+  void Two(const char * key, std::array<double, 2> & field, double lo, double hi, const char * what)
+  {
+    m_Known.push_back(key);
+    const auto it = m_Object.find(key);
+    if (it == m_Object.end())
+    {
+      return;
+    }
+    const auto ok = [&](const nlohmann::json & v) {
+      return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= lo && v.get<double>() <= hi;
+    };
+    if (!it->is_array() || it->size() != 2 || !ok((*it)[0]) || !ok((*it)[1]))
+    {
+      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+    }
+    field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
+  }
+
   bool Has(const char * key) const { return m_Object.contains(key); }
   const std::string & Path() const { return m_Path; }
   const std::string & File() const { return m_File; }
