@@ -3,6 +3,7 @@
 #include "vdrrAngiogramRun.h"
 #include "vdrrApplication.h"
 #include "vdrrInputError.h"
+#include "vdrrViewsJson.h"
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -39,7 +40,7 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
   {
     // The file's values alone: an imaging option or flag beside --settings is refused, so that a
     // settings file always reproduces its run.
-    vdrr::AngiogramSettings fromFile = vdrr::ParseAngiogramSettings(vdrr::ReadJsonDocument(options.settingsFile), options.settingsFile, "");
+    vdrr::AngiogramSettings fromFile = vdrr::ParseAngiogramSettings(vdrr::ReadJsonFile(options.settingsFile), options.settingsFile, "");
     settings = fromFile;
     for (const CLI::Option * option : imagingOptions)
     {

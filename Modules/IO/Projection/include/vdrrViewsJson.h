@@ -17,6 +17,11 @@ namespace vdrr
 nlohmann::json
 ParseJsonText(const std::string & text, const std::string & file);
 
+/** A JSON file read and parsed by ParseJsonText; a directory, a file that cannot be opened or read
+ * is an InputError naming it. Shared by every JSON reader (views, scenes, manifests, settings). */
+nlohmann::json
+ReadJsonFile(const std::string & file);
+
 /** Parse a views document (FORMATS.md `*.views.json`, or the `views` block of a scene file).
  * \param document  the JSON object holding `detector` and `views`
  * \param file      file name for error messages

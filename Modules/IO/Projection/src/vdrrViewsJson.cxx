@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <memory>
@@ -541,13 +542,18 @@ ParseViewsJson(const nlohmann::json & document, const std::string & file, const 
   return geometry;
 }
 
-ProjectionGeometry
-ReadViewsFile(const std::string & file)
+nlohmann::json
+ReadJsonFile(const std::string & file)
 {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(file, ignored))
+  {
+    throw InputError(file, "", "is a directory, expected a JSON file");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in)
   {
-    throw InputError(file, "", "cannot open the file for reading");
+    throw InputError(file, "", "cannot open for reading");
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -555,7 +561,13 @@ ReadViewsFile(const std::string & file)
   {
     throw InputError(file, "", "read failed");
   }
-  const json document = ParseJsonText(text.str(), file);
+  return ParseJsonText(text.str(), file);
+}
+
+ProjectionGeometry
+ReadViewsFile(const std::string & file)
+{
+  const json document = ReadJsonFile(file);
   if (document.is_object() && !document.contains("format"))
   {
     throw InputError(file, "format", std::string("missing: expected \"") + viewsFormat + "\"");

@@ -782,23 +782,7 @@ ParseSceneJson(const nlohmann::json & document, const std::string & file)
 SceneFile
 ReadSceneFile(const std::string & file)
 {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(file, ignored))
-  {
-    throw InputError(file, "", "is a directory, expected a scene file");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open for reading");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-  {
-    throw InputError(file, "", "read failed");
-  }
-  return ParseSceneJson(ParseJsonText(text.str(), file), file);
+  return ParseSceneJson(ReadJsonFile(file), file);
 }
 
 nlohmann::json

@@ -36,11 +36,6 @@ struct AngiogramSettings
   std::uint32_t seed = 1;     ///< noise of the first frame; frame f, view v: seed + 1000·f + v
 };
 
-/** A JSON file read strictly (vdrr::ParseJsonText: duplicate keys, numbers beyond a double and
- * syntax errors are InputErrors naming the file). */
-nlohmann::json
-ReadJsonDocument(const std::string & file);
-
 /** Read the settings from JSON (the manifest's "imaging" block and `vdrr-angiogram --settings`):
  * keys as in the manifest documentation; unknown keys are errors naming the nearest known one;
  * values are checked (vdrr::InputError naming `file`, the JSON path and the value). */

@@ -3,11 +3,8 @@
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrJsonObjectReader.h"
-#include "vdrrViewsJson.h"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -120,18 +117,6 @@ ParseAngiogramSettings(const nlohmann::json & document, const std::string & file
     throw InputError(file, path, e.what());
   }
   return s;
-}
-
-nlohmann::json
-ReadJsonDocument(const std::string & file)
-{
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open the file");
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ParseJsonText(text, file);
 }
 
 nlohmann::json

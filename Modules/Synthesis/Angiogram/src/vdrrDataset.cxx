@@ -97,7 +97,7 @@ Resolve(const std::string & manifestFile, const std::string & path)
 DatasetManifest
 ReadDatasetManifest(const std::string & file)
 {
-  const nlohmann::json document = ReadJsonDocument(file);
+  const nlohmann::json document = ReadJsonFile(file);
   DatasetManifest m;
   m.file = file;
   ObjectReader r(document, file, "");
