@@ -152,6 +152,7 @@ main(int argc, char ** argv)
     app.add_option("--display-range", displayRange, "Grey levels (fractions of full scale) of black and white")
       ->expected(2)
       ->capture_default_str();
+    app.add_option("--bits", p.displayBits, "Displayed frames as 8- or 16-bit PNG")->capture_default_str();
     app.add_option("--edge-enhancement", p.edgeEnhancement, "Unsharp-mask strength (0: off)")->capture_default_str();
     app.add_option("--edge-sigma", p.edgeEnhancementSigmaMm, "Unsharp-mask sigma, mm")->capture_default_str();
     app.add_option("--black-percentile", p.blackPercentile, "Percentile shown black")->capture_default_str();

@@ -178,3 +178,22 @@ if(TARGET vdrr-angiogram AND TARGET vdrr-generate AND TARGET vdrr-compare)
     message(STATUS "../shared/reference-angiograms is absent: Compare.SamplesAgainstReferences is not added")
   endif()
 endif()
+
+# vdrr-angiogram --bits 16 writes 16-bit frames (and 8-bit ones by default).
+if(TARGET vdrr-angiogram)
+  add_test(NAME Angiogram.SixteenBit
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-16
+      "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--no-anatomy;--no-labels;--bits;16;-o;${OUT}/angiogram-16"
+      "-DEXPECT_FILES=view-000.png;view-001.png;iodine.mha;settings.json"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+  add_test(NAME Angiogram.SixteenBitDepth
+    COMMAND ${CMAKE_COMMAND} -DFILE=${OUT}/angiogram-16/view-001.png -DDEPTH=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPngDepth.cmake)
+  add_test(NAME Angiogram.EightBitDepth
+    COMMAND ${CMAKE_COMMAND} -DFILE=${PROJECT_SOURCE_DIR}/Data/Angiograms/lca-rao28-cau18.png -DDEPTH=8
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPngDepth.cmake)
+  set_tests_properties(Angiogram.SixteenBit PROPERTIES LABELS app FIXTURES_SETUP angiogram-16)
+  set_tests_properties(Angiogram.SixteenBitDepth PROPERTIES LABELS app FIXTURES_REQUIRED angiogram-16)
+  set_tests_properties(Angiogram.EightBitDepth PROPERTIES LABELS app)
+  vdrr_add_failure_test(AngiogramBits "options: display.bits: expected 8 or 16, got 12"
+    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --bits 12 -o ${OUT}/failure-AngiogramBits)
+endif()

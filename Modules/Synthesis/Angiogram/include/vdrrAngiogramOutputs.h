@@ -33,9 +33,14 @@ StageAngiogramFrame(StagedOutputs & outputs,
                     const std::filesystem::path & directory,
                     const AngiogramFileNames & names,
                     const AngiogramRenderer::Frame & frame,
-                    const std::vector<AngiogramRenderer::DisplayImageType::Pointer> & images,
+                    const std::vector<AngiogramRenderer::DisplayedView> & images,
                     const CompiledScene & vessels,
                     const ProjectionGeometry & geometry);
+
+/** Stage one displayed frame (8- or 16-bit PNG, whichever it holds) as `file`. */
+void
+StageDisplayedView(StagedOutputs & outputs, const std::filesystem::path & file,
+                   const AngiogramRenderer::DisplayedView & view);
 
 /** Stage one view's labels: mask, label map, depth and projected centrelines. */
 void

@@ -47,6 +47,7 @@ struct AngiogramParameters
   double gamma = 1.2;
   double displayMinimum = 0.18; ///< grey level (fraction of full scale) shown for the black percentile
   double displayMaximum = 0.76; ///< and for the white one: clinical frames keep off both ends
+  unsigned displayBits = 8;     ///< 8 or 16: the displayed frames' depth (XA exports use both)
   double edgeEnhancement = 4;          ///< the unsharp masking of cardiac systems' image processing
   double edgeEnhancementSigmaMm = 8;
   // Vessel rendering (ExactProjector).
@@ -88,6 +89,7 @@ public:
   using StackType = itk::Image<float, 3>;
   using LabelStackType = itk::Image<std::int32_t, 3>;
   using DisplayImageType = itk::Image<unsigned char, 2>;
+  using Display16ImageType = itk::Image<unsigned short, 2>;
 
   /** What one render of the vessels gives, every image columns × rows × views. */
   struct Frame
@@ -116,9 +118,11 @@ public:
 
   using DisplaySettings = AngiogramDisplaySettings;
 
+  /** The frame as displayed: `image` (8-bit) or, with displayBits 16, `image16`. */
   struct DisplayedView
   {
     DisplayImageType::Pointer image;
+    Display16ImageType::Pointer image16;
     double photonsPerPixel = 0;
     std::array<double, 2> window{ { 0, 0 } }; ///< the levels applied
   };

@@ -75,6 +75,7 @@ ParseAngiogramSettings(const nlohmann::json & document, const std::string & file
     d.Number("gamma", p.gamma, 1e-3, 10, "a gamma in (0, 10]");
     d.Number("output_minimum", p.displayMinimum, 0, 1, "a grey level in [0, 1]");
     d.Number("output_maximum", p.displayMaximum, 0, 1, "a grey level in [0, 1]");
+    d.Count("bits", p.displayBits, 8, 16, "8 or 16");
     d.Number("edge_enhancement", p.edgeEnhancement, 0, 10, "a strength in [0, 10]");
     d.Number("edge_sigma_mm", p.edgeEnhancementSigmaMm, 1e-3, 100, "a sigma in (0, 100] mm");
   });
@@ -139,7 +140,8 @@ AngiogramSettingsToJson(const AngiogramSettings & s)
                     { "blur_mm", p.detector.blurSigmaMm }, { "electronic_noise", p.detector.electronicNoise } };
   j["display"] = { { "black_percentile", p.blackPercentile }, { "white_percentile", p.whitePercentile },
                    { "gamma", p.gamma }, { "output_minimum", p.displayMinimum },
-                   { "output_maximum", p.displayMaximum }, { "edge_enhancement", p.edgeEnhancement },
+                   { "output_maximum", p.displayMaximum }, { "bits", p.displayBits },
+                   { "edge_enhancement", p.edgeEnhancement },
                    { "edge_sigma_mm", p.edgeEnhancementSigmaMm } };
   j["sequence"] = {
     { "frames", q.frames },

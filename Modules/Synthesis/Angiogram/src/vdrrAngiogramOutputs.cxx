@@ -74,17 +74,33 @@ template void WriteImage(const itk::Image<float, 2> *, const std::string &);
 template void WriteImage(const itk::Image<float, 3> *, const std::string &);
 
 void
+StageDisplayedView(StagedOutputs & outputs, const std::filesystem::path & file,
+                   const AngiogramRenderer::DisplayedView & view)
+{
+  outputs.Stage(file, [&](const std::string & path) {
+    if (view.image16)
+    {
+      WriteImage(view.image16.GetPointer(), path);
+    }
+    else
+    {
+      WriteImage(view.image.GetPointer(), path);
+    }
+  });
+}
+
+void
 StageAngiogramFrame(StagedOutputs & outputs,
                     const std::filesystem::path & directory,
                     const AngiogramFileNames & names,
                     const AngiogramRenderer::Frame & frame,
-                    const std::vector<AngiogramRenderer::DisplayImageType::Pointer> & images,
+                    const std::vector<AngiogramRenderer::DisplayedView> & images,
                     const CompiledScene & vessels,
                     const ProjectionGeometry & geometry)
 {
   for (unsigned v = 0; v < images.size(); ++v)
   {
-    outputs.Stage(directory / names.Image(v), [&](const std::string & path) { WriteImage(images[v].GetPointer(), path); });
+    StageDisplayedView(outputs, directory / names.Image(v), images[v]);
   }
   outputs.Stage(directory / names.Iodine(), [&](const std::string & path) { WriteImage(frame.iodine.GetPointer(), path); });
   if (!frame.labels)

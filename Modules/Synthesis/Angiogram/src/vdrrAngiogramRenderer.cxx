@@ -13,6 +13,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace vdrr
 {
@@ -41,6 +42,7 @@ AngiogramParameters::Validate() const
   RequireParameter(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1, "display.output_maximum", "a grey level above output_minimum and at most 1", displayMaximum);
   RequireParameter(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10, "display.edge_enhancement", "a strength in [0, 10]", edgeEnhancement);
   RequireParameter(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0, "display.edge_sigma_mm", "a positive size in mm", edgeEnhancementSigmaMm);
+  RequireParameter(displayBits == 8 || displayBits == 16, "display.bits", "8 or 16", displayBits);
   RequireParameter(supersampling >= 1 && supersampling <= 8, "supersampling", "an integer in [1, 8]", supersampling);
   RequireParameter(Finite(sectionLength) && sectionLength > 0, "section_length_mm", "a positive length in mm", sectionLength);
   ValidateDetectorParameters(detector);
@@ -191,32 +193,43 @@ AngiogramRenderer::Display(const Frame & frame, unsigned view, std::uint32_t see
   auto detect = DetectorImageFilter::New();
   detect->SetInput(transmission);
   detect->SetParameters(detector);
-  auto display = XADisplay8ImageFilter::New();
-  display->SetInput(detect->GetOutput());
-  display->SetBlackPercentile(m_Parameters.blackPercentile);
-  display->SetWhitePercentile(m_Parameters.whitePercentile);
-  display->SetGamma(m_Parameters.gamma);
-  display->SetOutputMinimum(m_Parameters.displayMinimum);
-  display->SetOutputMaximum(m_Parameters.displayMaximum);
-  display->SetEdgeEnhancement(m_Parameters.edgeEnhancement);
-  display->SetEdgeEnhancementSigmaMm(m_Parameters.edgeEnhancementSigmaMm);
-  if (settings.window)
-  {
-    display->UseFixedWindowOn();
-    display->SetBlackLevel((*settings.window)[0]);
-    display->SetWhiteLevel((*settings.window)[1]);
-  }
-  if (m_Parameters.workUnits > 0)
-  {
-    detect->SetNumberOfWorkUnits(m_Parameters.workUnits);
-    display->SetNumberOfWorkUnits(m_Parameters.workUnits);
-  }
-  display->Update();
   DisplayedView out;
-  out.image = display->GetOutput();
-  out.image->DisconnectPipeline();
   out.photonsPerPixel = photonsPerPixel;
-  out.window = { { display->GetAppliedBlackLevel(), display->GetAppliedWhiteLevel() } };
+  const auto show = [&](auto display) {
+    display->SetInput(detect->GetOutput());
+    display->SetBlackPercentile(m_Parameters.blackPercentile);
+    display->SetWhitePercentile(m_Parameters.whitePercentile);
+    display->SetGamma(m_Parameters.gamma);
+    display->SetOutputMinimum(m_Parameters.displayMinimum);
+    display->SetOutputMaximum(m_Parameters.displayMaximum);
+    display->SetEdgeEnhancement(m_Parameters.edgeEnhancement);
+    display->SetEdgeEnhancementSigmaMm(m_Parameters.edgeEnhancementSigmaMm);
+    if (settings.window)
+    {
+      display->UseFixedWindowOn();
+      display->SetBlackLevel((*settings.window)[0]);
+      display->SetWhiteLevel((*settings.window)[1]);
+    }
+    if (m_Parameters.workUnits > 0)
+    {
+      detect->SetNumberOfWorkUnits(m_Parameters.workUnits);
+      display->SetNumberOfWorkUnits(m_Parameters.workUnits);
+    }
+    display->Update();
+    out.window = { { display->GetAppliedBlackLevel(), display->GetAppliedWhiteLevel() } };
+    // Held by a smart pointer before the filter goes: DisconnectPipeline leaves the caller the owner.
+    typename std::remove_pointer_t<decltype(display->GetOutput())>::Pointer image = display->GetOutput();
+    image->DisconnectPipeline();
+    return image;
+  };
+  if (m_Parameters.displayBits == 16)
+  {
+    out.image16 = show(XADisplay16ImageFilter::New());
+  }
+  else
+  {
+    out.image = show(XADisplay8ImageFilter::New());
+  }
   return out;
 }
 

@@ -59,10 +59,10 @@ RunAngiogram(const AngiogramSettings & settings,
   {
     const CompiledScene compiled(FillWithContrast(vessels, settings.concentration), geometryOptions);
     const auto frame = renderer.Render(compiled, settings.labels);
-    std::vector<AngiogramRenderer::DisplayImageType::Pointer> images;
+    std::vector<AngiogramRenderer::DisplayedView> images;
     for (unsigned v = 0; v < views; ++v)
     {
-      images.push_back(renderer.Display(frame, v, settings.seed + v).image);
+      images.push_back(renderer.Display(frame, v, settings.seed + v));
       report((v + 1.0) / views);
     }
     StageAngiogramFrame(outputs, directory, AngiogramFileNames{}, frame, images, compiled, geometry);
@@ -134,9 +134,9 @@ RunAngiogram(const AngiogramSettings & settings,
       held.window = renderer.Display(frames[fullest].frame, v, settings.seed + 1000 * fullest + v, held).window;
       for (unsigned f = 0; f < frames.size(); ++f)
       {
-        const auto image = renderer.Display(frames[f].frame, v, settings.seed + 1000 * f + v, held).image;
         AngiogramFileNames names{ FramePrefix(f) };
-        outputs.Stage(directory / names.Image(v), [&](const std::string & path) { WriteImage(image.GetPointer(), path); });
+        StageDisplayedView(outputs, directory / names.Image(v),
+                           renderer.Display(frames[f].frame, v, settings.seed + 1000 * f + v, held));
       }
       report(0.8 + 0.2 * (v + 1.0) / views);
     }

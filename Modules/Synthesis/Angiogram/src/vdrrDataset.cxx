@@ -375,8 +375,7 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       StagedOutputs outputs;
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
-        const auto image = renderer.Display(frame, v, NoiseSeed(m, t, v, n)).image;
-        outputs.Stage(dir / (Numbered("image", n, 2) + ".png"), [&](const std::string & path) { WriteImage(image.GetPointer(), path); });
+        StageDisplayedView(outputs, dir / (Numbered("image", n, 2) + ".png"), renderer.Display(frame, v, NoiseSeed(m, t, v, n)));
       }
       AngiogramFileNames names;
       names.numberViews = false;

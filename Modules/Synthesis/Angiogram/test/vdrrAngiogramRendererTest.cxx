@@ -96,6 +96,34 @@ TEST(AngiogramRenderer, ExposureControlNoiseAndDisplay)
   EXPECT_LT(on / nOn, off / nOff - 20);
 }
 
+TEST(AngiogramRenderer, SixteenBitDisplayRefinesTheEightBitOne)
+{
+  vdrr::AngiogramParameters parameters;
+  parameters.anatomy = false;
+  parameters.waterSlabMm = 200;
+  const auto geometry = vdrr::test::CoronaryViews(64, 2.4);
+  const vdrr::AngiogramRenderer eight(parameters, geometry);
+  parameters.displayBits = 16;
+  const vdrr::AngiogramRenderer sixteen(parameters, geometry);
+  const auto compiled = Coronaries(300);
+  const auto frame = eight.Render(compiled, false);
+  const auto a = eight.Display(frame, 0, 5);
+  const auto b = sixteen.Display(frame, 0, 5);
+  ASSERT_TRUE(a.image && !a.image16);
+  ASSERT_TRUE(b.image16 && !b.image);
+  EXPECT_EQ(a.window, b.window);
+  // The same grey level v rounds to round(255 v) and round(65535 v): never more than one 8-bit step apart.
+  const std::size_t n = 64 * 64;
+  std::size_t levels = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double v16 = b.image16->GetBufferPointer()[i] / 257.0;
+    EXPECT_LE(std::abs(v16 - a.image->GetBufferPointer()[i]), 1.0);
+    levels += b.image16->GetBufferPointer()[i] % 257 != 0 ? 1 : 0;
+  }
+  EXPECT_GT(levels, n / 2) << "the 16-bit frame uses levels between the 8-bit ones";
+}
+
 TEST(AngiogramRenderer, RefusesImpossibleParameters)
 {
   const auto geometry = vdrr::test::CoronaryViews(32, 4);
@@ -105,5 +133,8 @@ TEST(AngiogramRenderer, RefusesImpossibleParameters)
   EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), vdrr::InputError);
   parameters.detectorQuanta = 100;
   parameters.whitePercentile = 0.1;
+  EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), vdrr::InputError);
+  parameters.whitePercentile = 99.5;
+  parameters.displayBits = 12;
   EXPECT_THROW(vdrr::AngiogramRenderer(parameters, geometry), vdrr::InputError);
 }

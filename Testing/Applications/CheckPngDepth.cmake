@@ -1,0 +1,11 @@
+# Check that FILE is a PNG of bit depth DEPTH (the IHDR byte at offset 24).
+file(READ "${FILE}" depth OFFSET 24 LIMIT 1 HEX)
+math(EXPR expected "${DEPTH}" OUTPUT_FORMAT HEXADECIMAL)
+string(REPLACE "0x" "" expected "${expected}")
+string(LENGTH "${expected}" length)
+if(length LESS 2)
+  set(expected "0${expected}")
+endif()
+if(NOT depth STREQUAL expected)
+  message(FATAL_ERROR "${FILE}: PNG bit depth 0x${depth}, expected ${DEPTH}")
+endif()
