@@ -109,19 +109,6 @@ DepthIs(float actual, double expected)
   }
   return ::testing::AssertionFailure() << "depth " << actual << ", expected " << expected;
 }
-
-/** Relative L1 distance Σ|a − b| / Σ|b|. */
-double
-RelativeL1(const std::vector<float> & a, const std::vector<float> & b)
-{
-  double difference = 0, total = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    difference += std::abs(static_cast<double>(a[i]) - b[i]);
-    total += std::abs(static_cast<double>(b[i]));
-  }
-  return difference / total;
-}
 } // namespace
 
 // ---------------------------------------------------------------------------------------------

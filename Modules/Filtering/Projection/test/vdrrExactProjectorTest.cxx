@@ -805,22 +805,6 @@ TEST(ExactProjector, SupersamplingAveragesOverThePixel)
   EXPECT_EQ(edge, 2 * static_cast<int>(n));
 }
 
-namespace
-{
-/** Relative L1 distance Σ|a − b| / Σ|b|. */
-double
-RelativeL1(const std::vector<float> & a, const std::vector<float> & b)
-{
-  double difference = 0, total = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    difference += std::abs(static_cast<double>(a[i]) - b[i]);
-    total += std::abs(static_cast<double>(b[i]));
-  }
-  return difference / total;
-}
-} // namespace
-
 // The point sampler converges to the exact integrals: on overlapping unions (no double counting, no
 // missing regions) and on CSG, at δ = 0.1 on views where the vessels span many pixels.
 TEST(ExactProjector, AgreesWithPointSampling)

@@ -5,6 +5,7 @@
 #include "vdrrExactProjector.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
+#include "vdrrProjectionErrors.h"
 #include "vdrrProjector.h"
 
 #include "itkMultiThreaderBase.h"
@@ -184,6 +185,13 @@ struct Ray
 {
   Eigen::Vector3d source, end;
 };
+
+/** Relative L1 distance Σ|a − b| / Σ|b| of two images, as the benchmarks measure it. */
+inline double
+RelativeL1(const std::vector<float> & a, const std::vector<float> & b)
+{
+  return CompareProjections(a.data(), b.data(), a.size(), 1, 1).relativeL1;
+}
 
 /** Line integrals along the given rays, by the exact projector (one 1×1 view per ray). */
 inline std::vector<double>
