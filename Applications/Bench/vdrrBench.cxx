@@ -41,7 +41,8 @@ Resized(const vdrr::ProjectionGeometry & all, unsigned size, unsigned count)
 {
   if (count > all.NumberOfViews())
   {
-    throw std::invalid_argument("--view-counts: the views file has only " + std::to_string(all.NumberOfViews()) + " views");
+    throw std::invalid_argument("--view-counts: the views file has only " + std::to_string(all.NumberOfViews()) +
+                                " views");
   }
   vdrr::ProjectionGeometry geometry;
   for (unsigned v = 0; v < count; ++v)
@@ -52,9 +53,10 @@ Resized(const vdrr::ProjectionGeometry & all, unsigned size, unsigned count)
     detector.spacing = Eigen::Vector2d::Constant(field / size);
     detector.size = { size, size };
     const Eigen::Vector3d centre = view.DetectorCentre();
-    const Eigen::Vector3d origin =
-      centre - 0.5 * (size - 1.0) * detector.spacing[0] * view.UAxis() - 0.5 * (size - 1.0) * detector.spacing[1] * view.VAxis();
-    geometry.AddView(vdrr::ProjectionView::FromExplicit(view.Name(), view.Source(), origin, view.UAxis(), view.VAxis(), detector));
+    const Eigen::Vector3d origin = centre - 0.5 * (size - 1.0) * detector.spacing[0] * view.UAxis() -
+                                   0.5 * (size - 1.0) * detector.spacing[1] * view.VAxis();
+    geometry.AddView(
+      vdrr::ProjectionView::FromExplicit(view.Name(), view.Source(), origin, view.UAxis(), view.VAxis(), detector));
   }
   return geometry;
 }
@@ -149,15 +151,19 @@ Load(const Common & c)
 
 /** One configuration, in this (child) process: render, print one result line, write the image. */
 int
-RunOne(const Common & common, const vdrr::ProjectorOptions & method, unsigned size, unsigned count, unsigned repeats,
+RunOne(const Common & common,
+       const vdrr::ProjectorOptions & method,
+       unsigned size,
+       unsigned count,
+       unsigned repeats,
        const std::string & imageFile)
 {
   const auto scene = Load(common);
   const auto geometry = Resized(vdrr::ReadViewsFile(common.views), size, count);
   const RunResult r = RenderRepeatedly(vdrr::MakeProjector(method), scene, geometry, repeats, common.threads);
-  std::cout << "RESULT " << std::setprecision(9) << Median(r.seconds) << ' ' << *std::min_element(r.seconds.begin(), r.seconds.end())
-            << ' ' << r.statistics.samplesTested << ' ' << r.statistics.samplesAccepted << ' ' << r.statistics.peakWorkingBytes
-            << '\n';
+  std::cout << "RESULT " << std::setprecision(9) << Median(r.seconds) << ' '
+            << *std::min_element(r.seconds.begin(), r.seconds.end()) << ' ' << r.statistics.samplesTested << ' '
+            << r.statistics.samplesAccepted << ' ' << r.statistics.peakWorkingBytes << '\n';
   auto writer = itk::ImageFileWriter<StackType>::New();
   writer->SetInput(r.image);
   writer->SetFileName(imageFile);
@@ -201,7 +207,7 @@ RunChild(const std::vector<std::string> & arguments)
     output.append(buffer, static_cast<std::size_t>(n));
   close(pipeFds[0]);
   int status = 0;
-  rusage usage{};
+  rusage usage {};
   wait4(pid, &status, 0, &usage);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
   {
@@ -243,8 +249,11 @@ Split(const std::string & list)
 }
 
 void
-WriteTables(const std::string & directory, const std::string & name, const std::vector<std::string> & header,
-            const std::vector<std::vector<std::string>> & rows, const std::string & caption)
+WriteTables(const std::string & directory,
+            const std::string & name,
+            const std::vector<std::string> & header,
+            const std::vector<std::vector<std::string>> & rows,
+            const std::string & caption)
 {
   std::ostringstream csv, md;
   for (std::size_t i = 0; i < header.size(); ++i)
@@ -306,7 +315,8 @@ struct SpeedOptions
 int
 Speed(const std::string & self, const Common & common, const SpeedOptions & options)
 {
-  const std::filesystem::path scratch = std::filesystem::temp_directory_path() / ("vdrr-bench-" + std::to_string(getpid()));
+  const std::filesystem::path scratch =
+    std::filesystem::temp_directory_path() / ("vdrr-bench-" + std::to_string(getpid()));
   std::filesystem::create_directories(scratch);
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> methods = Split(options.methods);
@@ -325,13 +335,36 @@ Speed(const std::string & self, const Common & common, const SpeedOptions & opti
           p.method = method;
           vdrr::MakeProjector(p); // validate before forking
           const std::string image = (scratch / (method + "-" + size + "-" + count + ".mha")).string();
-          std::vector<std::string> args{ self, "run", "--scene", common.scene, "--views", common.views, "--size", size,
-                                         "--count", count, "--repeats", std::to_string(options.repeats), "--image", image,
-                                         "--method", method, "--section-length", Format(common.sectionLength, 17),
-                                         "--threads", std::to_string(common.threads), "--delta", Format(p.delta, 17),
-                                         "--droplet-radius", Format(p.dropletRadius, 17), "--supersampling",
-                                         std::to_string(p.supersampling), "--voxel-size", Format(p.voxelSize, 17),
-                                         "--voxel-supersampling", std::to_string(p.voxelSupersampling) };
+          std::vector<std::string> args { self,
+                                          "run",
+                                          "--scene",
+                                          common.scene,
+                                          "--views",
+                                          common.views,
+                                          "--size",
+                                          size,
+                                          "--count",
+                                          count,
+                                          "--repeats",
+                                          std::to_string(options.repeats),
+                                          "--image",
+                                          image,
+                                          "--method",
+                                          method,
+                                          "--section-length",
+                                          Format(common.sectionLength, 17),
+                                          "--threads",
+                                          std::to_string(common.threads),
+                                          "--delta",
+                                          Format(p.delta, 17),
+                                          "--droplet-radius",
+                                          Format(p.dropletRadius, 17),
+                                          "--supersampling",
+                                          std::to_string(p.supersampling),
+                                          "--voxel-size",
+                                          Format(p.voxelSize, 17),
+                                          "--voxel-supersampling",
+                                          std::to_string(p.voxelSupersampling) };
           std::cerr << "vdrr-bench: " << Describe(p) << ", " << size << "², " << count << " views...\n";
           const ChildResult r = RunChild(args);
           if (method == "exact")
@@ -343,9 +376,15 @@ Speed(const std::string & self, const Common & common, const SpeedOptions & opti
             error = Format(100 * e.relativeL1, 3) + "%";
           }
           const double rate = static_cast<double>(r.tested) / r.median;
-          rows.push_back({ Describe(p), size + "²", count, Fixed(1000 * r.median, 1), Fixed(1000 * r.minimum, 1),
+          rows.push_back({ Describe(p),
+                           size + "²",
+                           count,
+                           Fixed(1000 * r.median, 1),
+                           Fixed(1000 * r.minimum, 1),
                            Format(rate / 1e6, 4) + (method == "point" ? " M samples/s" : " M rays/s"),
-                           Fixed(r.peakRssMB, 1), Fixed(static_cast<double>(r.working) / 1e6, 1), error });
+                           Fixed(r.peakRssMB, 1),
+                           Fixed(static_cast<double>(r.working) / 1e6, 1),
+                           error });
         }
       }
     }
@@ -356,8 +395,16 @@ Speed(const std::string & self, const Common & common, const SpeedOptions & opti
     throw;
   }
   std::filesystem::remove_all(scratch);
-  WriteTables(options.output, "bench",
-              { "method", "detector", "views", "median ms", "min ms", "throughput", "peak RSS MB", "working MB",
+  WriteTables(options.output,
+              "bench",
+              { "method",
+                "detector",
+                "views",
+                "median ms",
+                "min ms",
+                "throughput",
+                "peak RSS MB",
+                "working MB",
                 "rel. L1 vs exact" },
               rows,
               "Scene `" + std::filesystem::path(common.scene).filename().string() + "`, views `" +
@@ -411,16 +458,24 @@ Accuracy(const Common & common, const AccuracyOptions & options)
     }
     for (const auto & p : methods)
     {
-      std::cerr << "vdrr-bench: " << std::filesystem::path(c.scene).filename().string() << ", " << Describe(p) << "...\n";
+      std::cerr << "vdrr-bench: " << std::filesystem::path(c.scene).filename().string() << ", " << Describe(p)
+                << "...\n";
       const RunResult r = RenderRepeatedly(vdrr::MakeProjector(p), scene, geometry, 1, c.threads);
       const auto e = Errors(r.image, reference.image);
-      rows.push_back({ std::filesystem::path(c.scene).stem().stem().string(), Describe(p), Format(100 * e.relativeL1, 3) + "%",
-                       Format(100 * e.relativeL2, 3) + "%", Format(e.maximumAbsolute, 3),
-                       Format(100 * e.silhouetteRelativeL1, 3) + "%", Fixed(e.intensityPsnr, 1), Fixed(r.seconds[0], 2) });
+      rows.push_back({ std::filesystem::path(c.scene).stem().stem().string(),
+                       Describe(p),
+                       Format(100 * e.relativeL1, 3) + "%",
+                       Format(100 * e.relativeL2, 3) + "%",
+                       Format(e.maximumAbsolute, 3),
+                       Format(100 * e.silhouetteRelativeL1, 3) + "%",
+                       Fixed(e.intensityPsnr, 1),
+                       Fixed(r.seconds[0], 2) });
     }
   }
-  WriteTables(options.output, "accuracy",
-              { "scene", "method", "rel. L1", "rel. L2", "max abs", "silhouette rel. L1", "PSNR of I (dB)", "seconds" }, rows,
+  WriteTables(options.output,
+              "accuracy",
+              { "scene", "method", "rel. L1", "rel. L2", "max abs", "silhouette rel. L1", "PSNR of I (dB)", "seconds" },
+              rows,
               "Errors against the exact projector (pixel-centre rays), " + MachineDescription() + ".");
   return 0;
 }
@@ -430,67 +485,82 @@ Accuracy(const Common & common, const AccuracyOptions & options)
 int
 main(int argc, char ** argv)
 {
-  return vdrr::RunApplication("vdrr-bench", [&]() {
-    CLI::App app{ "Benchmark and accuracy study of the projectors." };
-    app.require_subcommand(1);
-    Common common;
-    const std::string data = VDRR_DATA_DIR;
-    common.scene = data + "/Scenes/lca.scene.json";
-    common.views = data + "/Views/lca-rotational-8.views.json";
-    const auto addCommon = [&](CLI::App * sub) {
-      sub->add_option("--section-length", common.sectionLength, "Section chord length d in mm")->capture_default_str();
-      sub->add_option("--threads", common.threads, "Work units (0: all cores)")->capture_default_str();
-    };
-
-    SpeedOptions speed;
-    CLI::App * speedApp = app.add_subcommand("speed", "Time, throughput, peak memory and error of each projector");
-    addCommon(speedApp);
-    speedApp->add_option("--scene", common.scene, "Scene file")->capture_default_str()->check(CLI::ExistingFile);
-    speedApp->add_option("--views", common.views, "Views file (its first views are used)")->capture_default_str()->check(CLI::ExistingFile);
-    speedApp->add_option("--methods", speed.methods, "Comma-separated: exact, point, voxel")->capture_default_str();
-    speedApp->add_option("--sizes", speed.sizes, "Comma-separated detector sizes (same field of view)")->capture_default_str();
-    speedApp->add_option("--view-counts", speed.viewCounts, "Comma-separated numbers of views")->capture_default_str();
-    speedApp->add_option("--repeats", speed.repeats, "Runs per configuration (the median is reported)")->capture_default_str();
-    speedApp->add_option("-o,--output", speed.output, "Directory for bench.csv and bench.md");
-    vdrr::AddProjectorOptions(*speedApp, speed.projector);
-
-    AccuracyOptions accuracy;
-    CLI::App * accuracyApp = app.add_subcommand("accuracy", "Errors of point sampling and voxels against the exact projector");
-    addCommon(accuracyApp);
-    accuracyApp->add_option("--delta", accuracy.delta, "Point sampling at delta, delta/2, delta/4")->capture_default_str();
-    accuracyApp->add_option("--voxel-sizes", accuracy.voxelSizes, "Comma-separated voxel sizes in mm")->capture_default_str();
-    accuracyApp->add_option("--voxel-supersampling", accuracy.voxelSupersampling, "Partial-volume sub-samples per voxel side")
-      ->capture_default_str();
-    accuracy.cases = { data + "/Scenes/lca.scene.json=" + data + "/Views/lca-biplane.views.json",
-                       data + "/Scenes/six-tubes.scene.json=" + data + "/Views/six-tubes.views.json",
-                       data + "/Scenes/branching-union.scene.json=" + data + "/Views/branching-union.views.json",
-                       data + "/Scenes/tubular-flower.scene.json=" + data + "/Views/tubular-flower.views.json" };
-    accuracyApp->add_option("--case", accuracy.cases, "SCENE=VIEWS pairs (default: the coronary tree and the paper scenes)");
-    accuracyApp->add_option("-o,--output", accuracy.output, "Directory for accuracy.csv and accuracy.md");
-
-    // Internal: one speed configuration in a child process.
-    vdrr::ProjectorOptions runProjector;
-    unsigned runSize = 0, runCount = 0, runRepeats = 1;
-    std::string runImage;
-    CLI::App * runApp = app.add_subcommand("run", "(internal) one configuration of `speed`");
-    runApp->group("");
-    addCommon(runApp);
-    runApp->add_option("--scene", common.scene)->required();
-    runApp->add_option("--views", common.views)->required();
-    runApp->add_option("--size", runSize)->required();
-    runApp->add_option("--count", runCount)->required();
-    runApp->add_option("--repeats", runRepeats)->required();
-    runApp->add_option("--image", runImage)->required();
-    vdrr::AddProjectorOptions(*runApp, runProjector);
-
-    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+  return vdrr::RunApplication(
+    "vdrr-bench",
+    [&]()
     {
-      return *status;
-    }
-    if (*runApp)
-      return RunOne(common, runProjector, runSize, runCount, runRepeats, runImage);
-    if (*speedApp)
-      return Speed(argv[0], common, speed);
-    return Accuracy(common, accuracy);
-  });
+      CLI::App app { "Benchmark and accuracy study of the projectors." };
+      app.require_subcommand(1);
+      Common common;
+      const std::string data = VDRR_DATA_DIR;
+      common.scene = data + "/Scenes/lca.scene.json";
+      common.views = data + "/Views/lca-rotational-8.views.json";
+      const auto addCommon = [&](CLI::App * sub)
+      {
+        sub->add_option("--section-length", common.sectionLength, "Section chord length d in mm")
+          ->capture_default_str();
+        sub->add_option("--threads", common.threads, "Work units (0: all cores)")->capture_default_str();
+      };
+
+      SpeedOptions speed;
+      CLI::App * speedApp = app.add_subcommand("speed", "Time, throughput, peak memory and error of each projector");
+      addCommon(speedApp);
+      speedApp->add_option("--scene", common.scene, "Scene file")->capture_default_str()->check(CLI::ExistingFile);
+      speedApp->add_option("--views", common.views, "Views file (its first views are used)")
+        ->capture_default_str()
+        ->check(CLI::ExistingFile);
+      speedApp->add_option("--methods", speed.methods, "Comma-separated: exact, point, voxel")->capture_default_str();
+      speedApp->add_option("--sizes", speed.sizes, "Comma-separated detector sizes (same field of view)")
+        ->capture_default_str();
+      speedApp->add_option("--view-counts", speed.viewCounts, "Comma-separated numbers of views")
+        ->capture_default_str();
+      speedApp->add_option("--repeats", speed.repeats, "Runs per configuration (the median is reported)")
+        ->capture_default_str();
+      speedApp->add_option("-o,--output", speed.output, "Directory for bench.csv and bench.md");
+      vdrr::AddProjectorOptions(*speedApp, speed.projector);
+
+      AccuracyOptions accuracy;
+      CLI::App * accuracyApp =
+        app.add_subcommand("accuracy", "Errors of point sampling and voxels against the exact projector");
+      addCommon(accuracyApp);
+      accuracyApp->add_option("--delta", accuracy.delta, "Point sampling at delta, delta/2, delta/4")
+        ->capture_default_str();
+      accuracyApp->add_option("--voxel-sizes", accuracy.voxelSizes, "Comma-separated voxel sizes in mm")
+        ->capture_default_str();
+      accuracyApp
+        ->add_option("--voxel-supersampling", accuracy.voxelSupersampling, "Partial-volume sub-samples per voxel side")
+        ->capture_default_str();
+      accuracy.cases = { data + "/Scenes/lca.scene.json=" + data + "/Views/lca-biplane.views.json",
+                         data + "/Scenes/six-tubes.scene.json=" + data + "/Views/six-tubes.views.json",
+                         data + "/Scenes/branching-union.scene.json=" + data + "/Views/branching-union.views.json",
+                         data + "/Scenes/tubular-flower.scene.json=" + data + "/Views/tubular-flower.views.json" };
+      accuracyApp->add_option(
+        "--case", accuracy.cases, "SCENE=VIEWS pairs (default: the coronary tree and the paper scenes)");
+      accuracyApp->add_option("-o,--output", accuracy.output, "Directory for accuracy.csv and accuracy.md");
+
+      // Internal: one speed configuration in a child process.
+      vdrr::ProjectorOptions runProjector;
+      unsigned runSize = 0, runCount = 0, runRepeats = 1;
+      std::string runImage;
+      CLI::App * runApp = app.add_subcommand("run", "(internal) one configuration of `speed`");
+      runApp->group("");
+      addCommon(runApp);
+      runApp->add_option("--scene", common.scene)->required();
+      runApp->add_option("--views", common.views)->required();
+      runApp->add_option("--size", runSize)->required();
+      runApp->add_option("--count", runCount)->required();
+      runApp->add_option("--repeats", runRepeats)->required();
+      runApp->add_option("--image", runImage)->required();
+      vdrr::AddProjectorOptions(*runApp, runProjector);
+
+      if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+      {
+        return *status;
+      }
+      if (*runApp)
+        return RunOne(common, runProjector, runSize, runCount, runRepeats, runImage);
+      if (*speedApp)
+        return Speed(argv[0], common, speed);
+      return Accuracy(common, accuracy);
+    });
 }

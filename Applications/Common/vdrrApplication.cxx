@@ -4,10 +4,10 @@
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrPointSamplingProjector.h"
-#include "vdrrVesselFormats.h"
-#include "vdrrVoxelProjector.h"
 #include "vdrrRtkGeometryXml.h"
+#include "vdrrVesselFormats.h"
 #include "vdrrViewsJson.h"
+#include "vdrrVoxelProjector.h"
 
 #include "itkCommand.h"
 #include "itkExtractImageFilter.h"
@@ -111,18 +111,26 @@ ProgressBar::ProgressBar(itk::ProcessObject * process, std::string label)
     itk::ProcessObject * process;
     std::string label;
   };
-  auto * context = new Context{ process, std::move(label) };
+  auto * context = new Context { process, std::move(label) };
   observer->SetClientData(context);
   observer->SetClientDataDeleteCallback([](void * data) { delete static_cast<Context *>(data); });
-  observer->SetCallback([](itk::Object *, const itk::EventObject &, void * data) {
-    const auto * c = static_cast<Context *>(data);
-    const double fraction = c->process->GetProgress();
-    constexpr int width = 40;
-    const int filled = static_cast<int>(fraction * width + 0.5);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", c->label.c_str(), filled,
-                 "########################################", width - filled, "", static_cast<int>(fraction * 100 + 0.5));
-    std::fflush(stderr);
-  });
+  observer->SetCallback(
+    [](itk::Object *, const itk::EventObject &, void * data)
+    {
+      const auto * c = static_cast<Context *>(data);
+      const double fraction = c->process->GetProgress();
+      constexpr int width = 40;
+      const int filled = static_cast<int>(fraction * width + 0.5);
+      std::fprintf(stderr,
+                   "\r%s [%.*s%*s] %3d%%",
+                   c->label.c_str(),
+                   filled,
+                   "########################################",
+                   width - filled,
+                   "",
+                   static_cast<int>(fraction * 100 + 0.5));
+      std::fflush(stderr);
+    });
   m_Tag = process->AddObserver(itk::ProgressEvent(), observer);
 }
 
@@ -138,9 +146,12 @@ ProgressBar::~ProgressBar()
 void
 AddImportOptions(CLI::App & app, ImportOptions & options)
 {
-  app.add_option("--mu", options.mu,
-                 "Attenuation of an imported tree in mm^-1 (.tre/.swc/.csv carry none; default 0.0975, iodinated blood)");
-  app.add_option("--swc-units", options.swcUnits, "Unit of an SWC input, mm or um; overrides its '# units:' header line");
+  app.add_option(
+    "--mu",
+    options.mu,
+    "Attenuation of an imported tree in mm^-1 (.tre/.swc/.csv carry none; default 0.0975, iodinated blood)");
+  app.add_option(
+    "--swc-units", options.swcUnits, "Unit of an SWC input, mm or um; overrides its '# units:' header line");
 }
 
 SceneFile
@@ -330,13 +341,16 @@ AddProjectorOptions(CLI::App & app, ProjectorOptions & options)
   app.add_option("--delta", options.delta, "point: lattice step delta in mm")->capture_default_str();
   app.add_option("--droplet-radius", options.dropletRadius, "point: droplet radius rho in mm (0: sqrt(3)*delta)")
     ->capture_default_str();
-  app.add_flag("--no-exclusion", [&options](std::int64_t) { options.exclusion = false; },
-               "point, debugging: switch off the exactly-once rule, so overlaps are counted repeatedly");
+  app.add_flag(
+    "--no-exclusion",
+    [&options](std::int64_t) { options.exclusion = false; },
+    "point, debugging: switch off the exactly-once rule, so overlaps are counted repeatedly");
   app.add_option("--supersampling", options.supersampling, "exact: k x k rays per pixel (pixel-area average)")
     ->capture_default_str();
   app.add_option("--voxel-size", options.voxelSize, "voxel: voxel edge in mm")->capture_default_str();
-  app.add_option("--voxel-supersampling", options.voxelSupersampling,
-                 "voxel: s x s x s sub-samples per voxel for partial volume")
+  app
+    .add_option(
+      "--voxel-supersampling", options.voxelSupersampling, "voxel: s x s x s sub-samples per voxel for partial volume")
     ->capture_default_str();
 }
 

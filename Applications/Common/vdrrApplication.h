@@ -21,14 +21,12 @@ namespace vdrr
 
 /** Run an application body; any exception becomes one line `<program>: error: <what>` on stderr
  * and exit status 1 (CONVENTIONS.md: errors are caught once, at main). */
-int
-RunApplication(const char * program, const std::function<int()> & body);
+int RunApplication(const char * program, const std::function<int()> & body);
 
 /** Parse a command line. Returns an exit status when the program should stop at once (--help,
  * which CLI11 prints), nothing when it should go on; any other mistake throws a one-line error for
  * RunApplication, instead of CLI11's message followed by its "Run with --help" line. */
-std::optional<int>
-ParseCommandLine(CLI::App & app, int argc, char ** argv);
+std::optional<int> ParseCommandLine(CLI::App & app, int argc, char ** argv);
 
 /** A text progress bar on stderr for a process object, drawn only when stderr is a terminal. */
 class ProgressBar
@@ -53,71 +51,65 @@ struct ImportOptions
 };
 
 /** Add `--mu` and `--swc-units` to a command line. */
-void
-AddImportOptions(CLI::App & app, ImportOptions & options);
+void AddImportOptions(CLI::App & app, ImportOptions & options);
 
 /** Read a scene from any vessel format by the file name's ending (vdrr::ReadVesselFile):
  * `*.scene.json`/`*.json`, TubeTK `.tre`, `.swc` (units from its header or --swc-units), `.csv`
  * centreline tables; imported trees get μ = --mu or vdrr::DefaultVesselMu. The options are checked
  * against the file (one-line errors: a negative μ, an unknown unit, --mu for a scene file,
  * --swc-units for a file that is not SWC). */
-SceneFile
-LoadScene(const std::string & file, const ImportOptions & import = {});
+SceneFile LoadScene(const std::string & file, const ImportOptions & import = {});
 
 /** Where the views come from: a views file, an RTK geometry with a detector, or the scene itself. */
 struct ViewOptions
 {
   std::string views;
   std::string rtkGeometry;
-  std::vector<unsigned> detectorSize{ 1024, 1024 };
-  std::vector<double> detectorSpacing{ 0.2, 0.2 };
+  std::vector<unsigned> detectorSize { 1024, 1024 };
+  std::vector<double> detectorSpacing { 0.2, 0.2 };
 };
 
 /** Add `--views`, `--rtk-geometry`, `--detector-size` and `--detector-spacing` to a command line. */
-void
-AddViewOptions(CLI::App & app, ViewOptions & options);
+void AddViewOptions(CLI::App & app, ViewOptions & options);
 
 /** The views the options name, or the scene's own (`sceneFileName` for messages). All views must
  * share one detector, since they form one projection stack: one-line errors name the file and view. */
-ProjectionGeometry
-LoadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName);
+ProjectionGeometry LoadGeometry(const ViewOptions & options,
+                                const SceneFile & scene,
+                                const std::string & sceneFileName);
 
 /** Compile a scene, turning the geometry's std::invalid_argument into an InputError naming the file. */
-std::shared_ptr<const CompiledScene>
-CompileScene(const Scene & scene, const std::string & file, const SceneGeometryOptions & options);
+std::shared_ptr<const CompiledScene> CompileScene(const Scene & scene,
+                                                  const std::string & file,
+                                                  const SceneGeometryOptions & options);
 
 /** The projector choices the applications offer, with their parameters. */
 struct ProjectorOptions
 {
-  std::string method = "point";  ///< point | exact | voxel
-  double delta = 0.05;           ///< point: lattice step δ, mm (relative L1 below 2% on the coronary views)
-  double dropletRadius = 0;      ///< point: ρ, mm; 0 means √3·δ
-  bool exclusion = true;         ///< point: the exactly-once rule (off only for debugging)
-  unsigned supersampling = 1;    ///< exact: k × k rays per pixel
-  double voxelSize = 0.2;        ///< voxel: voxel edge, mm
+  std::string method = "point";    ///< point | exact | voxel
+  double delta = 0.05;             ///< point: lattice step δ, mm (relative L1 below 2% on the coronary views)
+  double dropletRadius = 0;        ///< point: ρ, mm; 0 means √3·δ
+  bool exclusion = true;           ///< point: the exactly-once rule (off only for debugging)
+  unsigned supersampling = 1;      ///< exact: k × k rays per pixel
+  double voxelSize = 0.2;          ///< voxel: voxel edge, mm
   unsigned voxelSupersampling = 3; ///< voxel: s³ sub-samples per voxel for partial volume
 };
 
 /** Add the projector options to a command line (`--method`, `--delta`, ...). */
-void
-AddProjectorOptions(CLI::App & app, ProjectorOptions & options);
+void AddProjectorOptions(CLI::App & app, ProjectorOptions & options);
 
 /** Check the options (one-line errors naming the option and value) and make the projector. */
-Projector::Pointer
-MakeProjector(const ProjectorOptions & options);
+Projector::Pointer MakeProjector(const ProjectorOptions & options);
 
 /** The lattice points (point sampling) a render would test, or 0 for other methods: for refusing
  * absurd requests before any work. */
-std::uint64_t
-EstimateSamples(const Projector & projector, const CompiledScene & scene);
+std::uint64_t EstimateSamples(const Projector & projector, const CompiledScene & scene);
 
 /** The bytes of the voxel volume a render would allocate (voxel baseline), or 0 for other methods. */
-std::uint64_t
-EstimateVolumeBytes(const Projector & projector, const CompiledScene & scene);
+std::uint64_t EstimateVolumeBytes(const Projector & projector, const CompiledScene & scene);
 
 /** Write one view of a stack as an 8-bit PNG, windowing [low, high] to [0, 255]. */
-void
-WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file);
+void WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file);
 
 } // namespace vdrr
 

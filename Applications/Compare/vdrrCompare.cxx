@@ -8,11 +8,11 @@
 #include "vdrrRealismReport.h"
 
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 namespace
@@ -25,7 +25,7 @@ struct Options
   std::string report;
   std::string markdown;
   std::string panel;
-  std::vector<double> scales{ 1, 2, 3, 4 };
+  std::vector<double> scales { 1, 2, 3, 4 };
   int panelReferences = 3;
 };
 
@@ -74,8 +74,8 @@ ComparePair(const Options & options, const vdrr::StatisticsOptions & statistics)
   {
     throw std::invalid_argument("--markdown: the table is written only with --reference-dir");
   }
-  const vdrr::NamedImage a{ FileName(options.images[0]), vdrr::ReadGrayImage(options.images[0]) };
-  const vdrr::NamedImage b{ FileName(options.images[1]), vdrr::ReadGrayImage(options.images[1]) };
+  const vdrr::NamedImage a { FileName(options.images[0]), vdrr::ReadGrayImage(options.images[0]) };
+  const vdrr::NamedImage b { FileName(options.images[1]), vdrr::ReadGrayImage(options.images[1]) };
   const vdrr::PairComparison comparison = vdrr::ComparePair(a, b, statistics);
   std::ostringstream summary;
   summary << std::setprecision(4) << "SSIM " << comparison.ssim << ", PSNR " << PsnrText(comparison.psnr) << ", NCC "
@@ -166,11 +166,11 @@ int
 main(int argc, char ** argv)
 {
   Options options;
-  CLI::App app{ "Compare two gray images (SSIM, PSNR, NCC, histogram distances and both images' statistics), or, "
-                "with --reference-dir, synthetic angiograms with real ones by the distributions of their statistics "
-                "(intensity percentiles, noise power spectrum, vessel contrast, Frangi vesselness). Images are 8- or "
-                "16-bit; colour images are converted to gray.",
-                "vdrr-compare" };
+  CLI::App app { "Compare two gray images (SSIM, PSNR, NCC, histogram distances and both images' statistics), or, "
+                 "with --reference-dir, synthetic angiograms with real ones by the distributions of their statistics "
+                 "(intensity percentiles, noise power spectrum, vessel contrast, Frangi vesselness). Images are 8- or "
+                 "16-bit; colour images are converted to gray.",
+                 "vdrr-compare" };
   app.add_option("images", options.images, "A B, or with --reference-dir the synthetic images")->required();
   app.add_option("--reference-dir", options.referenceDir, "Directory of real reference angiograms");
   app.add_option("-o,--output", options.report, "JSON report, written atomically");
@@ -179,18 +179,21 @@ main(int argc, char ** argv)
   app.add_option("--panel-references", options.panelReferences, "Reference images shown in the panel")
     ->capture_default_str();
   app.add_option("--scales", options.scales, "Frangi scales sigma in pixels")->capture_default_str();
-  return vdrr::RunApplication("vdrr-compare", [&] {
-    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
-    {
-      return *status;
-    }
-    if (!options.panel.empty() && !cv::haveImageWriter(options.panel))
-    {
-      throw std::invalid_argument("--panel: OpenCV cannot write an image named '" + options.panel + "' (use .png)");
-    }
-    vdrr::StatisticsOptions statistics;
-    statistics.vesselness.scales = options.scales;
-    return options.referenceDir.empty() ? ComparePair(options, statistics)
-                                        : CompareWithReferences(options, statistics);
-  });
+  return vdrr::RunApplication("vdrr-compare",
+                              [&]
+                              {
+                                if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+                                {
+                                  return *status;
+                                }
+                                if (!options.panel.empty() && !cv::haveImageWriter(options.panel))
+                                {
+                                  throw std::invalid_argument("--panel: OpenCV cannot write an image named '" +
+                                                              options.panel + "' (use .png)");
+                                }
+                                vdrr::StatisticsOptions statistics;
+                                statistics.vesselness.scales = options.scales;
+                                return options.referenceDir.empty() ? ComparePair(options, statistics)
+                                                                    : CompareWithReferences(options, statistics);
+                              });
 }

@@ -49,22 +49,26 @@ int
 main(int argc, char ** argv)
 {
   Options options;
-  CLI::App app{ "Convert a vessel tree between *.scene.json, TubeTK .tre, SWC and CSV centreline tables "
-                "(x,y,z,r[,branch]); the formats are told by the file name endings. Curves and radius profiles "
-                "are written to .tre/.swc/.csv as points every section length along the curve, with the radius there.",
-                "vdrr-convert" };
+  CLI::App app { "Convert a vessel tree between *.scene.json, TubeTK .tre, SWC and CSV centreline tables "
+                 "(x,y,z,r[,branch]); the formats are told by the file name endings. Curves and radius profiles "
+                 "are written to .tre/.swc/.csv as points every section length along the curve, with the radius there.",
+                 "vdrr-convert" };
   app.add_option("input", options.input, "Input tree (.scene.json, .json, .tre, .swc, .csv)")->required();
   app.add_option("output", options.output, "Output tree (.scene.json, .json, .tre, .swc, .csv), written atomically")
     ->required();
   vdrr::AddImportOptions(app, options.import);
-  app.add_option("--section-length", options.sectionLength,
-                 "Section length d in mm: the spacing of the points written for curves given otherwise")
+  app
+    .add_option("--section-length",
+                options.sectionLength,
+                "Section length d in mm: the spacing of the points written for curves given otherwise")
     ->capture_default_str();
-  return vdrr::RunApplication("vdrr-convert", [&] {
-    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
-    {
-      return *status;
-    }
-    return Convert(options);
-  });
+  return vdrr::RunApplication("vdrr-convert",
+                              [&]
+                              {
+                                if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+                                {
+                                  return *status;
+                                }
+                                return Convert(options);
+                              });
 }

@@ -69,7 +69,7 @@ Generate(Options options)
   }
   const vdrr::GeneratedTree tree = vdrr::GenerateTree(options.tree);
   // Refuse a tree the projectors could not slice before writing anything.
-  vdrr::CompileScene(tree.scene, options.output, vdrr::SceneGeometryOptions{});
+  vdrr::CompileScene(tree.scene, options.output, vdrr::SceneGeometryOptions {});
   vdrr::StagedOutputs outputs;
   outputs.Stage(options.output, [&](const std::string & path) { vdrr::WriteSceneFile(tree.scene, path); });
   if (!options.topology.empty())
@@ -87,31 +87,34 @@ Generate(Options options)
 int
 main(int argc, char ** argv)
 {
-  return vdrr::RunApplication("vdrr-generate", [&]() -> int {
-    Options options;
-    CLI::App app{ "Grow a coronary-like vessel tree on an ellipsoidal heart and write it as a scene" };
-    app.add_option("--preset", options.preset, "lca | rca | random")->capture_default_str();
-    app.add_option("--seed", options.seed, "random seed, 0 to 2^64 - 1 (same seed, same tree)")->capture_default_str();
-    app.add_option("-o,--output", options.output, "output *.scene.json")->required();
-    app.add_option("--topology", options.topology, "also write the per-segment table (JSON)");
-    app.add_option("--murray-exponent", options.tree.murrayExponent, "gamma of r0^g = r1^g + r2^g")
-      ->capture_default_str()
-      ->check(CLI::Range(2.0, 4.0));
-    app.add_option("--tortuosity", options.tree.tortuosity, "curvature noise amplitude, 1/mm")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.2));
-    app.add_option("--min-radius", options.tree.minimumRadius, "no side branch thinner than this, mm")
-      ->capture_default_str()
-      ->check(CLI::Range(0.2, 1.5));
-    app.add_option("--max-depth", options.tree.maximumDepth, "highest side-branch order")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 8));
-    app.add_option("--mu", options.tree.mu, "attenuation of the tree, 1/mm")
-      ->capture_default_str();
-    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+  return vdrr::RunApplication(
+    "vdrr-generate",
+    [&]() -> int
     {
-      return *status;
-    }
-    return Generate(options);
-  });
+      Options options;
+      CLI::App app { "Grow a coronary-like vessel tree on an ellipsoidal heart and write it as a scene" };
+      app.add_option("--preset", options.preset, "lca | rca | random")->capture_default_str();
+      app.add_option("--seed", options.seed, "random seed, 0 to 2^64 - 1 (same seed, same tree)")
+        ->capture_default_str();
+      app.add_option("-o,--output", options.output, "output *.scene.json")->required();
+      app.add_option("--topology", options.topology, "also write the per-segment table (JSON)");
+      app.add_option("--murray-exponent", options.tree.murrayExponent, "gamma of r0^g = r1^g + r2^g")
+        ->capture_default_str()
+        ->check(CLI::Range(2.0, 4.0));
+      app.add_option("--tortuosity", options.tree.tortuosity, "curvature noise amplitude, 1/mm")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 0.2));
+      app.add_option("--min-radius", options.tree.minimumRadius, "no side branch thinner than this, mm")
+        ->capture_default_str()
+        ->check(CLI::Range(0.2, 1.5));
+      app.add_option("--max-depth", options.tree.maximumDepth, "highest side-branch order")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 8));
+      app.add_option("--mu", options.tree.mu, "attenuation of the tree, 1/mm")->capture_default_str();
+      if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+      {
+        return *status;
+      }
+      return Generate(options);
+    });
 }

@@ -107,18 +107,22 @@ Inspect(const Options & options)
 int
 main(int argc, char ** argv)
 {
-  return vdrr::RunApplication("vdrr-inspect", [&]() {
-    Options options;
-    CLI::App app{ "Describe a scene's generalised cylinders: length, sections and bounds, or radius profiles." };
-    app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
-    app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
-    vdrr::AddImportOptions(app, options.import);
-    app.add_option("--profile", options.profileStep,
-                   "Print CSV object,cylinder,z,u,radius at z = 0, STEP, 2 STEP, ... and the end point");
-    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+  return vdrr::RunApplication(
+    "vdrr-inspect",
+    [&]()
     {
-      return *status;
-    }
-    return Inspect(options);
-  });
+      Options options;
+      CLI::App app { "Describe a scene's generalised cylinders: length, sections and bounds, or radius profiles." };
+      app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
+      app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
+      vdrr::AddImportOptions(app, options.import);
+      app.add_option("--profile",
+                     options.profileStep,
+                     "Print CSV object,cylinder,z,u,radius at z = 0, STEP, 2 STEP, ... and the end point");
+      if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+      {
+        return *status;
+      }
+      return Inspect(options);
+    });
 }

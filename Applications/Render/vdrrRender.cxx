@@ -94,7 +94,8 @@ Render(const Options & options)
   {
     std::ostringstream s;
     s << "the render would need about " << (imageBytes + volumeBytes) / 1e9 << " GB (" << imageBytes / 1e9
-      << " GB of images" << (volumeBytes > 0 ? ", " + std::to_string(volumeBytes / 1e9) + " GB of voxels" : std::string())
+      << " GB of images"
+      << (volumeBytes > 0 ? ", " + std::to_string(volumeBytes / 1e9) + " GB of voxels" : std::string())
       << "), more than --max-memory " << options.maxMemory / 1e9 << " GB; "
       << (volumeBytes > 0 ? "raise --voxel-size, " : "") << "use fewer views or pixels, or raise --max-memory";
     throw std::invalid_argument(s.str());
@@ -121,7 +122,8 @@ Render(const Options & options)
     filter->Update();
   }
   vdrr::ProjectionStackType::Pointer lineIntegrals = filter->GetOutput();
-  const vdrr::ProjectionStackType::Pointer intensity = vdrr::ComputeIntensity(lineIntegrals, options.i0, options.threads);
+  const vdrr::ProjectionStackType::Pointer intensity =
+    vdrr::ComputeIntensity(lineIntegrals, options.i0, options.threads);
 
   const float displayLow = DisplayWindowLow(lineIntegrals, options.i0);
 
@@ -130,8 +132,10 @@ Render(const Options & options)
   const std::filesystem::path out(options.outputDirectory);
   std::filesystem::create_directories(out);
   vdrr::StagedOutputs outputs;
-  const auto writeStack = [](const vdrr::ProjectionStackType * image) {
-    return [image](const std::string & path) {
+  const auto writeStack = [](const vdrr::ProjectionStackType * image)
+  {
+    return [image](const std::string & path)
+    {
       auto writer = itk::ImageFileWriter<vdrr::ProjectionStackType>::New();
       writer->SetInput(image);
       writer->SetFileName(path);
@@ -147,16 +151,15 @@ Render(const Options & options)
     name << "view-" << std::setw(3) << std::setfill('0') << v << ".png";
     // One window for every view, so that views are comparable: the unattenuated background I0 is
     // white and the densest 1% of vessel pixels black.
-    outputs.Stage(out / name.str(), [&](const std::string & path) {
-      vdrr::WriteViewPng(intensity, v, displayLow, static_cast<float>(options.i0), path);
-    });
+    outputs.Stage(out / name.str(),
+                  [&](const std::string & path)
+                  { vdrr::WriteViewPng(intensity, v, displayLow, static_cast<float>(options.i0), path); });
   }
   outputs.StageText(out / "views.json", vdrr::ViewsToJson(geometry).dump(2) + "\n");
   bool rtkWritten = true;
   try
   {
-    outputs.Stage(out / "geometry.xml",
-                  [&](const std::string & path) { vdrr::WriteRtkGeometryFile(geometry, path); });
+    outputs.Stage(out / "geometry.xml", [&](const std::string & path) { vdrr::WriteRtkGeometryFile(geometry, path); });
   }
   catch (const std::invalid_argument & e)
   {
@@ -181,25 +184,28 @@ Render(const Options & options)
 int
 main(int argc, char ** argv)
 {
-  return vdrr::RunApplication("vdrr-render", [&]() {
-    Options options;
-    CLI::App app{ "Render a vessel scene into line-integral and intensity projection stacks, one image per view." };
-    app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
-    vdrr::AddViewOptions(app, options.views);
-    app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
-    vdrr::AddProjectorOptions(app, options.projector);
-    app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
-    vdrr::AddImportOptions(app, options.import);
-    app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
-    app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
-    app.add_option("--max-memory", options.maxMemory, "Refuse renders that would need more bytes (images, voxels)")
-      ->capture_default_str();
-    app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
-      ->capture_default_str();
-    if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+  return vdrr::RunApplication(
+    "vdrr-render",
+    [&]()
     {
-      return *status;
-    }
-    return Render(options);
-  });
+      Options options;
+      CLI::App app { "Render a vessel scene into line-integral and intensity projection stacks, one image per view." };
+      app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
+      vdrr::AddViewOptions(app, options.views);
+      app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
+      vdrr::AddProjectorOptions(app, options.projector);
+      app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
+      vdrr::AddImportOptions(app, options.import);
+      app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
+      app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
+      app.add_option("--max-memory", options.maxMemory, "Refuse renders that would need more bytes (images, voxels)")
+        ->capture_default_str();
+      app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
+        ->capture_default_str();
+      if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
+      {
+        return *status;
+      }
+      return Render(options);
+    });
 }

@@ -51,7 +51,7 @@ Render(Projector & projector, const CompiledScene & scene, const ProjectionGeome
 TEST(CoronaryAccuracy, PointSamplingConvergesToExact)
 {
   const SceneFile file = ReadSceneFile(VDRR_DATA_DIR "/Scenes/lca.scene.json");
-  const CompiledScene scene(file.scene, SceneGeometryOptions{});
+  const CompiledScene scene(file.scene, SceneGeometryOptions {});
   const ProjectionGeometry geometry = Biplane();
   const auto exact = Render(*ExactProjector::New(), scene, geometry);
 

@@ -21,9 +21,10 @@ namespace
 const vdrr::CompiledScene &
 Coronary()
 {
-  static const std::unique_ptr<vdrr::CompiledScene> scene = [] {
+  static const std::unique_ptr<vdrr::CompiledScene> scene = []
+  {
     const vdrr::SceneFile file = vdrr::ReadSceneFile(VDRR_DATA_DIR "/Scenes/lca.scene.json");
-    return std::make_unique<vdrr::CompiledScene>(file.scene, vdrr::SceneGeometryOptions{});
+    return std::make_unique<vdrr::CompiledScene>(file.scene, vdrr::SceneGeometryOptions {});
   }();
   return *scene;
 }
@@ -66,7 +67,8 @@ PointSampling(benchmark::State & state)
     benchmark::DoNotOptimize(image.data());
   }
   const auto & stats = projector->GetStatistics();
-  state.counters["tested/s"] = benchmark::Counter(static_cast<double>(stats.samplesTested), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["tested/s"] =
+    benchmark::Counter(static_cast<double>(stats.samplesTested), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["accepted"] = static_cast<double>(stats.samplesAccepted);
   state.counters["work_MB"] = static_cast<double>(stats.peakWorkingBytes) / 1e6;
   state.counters["image_MB"] = static_cast<double>(image.size() * sizeof(float)) / 1e6;

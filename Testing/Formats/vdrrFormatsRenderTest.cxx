@@ -31,7 +31,7 @@ const std::string Formats = VDRR_DATA_DIR "/Formats";
 std::vector<float>
 Render(const Scene & scene, const ProjectionGeometry & geometry)
 {
-  const CompiledScene compiled(scene, SceneGeometryOptions{});
+  const CompiledScene compiled(scene, SceneGeometryOptions {});
   const auto & d = geometry.View(0).Detector();
   std::vector<float> image(static_cast<std::size_t>(d.size[0]) * d.size[1] * geometry.NumberOfViews(), 0.0f);
   auto threader = itk::MultiThreaderBase::New();
@@ -43,7 +43,8 @@ Render(const Scene & scene, const ProjectionGeometry & geometry)
 }
 
 class FormatsRender : public ::testing::TestWithParam<std::string>
-{};
+{
+};
 
 TEST_P(FormatsRender, SameImageAsTheSceneJson)
 {
@@ -75,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(Samples, FormatsRender, ::testing::Values("tre", "swc",
 TEST(FormatsSamples, AreWhatTheWritersGiveToday)
 {
   const SceneFile reference = ReadVesselFile(Formats + "/branching-tree.scene.json");
-  const auto read = [](const std::string & file) {
+  const auto read = [](const std::string & file)
+  {
     std::ifstream in(file, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };

@@ -14,10 +14,12 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   {
     return 0;
   }
-  if (!vdrr::fuzz::AcceptOrReject("ParseCsv(CsvText(scene))", [&] {
-        std::istringstream text(vdrr::CsvText(scene));
-        vdrr::ParseCsv(text, "round-trip.csv");
-      }))
+  if (!vdrr::fuzz::AcceptOrReject("ParseCsv(CsvText(scene))",
+                                  [&]
+                                  {
+                                    std::istringstream text(vdrr::CsvText(scene));
+                                    vdrr::ParseCsv(text, "round-trip.csv");
+                                  }))
   {
     vdrr::fuzz::Finding("an accepted CSV table does not read back from CsvText");
   }

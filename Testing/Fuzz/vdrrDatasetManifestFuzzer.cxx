@@ -17,9 +17,8 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   // What the reader accepts, the writer must write in a form the reader accepts again, unchanged.
   const nlohmann::json written = vdrr::AngiogramSettingsToJson(manifest.imaging);
   vdrr::AngiogramSettings again;
-  if (!vdrr::fuzz::AcceptOrReject("ParseAngiogramSettings(AngiogramSettingsToJson(settings))", [&] {
-        again = vdrr::ParseAngiogramSettings(written, "round-trip", "imaging");
-      }))
+  if (!vdrr::fuzz::AcceptOrReject("ParseAngiogramSettings(AngiogramSettingsToJson(settings))",
+                                  [&] { again = vdrr::ParseAngiogramSettings(written, "round-trip", "imaging"); }))
   {
     vdrr::fuzz::Finding("accepted imaging settings do not read back from AngiogramSettingsToJson");
   }

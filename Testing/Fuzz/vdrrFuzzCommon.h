@@ -40,8 +40,7 @@ public:
   InputFile & operator=(const InputFile &) = delete;
 
   /** Write the input; the returned name is the one the reader gets. */
-  const std::string &
-  Write(const std::uint8_t * data, std::size_t size) const
+  const std::string & Write(const std::uint8_t * data, std::size_t size) const
   {
     std::FILE * f = std::fopen(m_Path.c_str(), "wb");
     if (f == nullptr || (size > 0 && std::fwrite(data, 1, size, f) != size) || std::fclose(f) != 0)
@@ -72,7 +71,7 @@ Finding(const std::string & what)
  * every reader to check what it reads. Returns true when the reader accepted the input. Running a
  * target on files (`vdrrSceneJsonFuzzer corpus/vdrrSceneJsonFuzzer/*`) with VDRR_FUZZ_VERBOSE set
  * prints each rejection. */
-template <typename TReader>
+template<typename TReader>
 bool
 AcceptOrReject(const char * reader, TReader && read)
 {

@@ -11,8 +11,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   const std::string & file = input.Write(data, size);
   const vdrr::DetectorSpec detector; // RTK's file has no pixel grid: the applications' default
   vdrr::ProjectionGeometry views;
-  if (!vdrr::fuzz::AcceptOrReject("ReadRtkGeometryFile",
-                                  [&] { views = vdrr::ReadRtkGeometryFile(file, detector); }))
+  if (!vdrr::fuzz::AcceptOrReject("ReadRtkGeometryFile", [&] { views = vdrr::ReadRtkGeometryFile(file, detector); }))
   {
     return 0;
   }

@@ -14,9 +14,9 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
     return 0;
   }
   // What the reader accepts, the writer must write in a form the reader accepts again.
-  if (!vdrr::fuzz::AcceptOrReject("ParseSceneJson(SceneToJson(scene))", [&] {
-        vdrr::ParseSceneJson(vdrr::SceneToJson(scene.scene, scene.views), "round-trip");
-      }))
+  if (!vdrr::fuzz::AcceptOrReject("ParseSceneJson(SceneToJson(scene))",
+                                  [&]
+                                  { vdrr::ParseSceneJson(vdrr::SceneToJson(scene.scene, scene.views), "round-trip"); }))
   {
     vdrr::fuzz::Finding("an accepted scene does not read back from SceneToJson");
   }

@@ -16,10 +16,12 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
     return 0;
   }
   // What the reader accepts, the writer must write in a form the reader accepts again.
-  if (!vdrr::fuzz::AcceptOrReject("ParseSwc(SwcText(scene))", [&] {
-        std::istringstream text(vdrr::SwcText(scene));
-        vdrr::ParseSwc(text, "round-trip.swc");
-      }))
+  if (!vdrr::fuzz::AcceptOrReject("ParseSwc(SwcText(scene))",
+                                  [&]
+                                  {
+                                    std::istringstream text(vdrr::SwcText(scene));
+                                    vdrr::ParseSwc(text, "round-trip.swc");
+                                  }))
   {
     vdrr::fuzz::Finding("an accepted SWC tree does not read back from SwcText");
   }

@@ -22,14 +22,14 @@ struct PanelColumn
 
 /** A side-by-side panel (8-bit BGR): columns of [label, image, vesselness + mask outline], each
  * image scaled to `tileHeight` rows (0: the first image's height), and `caption` below. */
-cv::Mat
-MakeComparisonPanel(const std::vector<PanelColumn> & columns, const std::string & caption,
-                    const StatisticsOptions & options = {}, int tileHeight = 0);
+cv::Mat MakeComparisonPanel(const std::vector<PanelColumn> & columns,
+                            const std::string & caption,
+                            const StatisticsOptions & options = {},
+                            int tileHeight = 0);
 
 /** cv::imwrite, throwing std::runtime_error naming the file when it fails. Callers write through
  * vdrr::WriteFileAtomically or StagedOutputs (the temporary keeps the extension imwrite needs). */
-void
-WriteImageFile(const std::string & file, const cv::Mat & image);
+void WriteImageFile(const std::string & file, const cv::Mat & image);
 
 } // namespace vdrr
 

@@ -18,8 +18,8 @@ struct StatisticsOptions
 {
   VesselnessOptions vesselness;
   int histogramBins = 64;
-  /** Vessel mask: Otsu's threshold on the response (inside the border margin), with the response scaled to 8 bits by this
-   * percentile of itself (so that one very strong structure does not set the scale). */
+  /** Vessel mask: Otsu's threshold on the response (inside the border margin), with the response scaled to 8 bits by
+   * this percentile of itself (so that one very strong structure does not set the scale). */
   double vesselScalePercentile = 99.5;
   /** Hysteresis: response above this fraction of Otsu's threshold is vessel where it is connected
    * to response above Otsu's threshold. 1: Otsu alone. */
@@ -45,8 +45,8 @@ struct ImageStatistics
   double std = 0;
   std::vector<std::pair<double, double>> percentiles; ///< (p, value) for p = 1, 5, 50, 95, 99
   std::vector<double> histogram;                      ///< histogramBins bins over [0, 1], summing to 1
-  double saturatedFraction = 0; ///< pixels at 0 or at the full-scale value
-  double meanGradient = 0;      ///< mean Sobel gradient magnitude, intensity per pixel (sharpness)
+  double saturatedFraction = 0;                       ///< pixels at 0 or at the full-scale value
+  double meanGradient = 0; ///< mean Sobel gradient magnitude, intensity per pixel (sharpness)
 
   // Noise: NPS(u, v) = |DFT(ROI − fitted quadric)|² / N², averaged over flat ROIs, so that
   // ∫NPS du dv is the noise variance.
@@ -69,36 +69,33 @@ struct ImageStatistics
 };
 
 /** The statistics of an 8- or 16-bit one-channel image; throws std::invalid_argument otherwise. */
-ImageStatistics
-ComputeStatistics(const cv::Mat & gray, const StatisticsOptions & options = {});
+ImageStatistics ComputeStatistics(const cv::Mat & gray, const StatisticsOptions & options = {});
 
 /** A noise power spectrum, NPS(u, v) = |DFT(ROI − fitted quadric)|² / N² averaged over ROIs. */
 struct NoisePowerSpectrum
 {
-  int rois = 0;                     ///< ROIs averaged
-  std::vector<double> frequency;    ///< radial bin centres, cycles/pixel
-  std::vector<double> nps;          ///< radial average, corrected for the detrend's loss (NaN: no ROI)
-  double std = 0;                   ///< √(∫NPS du dv)
-  double highLowRatio = 0;          ///< mean NPS over [0.25, 0.5] / mean over (0, 0.125] cycles/pixel
+  int rois = 0;                  ///< ROIs averaged
+  std::vector<double> frequency; ///< radial bin centres, cycles/pixel
+  std::vector<double> nps;       ///< radial average, corrected for the detrend's loss (NaN: no ROI)
+  double std = 0;                ///< √(∫NPS du dv)
+  double highLowRatio = 0;       ///< mean NPS over [0.25, 0.5] / mean over (0, 0.125] cycles/pixel
 };
 
 /** The NPS of `image` (CV_32F) from the square noiseRoiSize ROIs, on a grid from the border
  * margin, that lie wholly where `flat` (CV_8U) is set; ROIs with a variance above
  * noiseOutlierFactor × the median ROI's are left out. */
-NoisePowerSpectrum
-MeasureNoisePowerSpectrum(const cv::Mat & image, const cv::Mat & flat, const StatisticsOptions & options = {});
+NoisePowerSpectrum MeasureNoisePowerSpectrum(const cv::Mat & image,
+                                             const cv::Mat & flat,
+                                             const StatisticsOptions & options = {});
 
 /** The vessel mask (CV_8U, 0/255) ComputeStatistics uses, from a Frangi response. */
-cv::Mat
-VesselMask(const cv::Mat & response, const StatisticsOptions & options = {});
+cv::Mat VesselMask(const cv::Mat & response, const StatisticsOptions & options = {});
 
 /** Every scalar statistic by name, in a fixed order: what the realism report compares. */
-std::vector<std::pair<std::string, double>>
-ScalarStatistics(const ImageStatistics & statistics);
+std::vector<std::pair<std::string, double>> ScalarStatistics(const ImageStatistics & statistics);
 
 /** JSON of the statistics; non-finite numbers are written as null. */
-nlohmann::json
-ToJson(const ImageStatistics & statistics);
+nlohmann::json ToJson(const ImageStatistics & statistics);
 
 } // namespace vdrr
 

@@ -20,10 +20,10 @@ struct PairComparison
   std::string nameB;
   cv::Size sizeA;
   cv::Size sizeB;
-  bool resized = false; ///< B was resized to A's size (cv::INTER_AREA) for SSIM, PSNR and NCC
-  double ssim = 0;      ///< cv::quality::QualitySSIM on intensities scaled to [0, 255]
-  double psnr = 0;      ///< cv::quality::QualityPSNR, peak 255; +infinity for identical images
-  double ncc = 0;       ///< zero-mean normalised cross-correlation, in [−1, 1]
+  bool resized = false;     ///< B was resized to A's size (cv::INTER_AREA) for SSIM, PSNR and NCC
+  double ssim = 0;          ///< cv::quality::QualitySSIM on intensities scaled to [0, 255]
+  double psnr = 0;          ///< cv::quality::QualityPSNR, peak 255; +infinity for identical images
+  double ncc = 0;           ///< zero-mean normalised cross-correlation, in [−1, 1]
   double bhattacharyya = 0; ///< cv::compareHist HISTCMP_BHATTACHARYYA of the normalised histograms
   double chiSquare = 0;     ///< cv::compareHist HISTCMP_CHISQR_ALT (symmetric chi-square)
   double earthMovers = 0;   ///< 1-D EMD Σ|CDF_A − CDF_B|·Δ, in intensity units (fraction of full scale)
@@ -32,17 +32,14 @@ struct PairComparison
 };
 
 /** Compare two 8- or 16-bit gray images (depths may differ: both are normalised to [0, 1]). */
-PairComparison
-ComparePair(const cv::Mat & a, const cv::Mat & b, const StatisticsOptions & options = {});
+PairComparison ComparePair(const cv::Mat & a, const cv::Mat & b, const StatisticsOptions & options = {});
 
 /** As above, naming the images. */
-PairComparison
-ComparePair(const NamedImage & a, const NamedImage & b, const StatisticsOptions & options = {});
+PairComparison ComparePair(const NamedImage & a, const NamedImage & b, const StatisticsOptions & options = {});
 
 /** JSON of a pair comparison; PSNR of identical images is null with "identical": true; the
  * "differences" object holds B − A for every scalar statistic. */
-nlohmann::json
-ToJson(const PairComparison & comparison);
+nlohmann::json ToJson(const PairComparison & comparison);
 
 /** One statistic over the reference images, and each synthetic image's value against it. */
 struct StatisticComparison
@@ -72,16 +69,14 @@ struct RealismReport
 };
 
 /** Throws std::invalid_argument when either list is empty or an image is not 8/16-bit gray. */
-RealismReport
-CompareWithReferences(const std::vector<NamedImage> & references, const std::vector<NamedImage> & synthetics,
-                      const StatisticsOptions & options = {});
+RealismReport CompareWithReferences(const std::vector<NamedImage> & references,
+                                    const std::vector<NamedImage> & synthetics,
+                                    const StatisticsOptions & options = {});
 
-nlohmann::json
-ToJson(const RealismReport & report);
+nlohmann::json ToJson(const RealismReport & report);
 
 /** A Markdown table: statistic | ours (median over synthetic images) | reference range [min, max] | in range. */
-std::string
-MarkdownTable(const RealismReport & report);
+std::string MarkdownTable(const RealismReport & report);
 
 } // namespace vdrr
 

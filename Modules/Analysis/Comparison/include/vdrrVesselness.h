@@ -11,9 +11,9 @@ namespace vdrr
 /** Parameters of Frangi's 2-D multiscale vesselness (Frangi et al., MICCAI 1998). */
 struct VesselnessOptions
 {
-  std::vector<double> scales{ 1, 2, 3, 4 }; ///< Gaussian σ in pixels
-  double beta = 0.5;                        ///< weight of the blob measure R_B = λ1/λ2
-  double c = 0;   ///< weight of the structure measure S = ‖H‖_F; 0: half the largest S over all scales
+  std::vector<double> scales { 1, 2, 3, 4 }; ///< Gaussian σ in pixels
+  double beta = 0.5;                         ///< weight of the blob measure R_B = λ1/λ2
+  double c = 0;            ///< weight of the structure measure S = ‖H‖_F; 0: half the largest S over all scales
   bool darkVessels = true; ///< dark tubes on a bright background (angiograms): keep λ2 > 0
 };
 
@@ -29,8 +29,7 @@ struct VesselnessResult
  * NormalizedGray() for a response independent of bit depth). The Hessian comes from Gaussian
  * derivative kernels at each σ, scale-normalised by σ²; with |λ1| ≤ |λ2|,
  * V = exp(−R_B²/2β²)·(1 − exp(−S²/2c²)) where λ2 has the sign of a dark (or bright) tube, else 0. */
-VesselnessResult
-ComputeVesselness(const cv::Mat & image, const VesselnessOptions & options = {});
+VesselnessResult ComputeVesselness(const cv::Mat & image, const VesselnessOptions & options = {});
 
 } // namespace vdrr
 

@@ -50,14 +50,22 @@ Label(cv::Mat & strip, const std::string & text)
   {
     scale -= 0.025;
   }
-  cv::putText(strip, text, cv::Point(4, strip.rows - 7), cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1,
+  cv::putText(strip,
+              text,
+              cv::Point(4, strip.rows - 7),
+              cv::FONT_HERSHEY_SIMPLEX,
+              scale,
+              cv::Scalar(255, 255, 255),
+              1,
               cv::LINE_AA);
 }
 } // namespace
 
 cv::Mat
-MakeComparisonPanel(const std::vector<PanelColumn> & columns, const std::string & caption,
-                    const StatisticsOptions & options, int tileHeight)
+MakeComparisonPanel(const std::vector<PanelColumn> & columns,
+                    const std::string & caption,
+                    const StatisticsOptions & options,
+                    int tileHeight)
 {
   if (columns.empty())
   {
@@ -80,7 +88,7 @@ MakeComparisonPanel(const std::vector<PanelColumn> & columns, const std::string 
     const cv::Mat image = ToTile(bgr, height);
     cv::Mat label = cv::Mat::zeros(LabelHeight, image.cols, CV_8UC3);
     Label(label, column.image.name);
-    std::vector<cv::Mat> parts{ label, image };
+    std::vector<cv::Mat> parts { label, image };
     if (anyVesselness)
     {
       cv::Mat lower = column.vesselness ? ToTile(VesselnessTile(column.image.image, options), height)

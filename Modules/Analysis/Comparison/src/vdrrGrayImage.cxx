@@ -20,14 +20,22 @@ DepthName(int depth)
 {
   switch (depth)
   {
-    case CV_8U: return "8-bit unsigned";
-    case CV_8S: return "8-bit signed";
-    case CV_16U: return "16-bit unsigned";
-    case CV_16S: return "16-bit signed";
-    case CV_32S: return "32-bit integer";
-    case CV_32F: return "32-bit float";
-    case CV_64F: return "64-bit float";
-    default: return "depth " + std::to_string(depth);
+    case CV_8U:
+      return "8-bit unsigned";
+    case CV_8S:
+      return "8-bit signed";
+    case CV_16U:
+      return "16-bit unsigned";
+    case CV_16S:
+      return "16-bit signed";
+    case CV_32S:
+      return "32-bit integer";
+    case CV_32F:
+      return "32-bit float";
+    case CV_64F:
+      return "64-bit float";
+    default:
+      return "depth " + std::to_string(depth);
   }
 }
 
@@ -35,7 +43,9 @@ bool
 IsImageFileName(const std::filesystem::path & path)
 {
   std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
+  std::transform(extension.begin(),
+                 extension.end(),
+                 extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".tif" ||
          extension == ".tiff" || extension == ".pgm" || extension == ".bmp";
@@ -87,7 +97,8 @@ ReadGrayImage(const std::string & file)
   }
   else if (image.channels() != 1)
   {
-    throw InputError(file, "", "expected a gray or colour image, got " + std::to_string(image.channels()) + " channels");
+    throw InputError(
+      file, "", "expected a gray or colour image, got " + std::to_string(image.channels()) + " channels");
   }
   return image;
 }

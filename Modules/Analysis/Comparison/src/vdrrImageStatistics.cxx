@@ -404,23 +404,23 @@ ComputeStatistics(const cv::Mat & gray, const StatisticsOptions & options)
 std::vector<std::pair<std::string, double>>
 ScalarStatistics(const ImageStatistics & s)
 {
-  std::vector<std::pair<std::string, double>> scalars{ { "mean", s.mean }, { "std", s.std } };
+  std::vector<std::pair<std::string, double>> scalars { { "mean", s.mean }, { "std", s.std } };
   for (const auto & [p, value] : s.percentiles)
   {
     scalars.emplace_back("p" + std::to_string(static_cast<int>(p)), value);
   }
-  const std::vector<std::pair<std::string, double>> rest{ { "saturatedFraction", s.saturatedFraction },
-                                                          { "meanGradient", s.meanGradient },
-                                                          { "noiseStd", s.noiseStd },
-                                                          { "npsHighLowRatio", s.npsHighLowRatio },
-                                                          { "vesselFraction", s.vesselFraction },
-                                                          { "vesselMedian", s.vesselMedian },
-                                                          { "backgroundMedian", s.backgroundMedian },
-                                                          { "contrast", s.contrast },
-                                                          { "cnr", s.cnr },
-                                                          { "vesselnessMean", s.vesselnessMean },
-                                                          { "vesselnessP95", s.vesselnessP95 },
-                                                          { "vesselnessP99", s.vesselnessP99 } };
+  const std::vector<std::pair<std::string, double>> rest { { "saturatedFraction", s.saturatedFraction },
+                                                           { "meanGradient", s.meanGradient },
+                                                           { "noiseStd", s.noiseStd },
+                                                           { "npsHighLowRatio", s.npsHighLowRatio },
+                                                           { "vesselFraction", s.vesselFraction },
+                                                           { "vesselMedian", s.vesselMedian },
+                                                           { "backgroundMedian", s.backgroundMedian },
+                                                           { "contrast", s.contrast },
+                                                           { "cnr", s.cnr },
+                                                           { "vesselnessMean", s.vesselnessMean },
+                                                           { "vesselnessP95", s.vesselnessP95 },
+                                                           { "vesselnessP99", s.vesselnessP99 } };
   scalars.insert(scalars.end(), rest.begin(), rest.end());
   return scalars;
 }

@@ -105,7 +105,7 @@ ComparePair(const NamedImage & a, const NamedImage & b, const StatisticsOptions 
 PairComparison
 ComparePair(const cv::Mat & a, const cv::Mat & b, const StatisticsOptions & options)
 {
-  return ComparePair(NamedImage{ "A", a }, NamedImage{ "B", b }, options);
+  return ComparePair(NamedImage { "A", a }, NamedImage { "B", b }, options);
 }
 
 nlohmann::json
@@ -142,7 +142,8 @@ ToJson(const PairComparison & c)
 }
 
 RealismReport
-CompareWithReferences(const std::vector<NamedImage> & references, const std::vector<NamedImage> & synthetics,
+CompareWithReferences(const std::vector<NamedImage> & references,
+                      const std::vector<NamedImage> & synthetics,
                       const StatisticsOptions & options)
 {
   if (references.empty() || synthetics.empty())
@@ -247,8 +248,10 @@ ToJson(const RealismReport & report)
   {
     nlohmann::json s;
     s["statistic"] = c.statistic;
-    s["reference"] = { { "min", Number(c.referenceMin) },   { "median", Number(c.referenceMedian) },
-                       { "max", Number(c.referenceMax) },   { "mean", Number(c.referenceMean) },
+    s["reference"] = { { "min", Number(c.referenceMin) },
+                       { "median", Number(c.referenceMedian) },
+                       { "max", Number(c.referenceMax) },
+                       { "mean", Number(c.referenceMean) },
                        { "std", Number(c.referenceStd) } };
     s["syntheticMedian"] = Number(c.syntheticMedian);
     s["syntheticMedianWithinRange"] = c.syntheticMedianWithinRange;

@@ -26,7 +26,7 @@ MakeGaussianKernels(double sigma)
 {
   const int radius = static_cast<int>(std::ceil(4 * sigma));
   const int size = 2 * radius + 1;
-  GaussianKernels k{ cv::Mat(size, 1, CV_64F), cv::Mat(size, 1, CV_64F), cv::Mat(size, 1, CV_64F) };
+  GaussianKernels k { cv::Mat(size, 1, CV_64F), cv::Mat(size, 1, CV_64F), cv::Mat(size, 1, CV_64F) };
   double sum = 0;
   for (int i = 0; i < size; ++i)
   {
@@ -97,7 +97,7 @@ ComputeVesselness(const cv::Mat & image, const VesselnessOptions & options)
     cv::sepFilter2D(input, hyy, CV_32F, k.g, k.g2, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
     cv::sepFilter2D(input, hxy, CV_32F, k.g1, k.g1, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
     const float s2 = static_cast<float>(sigma * sigma);
-    Scale scale{ cv::Mat(input.size(), CV_32F), cv::Mat(input.size(), CV_32F) };
+    Scale scale { cv::Mat(input.size(), CV_32F), cv::Mat(input.size(), CV_32F) };
     for (int y = 0; y < input.rows; ++y)
     {
       const float * xx = hxx.ptr<float>(y);

@@ -25,8 +25,13 @@ struct DrawnLine
  * dark lines that take away `contrast` of it (coverage anti-aliased over one pixel), then Gaussian
  * noise of `noiseSigma` gray levels from cv::RNG(seed), rounded to 8 bits. */
 inline cv::Mat
-DrawAngiogramLike(int size, const std::vector<DrawnLine> & lines, double background, double contrast,
-                  double noiseSigma, std::uint64_t seed, bool dome = true)
+DrawAngiogramLike(int size,
+                  const std::vector<DrawnLine> & lines,
+                  double background,
+                  double contrast,
+                  double noiseSigma,
+                  std::uint64_t seed,
+                  bool dome = true)
 {
   cv::Mat image(size, size, CV_64F);
   const double c = 0.5 * (size - 1);

@@ -1,6 +1,6 @@
+#include "vdrrImageStatistics.h"
 #include "vdrrComparisonTestImages.h"
 #include "vdrrGrayImage.h"
-#include "vdrrImageStatistics.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -75,15 +75,15 @@ TEST(ImageStatistics, VesselContrastMatchesTheDrawnContrast)
 TEST(ImageStatistics, IntensityStatisticsOfAKnownImage)
 {
   cv::Mat image(100, 100, CV_8U, cv::Scalar(100));
-  image(cv::Rect(0, 0, 100, 10)).setTo(0);    // 10% black
-  image(cv::Rect(0, 10, 100, 5)).setTo(255);  // 5% white
+  image(cv::Rect(0, 0, 100, 10)).setTo(0);   // 10% black
+  image(cv::Rect(0, 10, 100, 5)).setTo(255); // 5% white
   const vdrr::ImageStatistics s = vdrr::ComputeStatistics(image);
   EXPECT_DOUBLE_EQ(s.saturatedFraction, 0.15);
   EXPECT_NEAR(s.mean, (0.85 * 100 + 0.05 * 255) / 255, 1e-6);
   ASSERT_EQ(s.percentiles.size(), 5u);
-  EXPECT_EQ(s.percentiles[0].second, 0);           // p1
+  EXPECT_EQ(s.percentiles[0].second, 0);                   // p1
   EXPECT_NEAR(s.percentiles[2].second, 100.0 / 255, 1e-6); // p50
-  EXPECT_EQ(s.percentiles[4].second, 1);           // p99
+  EXPECT_EQ(s.percentiles[4].second, 1);                   // p99
   double sum = 0;
   for (const double h : s.histogram)
   {

@@ -1,7 +1,7 @@
+#include "vdrrRealismReport.h"
 #include "vdrrComparisonPanel.h"
 #include "vdrrComparisonTestImages.h"
 #include "vdrrInputError.h"
-#include "vdrrRealismReport.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -73,7 +73,7 @@ TEST(ComparePair, DifferentSizesAndDepthsAreResizedAndNormalised)
   cv::Mat b;
   cv::resize(a, b, cv::Size(384, 384), 0, 0, cv::INTER_LINEAR);
   b.convertTo(b, CV_16U, 257); // the same intensities in 16 bits
-  const vdrr::PairComparison c = vdrr::ComparePair(vdrr::NamedImage{ "a", a }, vdrr::NamedImage{ "b", b });
+  const vdrr::PairComparison c = vdrr::ComparePair(vdrr::NamedImage { "a", a }, vdrr::NamedImage { "b", b });
   EXPECT_TRUE(c.resized);
   EXPECT_EQ(c.sizeB, cv::Size(384, 384));
   EXPECT_GT(c.ssim, 0.9);
@@ -83,8 +83,9 @@ TEST(ComparePair, DifferentSizesAndDepthsAreResizedAndNormalised)
 
 TEST(RealismReport, AReferenceIsWithinTheRangeOfReferencesThatIncludeIt)
 {
-  const std::vector<vdrr::NamedImage> references{ { "r1", Drawn(7, 7) }, { "r2", Drawn(8, 5, 0.3) },
-                                                  { "r3", Drawn(9, 9, 0.2, 3) } };
+  const std::vector<vdrr::NamedImage> references { { "r1", Drawn(7, 7) },
+                                                   { "r2", Drawn(8, 5, 0.3) },
+                                                   { "r3", Drawn(9, 9, 0.2, 3) } };
   const vdrr::RealismReport report = vdrr::CompareWithReferences(references, { references[1] });
   ASSERT_EQ(report.statistics.size(), vdrr::ScalarStatistics(report.references[0]).size());
   for (const auto & c : report.statistics)
@@ -97,8 +98,9 @@ TEST(RealismReport, AReferenceIsWithinTheRangeOfReferencesThatIncludeIt)
     EXPECT_LT(std::abs(c.z[0]), 2) << c.statistic;
   }
   const std::string table = vdrr::MarkdownTable(report);
-  EXPECT_EQ(table.rfind("| statistic | ours (median over 1 synthetic) | reference range [min, max] (3 real) | in range |", 0),
-            0u);
+  EXPECT_EQ(
+    table.rfind("| statistic | ours (median over 1 synthetic) | reference range [min, max] (3 real) | in range |", 0),
+    0u);
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), static_cast<long>(report.statistics.size() + 2));
   EXPECT_EQ(table.find("| no |"), std::string::npos);
   const nlohmann::json j = vdrr::ToJson(report);
@@ -108,7 +110,7 @@ TEST(RealismReport, AReferenceIsWithinTheRangeOfReferencesThatIncludeIt)
 
 TEST(RealismReport, AnUnlikeImageIsOutOfRange)
 {
-  const std::vector<vdrr::NamedImage> references{ { "r1", Drawn(7) }, { "r2", Drawn(8) }, { "r3", Drawn(9) } };
+  const std::vector<vdrr::NamedImage> references { { "r1", Drawn(7) }, { "r2", Drawn(8) }, { "r3", Drawn(9) } };
   // Much noisier and without vessel contrast.
   const cv::Mat unlike = Drawn(10, 7, 0.02, 25);
   const vdrr::RealismReport report = vdrr::CompareWithReferences(references, { { "unlike", unlike } });
@@ -125,8 +127,8 @@ TEST(RealismReport, AnUnlikeImageIsOutOfRange)
 
 TEST(ComparisonPanel, HasTheImagesAndTheirVesselnessSideBySide)
 {
-  const vdrr::NamedImage a{ "a", Drawn(1) };
-  const vdrr::NamedImage b{ "b", Drawn(2) };
+  const vdrr::NamedImage a { "a", Drawn(1) };
+  const vdrr::NamedImage b { "b", Drawn(2) };
   const cv::Mat panel = vdrr::MakeComparisonPanel({ { a, true }, { b, true } }, "caption");
   EXPECT_EQ(panel.type(), CV_8UC3);
   EXPECT_EQ(panel.cols, 2 * (256 + 2));

@@ -1,6 +1,6 @@
+#include "vdrrVesselness.h"
 #include "vdrrComparisonTestImages.h"
 #include "vdrrGrayImage.h"
-#include "vdrrVesselness.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,8 @@ FineScales()
 }
 
 class VesselnessOfALine : public testing::TestWithParam<double>
-{};
+{
+};
 
 // A vertical dark bar of width w: the response peaks on its centreline, at the scale where the
 // σ²-normalised second derivative of a bar at its centre, (w/σ)·exp(−w²/8σ²)/√(2π), is largest:
@@ -30,8 +31,8 @@ TEST_P(VesselnessOfALine, PeaksOnTheCentrelineAtScaleHalfTheWidth)
   const double width = GetParam();
   const int size = 128;
   const double centre = 64;
-  const cv::Mat image = vdrr::test::DrawAngiogramLike(size, { { centre, -50, centre, size + 50, width } }, 200,
-                                                      0.3, 0, 1, false);
+  const cv::Mat image =
+    vdrr::test::DrawAngiogramLike(size, { { centre, -50, centre, size + 50, width } }, 200, 0.3, 0, 1, false);
   const vdrr::VesselnessResult v = vdrr::ComputeVesselness(vdrr::NormalizedGray(image), FineScales());
   const int row = size / 2;
   cv::Point peak;

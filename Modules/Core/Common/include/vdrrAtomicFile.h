@@ -48,19 +48,21 @@ WriteFileAtomically(const std::filesystem::path & target, const std::function<vo
 inline void
 WriteTextFileAtomically(const std::filesystem::path & target, const std::string & text)
 {
-  WriteFileAtomically(target, [&](const std::string & path) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out)
-    {
-      throw std::runtime_error(path + ": cannot open for writing");
-    }
-    out << text;
-    out.close();
-    if (!out)
-    {
-      throw std::runtime_error(path + ": write failed");
-    }
-  });
+  WriteFileAtomically(target,
+                      [&](const std::string & path)
+                      {
+                        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+                        if (!out)
+                        {
+                          throw std::runtime_error(path + ": cannot open for writing");
+                        }
+                        out << text;
+                        out.close();
+                        if (!out)
+                        {
+                          throw std::runtime_error(path + ": write failed");
+                        }
+                      });
 }
 
 /** \class StagedOutputs
@@ -85,31 +87,30 @@ public:
   }
 
   /** Write `target`'s content now, under a temporary name, by calling write(temporaryPath). */
-  void
-  Stage(const std::filesystem::path & target, const std::function<void(const std::string &)> & write)
+  void Stage(const std::filesystem::path & target, const std::function<void(const std::string &)> & write)
   {
     const std::filesystem::path temporary = TemporarySibling(target);
     m_Staged.emplace_back(temporary, target);
     write(temporary.string());
   }
 
-  void
-  StageText(const std::filesystem::path & target, const std::string & text)
+  void StageText(const std::filesystem::path & target, const std::string & text)
   {
-    Stage(target, [&](const std::string & path) {
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      out << text;
-      out.close();
-      if (!out)
-      {
-        throw std::runtime_error(path + ": write failed");
-      }
-    });
+    Stage(target,
+          [&](const std::string & path)
+          {
+            std::ofstream out(path, std::ios::binary | std::ios::trunc);
+            out << text;
+            out.close();
+            if (!out)
+            {
+              throw std::runtime_error(path + ": write failed");
+            }
+          });
   }
 
   /** Rename every staged file onto its target. */
-  void
-  Commit()
+  void Commit()
   {
     for (const auto & [temporary, target] : m_Staged)
     {

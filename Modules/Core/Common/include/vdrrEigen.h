@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 
 #ifndef EIGEN_USING_STD_MATH
-#  define EIGEN_USING_STD_MATH(FUNC) using std::FUNC;
+#define EIGEN_USING_STD_MATH(FUNC) using std::FUNC;
 #endif
 
 #endif

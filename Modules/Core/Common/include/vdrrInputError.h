@@ -20,7 +20,8 @@ public:
     , m_File(file)
     , m_Field(field)
     , m_Problem(problem)
-  {}
+  {
+  }
 
   const std::string & File() const { return m_File; }
   const std::string & Field() const { return m_Field; }
@@ -28,16 +29,14 @@ public:
 
   /** The same problem in `file`, with the field moved under `path` (a JSON path; "" for the top):
    * for checks made on parameters before anyone knew which file they came from. */
-  InputError
-  In(const std::string & file, const std::string & path) const
+  InputError In(const std::string & file, const std::string & path) const
   {
     const std::string field = path.empty() ? m_Field : m_Field.empty() ? path : path + "." + m_Field;
     return InputError(file, field, m_Problem);
   }
 
 private:
-  static std::string
-  Compose(const std::string & file, const std::string & field, const std::string & problem)
+  static std::string Compose(const std::string & file, const std::string & field, const std::string & problem)
   {
     std::ostringstream s;
     s << (file.empty() ? std::string("<input>") : file);

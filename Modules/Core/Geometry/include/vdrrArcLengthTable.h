@@ -31,12 +31,10 @@ public:
   double Length() const { return m_Z.back(); }
 
   /** u(z) by linear interpolation in the table; z is clamped to [0, Length()]. */
-  double
-  ParameterAtDistance(double z) const;
+  double ParameterAtDistance(double z) const;
 
   /** z(u) by linear interpolation in the table; u is clamped to [0, 1]. */
-  double
-  DistanceAtParameter(double u) const;
+  double DistanceAtParameter(double u) const;
 
 private:
   std::vector<double> m_U;

@@ -16,12 +16,11 @@ namespace vdrr
 /** Rotation-minimising frame vectors at given parameters by the double-reflection method
  * (Wang et al. 2008; METHOD.md §3), seeded at the first parameter with a normal perpendicular to
  * the tangent. Returns one unit normal per parameter, each perpendicular to the curve's tangent. */
-std::vector<Eigen::Vector3d>
-RotationMinimizingNormals(const Trajectory & trajectory, const std::vector<double> & parameters);
+std::vector<Eigen::Vector3d> RotationMinimizingNormals(const Trajectory & trajectory,
+                                                       const std::vector<double> & parameters);
 
 /** Make the trajectory a spec describes. Throws std::invalid_argument for degenerate input. */
-std::shared_ptr<const Trajectory>
-MakeTrajectory(const TrajectorySpec & spec);
+std::shared_ptr<const Trajectory> MakeTrajectory(const TrajectorySpec & spec);
 
 /** \class GeneralizedCylinder
  * \brief A trajectory, its arc-length table, a radius profile and a cross-section, sliced into
@@ -39,19 +38,16 @@ public:
   double Length() const { return m_Table.Length(); }
 
   /** Radius (semi-major) at distance z, interpolated along distance or parameter as the profile says. */
-  double
-  RadiusAtDistance(double z) const;
+  double RadiusAtDistance(double z) const;
 
   /** Multiplier of μ at distance z from the muScale profile (1 when the spec has none). */
-  double
-  MuScaleAtDistance(double z) const;
+  double MuScaleAtDistance(double z) const;
 
   /** Whether the spec gave a muScale profile. */
   bool HasMuScale() const { return m_MuScale.has_value(); }
 
   /** Sections with geometry and muScale filled in; cylinder/object/order are left to the caller. */
-  std::vector<Section>
-  MakeSections() const;
+  std::vector<Section> MakeSections() const;
 
 private:
   std::string m_Name;
@@ -71,9 +67,8 @@ struct CompiledExpression
   std::vector<CompiledExpression> args;
 
   /** Evaluate with a membership predicate bool(int cylinder). */
-  template <typename TMembership>
-  bool
-  Evaluate(const TMembership & inside) const
+  template<typename TMembership>
+  bool Evaluate(const TMembership & inside) const
   {
     switch (op)
     {

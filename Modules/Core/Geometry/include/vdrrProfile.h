@@ -23,8 +23,7 @@ public:
   explicit RadiusProfile(double constantRadius);
   RadiusProfile(std::vector<std::pair<double, double>> knots, ProfileParameter along);
 
-  double
-  Evaluate(double s) const;
+  double Evaluate(double s) const;
 
   const std::vector<std::pair<double, double>> & Knots() const { return m_Knots; }
   ProfileParameter Along() const { return m_Along; }
@@ -32,7 +31,7 @@ public:
   double MaximumRadius() const;
 
 private:
-  std::vector<std::pair<double, double>> m_Knots{ { 0.0, 1.0 }, { 1.0, 1.0 } };
+  std::vector<std::pair<double, double>> m_Knots { { 0.0, 1.0 }, { 1.0, 1.0 } };
   ProfileParameter m_Along = ProfileParameter::Distance;
 };
 

@@ -75,10 +75,8 @@ struct CsgExpression
   std::string cylinder;            ///< for Op::Cylinder
   std::vector<CsgExpression> args; ///< for the operators; difference is args[0] minus the rest
 
-  static CsgExpression
-  Leaf(std::string name);
-  static CsgExpression
-  Make(Op op, std::vector<CsgExpression> args);
+  static CsgExpression Leaf(std::string name);
+  static CsgExpression Make(Op op, std::vector<CsgExpression> args);
 };
 
 struct SceneObject
@@ -95,13 +93,11 @@ struct Scene
 {
   std::vector<SceneObject> objects;
 
-  std::size_t
-  NumberOfCylinders() const;
+  std::size_t NumberOfCylinders() const;
 };
 
 /** Human-readable name of an operator, as in the scene format. */
-const char *
-ToString(CsgExpression::Op op);
+const char * ToString(CsgExpression::Op op);
 
 } // namespace vdrr
 

@@ -30,22 +30,20 @@ struct Section
    * section's mid-distance, so piecewise constant per section of length d (a bolus front is
    * resolved to d, 0.5 mm by default). */
   double muScale = 1;
-  int cylinder = -1;              ///< index of the cylinder in the compiled scene
-  int object = -1;                ///< index of the object in the scene
-  int order = -1;                 ///< global rendering order (priority), 0 first
-  bool rendered = true;           ///< false for cylinders that are only ever subtracted
+  int cylinder = -1;    ///< index of the cylinder in the compiled scene
+  int object = -1;      ///< index of the object in the scene
+  int order = -1;       ///< global rendering order (priority), 0 first
+  bool rendered = true; ///< false for cylinders that are only ever subtracted
 
   /** Radius (semi-major) at axial coordinate w, linear and never negative. */
-  double
-  RadiusAt(double w) const
+  double RadiusAt(double w) const
   {
     const double r = r1 + (r2 - r1) * (w / chord);
     return r > 0 ? r : 0;
   }
 
   /** The corrected interior test of METHOD.md §4. */
-  bool
-  Contains(const Eigen::Vector3d & x) const
+  bool Contains(const Eigen::Vector3d & x) const
   {
     const Eigen::Vector3d d1 = x - p1;
     if (d1.dot(n1) < 0 || (x - p2).dot(n2) >= 0)
@@ -71,12 +69,10 @@ struct Section
 
   /** An upper bound on the distance from the chord axis of any point of the section: the larger
    * end-face extent (the solid is the convex hull of its two end faces). */
-  double
-  AxisOffsetBound() const;
+  double AxisOffsetBound() const;
 
   /** A box that provably contains the section (METHOD.md §5, see the implementation). */
-  Eigen::AlignedBox3d
-  Bounds() const;
+  Eigen::AlignedBox3d Bounds() const;
 };
 
 } // namespace vdrr

@@ -22,13 +22,11 @@ public:
   explicit SectionIndex(const std::vector<Section> & sections, double cellSize = 0);
 
   /** Candidate sections for a point (sorted ascending); empty outside the grid. */
-  std::pair<const int *, const int *>
-  Candidates(const Eigen::Vector3d & x) const
+  std::pair<const int *, const int *> Candidates(const Eigen::Vector3d & x) const
   {
     const Eigen::Vector3d g = (x - m_Origin) * m_InverseCell;
     // Range-check in floating point first: converting ±inf or NaN to an integer is undefined.
-    if (!(g.x() >= 0 && g.y() >= 0 && g.z() >= 0 && g.x() < m_Extent[0] && g.y() < m_Extent[1] &&
-          g.z() < m_Extent[2]))
+    if (!(g.x() >= 0 && g.y() >= 0 && g.z() >= 0 && g.x() < m_Extent[0] && g.y() < m_Extent[1] && g.z() < m_Extent[2]))
     {
       return { nullptr, nullptr };
     }

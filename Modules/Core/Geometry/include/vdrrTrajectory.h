@@ -20,20 +20,14 @@ public:
   virtual ~Trajectory() = default;
 
   /** Position t(u). */
-  virtual Eigen::Vector3d
-  Evaluate(double u) const = 0;
+  virtual Eigen::Vector3d Evaluate(double u) const = 0;
 
   /** Derivative t'(u). */
-  virtual Eigen::Vector3d
-  Derivative(double u) const = 0;
+  virtual Eigen::Vector3d Derivative(double u) const = 0;
 
   /** Parameter values where the curve's pieces join (0 and 1 included); slicing brackets
    * crossings between consecutive breakpoints so that no piece is stepped over. */
-  virtual std::vector<double>
-  Breakpoints() const
-  {
-    return { 0.0, 1.0 };
-  }
+  virtual std::vector<double> Breakpoints() const { return { 0.0, 1.0 }; }
 };
 
 /** \class HermiteTrajectory
@@ -46,10 +40,8 @@ public:
                     const Eigen::Vector3d & t0,
                     const Eigen::Vector3d & t1);
 
-  Eigen::Vector3d
-  Evaluate(double u) const override;
-  Eigen::Vector3d
-  Derivative(double u) const override;
+  Eigen::Vector3d Evaluate(double u) const override;
+  Eigen::Vector3d Derivative(double u) const override;
 
   const Eigen::Vector3d & P0() const { return m_P0; }
   const Eigen::Vector3d & P1() const { return m_P1; }
@@ -76,19 +68,15 @@ class CentrelineTrajectory : public Trajectory
 public:
   explicit CentrelineTrajectory(std::vector<Eigen::Vector3d> points);
 
-  Eigen::Vector3d
-  Evaluate(double u) const override;
-  Eigen::Vector3d
-  Derivative(double u) const override;
-  std::vector<double>
-  Breakpoints() const override;
+  Eigen::Vector3d Evaluate(double u) const override;
+  Eigen::Vector3d Derivative(double u) const override;
+  std::vector<double> Breakpoints() const override;
 
   const std::vector<Eigen::Vector3d> & Points() const { return m_Points; }
 
 private:
   /** Span index and the local parameter in [0,1] for a global u. */
-  std::pair<std::size_t, double>
-  Locate(double u) const;
+  std::pair<std::size_t, double> Locate(double u) const;
 
   std::vector<Eigen::Vector3d> m_Points;
   std::vector<double> m_Knots; ///< u_k of each point: 0, increasing, 1

@@ -116,8 +116,8 @@ double
 GeneralizedCylinder::RadiusAtDistance(double z) const
 {
   // METHOD.md §2: interpolate in distance by default; in the parameter only on request.
-  const double s = m_Radius.Along() == ProfileParameter::Distance ? z / m_Table.Length()
-                                                                   : m_Table.ParameterAtDistance(z);
+  const double s =
+    m_Radius.Along() == ProfileParameter::Distance ? z / m_Table.Length() : m_Table.ParameterAtDistance(z);
   return m_Radius.Evaluate(s);
 }
 
@@ -128,8 +128,8 @@ GeneralizedCylinder::MuScaleAtDistance(double z) const
   {
     return 1;
   }
-  const double s = m_MuScale->Along() == ProfileParameter::Distance ? z / m_Table.Length()
-                                                                     : m_Table.ParameterAtDistance(z);
+  const double s =
+    m_MuScale->Along() == ProfileParameter::Distance ? z / m_Table.Length() : m_Table.ParameterAtDistance(z);
   return m_MuScale->Evaluate(s);
 }
 
@@ -139,7 +139,8 @@ GeneralizedCylinder::MakeSections() const
   const auto & u = m_Table.U();
   const auto & z = m_Table.Z();
   const std::vector<Eigen::Vector3d> normals = RotationMinimizingNormals(*m_Trajectory, u);
-  const double angle = m_CrossSection.shape == CrossSectionSpec::Shape::Ellipse ? m_CrossSection.angleDeg * M_PI / 180 : 0;
+  const double angle =
+    m_CrossSection.shape == CrossSectionSpec::Shape::Ellipse ? m_CrossSection.angleDeg * M_PI / 180 : 0;
   const double ratio = m_CrossSection.shape == CrossSectionSpec::Shape::Ellipse ? m_CrossSection.ratio : 1;
 
   std::vector<Section> sections;
@@ -200,7 +201,8 @@ Compile(const CsgExpression & e, const std::map<std::string, int> & index, const
     const auto it = index.find(e.cylinder);
     if (it == index.end())
     {
-      throw std::invalid_argument("object '" + objectName + "': expression names unknown cylinder '" + e.cylinder + "'");
+      throw std::invalid_argument("object '" + objectName + "': expression names unknown cylinder '" + e.cylinder +
+                                  "'");
     }
     c.cylinder = it->second;
     return c;
@@ -212,7 +214,8 @@ Compile(const CsgExpression & e, const std::map<std::string, int> & index, const
   // As the scene reader has it: a difference subtracts something (args[0] minus the rest).
   if (e.op == CsgExpression::Op::Difference && e.args.size() < 2)
   {
-    throw std::invalid_argument("object '" + objectName + "': 'difference' needs at least 2 arguments (args[0] minus the rest)");
+    throw std::invalid_argument("object '" + objectName +
+                                "': 'difference' needs at least 2 arguments (args[0] minus the rest)");
   }
   for (const auto & a : e.args)
   {

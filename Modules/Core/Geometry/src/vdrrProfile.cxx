@@ -7,8 +7,9 @@ namespace vdrr
 {
 
 RadiusProfile::RadiusProfile(double constantRadius)
-  : m_Knots{ { 0.0, constantRadius }, { 1.0, constantRadius } }
-{}
+  : m_Knots { { 0.0, constantRadius }, { 1.0, constantRadius } }
+{
+}
 
 RadiusProfile::RadiusProfile(std::vector<std::pair<double, double>> knots, ProfileParameter along)
   : m_Knots(std::move(knots))
@@ -38,8 +39,10 @@ RadiusProfile::Evaluate(double s) const
   {
     return m_Knots.back().second;
   }
-  const auto it = std::upper_bound(
-    m_Knots.begin(), m_Knots.end(), s, [](double value, const std::pair<double, double> & k) { return value < k.first; });
+  const auto it = std::upper_bound(m_Knots.begin(),
+                                   m_Knots.end(),
+                                   s,
+                                   [](double value, const std::pair<double, double> & k) { return value < k.first; });
   const auto & b = *it;
   const auto & a = *(it - 1);
   return a.second + (b.second - a.second) * (s - a.first) / (b.first - a.first);

@@ -53,7 +53,8 @@ SectionIndex::SectionIndex(const std::vector<Section> & sections, double cellSiz
   }
   const std::size_t cells = static_cast<std::size_t>(m_Dims[0] * m_Dims[1] * m_Dims[2]);
 
-  auto cellRange = [&](const Eigen::AlignedBox3d & b, std::int64_t lo[3], std::int64_t hi[3]) {
+  auto cellRange = [&](const Eigen::AlignedBox3d & b, std::int64_t lo[3], std::int64_t hi[3])
+  {
     for (int a = 0; a < 3; ++a)
     {
       lo[a] = std::clamp<std::int64_t>(
@@ -62,7 +63,8 @@ SectionIndex::SectionIndex(const std::vector<Section> & sections, double cellSiz
         static_cast<std::int64_t>(std::floor((b.max()[a] - m_Origin[a]) * m_InverseCell)), 0, m_Dims[a] - 1);
     }
   };
-  auto forEachCell = [&](const Eigen::AlignedBox3d & b, auto && visit) {
+  auto forEachCell = [&](const Eigen::AlignedBox3d & b, auto && visit)
+  {
     std::int64_t lo[3], hi[3];
     cellRange(b, lo, hi);
     for (std::int64_t k = lo[2]; k <= hi[2]; ++k)

@@ -15,7 +15,8 @@ HermiteTrajectory::HermiteTrajectory(const Eigen::Vector3d & p0,
   , m_P1(p1)
   , m_T0(t0)
   , m_T1(t1)
-{}
+{
+}
 
 Eigen::Vector3d
 HermiteTrajectory::Evaluate(double u) const

@@ -17,14 +17,16 @@ using vdrr::testing::Rng;
 using vdrr::testing::Uniform;
 using vdrr::testing::UniformInBox;
 
-double Chord(const vdrr::Trajectory & t, double a, double b)
+double
+Chord(const vdrr::Trajectory & t, double a, double b)
 {
   return (t.Evaluate(b) - t.Evaluate(a)).norm();
 }
 
 /** The properties every table must have: u strictly increasing from 0 to 1, z_i = i·d, every chord
  * d except the last which is at most d and is what the last z step says. */
-void CheckTable(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, double d)
+void
+CheckTable(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, double d)
 {
   const auto & u = table.U();
   const auto & z = table.Z();
@@ -58,7 +60,8 @@ void CheckTable(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, 
  * crossing. Dense sampling: `samples` evenly spaced and as many random parameters per section.
  * Returns the number of sections i for which a later parameter comes back within 0.9·d of t(u_i),
  * i.e. for which a later crossing of d exists that a solver could have jumped to. */
-int CheckFirstCrossing(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, int samples, Rng & rng)
+int
+CheckFirstCrossing(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, int samples, Rng & rng)
 {
   const auto & u = table.U();
   const double d = table.ChordLength();
@@ -92,7 +95,8 @@ int CheckFirstCrossing(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & 
   return later;
 }
 
-void CheckInverseAndMonotone(const vdrr::ArcLengthTable & table)
+void
+CheckInverseAndMonotone(const vdrr::ArcLengthTable & table)
 {
   const auto & u = table.U();
   const auto & z = table.Z();
@@ -156,7 +160,7 @@ TEST(ArcLengthTable, RandomHermiteAndCentrelineCurves)
     }
     else
     {
-      std::vector<Eigen::Vector3d> p{ Eigen::Vector3d::Zero() };
+      std::vector<Eigen::Vector3d> p { Eigen::Vector3d::Zero() };
       const int n = std::uniform_int_distribution<int>(2, 12)(rng);
       for (int k = 1; k < n; ++k)
       {
@@ -208,7 +212,7 @@ TEST(ArcLengthTable, FindsTheFirstCrossingOnAHairpin)
   // A hairpin 0.3 mm wide, narrower than d = 1: from a point before the turn the chord stays
   // below d around the turn and crosses d on the way back. A solver started from the far leg would
   // find the crossing there; the first crossing is on the return leg, past the bend.
-  const std::vector<Eigen::Vector3d> p{ { 0, 0, 0 }, { 5, 0, 0 }, { 5.2, 0.15, 0 }, { 5, 0.3, 0 }, { 0, 0.3, 0 } };
+  const std::vector<Eigen::Vector3d> p { { 0, 0, 0 }, { 5, 0, 0 }, { 5.2, 0.15, 0 }, { 5, 0.3, 0 }, { 0, 0.3, 0 } };
   const vdrr::CentrelineTrajectory t(p);
   Rng rng(203);
   for (double d : { 0.5, 1.0, 2.0 })

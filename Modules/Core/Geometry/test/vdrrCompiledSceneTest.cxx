@@ -14,11 +14,12 @@ namespace
 using Op = vdrr::CsgExpression::Op;
 using vdrr::CsgExpression;
 
-vdrr::CylinderSpec Straight(const std::string & name,
-                            const Eigen::Vector3d & a,
-                            const Eigen::Vector3d & b,
-                            double r,
-                            std::optional<double> mu = std::nullopt)
+vdrr::CylinderSpec
+Straight(const std::string & name,
+         const Eigen::Vector3d & a,
+         const Eigen::Vector3d & b,
+         double r,
+         std::optional<double> mu = std::nullopt)
 {
   vdrr::CylinderSpec c;
   c.name = name;
@@ -30,10 +31,11 @@ vdrr::CylinderSpec Straight(const std::string & name,
   return c;
 }
 
-vdrr::SceneObject Object(const std::string & name,
-                         std::optional<double> mu,
-                         std::vector<vdrr::CylinderSpec> cylinders,
-                         std::optional<CsgExpression> expression = std::nullopt)
+vdrr::SceneObject
+Object(const std::string & name,
+       std::optional<double> mu,
+       std::vector<vdrr::CylinderSpec> cylinders,
+       std::optional<CsgExpression> expression = std::nullopt)
 {
   vdrr::SceneObject o;
   o.name = name;
@@ -43,13 +45,15 @@ vdrr::SceneObject Object(const std::string & name,
   return o;
 }
 
-CsgExpression L(const std::string & n)
+CsgExpression
+L(const std::string & n)
 {
   return CsgExpression::Leaf(n);
 }
 
 /** Three cylinders along x at y = 0, 3, 6, object "vessels", and two along y in object "other". */
-vdrr::Scene TwoObjects(std::optional<CsgExpression> firstExpression = std::nullopt)
+vdrr::Scene
+TwoObjects(std::optional<CsgExpression> firstExpression = std::nullopt)
 {
   vdrr::Scene scene;
   scene.objects.push_back(Object("vessels",
@@ -101,7 +105,7 @@ TEST(CompiledScene, ExpressionsResolveNamesWithinTheirObject)
   EXPECT_EQ(f.op, Op::Intersection);
   EXPECT_EQ(f.args[0].cylinder, 3);
   EXPECT_EQ(f.args[1].cylinder, 4);
-  EXPECT_EQ(scene.Objects()[1].cylinders, (std::vector<int>{ 3, 4 }));
+  EXPECT_EQ(scene.Objects()[1].cylinders, (std::vector<int> { 3, 4 }));
 
   // Evaluate() is the set algebra: (A ∪ B) \ C over all eight memberships.
   for (int bits = 0; bits < 8; ++bits)
@@ -138,7 +142,8 @@ TEST(CompiledScene, BadExpressionsAreRejected)
     << "D belongs to the other object";
   EXPECT_THROW(vdrr::CompiledScene(TwoObjects(CsgExpression::Make(Op::Intersection, {})), {}), std::invalid_argument);
   // A difference subtracts something, as the scene reader requires too.
-  EXPECT_THROW(vdrr::CompiledScene(TwoObjects(CsgExpression::Make(Op::Difference, { L("A") })), {}), std::invalid_argument);
+  EXPECT_THROW(vdrr::CompiledScene(TwoObjects(CsgExpression::Make(Op::Difference, { L("A") })), {}),
+               std::invalid_argument);
 }
 
 TEST(CompiledScene, PureUnionFlag)
@@ -189,22 +194,22 @@ TEST(CompiledScene, OnlySubtractedCylindersAreNotRendered)
     return r;
   };
   using V = std::vector<bool>;
-  EXPECT_EQ(rendered(std::nullopt), (V{ true, true, true, true, true }));
+  EXPECT_EQ(rendered(std::nullopt), (V { true, true, true, true, true }));
   EXPECT_EQ(rendered(CsgExpression::Make(Op::Difference, { L("A"), L("B"), L("C") })),
-            (V{ true, false, false, true, true }));
+            (V { true, false, false, true, true }));
   EXPECT_EQ(
     rendered(CsgExpression::Make(Op::Difference, { CsgExpression::Make(Op::Union, { L("A"), L("B") }), L("C") })),
-    (V{ true, true, false, true, true }));
+    (V { true, true, false, true, true }));
   // Subtracted in one place, positive in another: rendered.
   EXPECT_EQ(
     rendered(CsgExpression::Make(Op::Union, { CsgExpression::Make(Op::Difference, { L("A"), L("C") }), L("C") })),
-    (V{ true, false, true, true, true }));
+    (V { true, false, true, true, true }));
   // A minus (B minus C): C sits in a subtracted position, so it never gives a point its μ.
   EXPECT_EQ(
     rendered(CsgExpression::Make(Op::Difference, { L("A"), CsgExpression::Make(Op::Difference, { L("B"), L("C") }) })),
-    (V{ true, false, false, true, true }));
+    (V { true, false, false, true, true }));
   // A cylinder the expression does not name is not rendered either.
-  EXPECT_EQ(rendered(CsgExpression::Make(Op::Intersection, { L("A"), L("B") })), (V{ true, true, false, true, true }));
+  EXPECT_EQ(rendered(CsgExpression::Make(Op::Intersection, { L("A"), L("B") })), (V { true, true, false, true, true }));
 }
 
 TEST(CompiledScene, SectionsAreInGlobalObjectMajorOrder)
@@ -215,7 +220,7 @@ TEST(CompiledScene, SectionsAreInGlobalObjectMajorOrder)
   EXPECT_DOUBLE_EQ(scene.Options().sectionLength, 0.3);
   const auto & sections = scene.Sections();
   const auto & owner = scene.CylinderObject();
-  ASSERT_EQ(owner, (std::vector<int>{ 0, 0, 0, 1, 1 }));
+  ASSERT_EQ(owner, (std::vector<int> { 0, 0, 0, 1, 1 }));
   int expectedFirst = 0;
   for (std::size_t c = 0; c < scene.Cylinders().size(); ++c)
   {

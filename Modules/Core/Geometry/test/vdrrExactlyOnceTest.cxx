@@ -25,13 +25,14 @@ using vdrr::Section;
 constexpr double Delta = 0.25; // lattice step δ, mm
 constexpr double D = 0.5;      // section length d, mm
 
-vdrr::CylinderSpec Hermite(const std::string & name,
-                           const Eigen::Vector3d & p0,
-                           const Eigen::Vector3d & p1,
-                           const Eigen::Vector3d & t0,
-                           const Eigen::Vector3d & t1,
-                           double r0,
-                           double r1)
+vdrr::CylinderSpec
+Hermite(const std::string & name,
+        const Eigen::Vector3d & p0,
+        const Eigen::Vector3d & p1,
+        const Eigen::Vector3d & t0,
+        const Eigen::Vector3d & t1,
+        double r0,
+        double r1)
 {
   vdrr::CylinderSpec c;
   c.name = name;
@@ -43,15 +44,17 @@ vdrr::CylinderSpec Hermite(const std::string & name,
   return c;
 }
 
-vdrr::CylinderSpec Straight(const std::string & name, const Eigen::Vector3d & p0, const Eigen::Vector3d & p1, double r)
+vdrr::CylinderSpec
+Straight(const std::string & name, const Eigen::Vector3d & p0, const Eigen::Vector3d & p1, double r)
 {
   return Hermite(name, p0, p1, p1 - p0, p1 - p0, r, r);
 }
 
-vdrr::SceneObject Object(const std::string & name,
-                         double mu,
-                         std::vector<vdrr::CylinderSpec> cylinders,
-                         std::optional<CsgExpression> expression = std::nullopt)
+vdrr::SceneObject
+Object(const std::string & name,
+       double mu,
+       std::vector<vdrr::CylinderSpec> cylinders,
+       std::optional<CsgExpression> expression = std::nullopt)
 {
   vdrr::SceneObject o;
   o.name = name;
@@ -61,7 +64,8 @@ vdrr::SceneObject Object(const std::string & name,
   return o;
 }
 
-CsgExpression L(const std::string & n)
+CsgExpression
+L(const std::string & n)
 {
   return CsgExpression::Leaf(n);
 }
@@ -96,7 +100,8 @@ struct Lattice
 };
 
 /** Snapped box of a section in lattice indices: lo = ⌊lo/δ⌋, hi = ⌈hi/δ⌉ (METHOD.md §5). */
-void SnappedBox(const Section & s, std::int64_t lo[3], std::int64_t hi[3])
+void
+SnappedBox(const Section & s, std::int64_t lo[3], std::int64_t hi[3])
 {
   const Eigen::AlignedBox3d b = s.Bounds();
   for (int a = 0; a < 3; ++a)
@@ -191,7 +196,8 @@ struct RuleResult
 };
 
 template<typename TSectionsAt>
-RuleResult ApplyRule(const BruteForce & bf, const TSectionsAt & sectionsAt)
+RuleResult
+ApplyRule(const BruteForce & bf, const TSectionsAt & sectionsAt)
 {
   const CompiledScene & scene = bf.scene;
   const auto & sections = scene.Sections();
@@ -256,7 +262,8 @@ struct Outcome
 };
 
 /** Runs the brute force and the rule both ways and asserts exactly-once; returns the counts. */
-Outcome CheckExactlyOnce(const vdrr::Scene & description)
+Outcome
+CheckExactlyOnce(const vdrr::Scene & description)
 {
   vdrr::SceneGeometryOptions options;
   options.sectionLength = D;
@@ -332,7 +339,8 @@ Outcome CheckExactlyOnce(const vdrr::Scene & description)
   return { bf.unionCount, byLists.claimed, byIndex.claimed, static_cast<long>(bf.lattice.Size()), byLists.visited };
 }
 
-void Record(const Outcome & o)
+void
+Record(const Outcome & o)
 {
   ::testing::Test::RecordProperty("lattice_points", std::to_string(o.lattice));
   ::testing::Test::RecordProperty("union_points", std::to_string(o.unionCount));
@@ -342,7 +350,8 @@ void Record(const Outcome & o)
 
 /** A trunk with two branches that start inside it (one an ellipse, one a centreline with radii
  * from its points), one object; a second object that crosses the trunk. */
-vdrr::Scene TreeScene()
+vdrr::Scene
+TreeScene()
 {
   vdrr::CylinderSpec trunk = Hermite("trunk", { 0, 0, 0 }, { 20, 2, 0 }, { 20, 5, 0 }, { 20, -5, 0 }, 3.0, 2.0);
   vdrr::CylinderSpec branch1 = Hermite("branch1", { 7, 0.5, 0.3 }, { 13, 9, 4 }, { 3, 8, 3 }, { 4, 8, 2 }, 1.4, 1.0);
@@ -364,7 +373,8 @@ vdrr::Scene TreeScene()
 }
 
 /** A lens A ∩ B, then an object overlapping A outside B and one overlapping the lens. */
-vdrr::Scene IntersectionScene()
+vdrr::Scene
+IntersectionScene()
 {
   vdrr::Scene scene;
   scene.objects.push_back(Object("lens",
@@ -381,7 +391,8 @@ vdrr::Scene IntersectionScene()
 
 /** (A ∪ B) \ (C ∪ D) with a branch B starting inside A; a later object that fills the hole C
  * leaves and reaches beyond it. */
-vdrr::Scene DifferenceScene()
+vdrr::Scene
+DifferenceScene()
 {
   vdrr::Scene scene;
   scene.objects.push_back(Object(
@@ -397,7 +408,8 @@ vdrr::Scene DifferenceScene()
 }
 
 /** Three objects: a difference, an intersection, then a union over both; nested expressions. */
-vdrr::Scene MixedScene()
+vdrr::Scene
+MixedScene()
 {
   vdrr::Scene scene;
   scene.objects.push_back(Object("first",

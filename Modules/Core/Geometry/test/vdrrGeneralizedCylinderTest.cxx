@@ -16,7 +16,8 @@ namespace
 {
 using vdrr::testing::HelixTrajectory;
 
-vdrr::CylinderSpec SeedTube(const Eigen::Vector3d & t0, const Eigen::Vector3d & t1, vdrr::ProfileParameter along)
+vdrr::CylinderSpec
+SeedTube(const Eigen::Vector3d & t0, const Eigen::Vector3d & t1, vdrr::ProfileParameter along)
 {
   vdrr::CylinderSpec c;
   c.name = "tube";
@@ -28,14 +29,15 @@ vdrr::CylinderSpec SeedTube(const Eigen::Vector3d & t0, const Eigen::Vector3d & 
   return c;
 }
 
-const std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 3> SeedTangents{ {
+const std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 3> SeedTangents { {
   { Eigen::Vector3d(100, 0, 0), Eigen::Vector3d(100, 0, 0) },
   { Eigen::Vector3d(0.001, 0, 0), Eigen::Vector3d(100, 0, 0) },
   { Eigen::Vector3d(100, 0, 0), Eigen::Vector3d(0.001, 0, 0) },
 } };
 
 /** The radius the sections give at the physical position x on a tube along the x axis. */
-double SectionRadiusAtX(const std::vector<vdrr::Section> & sections, double x)
+double
+SectionRadiusAtX(const std::vector<vdrr::Section> & sections, double x)
 {
   for (const auto & s : sections)
   {
@@ -49,7 +51,8 @@ double SectionRadiusAtX(const std::vector<vdrr::Section> & sections, double x)
 }
 
 /** Frenet principal normal from the derivative and a central second difference. */
-Eigen::Vector3d FrenetNormal(const vdrr::Trajectory & t, double u)
+Eigen::Vector3d
+FrenetNormal(const vdrr::Trajectory & t, double u)
 {
   const double h = 1e-5;
   const Eigen::Vector3d d1 = t.Derivative(u);
@@ -58,10 +61,11 @@ Eigen::Vector3d FrenetNormal(const vdrr::Trajectory & t, double u)
 }
 
 /** Unit normals, perpendicular to the tangent, and consecutive ones within `minDot` of each other. */
-void CheckFrame(const vdrr::Trajectory & t,
-                const std::vector<double> & u,
-                const std::vector<Eigen::Vector3d> & n,
-                double minDot)
+void
+CheckFrame(const vdrr::Trajectory & t,
+           const std::vector<double> & u,
+           const std::vector<Eigen::Vector3d> & n,
+           double minDot)
 {
   ASSERT_EQ(n.size(), u.size());
   for (std::size_t i = 0; i < n.size(); ++i)

@@ -21,17 +21,20 @@ namespace testing
 /** Fixed seeds, so that a failure can be replayed. */
 using Rng = std::mt19937_64;
 
-inline double Uniform(Rng & rng, double lo, double hi)
+inline double
+Uniform(Rng & rng, double lo, double hi)
 {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-inline Eigen::Vector3d UniformInBox(Rng & rng, const Eigen::Vector3d & lo, const Eigen::Vector3d & hi)
+inline Eigen::Vector3d
+UniformInBox(Rng & rng, const Eigen::Vector3d & lo, const Eigen::Vector3d & hi)
 {
   return Eigen::Vector3d(Uniform(rng, lo.x(), hi.x()), Uniform(rng, lo.y(), hi.y()), Uniform(rng, lo.z(), hi.z()));
 }
 
-inline Eigen::Vector3d RandomUnit(Rng & rng)
+inline Eigen::Vector3d
+RandomUnit(Rng & rng)
 {
   std::normal_distribution<double> g;
   Eigen::Vector3d v(g(rng), g(rng), g(rng));
@@ -43,7 +46,8 @@ inline Eigen::Vector3d RandomUnit(Rng & rng)
 }
 
 /** Two unit vectors completing n to an orthonormal basis. */
-inline void PerpendicularBasis(const Eigen::Vector3d & n, Eigen::Vector3d & e1, Eigen::Vector3d & e2)
+inline void
+PerpendicularBasis(const Eigen::Vector3d & n, Eigen::Vector3d & e1, Eigen::Vector3d & e2)
 {
   Eigen::Index least = 0;
   n.cwiseAbs().minCoeff(&least);
@@ -54,7 +58,8 @@ inline void PerpendicularBasis(const Eigen::Vector3d & n, Eigen::Vector3d & e1, 
 /** A random hermite cylinder: chord 5–30 mm, end tangents within about 70 degrees of the chord and
  * 0.3–2 times its length, a tapered radius profile of 2–4 knots along distance or parameter, and a
  * circle or an ellipse of random ratio and angle. */
-inline CylinderSpec RandomHermiteCylinder(Rng & rng, const std::string & name)
+inline CylinderSpec
+RandomHermiteCylinder(Rng & rng, const std::string & name)
 {
   CylinderSpec c;
   c.name = name;
@@ -83,7 +88,8 @@ inline CylinderSpec RandomHermiteCylinder(Rng & rng, const std::string & name)
 
 /** Sections of a random hermite cylinder. Random tangents can make a curve bend too sharply for its
  * section length, which MakeSections rightly rejects; such draws are redrawn and counted. */
-inline std::vector<Section> RandomCylinderSections(Rng & rng, double sectionLength, int & rejected)
+inline std::vector<Section>
+RandomCylinderSections(Rng & rng, double sectionLength, int & rejected)
 {
   for (;;)
   {

@@ -1,8 +1,8 @@
 // The spatial index over sections (METHOD.md §6 [beyond]): it may list too many sections for a
 // point, never too few, and lists them in priority order.
 
-#include "vdrrGeometryTestHelpers.h"
 #include "vdrrSectionIndex.h"
+#include "vdrrGeometryTestHelpers.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,8 @@ using vdrr::testing::Rng;
 using vdrr::testing::Uniform;
 using vdrr::testing::UniformInBox;
 
-std::vector<Section> RandomSections(Rng & rng, int cylinders)
+std::vector<Section>
+RandomSections(Rng & rng, int cylinders)
 {
   std::vector<Section> all;
   int rejected = 0;
@@ -31,7 +32,8 @@ std::vector<Section> RandomSections(Rng & rng, int cylinders)
 
 /** Points spread over the sections' bounds (enlarged) and points placed inside random sections,
  * so that both the misses and the hits are exercised. */
-std::vector<Eigen::Vector3d> TestPoints(Rng & rng, const std::vector<Section> & sections, int count)
+std::vector<Eigen::Vector3d>
+TestPoints(Rng & rng, const std::vector<Section> & sections, int count)
 {
   Eigen::AlignedBox3d all;
   all.setEmpty();
@@ -61,11 +63,12 @@ std::vector<Eigen::Vector3d> TestPoints(Rng & rng, const std::vector<Section> & 
   return points;
 }
 
-void CheckIndex(const std::vector<Section> & sections,
-                const vdrr::SectionIndex & index,
-                const std::vector<Eigen::Vector3d> & points,
-                long & contained,
-                double & meanCandidates)
+void
+CheckIndex(const std::vector<Section> & sections,
+           const vdrr::SectionIndex & index,
+           const std::vector<Eigen::Vector3d> & points,
+           long & contained,
+           double & meanCandidates)
 {
   long candidates = 0;
   for (const Eigen::Vector3d & x : points)

@@ -1,8 +1,8 @@
 // Sections, their interior test and their bounds (METHOD.md §4–5).
 
+#include "vdrrSection.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrGeometryTestHelpers.h"
-#include "vdrrSection.h"
 
 #include <gtest/gtest.h>
 
@@ -20,14 +20,15 @@ using vdrr::testing::Uniform;
 using vdrr::testing::UniformInBox;
 
 /** A section filled in by hand, as MakeSections would. */
-Section MakeSection(const Eigen::Vector3d & p1,
-                    const Eigen::Vector3d & n1,
-                    const Eigen::Vector3d & p2,
-                    const Eigen::Vector3d & n2,
-                    double r1,
-                    double r2,
-                    double ratio = 1,
-                    const Eigen::Vector3d & majorHint = Eigen::Vector3d::UnitZ())
+Section
+MakeSection(const Eigen::Vector3d & p1,
+            const Eigen::Vector3d & n1,
+            const Eigen::Vector3d & p2,
+            const Eigen::Vector3d & n2,
+            double r1,
+            double r2,
+            double ratio = 1,
+            const Eigen::Vector3d & majorHint = Eigen::Vector3d::UnitZ())
 {
   Section s;
   s.p1 = p1;
@@ -52,7 +53,8 @@ Section MakeSection(const Eigen::Vector3d & p1,
 
 /** A section with strongly tilted end planes and a taper as steep as the tilts allow while the
  * section stays bounded (METHOD.md §5: beyond that the cylinder code rejects it). */
-Section RandomExtremeSection(Rng & rng)
+Section
+RandomExtremeSection(Rng & rng)
 {
   const Eigen::Vector3d p1 = UniformInBox(rng, Eigen::Vector3d::Constant(-100), Eigen::Vector3d::Constant(100));
   const Eigen::Vector3d a = RandomUnit(rng);
@@ -79,7 +81,8 @@ Section RandomExtremeSection(Rng & rng)
 
 /** Finds, by bisection along x0 + t·v, the last point inside the section (x0 must be inside):
  * a point on its boundary, within 1e-14 of it. */
-Eigen::Vector3d LastInside(const Section & s, const Eigen::Vector3d & x0, const Eigen::Vector3d & v, double reach)
+Eigen::Vector3d
+LastInside(const Section & s, const Eigen::Vector3d & x0, const Eigen::Vector3d & v, double reach)
 {
   double lo = 0, hi = reach;
   for (int it = 0; it < 80; ++it)
@@ -94,12 +97,13 @@ Eigen::Vector3d LastInside(const Section & s, const Eigen::Vector3d & x0, const 
  * the section contained. Uniform samples fill a box 1.5 times as large as Bounds(); boundary samples
  * are bisected from the chord's midpoint in random directions and along random rays of the two end
  * planes, which reach the rims of the end faces where the box is tight. */
-long CheckBoundsContainInterior(const Section & s,
-                                Rng & rng,
-                                int uniformSamples,
-                                int boundarySamples,
-                                long & checked,
-                                std::string & firstFailure)
+long
+CheckBoundsContainInterior(const Section & s,
+                           Rng & rng,
+                           int uniformSamples,
+                           int boundarySamples,
+                           long & checked,
+                           std::string & firstFailure)
 {
   const Eigen::AlignedBox3d box = s.Bounds();
   EXPECT_TRUE(box.sizes().allFinite());

@@ -1,8 +1,8 @@
 // Trajectories (METHOD.md §1): the cubic Hermite curve and the centreline through points.
 
+#include "vdrrTrajectory.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrGeometryTestHelpers.h"
-#include "vdrrTrajectory.h"
 
 #include <gtest/gtest.h>
 
@@ -16,12 +16,14 @@ using vdrr::testing::Uniform;
 using vdrr::testing::UniformInBox;
 
 /** Central difference; for a cubic its error is exactly h²/6·|t'''|. */
-Eigen::Vector3d CentralDifference(const vdrr::Trajectory & t, double u, double h)
+Eigen::Vector3d
+CentralDifference(const vdrr::Trajectory & t, double u, double h)
 {
   return (t.Evaluate(u + h) - t.Evaluate(u - h)) / (2 * h);
 }
 
-vdrr::HermiteTrajectory RandomHermite(Rng & rng)
+vdrr::HermiteTrajectory
+RandomHermite(Rng & rng)
 {
   const Eigen::Vector3d lo = Eigen::Vector3d::Constant(-50), hi = Eigen::Vector3d::Constant(50);
   return vdrr::HermiteTrajectory(
@@ -29,9 +31,10 @@ vdrr::HermiteTrajectory RandomHermite(Rng & rng)
 }
 
 /** A random walk of n points with steps of 0.5–8 mm. */
-std::vector<Eigen::Vector3d> RandomWalk(Rng & rng, int n)
+std::vector<Eigen::Vector3d>
+RandomWalk(Rng & rng, int n)
 {
-  std::vector<Eigen::Vector3d> p{ UniformInBox(rng, Eigen::Vector3d::Constant(-10), Eigen::Vector3d::Constant(10)) };
+  std::vector<Eigen::Vector3d> p { UniformInBox(rng, Eigen::Vector3d::Constant(-10), Eigen::Vector3d::Constant(10)) };
   for (int k = 1; k < n; ++k)
   {
     p.push_back(p.back() + Uniform(rng, 0.5, 8) * vdrr::testing::RandomUnit(rng));

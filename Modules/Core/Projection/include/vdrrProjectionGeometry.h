@@ -15,8 +15,8 @@ using Matrix34d = Eigen::Matrix<double, 3, 4>;
 /** A flat detector's pixel grid (FORMATS.md `detector`). */
 struct DetectorSpec
 {
-  std::array<unsigned, 2> size{ { 1024, 1024 } }; ///< columns (u), rows (v)
-  Eigen::Vector2d spacing{ 0.2, 0.2 };            ///< mm along u and v
+  std::array<unsigned, 2> size { { 1024, 1024 } }; ///< columns (u), rows (v)
+  Eigen::Vector2d spacing { 0.2, 0.2 };            ///< mm along u and v
 };
 
 /** C-arm angles as in FORMATS.md (LPS patient coordinates, isocentre at the origin). */
@@ -69,19 +69,17 @@ public:
   ProjectionView() = default;
 
   /** The vectors as given; Validate() says whether they make a view. */
-  static ProjectionView
-  FromExplicit(std::string name,
-               const Eigen::Vector3d & source,
-               const Eigen::Vector3d & detectorOrigin,
-               const Eigen::Vector3d & uAxis,
-               const Eigen::Vector3d & vAxis,
-               const DetectorSpec & detector);
+  static ProjectionView FromExplicit(std::string name,
+                                     const Eigen::Vector3d & source,
+                                     const Eigen::Vector3d & detectorOrigin,
+                                     const Eigen::Vector3d & uAxis,
+                                     const Eigen::Vector3d & vAxis,
+                                     const DetectorSpec & detector);
   /** A C-arm view (FORMATS.md "C-arm angles"): the PA frame (source on +y, u = +x, v = −z) turned by
    * R = Rz(primary)·Rx(−secondary), i.e. the primary about the patient's z axis, then the secondary
    * about the rotated u axis. The pixel grid is centred on the detector centre. Throws
    * std::invalid_argument naming the parameter unless 0 < sod < sid and the angles are finite. */
-  static ProjectionView
-  FromCArm(std::string name, const CArmAngles & angles, const DetectorSpec & detector);
+  static ProjectionView FromCArm(std::string name, const CArmAngles & angles, const DetectorSpec & detector);
   /** A view from RTK's parameters, as rtk::ThreeDCircularProjectionGeometry::AddProjection defines
    * them: in the rotated frame, whose axes in world coordinates are the columns of
    * Ry(gantry)·Rx(outOfPlane)·Rz(inPlane), the source is at (sourceOffset, sid) and the detector
@@ -90,8 +88,7 @@ public:
    * and here it is centred on that origin, as RTK's own tools centre their stacks. Throws
    * std::invalid_argument unless every parameter is finite and sdd > 0 (RTK's parallel geometry,
    * sdd = 0, has no point source). */
-  static ProjectionView
-  FromRtk(std::string name, const RtkParameters & parameters, const DetectorSpec & detector);
+  static ProjectionView FromRtk(std::string name, const RtkParameters & parameters, const DetectorSpec & detector);
 
   const std::string & Name() const { return m_Name; }
   const Eigen::Vector3d & Source() const { return m_Source; }
@@ -104,54 +101,45 @@ public:
   const std::optional<RtkParameters> & Rtk() const { return m_Rtk; }
 
   /** Unit normal of the detector plane, uAxis × vAxis. */
-  Eigen::Vector3d
-  DetectorNormal() const;
+  Eigen::Vector3d DetectorNormal() const;
   /** Centre of the detector's pixel grid. */
-  Eigen::Vector3d
-  DetectorCentre() const;
+  Eigen::Vector3d DetectorCentre() const;
   /** World position of the centre of pixel (i, j) (i along u, j along v; fractional allowed). */
-  Eigen::Vector3d
-  PixelCentre(double i, double j) const;
+  Eigen::Vector3d PixelCentre(double i, double j) const;
   /** Distance from the source to the detector plane, along its normal (never negative). */
-  double
-  SourceToDetectorDistance() const;
+  double SourceToDetectorDistance() const;
 
   /** 3×4 matrix P with P·[x;1] ∝ [i; j; 1], the continuous pixel index of the projection of x. The
    * third component is the depth of x in mm from the source along the viewing direction (towards
    * the detector), so it is positive for points in front of the source. */
-  Matrix34d
-  ProjectionMatrix() const;
+  Matrix34d ProjectionMatrix() const;
 
   /** RTK's nine parameters describing this view, when it can be expressed in them (the detector's
    * u × v must point towards the source); throws std::invalid_argument otherwise. A view made from
    * RTK parameters gives them back as they were; any other view gets angles in [0°, 360°), as RTK
    * stores them, recovered from RTK's ZXY decomposition, and FromRtk() of the result reproduces
    * the source, the detector origin and the axes. */
-  RtkParameters
-  ToRtk() const;
+  RtkParameters ToRtk() const;
 
   /** Throws std::invalid_argument with a message naming the view and the field when the view is
    * impossible: non-finite numbers, non-positive sizes or spacings, axes not unit and orthogonal
    * (within 1e-6), the source on (within 1e-6 mm of) the detector plane. */
-  void
-  Validate() const;
+  void Validate() const;
 
   /** The first problem Validate() would report, or nothing when the view is possible. Readers use it
    * to name the offending field in their own terms. */
-  std::optional<ViewProblem>
-  FindProblem() const;
+  std::optional<ViewProblem> FindProblem() const;
 
 private:
   /** The one place a view is assembled from a rotated frame: `toWorld` maps frame coordinates to
    * world coordinates; the source, the detector centre and the image axes are given in the frame. */
-  static ProjectionView
-  FromRotatedFrame(std::string name,
-                   const Eigen::Matrix3d & toWorld,
-                   const Eigen::Vector3d & sourceInFrame,
-                   const Eigen::Vector3d & detectorCentreInFrame,
-                   const Eigen::Vector3d & uAxisInFrame,
-                   const Eigen::Vector3d & vAxisInFrame,
-                   const DetectorSpec & detector);
+  static ProjectionView FromRotatedFrame(std::string name,
+                                         const Eigen::Matrix3d & toWorld,
+                                         const Eigen::Vector3d & sourceInFrame,
+                                         const Eigen::Vector3d & detectorCentreInFrame,
+                                         const Eigen::Vector3d & uAxisInFrame,
+                                         const Eigen::Vector3d & vAxisInFrame,
+                                         const DetectorSpec & detector);
 
   std::string m_Name;
   Eigen::Vector3d m_Source = Eigen::Vector3d::Zero();
@@ -172,7 +160,8 @@ public:
   ProjectionGeometry() = default;
   explicit ProjectionGeometry(std::vector<ProjectionView> views)
     : m_Views(std::move(views))
-  {}
+  {
+  }
 
   void AddView(ProjectionView view) { m_Views.push_back(std::move(view)); }
   std::size_t NumberOfViews() const { return m_Views.size(); }
@@ -180,12 +169,10 @@ public:
   const std::vector<ProjectionView> & Views() const { return m_Views; }
 
   /** True when all views share one detector size and spacing (needed for one projection stack). */
-  bool
-  HasCommonDetector() const;
+  bool HasCommonDetector() const;
 
   /** ProjectionView::Validate() for every view; the message names the view as `views[3] ("LAO30")`. */
-  void
-  Validate() const;
+  void Validate() const;
 
 private:
   std::vector<ProjectionView> m_Views;
@@ -195,8 +182,7 @@ private:
  * its XML files store it (`<Matrix>`): it maps world points to detector coordinates in mm, with the
  * origin of those coordinates at the detector-frame origin and RTK's signs (the homogeneous coordinate
  * is negative in front of the source). Readers compare it with the file's matrix. */
-Matrix34d
-RtkProjectionMatrix(const RtkParameters & parameters);
+Matrix34d RtkProjectionMatrix(const RtkParameters & parameters);
 
 } // namespace vdrr
 

@@ -296,7 +296,7 @@ std::optional<ViewProblem>
 ProjectionView::FindProblem() const
 {
   const auto problem = [](std::string field, std::string text) {
-    return std::optional<ViewProblem>(ViewProblem{ std::move(field), std::move(text) });
+    return std::optional<ViewProblem>(ViewProblem { std::move(field), std::move(text) });
   };
   if (m_Detector.size[0] == 0 || m_Detector.size[1] == 0)
   {

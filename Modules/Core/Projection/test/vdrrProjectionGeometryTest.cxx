@@ -50,7 +50,7 @@ Detector(unsigned nu, unsigned nv, double su, double sv)
 ProjectionView
 CArm(double primary, double secondary, const DetectorSpec & detector = Detector(640, 480, 0.3, 0.25))
 {
-  return ProjectionView::FromCArm("carm", CArmAngles{ primary, secondary, sid, sod }, detector);
+  return ProjectionView::FromCArm("carm", CArmAngles { primary, secondary, sid, sod }, detector);
 }
 
 // Rotations written out as ITK's Euler3DTransform defines them, independently of the library.
@@ -221,15 +221,15 @@ TEST(CArmConvention, DetectorOriginIsTheCentreOfPixelZero)
 TEST(CArmConvention, RejectsImpossibleDistances)
 {
   const DetectorSpec detector;
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles{ 0, 0, 800, 800 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles{ 0, 0, 800, 1000 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles{ 0, 0, 1200, 0 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles{ 0, 0, -100, -300 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles{ std::nan(""), 0, 1200, 800 }, detector),
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 800, 800 }, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 800, 1000 }, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 1200, 0 }, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, -100, -300 }, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { std::nan(""), 0, 1200, 800 }, detector),
                std::invalid_argument);
   try
   {
-    ProjectionView::FromCArm("a", CArmAngles{ 0, 0, 700, 800 }, detector);
+    ProjectionView::FromCArm("a", CArmAngles { 0, 0, 700, 800 }, detector);
     FAIL() << "no exception";
   }
   catch (const std::invalid_argument & e)
@@ -379,7 +379,7 @@ TEST(ProjectionMatrix, PointsAlongARayProjectToTheirPixel)
   for (const ProjectionView & view : views)
   {
     const vdrr::Matrix34d p = view.ProjectionMatrix();
-    for (const auto & [i, j] : { std::pair{ 0.0, 0.0 }, { 255.0, 191.0 }, { 17.25, 150.5 }, { -30.0, 400.0 } })
+    for (const auto & [i, j] : { std::pair { 0.0, 0.0 }, { 255.0, 191.0 }, { 17.25, 150.5 }, { -30.0, 400.0 } })
     {
       const Vector3d pixel = view.PixelCentre(i, j);
       for (const double t : { 0.05, 0.3, 0.7, 1.0, 1.6 })

@@ -31,8 +31,7 @@ struct DetectorParameters
 
 /** Throws vdrr::InputError naming the field (`detector.photonsPerPixel`, ...) and its value when a
  * parameter is out of range (negative, non-finite, scatter fraction not in [0, 1)). */
-void
-ValidateDetectorParameters(const DetectorParameters & parameters);
+void ValidateDetectorParameters(const DetectorParameters & parameters);
 
 /** \class DetectorImageFilter
  * \brief Turns a transmission image I/I0 into the quanta the detector records.
@@ -61,17 +60,11 @@ public:
   using Superclass = itk::ImageToImageFilter<ImageType, ImageType>;
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
-  itkNewMacro(Self)
-  itkTypeMacro(DetectorImageFilter, itk::ImageToImageFilter);
+  itkNewMacro(Self) itkTypeMacro(DetectorImageFilter, itk::ImageToImageFilter);
 
   /** Validates (ValidateDetectorParameters) and stores the parameters. */
-  void
-  SetParameters(const DetectorParameters & parameters);
-  const DetectorParameters &
-  GetParameters() const
-  {
-    return m_Parameters;
-  }
+  void SetParameters(const DetectorParameters & parameters);
+  const DetectorParameters & GetParameters() const { return m_Parameters; }
 
   /** After Update: the scale k of the blurred primary that gave the scatter fraction (0 if none). */
   itkGetConstMacro(ScatterScale, double);
@@ -80,24 +73,19 @@ protected:
   DetectorImageFilter();
   ~DetectorImageFilter() override = default;
 
-  void
-  GenerateInputRequestedRegion() override;
-  void
-  EnlargeOutputRequestedRegion(itk::DataObject * output) override;
-  void
-  GenerateData() override;
-  void
-  PrintSelf(std::ostream & os, itk::Indent indent) const override;
+  void GenerateInputRequestedRegion() override;
+  void EnlargeOutputRequestedRegion(itk::DataObject * output) override;
+  void GenerateData() override;
+  void PrintSelf(std::ostream & os, itk::Indent indent) const override;
 
 private:
   DetectorParameters m_Parameters;
-  double             m_ScatterScale = 0;
+  double m_ScatterScale = 0;
 };
 
 /** One Poisson draw of the given mean from the counter-based stream (key, counter...): exact for
  * every mean >= 0 (the detector's sampler, exposed for tests). */
-double
-CounterBasedPoisson(double mean, std::uint64_t key);
+double CounterBasedPoisson(double mean, std::uint64_t key);
 
 } // namespace vdrr
 

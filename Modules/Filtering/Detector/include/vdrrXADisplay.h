@@ -25,7 +25,7 @@ namespace vdrr
  *  4. Gamma: v^γ (γ < 1 brightens the dark end); 5. rounding to 0..max of the output pixel type.
  * Deterministic: no randomness, and the result does not depend on the number of threads.
  */
-template <typename TOutputImage>
+template<typename TOutputImage>
 class XADisplayImageFilter : public itk::ImageToImageFilter<itk::Image<float, 2>, TOutputImage>
 {
 public:
@@ -37,8 +37,7 @@ public:
   using Superclass = itk::ImageToImageFilter<InputImageType, TOutputImage>;
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
-  itkNewMacro(Self)
-  itkTypeMacro(XADisplayImageFilter, itk::ImageToImageFilter);
+  itkNewMacro(Self) itkTypeMacro(XADisplayImageFilter, itk::ImageToImageFilter);
 
   /** Percentiles (0..100) of the log image for black and white (defaults 0.5 and 99.5). */
   itkSetMacro(BlackPercentile, double);
@@ -78,19 +77,15 @@ protected:
   XADisplayImageFilter() = default;
   ~XADisplayImageFilter() override = default;
 
-  void
-  GenerateInputRequestedRegion() override;
-  void
-  EnlargeOutputRequestedRegion(itk::DataObject * output) override;
-  void
-  GenerateData() override;
-  void
-  PrintSelf(std::ostream & os, itk::Indent indent) const override;
+  void GenerateInputRequestedRegion() override;
+  void EnlargeOutputRequestedRegion(itk::DataObject * output) override;
+  void GenerateData() override;
+  void PrintSelf(std::ostream & os, itk::Indent indent) const override;
 
 private:
   double m_BlackPercentile = 0.5;
   double m_WhitePercentile = 99.5;
-  bool   m_UseFixedWindow = false;
+  bool m_UseFixedWindow = false;
   double m_BlackLevel = 1;
   double m_WhiteLevel = 2000;
   double m_Gamma = 1;
@@ -110,8 +105,7 @@ extern template class XADisplayImageFilter<itk::Image<unsigned short, 2>>;
 
 /** The p-th percentile (0..100) of values, linear between order statistics (rank p/100·(n − 1)),
  * as the display computes it. values is reordered. */
-double
-Percentile(std::vector<double> & values, double p);
+double Percentile(std::vector<double> & values, double p);
 
 } // namespace vdrr
 

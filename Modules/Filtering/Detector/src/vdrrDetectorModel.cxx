@@ -36,18 +36,17 @@ class PixelRandom
 public:
   explicit PixelRandom(std::uint64_t key)
     : m_State(Mix64(key))
-  {}
+  {
+  }
 
   /** Uniform in (0, 1): never 0, so logarithms are finite. */
-  double
-  Uniform()
+  double Uniform()
   {
     m_State += 0x9E3779B97F4A7C15ULL;
     return (static_cast<double>(Mix64(m_State) >> 11) + 0.5) * 0x1.0p-53;
   }
 
-  double
-  Normal()
+  double Normal()
   {
     // Box–Muller; one of the pair is used, which keeps a pixel's draw independent of the others.
     const double u1 = Uniform();
@@ -75,8 +74,9 @@ PixelKey(std::uint32_t seed, Stream stream, std::uint64_t pixel)
 double
 LogFactorial(double k)
 {
-  static const std::array<double, 256> table = [] {
-    std::array<double, 256> t{};
+  static const std::array<double, 256> table = []
+  {
+    std::array<double, 256> t {};
     for (std::size_t i = 1; i < t.size(); ++i)
     {
       t[i] = t[i - 1] + std::log(static_cast<double>(i));
@@ -104,8 +104,8 @@ Poisson(double mean, PixelRandom & random)
   {
     // Inversion by multiplication of uniforms (Knuth): exact, about mean + 1 draws.
     const double limit = std::exp(-mean);
-    double       product = random.Uniform();
-    double       k = 0;
+    double product = random.Uniform();
+    double k = 0;
     while (product > limit)
     {
       product *= random.Uniform();
@@ -188,16 +188,24 @@ CounterBasedPoisson(double mean, std::uint64_t key)
 void
 ValidateDetectorParameters(const DetectorParameters & p)
 {
-  RequireParameter(p.photonsPerPixel >= 0 && std::isfinite(p.photonsPerPixel), "detector.photonsPerPixel",
-          "a number of quanta >= 0", p.photonsPerPixel);
-  RequireParameter(p.scatterFraction >= 0 && p.scatterFraction < 1, "detector.scatterFraction", "a fraction in [0, 1)",
-          p.scatterFraction);
-  RequireParameter(p.scatterSigmaMm > 0 && std::isfinite(p.scatterSigmaMm), "detector.scatterSigmaMm", "a sigma > 0 mm",
-          p.scatterSigmaMm);
-  RequireParameter(p.blurSigmaMm >= 0 && std::isfinite(p.blurSigmaMm), "detector.blurSigmaMm", "a sigma >= 0 mm",
-          p.blurSigmaMm);
-  RequireParameter(p.electronicNoise >= 0 && std::isfinite(p.electronicNoise), "detector.electronicNoise",
-          "an rms >= 0 quanta", p.electronicNoise);
+  RequireParameter(p.photonsPerPixel >= 0 && std::isfinite(p.photonsPerPixel),
+                   "detector.photonsPerPixel",
+                   "a number of quanta >= 0",
+                   p.photonsPerPixel);
+  RequireParameter(p.scatterFraction >= 0 && p.scatterFraction < 1,
+                   "detector.scatterFraction",
+                   "a fraction in [0, 1)",
+                   p.scatterFraction);
+  RequireParameter(p.scatterSigmaMm > 0 && std::isfinite(p.scatterSigmaMm),
+                   "detector.scatterSigmaMm",
+                   "a sigma > 0 mm",
+                   p.scatterSigmaMm);
+  RequireParameter(
+    p.blurSigmaMm >= 0 && std::isfinite(p.blurSigmaMm), "detector.blurSigmaMm", "a sigma >= 0 mm", p.blurSigmaMm);
+  RequireParameter(p.electronicNoise >= 0 && std::isfinite(p.electronicNoise),
+                   "detector.electronicNoise",
+                   "an rms >= 0 quanta",
+                   p.electronicNoise);
 }
 
 DetectorImageFilter::DetectorImageFilter()
@@ -233,11 +241,11 @@ DetectorImageFilter::EnlargeOutputRequestedRegion(itk::DataObject * output)
 void
 DetectorImageFilter::GenerateData()
 {
-  const ImageType *              input = this->GetInput();
-  const ImageType::RegionType    region = input->GetLargestPossibleRegion();
-  const DetectorParameters &     p = m_Parameters;
-  const unsigned                 workUnits = this->GetNumberOfWorkUnits();
-  itk::ProgressReporter          progress(this, 0, 4);
+  const ImageType * input = this->GetInput();
+  const ImageType::RegionType region = input->GetLargestPossibleRegion();
+  const DetectorParameters & p = m_Parameters;
+  const unsigned workUnits = this->GetNumberOfWorkUnits();
+  itk::ProgressReporter progress(this, 0, 4);
 
   // The primary, checked, and its sum (in scan order: the same on every run).
   double sumPrimary = 0;
@@ -262,7 +270,7 @@ DetectorImageFilter::GenerateData()
   if (p.scatterFraction > 0 && sumPrimary > 0)
   {
     const ImageType::Pointer blurred = Gaussian(input, p.scatterSigmaMm, workUnits, true);
-    double                   sumBlurred = 0;
+    double sumBlurred = 0;
     for (itk::ImageRegionConstIterator<ImageType> it(blurred, region); !it.IsAtEnd(); ++it)
     {
       sumBlurred += std::max(0.0f, it.Get()); // the recursive filter can ring slightly below 0
@@ -288,18 +296,18 @@ DetectorImageFilter::GenerateData()
 
   // Quantum noise, per pixel from its own key.
   const bool noisy = p.photonsPerPixel > 0;
-  auto       threader = this->GetMultiThreader();
+  auto threader = this->GetMultiThreader();
   threader->SetNumberOfWorkUnits(workUnits);
-  const auto   width = static_cast<std::uint64_t>(region.GetSize(0));
-  const auto   start = region.GetIndex();
-  auto         pixelNumber = [&](const ImageType::IndexType & index) {
-    return static_cast<std::uint64_t>(index[1] - start[1]) * width + static_cast<std::uint64_t>(index[0] - start[0]);
-  };
+  const auto width = static_cast<std::uint64_t>(region.GetSize(0));
+  const auto start = region.GetIndex();
+  auto pixelNumber = [&](const ImageType::IndexType & index)
+  { return static_cast<std::uint64_t>(index[1] - start[1]) * width + static_cast<std::uint64_t>(index[0] - start[0]); };
   if (noisy)
   {
     threader->template ParallelizeImageRegion<2>(
       region,
-      [&](const ImageType::RegionType & piece) {
+      [&](const ImageType::RegionType & piece)
+      {
         for (itk::ImageRegionIterator<ImageType> it(expected, piece); !it.IsAtEnd(); ++it)
         {
           PixelRandom random(PixelKey(p.seed, QuantumStream, pixelNumber(it.GetIndex())));
@@ -321,7 +329,8 @@ DetectorImageFilter::GenerateData()
   {
     threader->template ParallelizeImageRegion<2>(
       region,
-      [&](const ImageType::RegionType & piece) {
+      [&](const ImageType::RegionType & piece)
+      {
         for (itk::ImageRegionIterator<ImageType> it(detected, piece); !it.IsAtEnd(); ++it)
         {
           PixelRandom random(PixelKey(p.seed, ElectronicStream, pixelNumber(it.GetIndex())));

@@ -20,9 +20,9 @@ Percentile(std::vector<double> & values, double p)
 {
   RequireParameter(!values.empty(), "display", "a non-empty image", 0);
   RequireParameter(p >= 0 && p <= 100, "display.percentile", "a percentile in [0, 100]", p);
-  const double      rank = p / 100.0 * static_cast<double>(values.size() - 1);
-  const auto        lower = static_cast<std::size_t>(std::floor(rank));
-  const double      fraction = rank - static_cast<double>(lower);
+  const double rank = p / 100.0 * static_cast<double>(values.size() - 1);
+  const auto lower = static_cast<std::size_t>(std::floor(rank));
+  const double fraction = rank - static_cast<double>(lower);
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lower), values.end());
   const double low = values[lower];
   if (fraction == 0 || lower + 1 >= values.size())
@@ -33,7 +33,7 @@ Percentile(std::vector<double> & values, double p)
   return low + fraction * (high - low);
 }
 
-template <typename TOutputImage>
+template<typename TOutputImage>
 void
 XADisplayImageFilter<TOutputImage>::GenerateInputRequestedRegion()
 {
@@ -44,7 +44,7 @@ XADisplayImageFilter<TOutputImage>::GenerateInputRequestedRegion()
   }
 }
 
-template <typename TOutputImage>
+template<typename TOutputImage>
 void
 XADisplayImageFilter<TOutputImage>::EnlargeOutputRequestedRegion(itk::DataObject * output)
 {
@@ -52,28 +52,38 @@ XADisplayImageFilter<TOutputImage>::EnlargeOutputRequestedRegion(itk::DataObject
   output->SetRequestedRegionToLargestPossibleRegion();
 }
 
-template <typename TOutputImage>
+template<typename TOutputImage>
 void
 XADisplayImageFilter<TOutputImage>::GenerateData()
 {
   RequireParameter(m_BlackPercentile >= 0 && m_BlackPercentile < m_WhitePercentile && m_WhitePercentile <= 100,
-          "display.blackPercentile", "0 <= black percentile < white percentile <= 100", m_BlackPercentile);
+                   "display.blackPercentile",
+                   "0 <= black percentile < white percentile <= 100",
+                   m_BlackPercentile);
   RequireParameter(m_Gamma > 0 && std::isfinite(m_Gamma), "display.gamma", "a gamma > 0", m_Gamma);
-  RequireParameter(m_OutputMinimum >= 0 && m_OutputMinimum < m_OutputMaximum && m_OutputMaximum <= 1, "display.outputMinimum",
-          "0 <= output minimum < output maximum <= 1", m_OutputMinimum);
-  RequireParameter(m_EdgeEnhancement >= 0 && std::isfinite(m_EdgeEnhancement), "display.edgeEnhancement",
-          "a strength >= 0", m_EdgeEnhancement);
-  RequireParameter(m_EdgeEnhancementSigmaMm > 0 && std::isfinite(m_EdgeEnhancementSigmaMm), "display.edgeEnhancementSigmaMm",
-          "a sigma > 0 mm", m_EdgeEnhancementSigmaMm);
+  RequireParameter(m_OutputMinimum >= 0 && m_OutputMinimum < m_OutputMaximum && m_OutputMaximum <= 1,
+                   "display.outputMinimum",
+                   "0 <= output minimum < output maximum <= 1",
+                   m_OutputMinimum);
+  RequireParameter(m_EdgeEnhancement >= 0 && std::isfinite(m_EdgeEnhancement),
+                   "display.edgeEnhancement",
+                   "a strength >= 0",
+                   m_EdgeEnhancement);
+  RequireParameter(m_EdgeEnhancementSigmaMm > 0 && std::isfinite(m_EdgeEnhancementSigmaMm),
+                   "display.edgeEnhancementSigmaMm",
+                   "a sigma > 0 mm",
+                   m_EdgeEnhancementSigmaMm);
   if (m_UseFixedWindow)
   {
-    RequireParameter(m_BlackLevel > 0 && m_WhiteLevel > m_BlackLevel, "display.blackLevel", "0 < black level < white level",
-            m_BlackLevel);
+    RequireParameter(m_BlackLevel > 0 && m_WhiteLevel > m_BlackLevel,
+                     "display.blackLevel",
+                     "0 < black level < white level",
+                     m_BlackLevel);
   }
 
-  const InputImageType *              input = this->GetInput();
+  const InputImageType * input = this->GetInput();
   const typename InputImageType::RegionType region = input->GetLargestPossibleRegion();
-  itk::ProgressReporter               progress(this, 0, 3);
+  itk::ProgressReporter progress(this, 0, 3);
 
   // 1. Log, with non-positive values at the smallest positive one.
   double floor = std::numeric_limits<double>::infinity();
@@ -163,7 +173,7 @@ XADisplayImageFilter<TOutputImage>::GenerateData()
   progress.CompletedPixel();
 }
 
-template <typename TOutputImage>
+template<typename TOutputImage>
 void
 XADisplayImageFilter<TOutputImage>::PrintSelf(std::ostream & os, itk::Indent indent) const
 {

@@ -18,8 +18,8 @@ using ImageType = vdrr::DetectorImageFilter::ImageType;
 ImageType::Pointer
 MakeImage(unsigned size, double spacingMm, const std::function<float(int, int)> & value)
 {
-  auto              image = ImageType::New();
-  ImageType::SizeType s{ { size, size } };
+  auto image = ImageType::New();
+  ImageType::SizeType s { { size, size } };
   image->SetRegions(ImageType::RegionType(s));
   const double spacing[] = { spacingMm, spacingMm };
   image->SetSpacing(spacing);
@@ -91,14 +91,14 @@ TEST(DetectorImageFilter, FlatFieldIsPoisson)
   const unsigned n = 512;
   for (double transmission : { 0.5, 0.0015 }) // λ = 1000 (PTRS) and λ = 3 (inversion)
   {
-    auto                     flat = MakeImage(n, 0.2, [&](int, int) { return static_cast<float>(transmission); });
+    auto flat = MakeImage(n, 0.2, [&](int, int) { return static_cast<float>(transmission); });
     vdrr::DetectorParameters p;
     p.photonsPerPixel = 2000;
     p.blurSigmaMm = 0;
     p.seed = 7;
-    const auto    out = Detect(flat, p);
-    const double  lambda = 2000 * transmission;
-    const double  pixels = double(n) * n;
+    const auto out = Detect(flat, p);
+    const double lambda = 2000 * transmission;
+    const double pixels = double(n) * n;
     const Moments m = MomentsOf(out);
     EXPECT_NEAR(m.mean, lambda, 5 * std::sqrt(lambda / pixels)) << lambda;
     EXPECT_NEAR(m.variance, lambda, 5 * std::sqrt((2 * lambda * lambda + lambda) / pixels)) << lambda;
@@ -113,7 +113,7 @@ TEST(DetectorImageFilter, FlatFieldIsPoisson)
 TEST(DetectorImageFilter, PoissonSamplerMatchesThePmfAtSmallAndLargeMeans)
 {
   // P(N = 0) for mean 2 is e^−2; for mean 50 the mean and variance are 50.
-  int    zeros = 0;
+  int zeros = 0;
   double sum = 0;
   double sum2 = 0;
   const int draws = 200000;
@@ -133,7 +133,7 @@ TEST(DetectorImageFilter, PoissonSamplerMatchesThePmfAtSmallAndLargeMeans)
 
 TEST(DetectorImageFilter, SameSeedSameImageOnOneAndFourThreads)
 {
-  auto                     input = MakeImage(128, 0.2, [](int x, int y) { return 0.2f + 0.6f * float((x * 7 + y * 3) % 64) / 64; });
+  auto input = MakeImage(128, 0.2, [](int x, int y) { return 0.2f + 0.6f * float((x * 7 + y * 3) % 64) / 64; });
   vdrr::DetectorParameters p;
   p.photonsPerPixel = 2000;
   p.scatterFraction = 0.2;
@@ -153,10 +153,13 @@ TEST(DetectorImageFilter, SameSeedSameImageOnOneAndFourThreads)
 TEST(DetectorImageFilter, ScatterFractionIsReached)
 {
   // A field with a dark disc: the scatter is not uniform, but over the field Σ S / Σ (S + P) = SF.
-  auto input = MakeImage(200, 0.5, [](int x, int y) {
-    const double r2 = (x - 80) * (x - 80) + (y - 110) * (y - 110);
-    return r2 < 40 * 40 ? 0.05f : 0.6f;
-  });
+  auto input = MakeImage(200,
+                         0.5,
+                         [](int x, int y)
+                         {
+                           const double r2 = (x - 80) * (x - 80) + (y - 110) * (y - 110);
+                           return r2 < 40 * 40 ? 0.05f : 0.6f;
+                         });
   for (double sf : { 0.1, 0.3, 0.6 })
   {
     vdrr::DetectorParameters p;
@@ -164,8 +167,8 @@ TEST(DetectorImageFilter, ScatterFractionIsReached)
     p.scatterFraction = sf;
     p.blurSigmaMm = 0;
     const auto out = Detect(input, p);
-    double     scatter = 0;
-    double     total = 0;
+    double scatter = 0;
+    double total = 0;
     itk::ImageRegionConstIterator<ImageType> primary(input, input->GetLargestPossibleRegion());
     for (itk::ImageRegionConstIterator<ImageType> it(out, out->GetLargestPossibleRegion()); !it.IsAtEnd();
          ++it, ++primary)
@@ -180,7 +183,7 @@ TEST(DetectorImageFilter, ScatterFractionIsReached)
 
 TEST(DetectorImageFilter, BlurConservesTheMeanAndLowersTheVariance)
 {
-  auto                     flat = MakeImage(256, 0.2, [](int, int) { return 0.5f; });
+  auto flat = MakeImage(256, 0.2, [](int, int) { return 0.5f; });
   vdrr::DetectorParameters p;
   p.photonsPerPixel = 2000;
   p.blurSigmaMm = 0;
@@ -200,20 +203,20 @@ TEST(DetectorImageFilter, BlurConservesTheMeanAndLowersTheVariance)
 
 TEST(DetectorImageFilter, ElectronicNoiseIsGaussianWithTheGivenRms)
 {
-  auto                     dark = MakeImage(256, 0.2, [](int, int) { return 0.0f; });
+  auto dark = MakeImage(256, 0.2, [](int, int) { return 0.0f; });
   vdrr::DetectorParameters p;
   p.photonsPerPixel = 2000;
   p.blurSigmaMm = 0;
   p.electronicNoise = 10;
   const Moments m = MomentsOf(Detect(dark, p));
-  const double  pixels = 256.0 * 256.0;
+  const double pixels = 256.0 * 256.0;
   EXPECT_NEAR(m.mean, 0, 5 * 10 / std::sqrt(pixels));
   EXPECT_NEAR(m.variance, 100, 5 * 100 * std::sqrt(2 / pixels));
 }
 
 TEST(DetectorImageFilter, BadParametersAndInputAreErrors)
 {
-  auto                     filter = vdrr::DetectorImageFilter::New();
+  auto filter = vdrr::DetectorImageFilter::New();
   vdrr::DetectorParameters p;
   p.scatterFraction = 1.0;
   EXPECT_THROW(filter->SetParameters(p), vdrr::InputError);
@@ -224,7 +227,7 @@ TEST(DetectorImageFilter, BadParametersAndInputAreErrors)
   p.blurSigmaMm = std::nan("");
   EXPECT_THROW(filter->SetParameters(p), vdrr::InputError);
   auto negative = MakeImage(16, 0.2, [](int x, int) { return x == 3 ? -0.1f : 0.5f; });
-  filter->SetParameters(vdrr::DetectorParameters{});
+  filter->SetParameters(vdrr::DetectorParameters {});
   filter->SetInput(negative);
   EXPECT_THROW(filter->Update(), vdrr::InputError);
 }

@@ -18,8 +18,8 @@ using InputType = itk::Image<float, 2>;
 InputType::Pointer
 MakeImage(unsigned width, unsigned height, const std::function<float(int, int)> & value)
 {
-  auto                image = InputType::New();
-  InputType::SizeType s{ { width, height } };
+  auto image = InputType::New();
+  InputType::SizeType s { { width, height } };
   image->SetRegions(InputType::RegionType(s));
   const double spacing[] = { 0.2, 0.2 };
   image->SetSpacing(spacing);
@@ -38,7 +38,7 @@ Ramp()
   return MakeImage(200, 100, [](int x, int y) { return 100.0f + 1900.0f * float(x * 100 + y) / (200 * 100 - 1); });
 }
 
-template <typename TFilter>
+template<typename TFilter>
 typename TFilter::OutputImageType::Pointer
 Display(const InputType * input, const std::function<void(TFilter *)> & configure = {})
 {
@@ -54,7 +54,7 @@ Display(const InputType * input, const std::function<void(TFilter *)> & configur
   return out;
 }
 
-template <typename TImage>
+template<typename TImage>
 typename TImage::PixelType
 At(const TImage * image, int x, int y)
 {
@@ -75,11 +75,13 @@ TEST(XADisplayImageFilter, DarkerTransmissionIsDarker)
 TEST(XADisplayImageFilter, PercentilesSetBlackAndWhite)
 {
   const auto input = Ramp();
-  auto       count = [](const auto * image, auto value) {
+  auto count = [](const auto * image, auto value)
+  {
     int n = 0;
     for (itk::ImageRegionConstIterator<std::remove_pointer_t<decltype(image)>> it(image,
-                                                                                   image->GetLargestPossibleRegion());
-         !it.IsAtEnd(); ++it)
+                                                                                  image->GetLargestPossibleRegion());
+         !it.IsAtEnd();
+         ++it)
     {
       n += it.Get() == value;
     }
@@ -101,8 +103,8 @@ TEST(XADisplayImageFilter, PercentilesSetBlackAndWhite)
   const double lb = std::log(levels->GetAppliedBlackLevel());
   const double lw = std::log(levels->GetAppliedWhiteLevel());
   const double halfLevel = 0.5 * (lw - lb) / 255;
-  int          nearBlack = 0;
-  int          nearWhite = 0;
+  int nearBlack = 0;
+  int nearWhite = 0;
   for (itk::ImageRegionConstIterator<InputType> it(input, input->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
   {
     nearBlack += std::log(it.Get()) < lb + halfLevel;
@@ -122,7 +124,8 @@ TEST(XADisplayImageFilter, PercentilesSetBlackAndWhite)
 TEST(XADisplayImageFilter, FixedWindowAndGamma)
 {
   const auto input = MakeImage(3, 1, [](int x, int) { return x == 0 ? 50.0f : (x == 1 ? 400.0f : 5000.0f); });
-  auto       fixed = [](vdrr::XADisplay8ImageFilter * f) {
+  auto fixed = [](vdrr::XADisplay8ImageFilter * f)
+  {
     f->UseFixedWindowOn();
     f->SetBlackLevel(100);
     f->SetWhiteLevel(1600);
@@ -131,10 +134,12 @@ TEST(XADisplayImageFilter, FixedWindowAndGamma)
   EXPECT_EQ(At(out.GetPointer(), 0, 0), 0);   // below black
   EXPECT_EQ(At(out.GetPointer(), 2, 0), 255); // above white
   EXPECT_EQ(At(out.GetPointer(), 1, 0), 128); // 400 is half-way between 100 and 1600 in log: 127.5
-  const auto bright = Display<vdrr::XADisplay8ImageFilter>(input, [&](vdrr::XADisplay8ImageFilter * f) {
-    fixed(f);
-    f->SetGamma(0.5);
-  });
+  const auto bright = Display<vdrr::XADisplay8ImageFilter>(input,
+                                                           [&](vdrr::XADisplay8ImageFilter * f)
+                                                           {
+                                                             fixed(f);
+                                                             f->SetGamma(0.5);
+                                                           });
   EXPECT_EQ(At(bright.GetPointer(), 1, 0), std::lround(std::sqrt(0.5) * 255));
 }
 
@@ -143,17 +148,20 @@ TEST(XADisplayImageFilter, EdgeEnhancementOvershootsAtAnEdge)
   // A dark band (vessel) on a bright field: the unsharp mask brightens the field next to the band
   // and darkens the band's edge, leaving the far field alone.
   const auto input = MakeImage(120, 20, [](int x, int) { return (x >= 50 && x < 70) ? 300.0f : 1000.0f; });
-  auto       fixed = [](vdrr::XADisplay16ImageFilter * f) {
+  auto fixed = [](vdrr::XADisplay16ImageFilter * f)
+  {
     f->UseFixedWindowOn();
     f->SetBlackLevel(100);
     f->SetWhiteLevel(3000);
   };
   const auto plain = Display<vdrr::XADisplay16ImageFilter>(input, fixed);
-  const auto sharp = Display<vdrr::XADisplay16ImageFilter>(input, [&](vdrr::XADisplay16ImageFilter * f) {
-    fixed(f);
-    f->SetEdgeEnhancement(1.0);
-    f->SetEdgeEnhancementSigmaMm(1.0);
-  });
+  const auto sharp = Display<vdrr::XADisplay16ImageFilter>(input,
+                                                           [&](vdrr::XADisplay16ImageFilter * f)
+                                                           {
+                                                             fixed(f);
+                                                             f->SetEdgeEnhancement(1.0);
+                                                             f->SetEdgeEnhancementSigmaMm(1.0);
+                                                           });
   EXPECT_GT(At(sharp.GetPointer(), 48, 10), At(plain.GetPointer(), 48, 10));
   EXPECT_LT(At(sharp.GetPointer(), 51, 10), At(plain.GetPointer(), 51, 10));
   EXPECT_NEAR(At(sharp.GetPointer(), 5, 10), At(plain.GetPointer(), 5, 10), 2);
@@ -162,11 +170,13 @@ TEST(XADisplayImageFilter, EdgeEnhancementOvershootsAtAnEdge)
 TEST(XADisplayImageFilter, DeterministicAndValidated)
 {
   const auto input = Ramp();
-  auto       a = Display<vdrr::XADisplay8ImageFilter>(input, [](auto * f) { f->SetEdgeEnhancement(0.5); });
-  auto       b = Display<vdrr::XADisplay8ImageFilter>(input, [](auto * f) {
-    f->SetEdgeEnhancement(0.5);
-    f->SetNumberOfWorkUnits(1);
-  });
+  auto a = Display<vdrr::XADisplay8ImageFilter>(input, [](auto * f) { f->SetEdgeEnhancement(0.5); });
+  auto b = Display<vdrr::XADisplay8ImageFilter>(input,
+                                                [](auto * f)
+                                                {
+                                                  f->SetEdgeEnhancement(0.5);
+                                                  f->SetNumberOfWorkUnits(1);
+                                                });
   itk::ImageRegionConstIterator<vdrr::XADisplay8ImageFilter::OutputImageType> ia(a, a->GetLargestPossibleRegion());
   itk::ImageRegionConstIterator<vdrr::XADisplay8ImageFilter::OutputImageType> ib(b, b->GetLargestPossibleRegion());
   for (; !ia.IsAtEnd(); ++ia, ++ib)

@@ -33,8 +33,7 @@ public:
   using Superclass = Projector;
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
-  itkNewMacro(Self)
-  itkTypeMacro(PointSamplingProjector, Projector);
+  itkNewMacro(Self) itkTypeMacro(PointSamplingProjector, Projector);
 
   /** Lattice step δ in mm. */
   itkSetMacro(Delta, double);
@@ -43,8 +42,7 @@ public:
   /** Droplet radius ρ in mm; 0 (the default) means √3·δ, the long diagonal of a lattice cell. */
   itkSetMacro(DropletRadius, double);
   itkGetConstMacro(DropletRadius, double);
-  double
-  GetEffectiveDropletRadius() const;
+  double GetEffectiveDropletRadius() const;
 
   /** The exclusion rule of METHOD.md §6. Switching it off is a debugging option: every section then
    * renders all its interior points, so overlaps are counted once per section that contains them. */
@@ -58,17 +56,16 @@ public:
 
   /** Number of lattice points the section boxes of the scene hold: the membership tests this δ
    * would cost, computed without doing them (for refusing absurd requests up front). */
-  std::uint64_t
-  EstimateSamples(const CompiledScene & scene) const;
+  std::uint64_t EstimateSamples(const CompiledScene & scene) const;
 
-  void
-  Project(const CompiledScene & scene, const ProjectionGeometry & geometry, const ProjectionTarget & target) override;
+  void Project(const CompiledScene & scene,
+               const ProjectionGeometry & geometry,
+               const ProjectionTarget & target) override;
 
 protected:
   PointSamplingProjector() = default;
   ~PointSamplingProjector() override = default;
-  void
-  PrintSelf(std::ostream & os, itk::Indent indent) const override;
+  void PrintSelf(std::ostream & os, itk::Indent indent) const override;
 
 private:
   double m_Delta = 0.05;

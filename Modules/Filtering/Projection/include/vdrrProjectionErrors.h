@@ -25,11 +25,13 @@ struct ProjectionErrors
  * outside it, or outside it with a 4-neighbour inside: the band where a vessel's edge falls, where
  * blur and partial volume show first. The threshold is 1e-6 of the reference maximum.
  * PSNR uses I0 = 1 (it does not depend on I0). */
-ProjectionErrors
-CompareProjections(const float * test, const float * reference, std::size_t columns, std::size_t rows, std::size_t views);
+ProjectionErrors CompareProjections(const float * test,
+                                    const float * reference,
+                                    std::size_t columns,
+                                    std::size_t rows,
+                                    std::size_t views);
 
-std::ostream &
-operator<<(std::ostream & os, const ProjectionErrors & e);
+std::ostream & operator<<(std::ostream & os, const ProjectionErrors & e);
 
 } // namespace vdrr
 

@@ -27,15 +27,15 @@ struct ProjectorStatistics
 /** Where a projector writes, and how it may run in parallel. */
 struct ProjectionTarget
 {
-  float * lineIntegrals = nullptr;            ///< views × rows × columns, column index fastest
+  float * lineIntegrals = nullptr; ///< views × rows × columns, column index fastest
   /** Optional label outputs, views × rows × columns like lineIntegrals; only the ExactProjector
    * fills them (the others throw std::invalid_argument when either is set). They describe the
    * geometry along the pixel-centre ray (also with supersampling): the first point of the ray that
    * lies in the rendered scene after CSG and priority, whatever μ and muScale are there (a vessel
    * lumen the bolus has not reached yet still counts). The projector writes every pixel. */
-  float * firstHitDepth = nullptr;           ///< mm from the source to that point; 0 where the ray misses
-  std::int32_t * firstHitCylinder = nullptr; ///< index into CompiledScene::Cylinders() of the cylinder
-                                             ///< that gives that point its μ (first wins); −1 on a miss
+  float * firstHitDepth = nullptr;             ///< mm from the source to that point; 0 where the ray misses
+  std::int32_t * firstHitCylinder = nullptr;   ///< index into CompiledScene::Cylinders() of the cylinder
+                                               ///< that gives that point its μ (first wins); −1 on a miss
   itk::MultiThreaderBase * threader = nullptr; ///< the filter's; work units = threader's
   std::function<void(double)> progress;        ///< fraction done in [0, 1]; called from the calling thread
 };
@@ -58,8 +58,9 @@ public:
   /** Fill target.lineIntegrals (already sized and zeroed) for every view of the geometry. The
    * result must not depend on the number of threads. A cylinder's μ is multiplied by the muScale of
    * the section that renders the point. */
-  virtual void
-  Project(const CompiledScene & scene, const ProjectionGeometry & geometry, const ProjectionTarget & target) = 0;
+  virtual void Project(const CompiledScene & scene,
+                       const ProjectionGeometry & geometry,
+                       const ProjectionTarget & target) = 0;
 
   const ProjectorStatistics & GetStatistics() const { return m_Statistics; }
 
@@ -68,8 +69,7 @@ protected:
   ~Projector() override = default;
 
   /** For projectors that cannot produce the label outputs: throws std::invalid_argument if asked. */
-  static void
-  RefuseLabels(const ProjectionTarget & target, const std::string & projector)
+  static void RefuseLabels(const ProjectionTarget & target, const std::string & projector)
   {
     if (target.firstHitDepth || target.firstHitCylinder)
     {

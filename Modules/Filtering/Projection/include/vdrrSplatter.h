@@ -29,22 +29,21 @@ public:
   std::size_t PixelsPerView() const { return m_PixelsPerView; }
 
   /** Add the droplet at x to `image` (one view, row-major), only in rows [rowBegin, rowEnd). */
-  void
-  Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const;
+  void Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * image, unsigned rowBegin, unsigned rowEnd)
+    const;
 
   /** Splat n droplets (positions xs, ys, zs; absorption mus) in order, as n calls of Splat would,
    * with the same result to the last bit. The projection of the whole block is computed first, in a
    * loop the compiler vectorises; the pixels then follow droplet by droplet. */
-  void
-  SplatBlock(std::size_t view,
-             const double * xs,
-             const double * ys,
-             const double * zs,
-             const float * mus,
-             std::size_t n,
-             float * image,
-             unsigned rowBegin,
-             unsigned rowEnd) const;
+  void SplatBlock(std::size_t view,
+                  const double * xs,
+                  const double * ys,
+                  const double * zs,
+                  const float * mus,
+                  std::size_t n,
+                  float * image,
+                  unsigned rowBegin,
+                  unsigned rowEnd) const;
 
   /** Droplets per SplatBlock call that the projector should use (its scratch arrays' size). */
   static constexpr std::size_t BlockSize = 64;
@@ -56,7 +55,7 @@ private:
     double su, sv;
     double inverseSu, inverseSv;
     std::vector<float> inverseRayLength2; ///< 1/|P − S|² for every pixel centre P
-    double planeDistance; ///< (origin − source)·normal
+    double planeDistance;                 ///< (origin − source)·normal
     double inversePlaneDistance;
     double originU, originV; ///< (origin − source)·u and ·v
     int columns, rows;
@@ -66,9 +65,19 @@ private:
   static constexpr double SmallAngle = 0.02;
 
   /** Add the footprint of one projected droplet (the pixel part of Splat). */
-  void
-  SplatPixels(const ViewData & d, double t, double ci, double cj, double radius, double wu, double wv, double w2,
-              double wn, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const;
+  void SplatPixels(const ViewData & d,
+                   double t,
+                   double ci,
+                   double cj,
+                   double radius,
+                   double wu,
+                   double wv,
+                   double w2,
+                   double wn,
+                   double mu,
+                   float * image,
+                   unsigned rowBegin,
+                   unsigned rowEnd) const;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

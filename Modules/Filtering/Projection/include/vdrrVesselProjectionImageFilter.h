@@ -43,15 +43,12 @@ public:
   using OutputImageType = itk::Image<float, 3>;
   using DepthImageType = itk::Image<float, 3>;
   using LabelImageType = itk::Image<std::int32_t, 3>;
-  itkNewMacro(Self)
-  itkTypeMacro(VesselProjectionImageFilter, itk::ImageSource);
+  itkNewMacro(Self) itkTypeMacro(VesselProjectionImageFilter, itk::ImageSource);
 
-  void
-  SetScene(std::shared_ptr<const CompiledScene> scene);
+  void SetScene(std::shared_ptr<const CompiledScene> scene);
   std::shared_ptr<const CompiledScene> GetScene() const { return m_Scene; }
 
-  void
-  SetGeometry(const ProjectionGeometry & geometry);
+  void SetGeometry(const ProjectionGeometry & geometry);
   const ProjectionGeometry & GetGeometry() const { return m_Geometry; }
 
   itkSetObjectMacro(Projector, Projector);
@@ -59,35 +56,27 @@ public:
 
   /** Also produce the first-hit depth (output 1) and cylinder label (output 2) images; off by
    * default. Only the ExactProjector can: with another, Update() throws. */
-  void
-  SetComputeLabels(bool on);
+  void SetComputeLabels(bool on);
   itkGetConstMacro(ComputeLabels, bool);
   itkBooleanMacro(ComputeLabels);
 
   /** Output 1 and output 2; nullptr while labels are off. */
-  DepthImageType *
-  GetFirstHitDepthOutput();
-  LabelImageType *
-  GetFirstHitCylinderOutput();
+  DepthImageType * GetFirstHitDepthOutput();
+  LabelImageType * GetFirstHitCylinderOutput();
 
   /** Output 0 is the line-integral stack; 1 and 2 the labels (their image types). */
   using Superclass::MakeOutput;
-  itk::ProcessObject::DataObjectPointer
-  MakeOutput(itk::ProcessObject::DataObjectPointerArraySizeType idx) override;
+  itk::ProcessObject::DataObjectPointer MakeOutput(itk::ProcessObject::DataObjectPointerArraySizeType idx) override;
 
 protected:
   VesselProjectionImageFilter();
   ~VesselProjectionImageFilter() override = default;
 
-  void
-  GenerateOutputInformation() override;
+  void GenerateOutputInformation() override;
   /** The stack is produced whole: every splat may touch any view. */
-  void
-  EnlargeOutputRequestedRegion(itk::DataObject * output) override;
-  void
-  GenerateData() override;
-  void
-  PrintSelf(std::ostream & os, itk::Indent indent) const override;
+  void EnlargeOutputRequestedRegion(itk::DataObject * output) override;
+  void GenerateData() override;
+  void PrintSelf(std::ostream & os, itk::Indent indent) const override;
 
 private:
   std::shared_ptr<const CompiledScene> m_Scene;

@@ -539,8 +539,8 @@ private:
       {
         continue;
       }
-      p += mu * sections[s.hits[i].section].muScale *
-           OverlapLength(s.available.data(), s.available.size(), &interval, 1);
+      p +=
+        mu * sections[s.hits[i].section].muScale * OverlapLength(s.available.data(), s.available.size(), &interval, 1);
       Subtract(s.available.data(), s.available.size(), &interval, 1, s.next);
       s.available.swap(s.next);
     }
@@ -662,8 +662,8 @@ private:
 
   const CompiledScene & m_Scene;
   const std::vector<RaySectionData> & m_Data;
-  std::vector<double> m_Mu;      ///< per cylinder: μ, times its muScale unless that varies
-  std::vector<char> m_Varying;   ///< per cylinder: its sections differ in muScale
+  std::vector<double> m_Mu;    ///< per cylinder: μ, times its muScale unless that varies
+  std::vector<char> m_Varying; ///< per cylinder: its sections differ in muScale
   std::vector<char> m_Rendered;
   bool m_AllPureUnion = true;
   bool m_UniformMu = false;
@@ -954,7 +954,8 @@ ExactProjector::Project(const CompiledScene & scene,
       {
         const unsigned columnEnd = std::min(columns, columnBegin + tileSize);
         // Not a structured binding: C++17 does not let the ray lambda below capture one.
-        const std::pair<const DetectorTiles::Entry *, const DetectorTiles::Entry *> tile = tiles.Tile(columnBegin, rowBegin);
+        const std::pair<const DetectorTiles::Entry *, const DetectorTiles::Entry *> tile =
+          tiles.Tile(columnBegin, rowBegin);
         const DetectorTiles::Entry * const first = tile.first;
         const DetectorTiles::Entry * const last = tile.second;
         const std::size_t everywhere = tiles.Everywhere().size();

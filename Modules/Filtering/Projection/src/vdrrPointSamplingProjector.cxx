@@ -27,8 +27,7 @@ struct LatticeBox
   std::int64_t lo[3];
   std::int64_t hi[3];
 
-  std::uint64_t
-  Count() const
+  std::uint64_t Count() const
   {
     std::uint64_t n = 1;
     for (int a = 0; a < 3; ++a)
@@ -108,7 +107,7 @@ ClipRow(const Section & s, double offsetBound, double y, double z, double delta,
       xMax = std::min(xMax, (-b + root) / (2 * a));
     }
   }
-  RowRange r{ lo, hi };
+  RowRange r { lo, hi };
   if (!(xMin <= xMax))
   {
     return { lo, lo - 1 };
@@ -163,7 +162,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
   {
     throw std::invalid_argument("droplet radius must be a positive number");
   }
-  m_Statistics = ProjectorStatistics{};
+  m_Statistics = ProjectorStatistics {};
   const std::vector<Section> & sections = scene.Sections();
   m_Statistics.sections = sections.size();
   const SectionIndex index(sections);
@@ -185,10 +184,12 @@ PointSamplingProjector::Project(const CompiledScene & scene,
   }
 
   itk::MultiThreaderBase * threader = target.threader;
-  const auto parallel = [threader](std::size_t n, const std::function<void(std::size_t)> & body) {
+  const auto parallel = [threader](std::size_t n, const std::function<void(std::size_t)> & body)
+  {
     if (threader)
     {
-      threader->ParallelizeArray(0, n, [&body](itk::SizeValueType i) { body(i); }, nullptr);
+      threader->ParallelizeArray(
+        0, n, [&body](itk::SizeValueType i) { body(i); }, nullptr);
     }
     else
     {
@@ -204,8 +205,8 @@ PointSamplingProjector::Project(const CompiledScene & scene,
   // About two (view, band) tasks per thread, for balance; every task visits every droplet of the
   // batch (rejecting those outside its band early), so more bands would only add that visit. The
   // bands do not change the result: each pixel belongs to one task.
-  const unsigned bandsPerView = std::max(
-    1u, std::min(rows, static_cast<unsigned>((2 * threads + views - 1) / std::max<std::size_t>(views, 1))));
+  const unsigned bandsPerView =
+    std::max(1u, std::min(rows, static_cast<unsigned>((2 * threads + views - 1) / std::max<std::size_t>(views, 1))));
 
   std::vector<std::vector<Droplet>> accepted;
   std::vector<std::uint64_t> tested;
@@ -225,35 +226,39 @@ PointSamplingProjector::Project(const CompiledScene & scene,
     accepted.assign(batch, {});
     tested.assign(batch, 0);
 
-    parallel(batch, [&](std::size_t b) {
-      const Section & s = sections[order[next + b]];
-      const LatticeBox & box = boxes[s.order];
-      // The section that claims a point gives it its μ, bolus included (Section::muScale).
-      const float mu = static_cast<float>(scene.Cylinders()[s.cylinder].Mu() * s.muScale);
-      std::vector<Droplet> & out = accepted[b];
-      std::uint64_t n = 0;
-      const double offsetBound = s.AxisOffsetBound();
-      Eigen::Vector3d x;
-      for (std::int64_t k = box.lo[2]; k <= box.hi[2]; ++k)
+    parallel(
+      batch,
+      [&](std::size_t b)
       {
-        x.z() = static_cast<double>(k) * m_Delta;
-        for (std::int64_t j = box.lo[1]; j <= box.hi[1]; ++j)
+        const Section & s = sections[order[next + b]];
+        const LatticeBox & box = boxes[s.order];
+        // The section that claims a point gives it its μ, bolus included (Section::muScale).
+        const float mu = static_cast<float>(scene.Cylinders()[s.cylinder].Mu() * s.muScale);
+        std::vector<Droplet> & out = accepted[b];
+        std::uint64_t n = 0;
+        const double offsetBound = s.AxisOffsetBound();
+        Eigen::Vector3d x;
+        for (std::int64_t k = box.lo[2]; k <= box.hi[2]; ++k)
         {
-          x.y() = static_cast<double>(j) * m_Delta;
-          const RowRange range = ClipRow(s, offsetBound, x.y(), x.z(), m_Delta, box.lo[0], box.hi[0]);
-          for (std::int64_t i = range.first; i <= range.last; ++i)
+          x.z() = static_cast<double>(k) * m_Delta;
+          for (std::int64_t j = box.lo[1]; j <= box.hi[1]; ++j)
           {
-            x.x() = static_cast<double>(i) * m_Delta;
-            ++n;
-            if (s.Contains(x) && membership.Accept(s, x))
+            x.y() = static_cast<double>(j) * m_Delta;
+            const RowRange range = ClipRow(s, offsetBound, x.y(), x.z(), m_Delta, box.lo[0], box.hi[0]);
+            for (std::int64_t i = range.first; i <= range.last; ++i)
             {
-              out.push_back({ static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::int32_t>(k), mu });
+              x.x() = static_cast<double>(i) * m_Delta;
+              ++n;
+              if (s.Contains(x) && membership.Accept(s, x))
+              {
+                out.push_back(
+                  { static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::int32_t>(k), mu });
+              }
             }
           }
         }
-      }
-      tested[b] = n;
-    });
+        tested[b] = n;
+      });
 
     std::uint64_t batchAccepted = 0;
     for (std::size_t b = 0; b < batch; ++b)
@@ -266,32 +271,35 @@ PointSamplingProjector::Project(const CompiledScene & scene,
       std::max<std::uint64_t>(m_Statistics.peakWorkingBytes, batchAccepted * sizeof(Droplet));
 
     // Splat the batch into every view (METHOD.md §7, several views in one pass).
-    parallel(views * bandsPerView, [&](std::size_t task) {
-      const std::size_t v = task / bandsPerView;
-      const unsigned band = static_cast<unsigned>(task % bandsPerView);
-      const unsigned rowBegin = static_cast<unsigned>(static_cast<std::uint64_t>(rows) * band / bandsPerView);
-      const unsigned rowEnd = static_cast<unsigned>(static_cast<std::uint64_t>(rows) * (band + 1) / bandsPerView);
-      float * image = target.lineIntegrals + v * splatter.PixelsPerView();
-      double xs[Splatter::BlockSize], ys[Splatter::BlockSize], zs[Splatter::BlockSize];
-      float mus[Splatter::BlockSize];
-      for (std::size_t b = 0; b < batch; ++b)
-      {
-        const std::vector<Droplet> & droplets = accepted[b];
-        for (std::size_t first = 0; first < droplets.size(); first += Splatter::BlockSize)
-        {
-          const std::size_t count = std::min(Splatter::BlockSize, droplets.size() - first);
-          for (std::size_t k = 0; k < count; ++k)
-          {
-            const Droplet & d = droplets[first + k];
-            xs[k] = d.i * m_Delta;
-            ys[k] = d.j * m_Delta;
-            zs[k] = d.k * m_Delta;
-            mus[k] = d.mu;
-          }
-          splatter.SplatBlock(v, xs, ys, zs, mus, count, image, rowBegin, rowEnd);
-        }
-      }
-    });
+    parallel(views * bandsPerView,
+             [&](std::size_t task)
+             {
+               const std::size_t v = task / bandsPerView;
+               const unsigned band = static_cast<unsigned>(task % bandsPerView);
+               const unsigned rowBegin = static_cast<unsigned>(static_cast<std::uint64_t>(rows) * band / bandsPerView);
+               const unsigned rowEnd =
+                 static_cast<unsigned>(static_cast<std::uint64_t>(rows) * (band + 1) / bandsPerView);
+               float * image = target.lineIntegrals + v * splatter.PixelsPerView();
+               double xs[Splatter::BlockSize], ys[Splatter::BlockSize], zs[Splatter::BlockSize];
+               float mus[Splatter::BlockSize];
+               for (std::size_t b = 0; b < batch; ++b)
+               {
+                 const std::vector<Droplet> & droplets = accepted[b];
+                 for (std::size_t first = 0; first < droplets.size(); first += Splatter::BlockSize)
+                 {
+                   const std::size_t count = std::min(Splatter::BlockSize, droplets.size() - first);
+                   for (std::size_t k = 0; k < count; ++k)
+                   {
+                     const Droplet & d = droplets[first + k];
+                     xs[k] = d.i * m_Delta;
+                     ys[k] = d.j * m_Delta;
+                     zs[k] = d.k * m_Delta;
+                     mus[k] = d.mu;
+                   }
+                   splatter.SplatBlock(v, xs, ys, zs, mus, count, image, rowBegin, rowEnd);
+                 }
+               }
+             });
 
     pointsDone += batchPoints;
     next = end;
@@ -300,7 +308,8 @@ PointSamplingProjector::Project(const CompiledScene & scene,
       target.progress(totalPoints ? static_cast<double>(pointsDone) / static_cast<double>(totalPoints) : 1.0);
     }
   }
-  m_Statistics.peakWorkingBytes += index.NumberOfEntries() * sizeof(int) + index.NumberOfCells() * sizeof(std::uint32_t) +
+  m_Statistics.peakWorkingBytes += index.NumberOfEntries() * sizeof(int) +
+                                   index.NumberOfCells() * sizeof(std::uint32_t) +
                                    sections.size() * (sizeof(Section) + sizeof(LatticeBox));
 }
 

@@ -10,7 +10,11 @@ namespace vdrr
 {
 
 ProjectionErrors
-CompareProjections(const float * test, const float * reference, std::size_t columns, std::size_t rows, std::size_t views)
+CompareProjections(const float * test,
+                   const float * reference,
+                   std::size_t columns,
+                   std::size_t rows,
+                   std::size_t views)
 {
   ProjectionErrors e;
   const std::size_t n = columns * rows * views;

@@ -76,7 +76,8 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
   // 1/|P − S|² for every pixel centre P of every view, one task per (view, band of 64 rows).
   constexpr int bandRows = 64;
   const int bands = m_Views.empty() ? 0 : (m_Views.front().rows + bandRows - 1) / bandRows;
-  const auto fill = [this, bands](std::size_t task) {
+  const auto fill = [this, bands](std::size_t task)
+  {
     ViewData & d = m_Views[task / bands];
     const int band = static_cast<int>(task % bands);
     const Eigen::Vector3d toOrigin = d.origin - d.source;
@@ -104,7 +105,12 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
 }
 
 void
-Splatter::Splat(std::size_t view, const Eigen::Vector3d & x, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const
+Splatter::Splat(std::size_t view,
+                const Eigen::Vector3d & x,
+                double mu,
+                float * image,
+                unsigned rowBegin,
+                unsigned rowEnd) const
 {
   const float m = static_cast<float>(mu);
   SplatBlock(view, &x.x(), &x.y(), &x.z(), &m, 1, image, rowBegin, rowEnd);
@@ -151,15 +157,37 @@ Splatter::SplatBlock(std::size_t view,
     }
     for (std::size_t k = 0; k < count; ++k)
     {
-      SplatPixels(d, t[k], ci[k], cj[k], radius[k], wu[k], wv[k], w2[k], wn[k], mus[(first + k) * stride], image,
-                  rowBegin, rowEnd);
+      SplatPixels(d,
+                  t[k],
+                  ci[k],
+                  cj[k],
+                  radius[k],
+                  wu[k],
+                  wv[k],
+                  w2[k],
+                  wn[k],
+                  mus[(first + k) * stride],
+                  image,
+                  rowBegin,
+                  rowEnd);
     }
   }
 }
 
 void
-Splatter::SplatPixels(const ViewData & d, double t, double ci, double cj, double radius, double wu, double wv,
-                      double w2, double wn, double mu, float * image, unsigned rowBegin, unsigned rowEnd) const
+Splatter::SplatPixels(const ViewData & d,
+                      double t,
+                      double ci,
+                      double cj,
+                      double radius,
+                      double wu,
+                      double wv,
+                      double w2,
+                      double wn,
+                      double mu,
+                      float * image,
+                      unsigned rowBegin,
+                      unsigned rowEnd) const
 {
   if (!(t > 1))
   {

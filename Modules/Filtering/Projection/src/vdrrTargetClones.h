@@ -5,9 +5,9 @@
 // the fuzz and sanitizer configurations here, wants the attribute on the first declaration: there
 // the functions go without.
 #if defined(__clang__)
-#  define VDRR_TARGET_CLONES
+#define VDRR_TARGET_CLONES
 #else
-#  define VDRR_TARGET_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define VDRR_TARGET_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 
 #endif

@@ -63,7 +63,10 @@ struct Labels
 
 /** Line integrals and both labels of the given views. */
 Labels
-RenderLabels(Projector & projector, const CompiledScene & scene, const ProjectionGeometry & geometry, unsigned workUnits)
+RenderLabels(Projector & projector,
+             const CompiledScene & scene,
+             const ProjectionGeometry & geometry,
+             unsigned workUnits)
 {
   const auto & d = geometry.View(0).Detector();
   const std::size_t n = static_cast<std::size_t>(d.size[0]) * d.size[1] * geometry.NumberOfViews();
@@ -124,11 +127,11 @@ TEST(Bolus, StepHalvesTheIntegralClosedForm)
   const CompiledScene half(OneObject({ AlongX("c", RadiusProfile(0.5)) }), Sections(0.5));
   const double alpha = 50 * M_PI / 180;
   const std::vector<Ray> rays = {
-    Through({ 3.3, 0.7, 0 }, { 0, 0, 1 }),                                      // right half, across
-    Through({ -3.3, 0.7, 0 }, { 0, 0, 1 }),                                     // left half, across
-    Through({ 0, 0.3, 0 }, { 1, 0, 0 }),                                        // along the axis
-    Through({ 0, 0, 0 }, { std::cos(alpha), std::sin(alpha), 0 }),              // oblique, through x = 0
-    Through({ 0.6, 0, 0 }, { std::cos(alpha), 0, -std::sin(alpha) }),           // oblique, off centre
+    Through({ 3.3, 0.7, 0 }, { 0, 0, 1 }),                            // right half, across
+    Through({ -3.3, 0.7, 0 }, { 0, 0, 1 }),                           // left half, across
+    Through({ 0, 0.3, 0 }, { 1, 0, 0 }),                              // along the axis
+    Through({ 0, 0, 0 }, { std::cos(alpha), std::sin(alpha), 0 }),    // oblique, through x = 0
+    Through({ 0.6, 0, 0 }, { std::cos(alpha), 0, -std::sin(alpha) }), // oblique, off centre
   };
   const double across = 2 * Mu * std::sqrt(R * R - 0.7 * 0.7);
   const double chord = 2 * R / std::sin(alpha);
@@ -329,10 +332,10 @@ TEST(FirstHit, FrontCylinderAlongTheRayAndPriorityOnTies)
     // through the general (CSG) path.
     Scene csg = scene;
     csg.objects[0].cylinders.push_back(StraightCylinder("all", { 0, 0, -20 }, { 0, 0, 20 }, 19, 19, 0.01));
-    csg.objects[0].expression = CsgExpression::Make(
-      Op::Intersection,
-      { CsgExpression::Make(Op::Union, { CsgExpression::Leaf("a"), CsgExpression::Leaf("b") }),
-        CsgExpression::Leaf("all") });
+    csg.objects[0].expression =
+      CsgExpression::Make(Op::Intersection,
+                          { CsgExpression::Make(Op::Union, { CsgExpression::Leaf("a"), CsgExpression::Leaf("b") }),
+                            CsgExpression::Leaf("all") });
     for (const Scene * s : { &scene, &sameMu, &twoObjects, &csg })
     {
       const CompiledScene compiled(*s, Sections(0.5));
@@ -351,7 +354,8 @@ TEST(FirstHit, FrontCylinderAlongTheRayAndPriorityOnTies)
     Scene s = OneObject({ a, twin });
     if (general)
     {
-      s.objects[0].expression = CsgExpression::Make(Op::Intersection, { CsgExpression::Leaf("a"), CsgExpression::Leaf("twin") });
+      s.objects[0].expression =
+        CsgExpression::Make(Op::Intersection, { CsgExpression::Leaf("a"), CsgExpression::Leaf("twin") });
     }
     const Labels l = RayLabels(CompiledScene(s, Sections(0.5)), { rays[0], rays[2] });
     EXPECT_EQ(l.cylinder[0], 0);
@@ -521,7 +525,9 @@ TEST(FirstHit, VesselProjectionImageFilterOutputs)
   EXPECT_EQ(depth->GetOrigin(), output->GetOrigin());
   const Labels direct = RenderLabels(*projector, *scene, geometry, 1);
   EXPECT_EQ(0, std::memcmp(direct.depth.data(), depth->GetBufferPointer(), direct.depth.size() * sizeof(float)));
-  EXPECT_EQ(0, std::memcmp(direct.cylinder.data(), cylinder->GetBufferPointer(), direct.cylinder.size() * sizeof(std::int32_t)));
+  EXPECT_EQ(
+    0,
+    std::memcmp(direct.cylinder.data(), cylinder->GetBufferPointer(), direct.cylinder.size() * sizeof(std::int32_t)));
   int labelled = 0;
   for (std::int32_t c : direct.cylinder)
     labelled += c >= 0 ? 1 : 0;

@@ -22,7 +22,6 @@ using Op = CsgExpression::Op;
 namespace
 {
 
-
 /** Interval of a ray in section s by marching Contains() (the reference for IntersectRaySection). */
 double
 MarchedLength(const Section & s, const Eigen::Vector3d & o, const Eigen::Vector3d & d, double t0, double t1, int steps)

@@ -2,15 +2,14 @@
 #include "vdrrProjectorTestScenes.h"
 #include "vdrrSectionIndex.h"
 
-#include <gtest/gtest.h>
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace vdrr;
 using namespace vdrr::test;
 
 namespace
 {
-
 
 SideOnError
 SideOn(double delta)
@@ -51,7 +50,8 @@ TEST(PointSamplingProjector, ParallelBeamConservesMuTimesVolume)
 {
   const double mu = 0.03;
   const double r0 = 3, r1 = 2, length = 20;
-  const CompiledScene scene(OneObject({ StraightCylinder("frustum", { -10, 0, 0 }, { 10, 0, 0 }, r0, r1, mu) }), Sections(0.5));
+  const CompiledScene scene(OneObject({ StraightCylinder("frustum", { -10, 0, 0 }, { 10, 0, 0 }, r0, r1, mu) }),
+                            Sections(0.5));
   const double sod = 1.0e5, sid = sod + 50;
   const ProjectionGeometry geometry({ PAView(221, 221, 0.13, sid, sod) });
   auto projector = PointSamplingProjector::New();
@@ -134,7 +134,7 @@ TEST(PointSamplingProjector, LaterObjectsAddOnlyWhatEarlierOnesLeft)
 namespace
 {
 /** Lattice points satisfying `inside`, over the scene bounds. */
-template <typename TPredicate>
+template<typename TPredicate>
 std::uint64_t
 BruteForceCount(const CompiledScene & scene, double delta, TPredicate inside)
 {
@@ -173,7 +173,8 @@ TEST(PointSamplingProjector, IntersectionAndDifferenceRenderExactlyTheirPoints)
     OneObject({ a, b }, CsgExpression::Make(Op::Intersection, { CsgExpression::Leaf("a"), CsgExpression::Leaf("b") })),
     Sections(1.0));
   Render(*projector, intersection, geometry, 2);
-  const auto inBoth = [&](const Eigen::Vector3d & x) { return InCylinder(intersection, 0, x) && InCylinder(intersection, 1, x); };
+  const auto inBoth = [&](const Eigen::Vector3d & x)
+  { return InCylinder(intersection, 0, x) && InCylinder(intersection, 1, x); };
   EXPECT_EQ(projector->GetStatistics().samplesAccepted, BruteForceCount(intersection, delta, inBoth));
   EXPECT_GT(projector->GetStatistics().samplesAccepted, 1000u);
 
@@ -181,7 +182,8 @@ TEST(PointSamplingProjector, IntersectionAndDifferenceRenderExactlyTheirPoints)
     OneObject({ a, b }, CsgExpression::Make(Op::Difference, { CsgExpression::Leaf("a"), CsgExpression::Leaf("b") })),
     Sections(1.0));
   Render(*projector, difference, geometry, 2);
-  const auto aNotB = [&](const Eigen::Vector3d & x) { return InCylinder(difference, 0, x) && !InCylinder(difference, 1, x); };
+  const auto aNotB = [&](const Eigen::Vector3d & x)
+  { return InCylinder(difference, 0, x) && !InCylinder(difference, 1, x); };
   EXPECT_EQ(projector->GetStatistics().samplesAccepted, BruteForceCount(difference, delta, aNotB));
 }
 
@@ -232,7 +234,8 @@ TEST(PointSamplingProjector, MultiViewEqualsSingleViews)
   for (std::size_t v = 0; v < views.size(); ++v)
   {
     const auto single = Render(*projector, scene, ProjectionGeometry({ views[v] }), 2);
-    EXPECT_EQ(0, std::memcmp(single.data(), all.data() + v * single.size(), single.size() * sizeof(float))) << "view " << v;
+    EXPECT_EQ(0, std::memcmp(single.data(), all.data() + v * single.size(), single.size() * sizeof(float)))
+      << "view " << v;
   }
 }
 

@@ -4,8 +4,8 @@
 // Small scenes and geometries shared by the projector tests.
 #include "vdrrExactProjector.h"
 #include "vdrrGeneralizedCylinder.h"
-#include "vdrrProjectionGeometry.h"
 #include "vdrrProjectionErrors.h"
+#include "vdrrProjectionGeometry.h"
 #include "vdrrProjector.h"
 
 #include "itkMultiThreaderBase.h"
@@ -20,7 +20,12 @@ namespace vdrr::test
 {
 
 inline CylinderSpec
-StraightCylinder(const std::string & name, const Eigen::Vector3d & a, const Eigen::Vector3d & b, double r0, double r1, double mu)
+StraightCylinder(const std::string & name,
+                 const Eigen::Vector3d & a,
+                 const Eigen::Vector3d & b,
+                 double r0,
+                 double r1,
+                 double mu)
 {
   CylinderSpec c;
   c.name = name;
@@ -84,7 +89,6 @@ Render(Projector & projector, const CompiledScene & scene, const ProjectionGeome
   return image;
 }
 
-
 /** How a projector's line integrals compare with the closed form on a side-on cylinder. */
 struct SideOnError
 {
@@ -111,7 +115,7 @@ struct SideOnCylinder
 {
   double r = 2.0;
   double mu = 0.02;
-  Eigen::Vector3d centre{ 0.3, -0.2, 0.1 };
+  Eigen::Vector3d centre { 0.3, -0.2, 0.1 };
   Eigen::Vector3d axis = Eigen::Vector3d(1, 0.37, 0.23).normalized();
   Eigen::Vector3d source;
   CompiledScene scene;

@@ -1,13 +1,13 @@
+#include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrIntensity.h"
 #include "vdrrPointSamplingProjector.h"
 #include "vdrrProjectorTestScenes.h"
-#include "vdrrVesselProjectionImageFilter.h"
 
 #include "itkCommand.h"
 #include "itkImageRegionConstIterator.h"
 
-#include <gtest/gtest.h>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <sstream>
 
 using namespace vdrr;
@@ -34,7 +34,8 @@ TwoViews()
   CArmAngles b;
   b.primaryDeg = 60;
   b.secondaryDeg = 15;
-  return ProjectionGeometry({ ProjectionView::FromCArm("RAO30", a, detector), ProjectionView::FromCArm("LAO60CRA15", b, detector) });
+  return ProjectionGeometry(
+    { ProjectionView::FromCArm("RAO30", a, detector), ProjectionView::FromCArm("LAO60CRA15", b, detector) });
 }
 } // namespace
 
@@ -71,9 +72,9 @@ TEST(VesselProjectionImageFilter, RendersWithProgressAndMatchesTheProjector)
   std::vector<float> progress;
   auto observer = itk::CStyleCommand::New();
   observer->SetClientData(&progress);
-  observer->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
-    static_cast<std::vector<float> *>(data)->push_back(static_cast<itk::ProcessObject *>(caller)->GetProgress());
-  });
+  observer->SetCallback(
+    [](itk::Object * caller, const itk::EventObject &, void * data)
+    { static_cast<std::vector<float> *>(data)->push_back(static_cast<itk::ProcessObject *>(caller)->GetProgress()); });
   filter->AddObserver(itk::ProgressEvent(), observer);
   filter->Update();
   ASSERT_GE(progress.size(), 3u);
@@ -126,7 +127,8 @@ TEST(VesselProjectionImageFilter, RefusesMismatchedDetectors)
   large.size = { 32, 32 };
   auto filter = VesselProjectionImageFilter::New();
   filter->SetScene(Branching());
-  filter->SetGeometry(ProjectionGeometry({ ProjectionView::FromCArm("a", CArmAngles{}, small), ProjectionView::FromCArm("b", CArmAngles{}, large) }));
+  filter->SetGeometry(ProjectionGeometry(
+    { ProjectionView::FromCArm("a", CArmAngles {}, small), ProjectionView::FromCArm("b", CArmAngles {}, large) }));
   filter->SetProjector(PointSamplingProjector::New());
   EXPECT_THROW(filter->Update(), itk::ExceptionObject);
 }

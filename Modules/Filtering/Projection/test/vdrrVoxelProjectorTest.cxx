@@ -19,7 +19,6 @@ using namespace vdrr::test;
 namespace
 {
 
-
 itk::MultiThreaderBase::Pointer
 Threader(unsigned workUnits)
 {

@@ -19,8 +19,7 @@ namespace vdrr
  * restrict RTK's reconstructions); a cylindrical detector and RTK's parallel geometry (sdd = 0) are
  * refused. Views are named `view-000`, `view-001`, ... in file order and keep their RTK parameters.
  * Throws vdrr::InputError naming the file, the element (`Projection[1].GantryAngle`) and the value. */
-ProjectionGeometry
-ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector);
+ProjectionGeometry ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector);
 
 /** Write RTK's geometry XML atomically. Every view must be expressible in RTK's parameters
  * (ProjectionView::ToRtk); otherwise throws std::invalid_argument naming the view. The layout is
@@ -28,8 +27,7 @@ ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector);
  * <Matrix> per projection) with 17 significant digits instead of 15, so that files read back exactly.
  * The world axes are not changed: a C-arm view's RTK angles describe the same rotation in patient
  * coordinates, however unlike a gantry angle they look. The detector's pixel grid is not written. */
-void
-WriteRtkGeometryFile(const ProjectionGeometry & geometry, const std::string & file);
+void WriteRtkGeometryFile(const ProjectionGeometry & geometry, const std::string & file);
 
 } // namespace vdrr
 

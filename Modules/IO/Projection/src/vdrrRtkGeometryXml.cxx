@@ -12,15 +12,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <limits>
-#include <memory>
-#include <type_traits>
-#include <iomanip>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace vdrr
@@ -141,8 +141,7 @@ struct XmlTreeBuilder
   bool complete = false;
   bool tooDeep = false;
 
-  static void
-  Start(void * self, const char * name, const char ** attributes)
+  static void Start(void * self, const char * name, const char ** attributes)
   {
     auto & b = *static_cast<XmlTreeBuilder *>(self);
     if (b.open.size() >= MaximumDepth)
@@ -166,8 +165,7 @@ struct XmlTreeBuilder
     b.open.push_back(element);
   }
 
-  static void
-  End(void * self, const char *)
+  static void End(void * self, const char *)
   {
     auto & b = *static_cast<XmlTreeBuilder *>(self);
     if (b.open.empty()) // the element refused for its depth was never opened
@@ -178,8 +176,7 @@ struct XmlTreeBuilder
     b.complete = b.open.empty();
   }
 
-  static void
-  Text(void * self, const char * data, int length)
+  static void Text(void * self, const char * data, int length)
   {
     auto & b = *static_cast<XmlTreeBuilder *>(self);
     if (!b.open.empty())
@@ -208,7 +205,7 @@ ParseXmlFile(const std::string & file)
     throw InputError(file, "", "not a readable XML file: larger than 64 MiB, more than any RTK geometry needs");
   }
   const std::unique_ptr<std::remove_pointer_t<XML_Parser>, decltype(&XML_ParserFree)> parser(XML_ParserCreate(nullptr),
-                                                                                            XML_ParserFree);
+                                                                                             XML_ParserFree);
   if (!parser)
   {
     throw std::bad_alloc();
@@ -222,8 +219,10 @@ ParseXmlFile(const std::string & file)
   {
     if (builder.tooDeep)
     {
-      throw InputError(file, "", "not a readable XML file: elements nested more than " +
-                                   std::to_string(XmlTreeBuilder::MaximumDepth) + " deep");
+      throw InputError(file,
+                       "",
+                       "not a readable XML file: elements nested more than " +
+                         std::to_string(XmlTreeBuilder::MaximumDepth) + " deep");
     }
     std::ostringstream s;
     s << "not a readable XML file: " << XML_ErrorString(XML_GetErrorCode(parser.get())) << " at line "
@@ -252,8 +251,7 @@ public:
     m_Parameters.sdd = 0;
   }
 
-  ProjectionGeometry
-  Parse(const XmlElement & root)
+  ProjectionGeometry Parse(const XmlElement & root)
   {
     if (root.name != rootElement)
     {
@@ -287,15 +285,13 @@ public:
   }
 
 private:
-  [[noreturn]] void
-  Fail(const std::string & field, const std::string & problem) const
+  [[noreturn]] void Fail(const std::string & field, const std::string & problem) const
   {
     throw InputError(m_File, field, problem);
   }
 
   /** Elements that hold other elements may hold no text of their own. */
-  void
-  RequireBlank(const XmlElement & element, const std::string & field) const
+  void RequireBlank(const XmlElement & element, const std::string & field) const
   {
     if (!IsBlank(element.text))
     {
@@ -304,8 +300,10 @@ private:
   }
 
   /** Whitespace-separated finite numbers; `expected` says how many, for the message. */
-  std::vector<double>
-  Numbers(const XmlElement & element, const std::string & field, std::size_t count, const std::string & expected) const
+  std::vector<double> Numbers(const XmlElement & element,
+                              const std::string & field,
+                              std::size_t count,
+                              const std::string & expected) const
   {
     if (!element.children.empty())
     {
@@ -331,8 +329,7 @@ private:
     return numbers;
   }
 
-  void
-  ReadParameter(const XmlElement & element, const std::string & field)
+  void ReadParameter(const XmlElement & element, const std::string & field)
   {
     const auto it = ParameterElements().find(Lowercase(element.name));
     if (it == ParameterElements().end())
@@ -382,8 +379,7 @@ private:
     }
   }
 
-  void
-  ReadProjection(const XmlElement & projection)
+  void ReadProjection(const XmlElement & projection)
   {
     const std::size_t index = m_Geometry.NumberOfViews();
     const std::string path = std::string(projectionElement) + "[" + std::to_string(index) + "]";

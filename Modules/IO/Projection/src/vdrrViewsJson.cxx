@@ -36,14 +36,12 @@ public:
   {
   }
 
-  [[noreturn]] void
-  Fail(const std::string & path, const std::string & problem) const
+  [[noreturn]] void Fail(const std::string & path, const std::string & problem) const
   {
     throw InputError(m_File, path, problem);
   }
 
-  const json &
-  Object(const json & value, const std::string & path) const
+  const json & Object(const json & value, const std::string & path) const
   {
     if (!value.is_object())
     {
@@ -53,8 +51,7 @@ public:
   }
 
   /** Rejects keys outside `known`, suggesting the nearest known one. */
-  void
-  KnownKeys(const json & object, const std::string & path, std::initializer_list<const char *> known) const
+  void KnownKeys(const json & object, const std::string & path, std::initializer_list<const char *> known) const
   {
     const std::vector<std::string> knownKeys(known.begin(), known.end());
     for (const auto & item : object.items())
@@ -66,8 +63,7 @@ public:
     }
   }
 
-  const json &
-  Required(const json & object, const std::string & path, const char * key) const
+  const json & Required(const json & object, const std::string & path, const char * key) const
   {
     const auto it = object.find(key);
     if (it == object.end())
@@ -77,15 +73,13 @@ public:
     return *it;
   }
 
-  static const json *
-  Optional(const json & object, const char * key)
+  static const json * Optional(const json & object, const char * key)
   {
     const auto it = object.find(key);
     return it == object.end() ? nullptr : &*it;
   }
 
-  double
-  Number(const json & value, const std::string & path) const
+  double Number(const json & value, const std::string & path) const
   {
     if (!value.is_number())
     {
@@ -99,8 +93,7 @@ public:
     return number;
   }
 
-  double
-  PositiveNumber(const json & value, const std::string & path) const
+  double PositiveNumber(const json & value, const std::string & path) const
   {
     const double number = Number(value, path);
     if (!(number > 0))
@@ -110,8 +103,7 @@ public:
     return number;
   }
 
-  unsigned
-  PositiveInteger(const json & value, const std::string & path) const
+  unsigned PositiveInteger(const json & value, const std::string & path) const
   {
     const double number = value.is_number() ? value.get<double>() : 0.0;
     if (!value.is_number() || !(number >= 1) || number != std::floor(number) || number > 1e9)
@@ -121,8 +113,7 @@ public:
     return static_cast<unsigned>(number);
   }
 
-  std::vector<double>
-  Numbers(const json & value, const std::string & path, std::size_t count) const
+  std::vector<double> Numbers(const json & value, const std::string & path, std::size_t count) const
   {
     if (!value.is_array() || value.size() != count)
     {
@@ -136,22 +127,19 @@ public:
     return numbers;
   }
 
-  Eigen::Vector3d
-  Vector3(const json & value, const std::string & path) const
+  Eigen::Vector3d Vector3(const json & value, const std::string & path) const
   {
     const std::vector<double> n = Numbers(value, path, 3);
     return { n[0], n[1], n[2] };
   }
 
-  Eigen::Vector2d
-  Vector2(const json & value, const std::string & path) const
+  Eigen::Vector2d Vector2(const json & value, const std::string & path) const
   {
     const std::vector<double> n = Numbers(value, path, 2);
     return { n[0], n[1] };
   }
 
-  DetectorSpec
-  Detector(const json & value, const std::string & path) const
+  DetectorSpec Detector(const json & value, const std::string & path) const
   {
     Object(value, path);
     KnownKeys(value, path, { "size", "spacing" });
@@ -176,8 +164,10 @@ public:
     return detector;
   }
 
-  ProjectionView
-  CArmView(std::string name, const json & value, const std::string & path, const DetectorSpec & detector) const
+  ProjectionView CArmView(std::string name,
+                          const json & value,
+                          const std::string & path,
+                          const DetectorSpec & detector) const
   {
     Object(value, path);
     KnownKeys(value, path, { "primary_deg", "secondary_deg", "sid", "sod" });
@@ -198,8 +188,10 @@ public:
     return ProjectionView::FromCArm(std::move(name), angles, detector);
   }
 
-  ProjectionView
-  RtkView(std::string name, const json & value, const std::string & path, const DetectorSpec & detector) const
+  ProjectionView RtkView(std::string name,
+                         const json & value,
+                         const std::string & path,
+                         const DetectorSpec & detector) const
   {
     Object(value, path);
     KnownKeys(
@@ -226,11 +218,10 @@ public:
     return ProjectionView::FromRtk(std::move(name), p, detector);
   }
 
-  ProjectionView
-  View(const json & value,
-       std::size_t index,
-       const std::string & path,
-       const std::optional<DetectorSpec> & common) const
+  ProjectionView View(const json & value,
+                      std::size_t index,
+                      const std::string & path,
+                      const std::optional<DetectorSpec> & common) const
   {
     Object(value, path);
     KnownKeys(value, path, { "name", "detector", "carm", "rtk", "source", "detector_origin", "u_axis", "v_axis" });
@@ -316,8 +307,8 @@ template<typename Json>
 Json
 DetectorToJson(const DetectorSpec & detector)
 {
-  return Json{ { "size", { detector.size[0], detector.size[1] } },
-               { "spacing", { detector.spacing[0], detector.spacing[1] } } };
+  return Json { { "size", { detector.size[0], detector.size[1] } },
+                { "spacing", { detector.spacing[0], detector.spacing[1] } } };
 }
 
 template<typename Json>
@@ -333,7 +324,7 @@ Json
 ViewsDocument(const ProjectionGeometry & geometry)
 {
   const bool common = geometry.NumberOfViews() > 0 && geometry.HasCommonDetector();
-  Json document{ { "format", viewsFormat } };
+  Json document { { "format", viewsFormat } };
   if (common)
   {
     document["detector"] = DetectorToJson<Json>(geometry.View(0).Detector());
@@ -341,7 +332,7 @@ ViewsDocument(const ProjectionGeometry & geometry)
   Json views = Json::array();
   for (const ProjectionView & view : geometry.Views())
   {
-    Json v{ { "name", view.Name() } };
+    Json v { { "name", view.Name() } };
     if (!common)
     {
       v["detector"] = DetectorToJson<Json>(view.Detector());
@@ -390,10 +381,10 @@ public:
   explicit StrictJsonCallback(std::string file)
     : m_File(std::move(file))
     , m_Frames(std::make_shared<std::vector<Frame>>())
-  {}
+  {
+  }
 
-  bool
-  operator()(int, json::parse_event_t event, json & parsed)
+  bool operator()(int, json::parse_event_t event, json & parsed)
   {
     std::vector<Frame> & frames = *m_Frames;
     switch (event)
@@ -426,8 +417,7 @@ public:
   }
 
   /** JSON path of the value the parser is reading now: the current key's, or the next element's. */
-  std::string
-  PendingPath() const
+  std::string PendingPath() const
   {
     if (m_Frames->empty())
     {
@@ -447,8 +437,7 @@ private:
   };
 
   /** A value starts: in an array it takes the next index. */
-  void
-  Enter()
+  void Enter()
   {
     if (!m_Frames->empty() && m_Frames->back().isArray)
     {
@@ -457,8 +446,7 @@ private:
   }
 
   /** JSON path of the innermost open container. */
-  std::string
-  ContainerPath() const
+  std::string ContainerPath() const
   {
     const std::vector<Frame> & frames = *m_Frames;
     std::string path;
@@ -479,7 +467,7 @@ WithoutExceptionId(const std::string & message)
 {
   const auto bracket = message.find("] ");
   return message.rfind("[json.exception", 0) == 0 && bracket != std::string::npos ? message.substr(bracket + 2)
-                                                                                   : message;
+                                                                                  : message;
 }
 
 } // namespace
@@ -503,7 +491,8 @@ ParseJsonText(const std::string & text, const std::string & file)
     const auto quote = message.find('\'');
     const std::string number =
       quote == std::string::npos ? std::string() : message.substr(quote + 1, message.rfind('\'') - quote - 1);
-    throw InputError(file, callback.PendingPath(), "expected a finite number, got " + number + " (beyond the range of a double)");
+    throw InputError(
+      file, callback.PendingPath(), "expected a finite number, got " + number + " (beyond the range of a double)");
   }
 }
 

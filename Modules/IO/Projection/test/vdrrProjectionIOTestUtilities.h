@@ -16,8 +16,7 @@ namespace vdrr::testing
 class ScratchDirectory : public ::testing::Test
 {
 protected:
-  void
-  SetUp() override
+  void SetUp() override
   {
     const ::testing::TestInfo * info = ::testing::UnitTest::GetInstance()->current_test_info();
     m_Directory = std::filesystem::temp_directory_path() /
@@ -26,28 +25,18 @@ protected:
     std::filesystem::create_directories(m_Directory);
   }
 
-  void
-  TearDown() override
-  {
-    std::filesystem::remove_all(m_Directory);
-  }
+  void TearDown() override { std::filesystem::remove_all(m_Directory); }
 
-  std::string
-  Path(const std::string & name) const
-  {
-    return (m_Directory / name).string();
-  }
+  std::string Path(const std::string & name) const { return (m_Directory / name).string(); }
 
-  std::string
-  WriteText(const std::string & name, const std::string & text) const
+  std::string WriteText(const std::string & name, const std::string & text) const
   {
     const std::string path = Path(name);
     std::ofstream(path) << text;
     return path;
   }
 
-  static std::string
-  ReadText(const std::string & path)
+  static std::string ReadText(const std::string & path)
   {
     std::ifstream in(path);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

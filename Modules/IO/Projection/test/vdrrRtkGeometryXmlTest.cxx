@@ -65,8 +65,7 @@ RtkDocument(const std::string & parameters = "",
 class RtkGeometryXml : public vdrr::testing::ScratchDirectory
 {
 protected:
-  std::string
-  ReadError(const std::string & text, std::string * file)
+  std::string ReadError(const std::string & text, std::string * file)
   {
     *file = WriteText("bad-geometry.xml", text);
     try
@@ -197,7 +196,7 @@ TEST_F(RtkGeometryXml, KeepsValuesAsRtksReaderDoes)
 
 TEST_F(RtkGeometryXml, RefusesViewsRtkCannotExpress)
 {
-  const ProjectionView pa = ProjectionView::FromCArm("pa", vdrr::CArmAngles{}, DetectorSpec());
+  const ProjectionView pa = ProjectionView::FromCArm("pa", vdrr::CArmAngles {}, DetectorSpec());
   ProjectionGeometry geometry;
   geometry.AddView(pa);
   geometry.AddView(

@@ -50,8 +50,8 @@ ProjectionGeometry
 MixedGeometry(const DetectorSpec & detector)
 {
   ProjectionGeometry geometry;
-  geometry.AddView(ProjectionView::FromCArm("LAO30_CRA20", CArmAngles{ 30, 20, 1200, 800 }, detector));
-  geometry.AddView(ProjectionView::FromCArm("RAO", CArmAngles{ -37.123456789012345, -0.1, 1100.5, 733.3 }, detector));
+  geometry.AddView(ProjectionView::FromCArm("LAO30_CRA20", CArmAngles { 30, 20, 1200, 800 }, detector));
+  geometry.AddView(ProjectionView::FromCArm("RAO", CArmAngles { -37.123456789012345, -0.1, 1100.5, 733.3 }, detector));
   RtkParameters p;
   p.sid = 987.654321;
   p.sdd = 1543.21;
@@ -61,7 +61,7 @@ MixedGeometry(const DetectorSpec & detector)
   p.projOffset = { 12.5, -7.0 / 3.0 };
   p.sourceOffset = { -1.5, 2.0 / 7.0 };
   geometry.AddView(ProjectionView::FromRtk("rtk", p, detector));
-  const ProjectionView oblique = ProjectionView::FromCArm("tmp", CArmAngles{ 52, -17, 1300, 900 }, detector);
+  const ProjectionView oblique = ProjectionView::FromCArm("tmp", CArmAngles { 52, -17, 1300, 900 }, detector);
   // Explicit: a C-arm view slid sideways on its detector plane, so its grid is off the central ray.
   geometry.AddView(
     ProjectionView::FromExplicit("explicit",
@@ -89,8 +89,7 @@ class ViewsJson : public vdrr::testing::ScratchDirectory
 {
 protected:
   /** The message of the InputError that reading `text` from a file gives ("" when none). */
-  std::string
-  ReadError(const std::string & text, std::string * file = nullptr)
+  std::string ReadError(const std::string & text, std::string * file = nullptr)
   {
     const std::string path = WriteText("bad.views.json", text);
     if (file)
@@ -123,9 +122,9 @@ TEST_F(ViewsJson, ReadsTheFormatsExample)
   EXPECT_EQ(carm.CArm()->secondaryDeg, 20);
   EXPECT_EQ(carm.CArm()->sid, 1200);
   EXPECT_EQ(carm.CArm()->sod, 800);
-  EXPECT_EQ(carm.Detector().size, (std::array<unsigned, 2>{ { 1024, 1024 } }));
+  EXPECT_EQ(carm.Detector().size, (std::array<unsigned, 2> { { 1024, 1024 } }));
   EXPECT_EQ(carm.Detector().spacing, Eigen::Vector2d(0.2, 0.2));
-  ExpectSameGeometry(carm, ProjectionView::FromCArm("", CArmAngles{ 30, 20, 1200, 800 }, carm.Detector()), 0);
+  ExpectSameGeometry(carm, ProjectionView::FromCArm("", CArmAngles { 30, 20, 1200, 800 }, carm.Detector()), 0);
 
   const ProjectionView & rtk = geometry.View(1);
   ASSERT_EQ(rtk.GetSpecification(), Spec::Rtk);
@@ -157,14 +156,14 @@ TEST_F(ViewsJson, FillsDefaultsAndPerViewDetectors)
   EXPECT_EQ(geometry.View(1).Name(), "view-001");
   EXPECT_EQ(geometry.View(0).CArm()->primaryDeg, 0);
   EXPECT_EQ(geometry.View(0).CArm()->secondaryDeg, 0);
-  EXPECT_EQ(geometry.View(0).Detector().size, (std::array<unsigned, 2>{ { 64, 48 } }));
+  EXPECT_EQ(geometry.View(0).Detector().size, (std::array<unsigned, 2> { { 64, 48 } }));
   const RtkParameters & p = *geometry.View(1).Rtk();
   EXPECT_EQ(p.gantryDeg, 0);
   EXPECT_EQ(p.outOfPlaneDeg, 0);
   EXPECT_EQ(p.inPlaneDeg, 0);
   EXPECT_EQ(p.projOffset, Eigen::Vector2d::Zero());
   EXPECT_EQ(p.sourceOffset, Eigen::Vector2d::Zero());
-  EXPECT_EQ(geometry.View(1).Detector().size, (std::array<unsigned, 2>{ { 10, 20 } }));
+  EXPECT_EQ(geometry.View(1).Detector().size, (std::array<unsigned, 2> { { 10, 20 } }));
   EXPECT_EQ(geometry.View(1).Detector().spacing, Eigen::Vector2d(1, 2));
   EXPECT_FALSE(geometry.HasCommonDetector());
 }
@@ -195,7 +194,7 @@ TEST_F(ViewsJson, RoundTripsWithACommonDetector)
 TEST_F(ViewsJson, RoundTripsWithPerViewDetectors)
 {
   ProjectionGeometry geometry = MixedGeometry(Detector(100, 50, 0.5, 0.5));
-  geometry.AddView(ProjectionView::FromCArm("small", CArmAngles{ 5, 5, 1000, 600 }, Detector(33, 17, 0.125, 1.0 / 3)));
+  geometry.AddView(ProjectionView::FromCArm("small", CArmAngles { 5, 5, 1000, 600 }, Detector(33, 17, 0.125, 1.0 / 3)));
   const std::string file = Path("detectors.views.json");
   vdrr::WriteViewsFile(geometry, file);
   const json written = json::parse(ReadText(file));

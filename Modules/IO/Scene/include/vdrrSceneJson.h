@@ -55,7 +55,8 @@ nlohmann::json SceneToJson(const Scene & scene, const std::optional<ProjectionGe
  * order. The document is parsed back before writing, so that a file is only written when it can
  * be read: a scene that does not satisfy the format throws std::invalid_argument and leaves
  * `file` untouched. */
-void WriteSceneFile(const Scene & scene, const std::string & file,
+void WriteSceneFile(const Scene & scene,
+                    const std::string & file,
                     const std::optional<ProjectionGeometry> & views = {});
 
 } // namespace vdrr

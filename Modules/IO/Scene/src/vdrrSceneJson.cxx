@@ -93,7 +93,8 @@ class DocumentReader
 public:
   explicit DocumentReader(std::string file)
     : m_File(std::move(file))
-  {}
+  {
+  }
 
   const std::string & File() const { return m_File; }
 
@@ -107,7 +108,9 @@ public:
   }
 
   /** `value` must be an object whose keys are all among `known`; returns it. */
-  const json & Object(const json * value, const std::string & path, const std::string & expected,
+  const json & Object(const json * value,
+                      const std::string & path,
+                      const std::string & expected,
                       std::initializer_list<const char *> known) const
   {
     if (value == nullptr || !value->is_object())
@@ -178,7 +181,10 @@ public:
   }
 
   /** An array with between `minimum` and `maximum` elements. */
-  const json & Array(const json * value, const std::string & path, std::size_t minimum, std::size_t maximum,
+  const json & Array(const json * value,
+                     const std::string & path,
+                     std::size_t minimum,
+                     std::size_t maximum,
                      const std::string & expected) const
   {
     if (value == nullptr || !value->is_array() || value->size() < minimum || value->size() > maximum)
@@ -303,8 +309,8 @@ ParseRadius(const DocumentReader & r, const json * value, const std::string & pa
     const double s = r.Number(&knot[0], JsonElement(knotPath, 0), NumberRule::UnitClosed);
     if (!pairs.empty() && !(s > pairs.back().first))
     {
-      r.Fail(JsonElement(knotPath, 0), "s greater than the previous knot's " + ShownJsonValue(&knots[k - 1][0]),
-             &knot[0]);
+      r.Fail(
+        JsonElement(knotPath, 0), "s greater than the previous knot's " + ShownJsonValue(&knots[k - 1][0]), &knot[0]);
     }
     pairs.emplace_back(s, r.Number(&knot[1], JsonElement(knotPath, 1), NumberRule::Positive));
   }
@@ -350,7 +356,9 @@ ParseSection(const DocumentReader & r, const json * value, const std::string & p
 }
 
 CsgExpression
-ParseExpression(const DocumentReader & r, const json * value, const std::string & path,
+ParseExpression(const DocumentReader & r,
+                const json * value,
+                const std::string & path,
                 const std::vector<std::string> & names)
 {
   const std::string expected =
@@ -392,8 +400,12 @@ ParseExpression(const DocumentReader & r, const json * value, const std::string 
 }
 
 CylinderSpec
-ParseCylinder(const DocumentReader & r, const json * value, const std::string & path, std::size_t index,
-              const std::string & objectPath, bool objectHasMu)
+ParseCylinder(const DocumentReader & r,
+              const json * value,
+              const std::string & path,
+              std::size_t index,
+              const std::string & objectPath,
+              bool objectHasMu)
 {
   const json & c = r.Object(value, path, "a cylinder object", { "name", "mu", "trajectory", "radius", "section" });
   CylinderSpec spec;

@@ -26,8 +26,7 @@ enum class VesselFormat
 
 /** The format a file name's ending names (case-insensitive); an unknown ending is an InputError
  * naming the file and the endings that are known. */
-VesselFormat
-VesselFormatOf(const std::string & file);
+VesselFormat VesselFormatOf(const std::string & file);
 
 enum class LengthUnit
 {
@@ -36,8 +35,7 @@ enum class LengthUnit
 };
 
 /** "mm" or "um" (also "µm", "micron", "microns", "micrometre(s)", "millimetre(s)"), any case; nullopt otherwise. */
-std::optional<LengthUnit>
-ParseLengthUnit(const std::string & text);
+std::optional<LengthUnit> ParseLengthUnit(const std::string & text);
 
 /** Iodinated blood as in Data/Scenes/lca.scene.json, mm^-1: the μ given to imported vessels,
  * whose formats carry none. */
@@ -62,29 +60,23 @@ struct VesselReadOptions
  * end, by the closest point of the parent's centreline, so that the two overlap and the
  * exactly-once rule decides the junction. All tubes form one object (their union) of μ
  * options.mu. Errors name `tube K (Id I)` and, for a point, `point J`. */
-Scene
-ReadTreFile(const std::string & file, const VesselReadOptions & options = {});
+Scene ReadTreFile(const std::string & file, const VesselReadOptions & options = {});
 
 /** SWC: lines `index type x y z radius parent`, `#` comments, and a `# units: mm|um` header line.
  * Every unbranched run between roots, branch points and leaves becomes one centreline cylinder;
  * a run that leaves a branch point starts at that point, so it overlaps its parent. One object. */
-Scene
-ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & options = {});
-Scene
-ReadSwcFile(const std::string & file, const VesselReadOptions & options = {});
+Scene ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & options = {});
+Scene ReadSwcFile(const std::string & file, const VesselReadOptions & options = {});
 
 /** CSV centreline table: a header naming the columns x, y, z, r and optionally branch (any order,
  * any case); one row per point. Rows are grouped by branch id (any text), branches in order of
  * first appearance; without a branch column the whole table is one branch. Each branch becomes
  * one centreline cylinder `branch-<id>`. Lengths in mm. One object. */
-Scene
-ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & options = {});
-Scene
-ReadCsvFile(const std::string & file, const VesselReadOptions & options = {});
+Scene ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & options = {});
+Scene ReadCsvFile(const std::string & file, const VesselReadOptions & options = {});
 
 /** Any of the four formats, by the file name's ending. */
-SceneFile
-ReadVesselFile(const std::string & file, const VesselReadOptions & options = {});
+SceneFile ReadVesselFile(const std::string & file, const VesselReadOptions & options = {});
 
 /** A cylinder as points along its centreline with the radius at each. */
 struct SampledCentreline
@@ -102,27 +94,20 @@ struct SampledCentreline
  * Throws std::invalid_argument for what these formats cannot hold: an elliptic cross-section, or
  * an object whose expression is not the union of all its cylinders. μ is not written (the formats
  * carry none) and all objects become one tree. */
-std::vector<SampledCentreline>
-SampleCentrelines(const Scene & scene, const SceneGeometryOptions & options = {});
+std::vector<SampledCentreline> SampleCentrelines(const Scene & scene, const SceneGeometryOptions & options = {});
 
 /** Write `.tre` (a GroupSpatialObject of TubeSpatialObjects, ASCII; MetaIO stores points as
  * 32-bit floats), `.swc` (units mm, type 0, each cylinder its own root chain) or `.csv`
  * (`branch,x,y,z,r`), atomically. Numbers in SWC and CSV are written in the shortest form that
  * reads back as the same double. */
-void
-WriteTreFile(const Scene & scene, const std::string & file, const SceneGeometryOptions & options = {});
-std::string
-SwcText(const Scene & scene, const SceneGeometryOptions & options = {});
-void
-WriteSwcFile(const Scene & scene, const std::string & file, const SceneGeometryOptions & options = {});
-std::string
-CsvText(const Scene & scene, const SceneGeometryOptions & options = {});
-void
-WriteCsvFile(const Scene & scene, const std::string & file, const SceneGeometryOptions & options = {});
+void WriteTreFile(const Scene & scene, const std::string & file, const SceneGeometryOptions & options = {});
+std::string SwcText(const Scene & scene, const SceneGeometryOptions & options = {});
+void WriteSwcFile(const Scene & scene, const std::string & file, const SceneGeometryOptions & options = {});
+std::string CsvText(const Scene & scene, const SceneGeometryOptions & options = {});
+void WriteCsvFile(const Scene & scene, const std::string & file, const SceneGeometryOptions & options = {});
 
 /** Any of the four formats, by the file name's ending (views are kept only by `.scene.json`). */
-void
-WriteVesselFile(const SceneFile & scene, const std::string & file, const SceneGeometryOptions & options = {});
+void WriteVesselFile(const SceneFile & scene, const std::string & file, const SceneGeometryOptions & options = {});
 
 } // namespace vdrr
 

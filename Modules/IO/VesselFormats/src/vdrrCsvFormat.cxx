@@ -49,7 +49,7 @@ struct Branch
 Scene
 ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & options)
 {
-  const std::vector<std::string> known{ "x", "y", "z", "r", "branch" };
+  const std::vector<std::string> known { "x", "y", "z", "r", "branch" };
   // Column index of x, y, z, r, branch; -1 until the header names it.
   int column[5] = { -1, -1, -1, -1, -1 };
   std::size_t columns = 0;
@@ -87,8 +87,8 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
         }
         if (k == known.size())
         {
-          throw InputError(file, where,
-                           "unknown column " + Shown(fields[i]) + NearestSuggestion(name, known, "known columns"));
+          throw InputError(
+            file, where, "unknown column " + Shown(fields[i]) + NearestSuggestion(name, known, "known columns"));
         }
         if (column[k] >= 0)
         {
@@ -100,7 +100,8 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
       {
         if (column[k] < 0)
         {
-          throw InputError(file, "line " + std::to_string(lineNumber) + ", header",
+          throw InputError(file,
+                           "line " + std::to_string(lineNumber) + ", header",
                            "no column " + Shown(known[k]) + " (the header must name x, y, z, r and optionally branch)");
         }
       }
@@ -108,7 +109,8 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
     }
     if (fields.size() != columns)
     {
-      throw InputError(file, "line " + std::to_string(lineNumber),
+      throw InputError(file,
+                       "line " + std::to_string(lineNumber),
                        "expected " + std::to_string(columns) + " values as in the header, got " +
                          std::to_string(fields.size()));
     }
@@ -137,13 +139,14 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
     auto [it, inserted] = branchIndex.emplace(id, branches.size());
     if (inserted)
     {
-      branches.push_back(Branch{ id, lineNumber, {}, {} });
+      branches.push_back(Branch { id, lineNumber, {}, {} });
     }
     Branch & branch = branches[it->second];
     const Eigen::Vector3d p(value[0], value[1], value[2]);
     if (!branch.points.empty() && p == branch.points.back())
     {
-      throw InputError(file, "line " + std::to_string(lineNumber),
+      throw InputError(file,
+                       "line " + std::to_string(lineNumber),
                        "point repeats the previous point of its branch; consecutive points must be distinct");
     }
     branch.points.push_back(p);
@@ -168,12 +171,13 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
   {
     if (branch.points.size() < 2)
     {
-      throw InputError(file, "line " + std::to_string(branch.firstLine),
+      throw InputError(file,
+                       "line " + std::to_string(branch.firstLine),
                        (column[4] >= 0 ? "branch " + Shown(branch.id) : std::string("the table")) +
                          " has one point; a centreline needs at least two distinct points");
     }
-    object.cylinders.push_back(detail::MakeCentrelineCylinder(column[4] >= 0 ? "branch-" + branch.id : "branch",
-                                                              std::move(branch.points), std::move(branch.radii)));
+    object.cylinders.push_back(detail::MakeCentrelineCylinder(
+      column[4] >= 0 ? "branch-" + branch.id : "branch", std::move(branch.points), std::move(branch.radii)));
   }
   Scene scene;
   scene.objects.push_back(std::move(object));

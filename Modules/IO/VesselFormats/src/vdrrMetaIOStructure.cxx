@@ -32,8 +32,7 @@ public:
     m_Data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
 
-  void
-  Check()
+  void Check()
   {
     std::string line;
     while (NextLine(line))
@@ -67,8 +66,9 @@ public:
     }
     if (m_Objects != m_DeclaredObjects)
     {
-      Fail("NObjects", "the scene declares " + std::to_string(m_DeclaredObjects) + " objects, the file has " +
-                         std::to_string(m_Objects));
+      Fail("NObjects",
+           "the scene declares " + std::to_string(m_DeclaredObjects) + " objects, the file has " +
+             std::to_string(m_Objects));
     }
   }
 
@@ -83,20 +83,14 @@ private:
     bool hasPoints = false;
   };
 
-  [[noreturn]] void
-  Fail(const std::string & field, const std::string & problem) const
+  [[noreturn]] void Fail(const std::string & field, const std::string & problem) const
   {
     throw InputError(m_File, field, problem);
   }
 
-  static std::string
-  Shown(const std::string & text)
-  {
-    return JsonQuoted(text.substr(0, 40));
-  }
+  static std::string Shown(const std::string & text) { return JsonQuoted(text.substr(0, 40)); }
 
-  bool
-  NextLine(std::string & line)
+  bool NextLine(std::string & line)
   {
     if (m_Position >= m_Data.size())
     {
@@ -117,8 +111,11 @@ private:
     return true;
   }
 
-  long long
-  Integer(const std::string & field, const std::string & value, long long lo, long long hi, const char * what) const
+  long long Integer(const std::string & field,
+                    const std::string & value,
+                    long long lo,
+                    long long hi,
+                    const char * what) const
   {
     char * end = nullptr;
     const long long n = std::strtoll(value.c_str(), &end, 10);
@@ -129,8 +126,7 @@ private:
     return n;
   }
 
-  void
-  Numbers(const std::string & field, const std::string & value, std::size_t count) const
+  void Numbers(const std::string & field, const std::string & value, std::size_t count) const
   {
     std::istringstream in(value);
     std::string word;
@@ -151,8 +147,7 @@ private:
     }
   }
 
-  bool
-  Boolean(const std::string & field, const std::string & value) const
+  bool Boolean(const std::string & field, const std::string & value) const
   {
     if (value == "True" || value == "true")
     {
@@ -165,8 +160,7 @@ private:
     Fail(field, "expected True or False, got " + Shown(value));
   }
 
-  int
-  Dimensions(const std::string & field) const
+  int Dimensions(const std::string & field) const
   {
     if (m_Current.ndims < 0)
     {
@@ -175,8 +169,7 @@ private:
     return m_Current.ndims;
   }
 
-  void
-  EndObject()
+  void EndObject()
   {
     if (m_Current.type == "Tube" && !m_Current.hasPoints)
     {
@@ -185,13 +178,11 @@ private:
     }
   }
 
-  void
-  Field(const std::string & key, const std::string & value)
+  void Field(const std::string & key, const std::string & value)
   {
     const std::string field = "line " + std::to_string(m_Line) + ", " + key;
-    if (value.size() > 4096 || !std::all_of(value.begin(), value.end(), [](unsigned char c) {
-          return c == '\t' || (c >= 0x20 && c < 0x7f);
-        }))
+    if (value.size() > 4096 ||
+        !std::all_of(value.begin(), value.end(), [](unsigned char c) { return c == '\t' || (c >= 0x20 && c < 0x7f); }))
     {
       Fail(field, "expected a value of printable ASCII text, at most 4096 characters");
     }
@@ -222,7 +213,7 @@ private:
       {
         Fail(field, "expected Scene, Group or Tube (the objects a vessel tree is made of), got " + Shown(value));
       }
-      m_Current = Object{ value };
+      m_Current = Object { value };
       m_AfterPoints = false;
       return;
     }
@@ -299,21 +290,21 @@ private:
   /** Field names such as x, y, z, r, v1x, red: MetaIO copies them into fixed buffers, reads past a
    * word it cannot terminate (a heap overflow in MetaTube::M_Read on bytes above 127) and crashes
    * when x, y, z or r is missing. */
-  void
-  PointDim(const std::string & field, const std::string & value)
+  void PointDim(const std::string & field, const std::string & value)
   {
     std::istringstream words(value);
     std::string word;
     std::set<std::string> names;
     while (words >> word)
     {
-      const bool plain = word.size() <= 16 && std::all_of(word.begin(), word.end(), [](unsigned char c) {
-                           return std::isalnum(c) || c == '_';
-                         });
+      const bool plain =
+        word.size() <= 16 &&
+        std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
       if (!plain || names.size() >= 64)
       {
-        Fail(field, "expected point field names (letters, digits, _; at most 16 characters, at most 64 names), got " +
-                      Shown(value));
+        Fail(field,
+             "expected point field names (letters, digits, _; at most 16 characters, at most 64 names), got " +
+               Shown(value));
       }
       if (!names.insert(word).second)
       {
@@ -331,8 +322,7 @@ private:
   }
 
   /** What MetaTube reads after `Points =`: NPoints × PointDim 32-bit floats, or as many numbers. */
-  void
-  PointData(const std::string & field)
+  void PointData(const std::string & field)
   {
     if (m_Current.type != "Tube")
     {

@@ -40,7 +40,8 @@ UnitsComment(const std::string & comment)
   for (const char * key : { "units", "unit" })
   {
     const std::string k = key;
-    if (lower.compare(0, k.size(), k) == 0 && (lower.size() == k.size() || !std::isalpha(static_cast<unsigned char>(lower[k.size()]))))
+    if (lower.compare(0, k.size(), k) == 0 &&
+        (lower.size() == k.size() || !std::isalpha(static_cast<unsigned char>(lower[k.size()]))))
     {
       std::string rest = detail::Trim(body.substr(k.size()));
       if (!rest.empty() && (rest[0] == ':' || rest[0] == '='))
@@ -108,7 +109,8 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
     }
     if (token.size() != 7)
     {
-      throw InputError(file, "line " + std::to_string(lineNumber),
+      throw InputError(file,
+                       "line " + std::to_string(lineNumber),
                        "expected 7 values (index type x y z radius parent), got " + std::to_string(token.size()));
     }
     Node node;
@@ -137,8 +139,8 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
     }
     if (!detail::ParseInteger(token[6], node.parent) || node.parent < -1)
     {
-      throw InputError(file, LineField(lineNumber, "parent"),
-                       "expected -1 (a root) or the index of a node, got " + Shown(token[6]));
+      throw InputError(
+        file, LineField(lineNumber, "parent"), "expected -1 (a root) or the index of a node, got " + Shown(token[6]));
     }
     if (node.parent == node.index)
     {
@@ -149,7 +151,8 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
     const auto [it, inserted] = byIndex.emplace(node.index, nodes.size());
     if (!inserted)
     {
-      throw InputError(file, LineField(lineNumber, "index"),
+      throw InputError(file,
+                       LineField(lineNumber, "index"),
                        "index " + token[0] + " is already used on line " + std::to_string(nodes[it->second].line));
     }
     nodes.push_back(node);
@@ -161,8 +164,10 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
   const std::optional<LengthUnit> unit = options.swcUnits ? options.swcUnits : headerUnit;
   if (!unit)
   {
-    throw InputError(file, "header units",
-                     "no unit given: add a '# units: mm' (or um) line to the header (vdrr-convert also takes --swc-units)");
+    throw InputError(
+      file,
+      "header units",
+      "no unit given: add a '# units: mm' (or um) line to the header (vdrr-convert also takes --swc-units)");
   }
   if (nodes.empty())
   {
@@ -180,8 +185,8 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
     const auto parent = byIndex.find(nodes[i].parent);
     if (parent == byIndex.end())
     {
-      throw InputError(file, LineField(nodes[i].line, "parent"),
-                       "no node has index " + std::to_string(nodes[i].parent));
+      throw InputError(
+        file, LineField(nodes[i].line, "parent"), "no node has index " + std::to_string(nodes[i].parent));
     }
     nodes[parent->second].children.push_back(i);
   }
@@ -198,7 +203,8 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
     reached[root] = true;
     if (nodes[root].children.empty())
     {
-      throw InputError(file, "line " + std::to_string(nodes[root].line),
+      throw InputError(file,
+                       "line " + std::to_string(nodes[root].line),
                        "node " + std::to_string(nodes[root].index) +
                          " is a tree of one point; a vessel needs at least two distinct points");
     }
@@ -210,8 +216,8 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
     {
       auto [from, next] = starts.back();
       starts.pop_back();
-      std::vector<Eigen::Vector3d> points{ scale * nodes[from].position };
-      std::vector<double> radii{ scale * nodes[from].radius };
+      std::vector<Eigen::Vector3d> points { scale * nodes[from].position };
+      std::vector<double> radii { scale * nodes[from].radius };
       while (true)
       {
         const Node & node = nodes[next];
@@ -219,9 +225,11 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
         const Eigen::Vector3d p = scale * node.position;
         if (p == points.back())
         {
-          throw InputError(file, "line " + std::to_string(node.line),
-                           "node " + std::to_string(node.index) + " repeats its parent's position; consecutive points "
-                           "of a vessel must be distinct");
+          throw InputError(file,
+                           "line " + std::to_string(node.line),
+                           "node " + std::to_string(node.index) +
+                             " repeats its parent's position; consecutive points "
+                             "of a vessel must be distinct");
         }
         points.push_back(p);
         radii.push_back(scale * node.radius);
@@ -235,16 +243,18 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
         }
         next = node.children.front();
       }
-      object.cylinders.push_back(
-        detail::MakeCentrelineCylinder("run-" + std::to_string(object.cylinders.size()), std::move(points), std::move(radii)));
+      object.cylinders.push_back(detail::MakeCentrelineCylinder(
+        "run-" + std::to_string(object.cylinders.size()), std::move(points), std::move(radii)));
     }
   }
   for (std::size_t i = 0; i < nodes.size(); ++i)
   {
     if (!reached[i])
     {
-      throw InputError(file, LineField(nodes[i].line, "parent"),
-                       "node " + std::to_string(nodes[i].index) + " is on a cycle of parents (it never reaches a root)");
+      throw InputError(file,
+                       LineField(nodes[i].line, "parent"),
+                       "node " + std::to_string(nodes[i].index) +
+                         " is on a cycle of parents (it never reaches a root)");
     }
   }
   Scene scene;

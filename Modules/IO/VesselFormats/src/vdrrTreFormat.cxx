@@ -40,7 +40,8 @@ public:
   CapturedErrorStream()
     : m_Saved(std::cerr.rdbuf(m_Buffer.rdbuf()))
     , m_SavedOut(std::cout.rdbuf(m_Buffer.rdbuf()))
-  {}
+  {
+  }
   ~CapturedErrorStream()
   {
     std::cerr.rdbuf(m_Saved);
@@ -49,8 +50,7 @@ public:
   CapturedErrorStream(const CapturedErrorStream &) = delete;
   CapturedErrorStream & operator=(const CapturedErrorStream &) = delete;
 
-  std::string
-  FirstLine() const
+  std::string FirstLine() const
   {
     std::string line = detail::Trim(m_Buffer.str());
     const auto end = line.find('\n');
@@ -103,7 +103,6 @@ ClosestOnPolyline(const Tube & tube, const Eigen::Vector3d & x)
 }
 } // namespace
 
-
 Scene
 ReadTreFile(const std::string & file, const VesselReadOptions & options)
 {
@@ -135,7 +134,8 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
     if (!read)
     {
       const std::string detail = captured.FirstLine();
-      throw InputError(file, "", "not a readable MetaIO (.tre) file" + (detail.empty() ? std::string() : ": " + detail));
+      throw InputError(
+        file, "", "not a readable MetaIO (.tre) file" + (detail.empty() ? std::string() : ": " + detail));
     }
   }
   struct MetaEntry
@@ -151,7 +151,8 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
   {
     if (object->NDims() != 3)
     {
-      throw InputError(file, "object " + std::to_string(entries.size()) + " NDims",
+      throw InputError(file,
+                       "object " + std::to_string(entries.size()) + " NDims",
                        "expected 3 dimensions, got " + std::to_string(object->NDims()));
     }
     Eigen::Affine3d t = Eigen::Affine3d::Identity();
@@ -172,7 +173,7 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
     {
       throw InputError(file, field + " ID", "Id " + std::to_string(object->ID()) + " is used twice");
     }
-    entries.push_back(MetaEntry{ object, t, -1, std::nullopt });
+    entries.push_back(MetaEntry { object, t, -1, std::nullopt });
   }
   for (std::size_t i = 0; i < entries.size(); ++i)
   {
@@ -184,26 +185,28 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
     const auto found = byId.find(parentId);
     if (found == byId.end())
     {
-      throw InputError(file, "object " + std::to_string(i) + " (Id " + std::to_string(entries[i].object->ID()) +
-                               ") ParentID",
+      throw InputError(file,
+                       "object " + std::to_string(i) + " (Id " + std::to_string(entries[i].object->ID()) + ") ParentID",
                        "no object has Id " + std::to_string(parentId));
     }
     entries[i].parent = static_cast<int>(found->second);
   }
   for (std::size_t i = 0; i < entries.size(); ++i)
   {
-    std::vector<std::size_t> chain{ i };
+    std::vector<std::size_t> chain { i };
     while (!entries[chain.back()].toWorld && entries[chain.back()].parent >= 0)
     {
       chain.push_back(static_cast<std::size_t>(entries[chain.back()].parent));
       if (chain.size() > entries.size())
       {
-        throw InputError(file, "object " + std::to_string(i) + " (Id " + std::to_string(entries[i].object->ID()) +
-                                 ") ParentID",
+        throw InputError(file,
+                         "object " + std::to_string(i) + " (Id " + std::to_string(entries[i].object->ID()) +
+                           ") ParentID",
                          "the ParentIDs form a cycle");
       }
     }
-    Eigen::Affine3d world = entries[chain.back()].toWorld ? *entries[chain.back()].toWorld : entries[chain.back()].toParent;
+    Eigen::Affine3d world =
+      entries[chain.back()].toWorld ? *entries[chain.back()].toWorld : entries[chain.back()].toParent;
     entries[chain.back()].toWorld = world;
     for (auto it = chain.rbegin() + 1; it != chain.rend(); ++it)
     {
@@ -243,8 +246,10 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
       const double radius = static_cast<double>(point->m_R) * object->ElementSpacing(0) * radiusScale;
       if (!p.allFinite())
       {
-        throw InputError(file, pointField, "expected a finite position, got (" + detail::FormatDouble(p.x()) + ", " +
-                                             detail::FormatDouble(p.y()) + ", " + detail::FormatDouble(p.z()) + ")");
+        throw InputError(file,
+                         pointField,
+                         "expected a finite position, got (" + detail::FormatDouble(p.x()) + ", " +
+                           detail::FormatDouble(p.y()) + ", " + detail::FormatDouble(p.z()) + ")");
       }
       if (!(radius > 0) || !std::isfinite(radius))
       {
@@ -252,8 +257,9 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
       }
       if (!tube.points.empty() && p == tube.points.back())
       {
-        throw InputError(file, pointField, "repeats point " + std::to_string(j - 1) +
-                                             "; consecutive points of a tube must be distinct");
+        throw InputError(file,
+                         pointField,
+                         "repeats point " + std::to_string(j - 1) + "; consecutive points of a tube must be distinct");
       }
       tube.points.push_back(p);
       tube.radii.push_back(radius);
@@ -261,8 +267,10 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
     }
     if (tube.points.size() < 2)
     {
-      throw InputError(file, field, "has " + std::to_string(tube.points.size()) +
-                                      " point(s); a tube needs at least two distinct points");
+      throw InputError(file,
+                       field,
+                       "has " + std::to_string(tube.points.size()) +
+                         " point(s); a tube needs at least two distinct points");
     }
     tubes.push_back(std::move(tube));
   }
@@ -310,9 +318,10 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
       }
     }
     // The tube's Name when it has one (the writer stores the cylinder's name there), else its Id.
-    std::string name = tube.name.empty() ? "tube-" + std::to_string(tube.id >= 0 ? tube.id : static_cast<int>(k))
-                                         : tube.name;
-    object.cylinders.push_back(detail::MakeCentrelineCylinder(std::move(name), std::move(tube.points), std::move(tube.radii)));
+    std::string name =
+      tube.name.empty() ? "tube-" + std::to_string(tube.id >= 0 ? tube.id : static_cast<int>(k)) : tube.name;
+    object.cylinders.push_back(
+      detail::MakeCentrelineCylinder(std::move(name), std::move(tube.points), std::move(tube.radii)));
   }
   // Names must be unique within an object; MetaIO names need not be.
   std::set<std::string> names;
@@ -358,15 +367,17 @@ WriteTreFile(const Scene & scene, const std::string & file, const SceneGeometryO
     group->AddChild(tube);
   }
   group->Update();
-  WriteFileAtomically(file, [&](const std::string & temporary) {
-    using WriterType = itk::SpatialObjectWriter<3>;
-    auto writer = WriterType::New();
-    writer->SetInput(group);
-    writer->SetFileName(temporary);
-    // ASCII would keep 6 significant digits; binary keeps the full 32-bit float MetaIO holds.
-    writer->SetBinaryPoints(true);
-    writer->Update();
-  });
+  WriteFileAtomically(file,
+                      [&](const std::string & temporary)
+                      {
+                        using WriterType = itk::SpatialObjectWriter<3>;
+                        auto writer = WriterType::New();
+                        writer->SetInput(group);
+                        writer->SetFileName(temporary);
+                        // ASCII would keep 6 significant digits; binary keeps the full 32-bit float MetaIO holds.
+                        writer->SetBinaryPoints(true);
+                        writer->Update();
+                      });
 }
 
 } // namespace vdrr

@@ -53,8 +53,15 @@ ParseLengthUnit(const std::string & text)
       return LengthUnit::Millimetre;
     }
   }
-  for (const char * um : { "um", "\xc2\xb5m", "\xce\xbcm", "micron", "microns", "micrometre", "micrometres",
-                           "micrometer", "micrometers" })
+  for (const char * um : { "um",
+                           "\xc2\xb5m",
+                           "\xce\xbcm",
+                           "micron",
+                           "microns",
+                           "micrometre",
+                           "micrometres",
+                           "micrometer",
+                           "micrometers" })
   {
     if (unit == um)
     {
@@ -76,11 +83,11 @@ ReadVesselFile(const std::string & file, const VesselReadOptions & options)
     case VesselFormat::SceneJson:
       return ReadSceneFile(file);
     case VesselFormat::Tre:
-      return SceneFile{ ReadTreFile(file, options), std::nullopt };
+      return SceneFile { ReadTreFile(file, options), std::nullopt };
     case VesselFormat::Swc:
-      return SceneFile{ ReadSwcFile(file, options), std::nullopt };
+      return SceneFile { ReadSwcFile(file, options), std::nullopt };
     case VesselFormat::Csv:
-      return SceneFile{ ReadCsvFile(file, options), std::nullopt };
+      return SceneFile { ReadCsvFile(file, options), std::nullopt };
   }
   throw std::logic_error("unreachable");
 }

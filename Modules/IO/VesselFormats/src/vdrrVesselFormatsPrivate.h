@@ -111,8 +111,7 @@ MakeCentrelineCylinder(std::string name, std::vector<Eigen::Vector3d> points, st
  * Offset, CenterOfRotation, ElementSpacing, Color, NPoints) with the right count of finite numbers;
  * PointDim plain names including x, y, z and r; NPoints × PointDim point values (ASCII numbers or
  * 32-bit floats) present; NObjects objects. Throws vdrr::InputError naming the line and field. */
-void
-CheckMetaIOStructure(const std::string & file);
+void CheckMetaIOStructure(const std::string & file);
 
 } // namespace detail
 } // namespace vdrr

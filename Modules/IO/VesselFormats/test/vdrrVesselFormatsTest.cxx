@@ -18,7 +18,7 @@ namespace
 using namespace vdrr;
 
 /** The InputError a call throws, or a failure. */
-template <typename F>
+template<typename F>
 InputError
 ExpectInputError(F && f)
 {
@@ -84,7 +84,7 @@ TEST(CsvReader, ColumnsInAnyOrderAndCaseGroupedByBranch)
                           "0.9, b, 0, 3, 0\n"
                           "\n"
                           "1.3, a, 4, 0, 1\n",
-                          VesselReadOptions{ 0.05, {} });
+                          VesselReadOptions { 0.05, {} });
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_DOUBLE_EQ(*scene.objects[0].mu, 0.05);
   ASSERT_EQ(scene.objects[0].cylinders.size(), 2u);
@@ -93,7 +93,7 @@ TEST(CsvReader, ColumnsInAnyOrderAndCaseGroupedByBranch)
   EXPECT_TRUE(a.radiusFromPoints);
   ASSERT_EQ(a.trajectory.points.size(), 3u);
   EXPECT_EQ(a.trajectory.points[2], Eigen::Vector3d(4, 0, 1));
-  EXPECT_EQ(a.trajectory.pointRadii, (std::vector<double>{ 1.5, 1.4, 1.3 }));
+  EXPECT_EQ(a.trajectory.pointRadii, (std::vector<double> { 1.5, 1.4, 1.3 }));
   const auto & b = Cylinder(scene, 1);
   EXPECT_EQ(b.name, "branch-b");
   EXPECT_EQ(b.trajectory.points[1], Eigen::Vector3d(0, 3, 0));
@@ -280,7 +280,7 @@ TEST(TreReader, WorldCoordinatesAndJunctionOntoTheParentCentreline)
   const std::string file = (dir / "tree.tre").string();
   WriteGroup(group, file);
 
-  const Scene scene = ReadTreFile(file, VesselReadOptions{ 0.03, {} });
+  const Scene scene = ReadTreFile(file, VesselReadOptions { 0.03, {} });
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_DOUBLE_EQ(*scene.objects[0].mu, 0.03);
   ASSERT_EQ(scene.objects[0].cylinders.size(), 2u);
@@ -295,7 +295,7 @@ TEST(TreReader, WorldCoordinatesAndJunctionOntoTheParentCentreline)
   EXPECT_TRUE(c.trajectory.points[1].isApprox(Eigen::Vector3d(110, 2.5, 5))) << c.trajectory.points[1].transpose();
   EXPECT_DOUBLE_EQ(c.trajectory.pointRadii[0], 1.0);
   // And it compiles: the union of the two is a valid scene.
-  EXPECT_NO_THROW(CompiledScene(scene, SceneGeometryOptions{}));
+  EXPECT_NO_THROW(CompiledScene(scene, SceneGeometryOptions {}));
 }
 
 TEST(TreReader, ErrorsNameTheTubeAndPoint)
@@ -396,7 +396,7 @@ TEST(VesselWriters, RoundTripsKeepPointsAndRadii)
   WriteSwcFile(fromCsv, (dir / "u.swc").string());
   ExpectSameCentrelines(lines, ReadSwcFile((dir / "u.swc").string()), 0.0);
   // And through the scene format.
-  WriteVesselFile(SceneFile{ fromCsv, std::nullopt }, (dir / "t.scene.json").string());
+  WriteVesselFile(SceneFile { fromCsv, std::nullopt }, (dir / "t.scene.json").string());
   ExpectSameCentrelines(lines, ReadVesselFile((dir / "t.scene.json").string()).scene, 0.0);
   std::filesystem::remove_all(dir);
 }
@@ -404,8 +404,8 @@ TEST(VesselWriters, RoundTripsKeepPointsAndRadii)
 TEST(VesselWriters, RefuseWhatTheFormatsCannotHold)
 {
   Scene scene = BranchingScene();
-  scene.objects[0].expression = CsgExpression::Make(
-    CsgExpression::Op::Difference, { CsgExpression::Leaf("trunk"), CsgExpression::Leaf("side") });
+  scene.objects[0].expression =
+    CsgExpression::Make(CsgExpression::Op::Difference, { CsgExpression::Leaf("trunk"), CsgExpression::Leaf("side") });
   EXPECT_THROW(SampleCentrelines(scene), std::invalid_argument);
   scene = BranchingScene();
   scene.objects[0].cylinders[1].section.shape = CrossSectionSpec::Shape::Ellipse;
@@ -449,7 +449,8 @@ TEST(TreReader, ParentIdsMustNameAnObjectAndFormNoCycle)
   WriteText(dir / "cycle.tre", head + TubeText(1, 2, "0 0 0 1\n5 0 0 1\n") + TubeText(2, 1, "0 1 0 1\n0 5 0 1\n"));
   e = ExpectInputError([&] { ReadTreFile((dir / "cycle.tre").string()); });
   EXPECT_NE(std::string(e.what()).find("cycle"), std::string::npos) << e.what();
-  WriteText(dir / "good.tre", head + TubeText(1, -1, "0 0 0 1\n5 0 0 1\n") + TubeText(2, 1, "2 0.5 0 0.5\n2 5 0 0.5\n"));
+  WriteText(dir / "good.tre",
+            head + TubeText(1, -1, "0 0 0 1\n5 0 0 1\n") + TubeText(2, 1, "2 0.5 0 0.5\n2 5 0 0.5\n"));
   const Scene scene = ReadTreFile((dir / "good.tre").string());
   ASSERT_EQ(scene.objects[0].cylinders.size(), 2u);
   // The child started inside its parent, half a millimetre off the axis: it now reaches the axis.

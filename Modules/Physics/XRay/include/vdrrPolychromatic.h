@@ -34,68 +34,40 @@ class PolychromaticModel
 {
 public:
   /** Throws vdrr::InputError for an empty material list. */
-  PolychromaticModel(const Spectrum & spectrum, std::vector<Material> materials,
+  PolychromaticModel(const Spectrum & spectrum,
+                     std::vector<Material> materials,
                      DetectorResponse response = DetectorResponse::EnergyIntegrating);
 
-  std::size_t
-  NumberOfMaterials() const
-  {
-    return m_Materials.size();
-  }
-  std::size_t
-  NumberOfEnergies() const
-  {
-    return m_Weights.size();
-  }
-  const std::vector<Material> &
-  Materials() const
-  {
-    return m_Materials;
-  }
-  const std::vector<double> &
-  EnergiesKeV() const
-  {
-    return m_Energies;
-  }
+  std::size_t NumberOfMaterials() const { return m_Materials.size(); }
+  std::size_t NumberOfEnergies() const { return m_Weights.size(); }
+  const std::vector<Material> & Materials() const { return m_Materials; }
+  const std::vector<double> & EnergiesKeV() const { return m_Energies; }
   /** The detected weights w(E), normalised to sum 1. */
-  const std::vector<double> &
-  DetectedWeights() const
-  {
-    return m_Weights;
-  }
+  const std::vector<double> & DetectedWeights() const { return m_Weights; }
   /** (μ/ρ) in cm²/g of material m at energy index e. */
-  double
-  MassAttenuation(std::size_t e, std::size_t m) const
-  {
-    return m_MassAttenuation[e * m_Materials.size() + m];
-  }
+  double MassAttenuation(std::size_t e, std::size_t m) const { return m_MassAttenuation[e * m_Materials.size() + m]; }
 
   /** T for one ray; massThickness holds one t_m (g/cm²) per material, in Materials() order. */
-  double
-  Transmission(const double * massThickness) const;
+  double Transmission(const double * massThickness) const;
 
   /** −ln T: the line integral a monochromatic renderer would have produced. */
-  double
-  EffectiveLineIntegral(const double * massThickness) const;
+  double EffectiveLineIntegral(const double * massThickness) const;
 
   /** T for count rays at once: massThickness[m] points to count values of material m (one image per
    * material); transmission receives count values. The inner loops run over rays, so they
    * vectorise; accumulation is in double. */
-  void
-  Transmission(const float * const * massThickness, std::size_t count, float * transmission) const;
+  void Transmission(const float * const * massThickness, std::size_t count, float * transmission) const;
 
   /** −ln T for count rays at once (same layout). */
-  void
-  EffectiveLineIntegral(const float * const * massThickness, std::size_t count, float * lineIntegral) const;
+  void EffectiveLineIntegral(const float * const * massThickness, std::size_t count, float * lineIntegral) const;
 
 private:
-  void
-  Combine(const float * const * massThickness, std::size_t count, float * out, bool logarithm) const;
+  void Combine(const float * const * massThickness, std::size_t count, float * out, bool logarithm) const;
 
   std::vector<Material> m_Materials;
-  std::vector<double>   m_Energies;
-  std::vector<double>   m_Weights;
-  std::vector<double>   m_MassAttenuation; // [energy][material]
+  std::vector<double> m_Energies;
+  std::vector<double> m_Weights;
+  std::vector<double> m_MassAttenuation; // [energy][material]
 };
 
 } // namespace vdrr

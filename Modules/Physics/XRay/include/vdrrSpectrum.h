@@ -43,59 +43,37 @@ public:
   Spectrum(std::vector<double> energiesKeV, std::vector<double> weights, double binWidthKeV);
 
   /** A single energy, weight 1 (bin width 0). */
-  static Spectrum
-  Monochromatic(double energyKeV);
+  static Spectrum Monochromatic(double energyKeV);
 
   /** Tungsten-anode spectrum (see the class comment) at a tube voltage in (20, 150] kV, total
    * filtration in mm Al and mm Cu (each >= 0), bins of binKeV in (0, 10] from 15 keV to kVp.
    * Typical cardiac setting: Tungsten(80, 3.5, 0.2). */
-  static Spectrum
-  Tungsten(double kVp, double mmAl, double mmCu, double binKeV = 1.0);
+  static Spectrum Tungsten(double kVp, double mmAl, double mmCu, double binKeV = 1.0);
 
   /** The beam after a slab of material (thickness in mm at its nominal density): weights times
    * exp(−μ t), renormalised. */
-  Spectrum
-  Filtered(Material material, double thicknessMm) const;
+  Spectrum Filtered(Material material, double thicknessMm) const;
 
-  const std::vector<double> &
-  EnergiesKeV() const
-  {
-    return m_Energies;
-  }
-  const std::vector<double> &
-  Weights() const
-  {
-    return m_Weights;
-  }
-  double
-  BinWidthKeV() const
-  {
-    return m_BinWidth;
-  }
-  std::size_t
-  Size() const
-  {
-    return m_Energies.size();
-  }
+  const std::vector<double> & EnergiesKeV() const { return m_Energies; }
+  const std::vector<double> & Weights() const { return m_Weights; }
+  double BinWidthKeV() const { return m_BinWidth; }
+  std::size_t Size() const { return m_Energies.size(); }
 
   /** Photon-fluence mean energy Σ w·E (keV). */
-  double
-  MeanEnergy() const;
+  double MeanEnergy() const;
 
   /** First half-value layer in mm of aluminium: the thickness that halves the air kerma
    * K ∝ Σ w·E·(μ_en/ρ)_air(E) (NIST μ_en/ρ of dry air). */
-  double
-  FirstHvlMmAl() const;
+  double FirstHvlMmAl() const;
 
   /** The energy (keV) of the monoenergetic beam with the same first Al half-value layer:
    * μ_Al(E_eff) = ln 2 / HVL. */
-  double
-  EffectiveEnergy() const;
+  double EffectiveEnergy() const;
 
 private:
   std::vector<double> m_Energies;
   std::vector<double> m_Weights;
-  double              m_BinWidth = 0;
+  double m_BinWidth = 0;
 };
 
 } // namespace vdrr

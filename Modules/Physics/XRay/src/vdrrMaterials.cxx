@@ -46,11 +46,11 @@ constexpr double AirMuEn[] = { 4.742, 1.334, 0.5389, 0.1537, 0.06833, 0.04098, 0
 constexpr double IodineGridKeV[] = { 10, 15, 20, 30, IodineKEdgeKeV, IodineKEdgeKeV, 40, 50, 60, 80, 100, 150 };
 constexpr double IodineMu[] = { 162.6, 55.12, 25.43, 8.561, 6.553, 35.82, 22.10, 12.32, 7.579, 3.510, 1.942, 0.6978 };
 
-template <std::size_t N>
+template<std::size_t N>
 AttenuationTable
 MakeTable(const double (&energies)[N], const double (&values)[N])
 {
-  return AttenuationTable{ energies, values, N };
+  return AttenuationTable { energies, values, N };
 }
 
 void

@@ -9,7 +9,8 @@
 namespace vdrr
 {
 
-PolychromaticModel::PolychromaticModel(const Spectrum & spectrum, std::vector<Material> materials,
+PolychromaticModel::PolychromaticModel(const Spectrum & spectrum,
+                                       std::vector<Material> materials,
                                        DetectorResponse response)
   : m_Materials(std::move(materials))
   , m_Energies(spectrum.EnergiesKeV())
@@ -44,11 +45,11 @@ double
 PolychromaticModel::Transmission(const double * massThickness) const
 {
   const std::size_t materials = m_Materials.size();
-  double            t = 0;
+  double t = 0;
   for (std::size_t e = 0; e < m_Weights.size(); ++e)
   {
     const double * mu = &m_MassAttenuation[e * materials];
-    double         exponent = 0;
+    double exponent = 0;
     for (std::size_t m = 0; m < materials; ++m)
     {
       exponent += mu[m] * massThickness[m];
@@ -71,7 +72,8 @@ PolychromaticModel::Transmission(const float * const * massThickness, std::size_
 }
 
 void
-PolychromaticModel::EffectiveLineIntegral(const float * const * massThickness, std::size_t count,
+PolychromaticModel::EffectiveLineIntegral(const float * const * massThickness,
+                                          std::size_t count,
                                           float * lineIntegral) const
 {
   Combine(massThickness, count, lineIntegral, true);
@@ -83,9 +85,9 @@ PolychromaticModel::Combine(const float * const * massThickness, std::size_t cou
   // Blocks of rays small enough for the stack; within a block the loops over rays are the inner
   // ones, contiguous and free of branches.
   constexpr std::size_t block = 256;
-  const std::size_t     materials = m_Materials.size();
-  double                exponent[block];
-  double                sum[block];
+  const std::size_t materials = m_Materials.size();
+  double exponent[block];
+  double sum[block];
   for (std::size_t start = 0; start < count; start += block)
   {
     const std::size_t n = std::min(block, count - start);
@@ -97,7 +99,7 @@ PolychromaticModel::Combine(const float * const * massThickness, std::size_t cou
       for (std::size_t m = 0; m < materials; ++m)
       {
         const float * t = massThickness[m] + start;
-        const double  muM = mu[m];
+        const double muM = mu[m];
         for (std::size_t i = 0; i < n; ++i)
         {
           exponent[i] += muM * static_cast<double>(t[i]);

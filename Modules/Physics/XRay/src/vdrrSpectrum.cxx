@@ -38,8 +38,7 @@ constexpr double AnodePathMm = 0.008;
 double
 AnodeTransmission(double energyKeV)
 {
-  const double massAttenuation =
-    LogLogInterpolate(TungstenGridKeV, TungstenMu, std::size(TungstenGridKeV), energyKeV);
+  const double massAttenuation = LogLogInterpolate(TungstenGridKeV, TungstenMu, std::size(TungstenGridKeV), energyKeV);
   return std::exp(-massAttenuation * TungstenDensity / 10.0 * AnodePathMm);
 }
 
@@ -60,8 +59,8 @@ KLineFraction(double kVp)
   }
   constexpr double anchorKVp = 100.0;
   constexpr double anchorFraction = 0.05;
-  const double     u = kVp / TungstenKEdgeKeV - 1.0;
-  const double     uAnchor = anchorKVp / TungstenKEdgeKeV - 1.0;
+  const double u = kVp / TungstenKEdgeKeV - 1.0;
+  const double uAnchor = anchorKVp / TungstenKEdgeKeV - 1.0;
   return anchorFraction * std::pow(u / uAnchor, 1.63) * KramersCount(anchorKVp, LowestTubeEnergyKeV, anchorKVp) /
          KramersCount(kVp, LowestTubeEnergyKeV, kVp);
 }
@@ -97,17 +96,20 @@ Spectrum::Spectrum(std::vector<double> energiesKeV, std::vector<double> weights,
             << m_Weights.size() << " weights";
     throw InputError("", "spectrum", problem.str());
   }
-  RequireInRange(binWidthKeV >= 0 && std::isfinite(binWidthKeV), "spectrum.bin_width_keV", "a bin width >= 0 keV",
-                 binWidthKeV);
+  RequireInRange(
+    binWidthKeV >= 0 && std::isfinite(binWidthKeV), "spectrum.bin_width_keV", "a bin width >= 0 keV", binWidthKeV);
   double sum = 0;
   for (std::size_t i = 0; i < m_Energies.size(); ++i)
   {
     RequireInRange(m_Energies[i] >= MinimumTabulatedEnergyKeV && m_Energies[i] <= MaximumTabulatedEnergyKeV,
-                   "spectrum.energies_keV", "energies in [10, 150] keV", m_Energies[i]);
-    RequireInRange(i == 0 || m_Energies[i] >= m_Energies[i - 1], "spectrum.energies_keV",
-                   "energies in ascending order", m_Energies[i]);
-    RequireInRange(m_Weights[i] >= 0 && std::isfinite(m_Weights[i]), "spectrum.weights", "weights >= 0",
-                   m_Weights[i]);
+                   "spectrum.energies_keV",
+                   "energies in [10, 150] keV",
+                   m_Energies[i]);
+    RequireInRange(i == 0 || m_Energies[i] >= m_Energies[i - 1],
+                   "spectrum.energies_keV",
+                   "energies in ascending order",
+                   m_Energies[i]);
+    RequireInRange(m_Weights[i] >= 0 && std::isfinite(m_Weights[i]), "spectrum.weights", "weights >= 0", m_Weights[i]);
     sum += m_Weights[i];
   }
   RequireInRange(sum > 0, "spectrum.weights", "a positive sum of weights", sum);
@@ -132,8 +134,8 @@ Spectrum::Tungsten(double kVp, double mmAl, double mmCu, double binKeV)
   RequireInRange(binKeV > 0 && binKeV <= 10, "spectrum.bin_keV", "a bin width in (0, 10] keV", binKeV);
 
   std::vector<std::pair<double, double>> entries; // (energy, unfiltered photons)
-  double                                 bremsstrahlung = 0;
-  const auto                             bins = static_cast<std::size_t>(std::ceil((kVp - LowestTubeEnergyKeV) / binKeV - 1e-9));
+  double bremsstrahlung = 0;
+  const auto bins = static_cast<std::size_t>(std::ceil((kVp - LowestTubeEnergyKeV) / binKeV - 1e-9));
   for (std::size_t i = 0; i < bins; ++i)
   {
     const double a = LowestTubeEnergyKeV + static_cast<double>(i) * binKeV;
@@ -178,8 +180,8 @@ Spectrum::Tungsten(double kVp, double mmAl, double mmCu, double binKeV)
 Spectrum
 Spectrum::Filtered(Material material, double thicknessMm) const
 {
-  RequireInRange(thicknessMm >= 0 && std::isfinite(thicknessMm), "filter.thickness_mm", "a thickness >= 0 mm",
-                 thicknessMm);
+  RequireInRange(
+    thicknessMm >= 0 && std::isfinite(thicknessMm), "filter.thickness_mm", "a thickness >= 0 mm", thicknessMm);
   std::vector<double> weights(m_Weights);
   for (std::size_t i = 0; i < weights.size(); ++i)
   {
@@ -199,14 +201,15 @@ Spectrum::FirstHvlMmAl() const
 {
   std::vector<double> kerma(m_Energies.size());
   std::vector<double> mu(m_Energies.size());
-  double              kerma0 = 0;
+  double kerma0 = 0;
   for (std::size_t i = 0; i < m_Energies.size(); ++i)
   {
     kerma[i] = m_Weights[i] * m_Energies[i] * AirMassEnergyAbsorption(m_Energies[i]);
     mu[i] = AluminiumMuPerMm(m_Energies[i]);
     kerma0 += kerma[i];
   }
-  auto transmitted = [&](double t) {
+  auto transmitted = [&](double t)
+  {
     double k = 0;
     for (std::size_t i = 0; i < kerma.size(); ++i)
     {

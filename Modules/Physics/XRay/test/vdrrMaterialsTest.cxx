@@ -16,19 +16,27 @@ using vdrr::Material;
 struct NistPoint
 {
   Material material;
-  double   keV;
-  double   massAttenuation;
+  double keV;
+  double massAttenuation;
 };
 constexpr NistPoint NistPoints[] = {
-  { Material::Water, 40, 0.2683 },          { Material::Water, 60, 0.2059 },
-  { Material::Water, 80, 0.1837 },          { Material::Iodine, 40, 22.10 },
+  { Material::Water, 40, 0.2683 },
+  { Material::Water, 60, 0.2059 },
+  { Material::Water, 80, 0.1837 },
+  { Material::Iodine, 40, 22.10 },
   // The brief quoted 7.583 for iodine at 60 keV; NIST's z53 table (v1.4) has 7.579.
-  { Material::Iodine, 60, 7.583 },          { Material::Iodine, 80, 3.510 },
-  { Material::CorticalBone, 40, 0.6655 },   { Material::CorticalBone, 60, 0.3148 },
-  { Material::CorticalBone, 80, 0.2229 },   { Material::Blood, 40, 0.2715 },
-  { Material::Blood, 60, 0.2057 },          { Material::Blood, 80, 0.1827 },
-  { Material::SoftTissue, 60, 0.2048 },     { Material::Aluminium, 30, 1.128 },
-  { Material::Copper, 60, 1.593 },          { Material::Air, 60, 0.1875 },
+  { Material::Iodine, 60, 7.583 },
+  { Material::Iodine, 80, 3.510 },
+  { Material::CorticalBone, 40, 0.6655 },
+  { Material::CorticalBone, 60, 0.3148 },
+  { Material::CorticalBone, 80, 0.2229 },
+  { Material::Blood, 40, 0.2715 },
+  { Material::Blood, 60, 0.2057 },
+  { Material::Blood, 80, 0.1827 },
+  { Material::SoftTissue, 60, 0.2048 },
+  { Material::Aluminium, 30, 1.128 },
+  { Material::Copper, 60, 1.593 },
+  { Material::Air, 60, 0.1875 },
 };
 
 TEST(Materials, MassAttenuationMatchesNistWithinOnePercent)
@@ -91,15 +99,15 @@ TEST(Materials, LogLogInterpolationIsExactOnAPowerLaw)
 {
   // μ = 3·E^−2.7 sampled at a coarse grid: any energy between points gives the power law back.
   const double energies[] = { 10, 20, 45, 90, 150 };
-  double       values[5];
+  double values[5];
   for (int i = 0; i < 5; ++i)
   {
     values[i] = 3.0 * std::pow(energies[i], -2.7);
   }
   for (double e = 10; e <= 150; e += 3.7)
   {
-    EXPECT_NEAR(vdrr::LogLogInterpolate(energies, values, 5, e), 3.0 * std::pow(e, -2.7),
-                1e-12 * 3.0 * std::pow(e, -2.7));
+    EXPECT_NEAR(
+      vdrr::LogLogInterpolate(energies, values, 5, e), 3.0 * std::pow(e, -2.7), 1e-12 * 3.0 * std::pow(e, -2.7));
   }
   // On the real table, the log midpoint of two grid points is their geometric mean.
   const double e = std::sqrt(40.0 * 50.0);

@@ -34,9 +34,8 @@ TEST(Spectrum, TungstenWeightsArePositiveAndSumToOne)
 
 TEST(Spectrum, KLinesOnlyAboveTheTungstenKEdge)
 {
-  auto hasLine = [](const vdrr::Spectrum & s) {
-    return std::find(s.EnergiesKeV().begin(), s.EnergiesKeV().end(), 59.318) != s.EnergiesKeV().end();
-  };
+  auto hasLine = [](const vdrr::Spectrum & s)
+  { return std::find(s.EnergiesKeV().begin(), s.EnergiesKeV().end(), 59.318) != s.EnergiesKeV().end(); };
   EXPECT_FALSE(hasLine(vdrr::Spectrum::Tungsten(69, 2.5, 0)));
   EXPECT_TRUE(hasLine(vdrr::Spectrum::Tungsten(80, 2.5, 0)));
 }

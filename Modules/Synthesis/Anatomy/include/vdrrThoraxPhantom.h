@@ -39,8 +39,7 @@ enum class ThoraxMaterial
 };
 
 /** "soft_tissue" or "bone". */
-const char *
-MaterialId(ThoraxMaterial material);
+const char * MaterialId(ThoraxMaterial material);
 
 /** A ray parameter interval [enter, exit] (mm along a unit direction); empty when exit <= enter. */
 struct LineInterval
@@ -51,13 +50,11 @@ struct LineInterval
   bool IsEmpty() const { return !(exit > enter); }
   double Length() const { return IsEmpty() ? 0.0 : exit - enter; }
   /** The part inside [tMin, tMax]. */
-  LineInterval
-  Clipped(double tMin, double tMax) const;
+  LineInterval Clipped(double tMin, double tMax) const;
 };
 
 /** Length of (∪ include) \ (∪ exclude) for a few intervals on one line. */
-double
-LengthOfDifference(std::vector<LineInterval> include, std::vector<LineInterval> exclude);
+double LengthOfDifference(std::vector<LineInterval> include, std::vector<LineInterval> exclude);
 
 /** \class EllipsoidShape
  * \brief A solid ellipsoid: centre, three orthonormal axes (the columns of `axes`) and semi-axes. */
@@ -69,10 +66,8 @@ public:
 
   /** Where the line origin + t·direction (direction of unit length) is inside: the roots of a
    * quadratic in t. */
-  LineInterval
-  Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
-  bool
-  Contains(const Eigen::Vector3d & point) const;
+  LineInterval Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
+  bool Contains(const Eigen::Vector3d & point) const;
 
   const Eigen::Vector3d & Centre() const { return m_Centre; }
   const Eigen::Matrix3d & Axes() const { return m_Axes; }
@@ -94,10 +89,8 @@ public:
   EllipticCylinderShape() = default;
   EllipticCylinderShape(const Eigen::Vector2d & centreXY, const Eigen::Vector2d & semiAxes, double zMin, double zMax);
 
-  LineInterval
-  Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
-  bool
-  Contains(const Eigen::Vector3d & point) const;
+  LineInterval Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
+  bool Contains(const Eigen::Vector3d & point) const;
 
   const Eigen::Vector2d & CentreXY() const { return m_Centre; }
   const Eigen::Vector2d & SemiAxes() const { return m_SemiAxes; }
@@ -118,8 +111,8 @@ private:
 struct DensityBump
 {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double sigma = 40;   ///< mm
-  double density = 0;  ///< g/cm³ at the centre, positive or negative
+  double sigma = 40;  ///< mm
+  double density = 0; ///< g/cm³ at the centre, positive or negative
 };
 
 /** \struct ThoraxOptions
@@ -142,34 +135,34 @@ struct ThoraxOptions
   double softTissueDensity = 1.0;
   double lungDensity = 0.30;
   double corticalBoneDensity = 1.92;
-  double trabecularBoneDensity = 1.2;     ///< vertebral bodies and rib marrow (a bone/soft mixture)
-  double posteriorElementDensity = 1.5;   ///< pedicles, transverse and spinous processes (mixture)
+  double trabecularBoneDensity = 1.2;   ///< vertebral bodies and rib marrow (a bone/soft mixture)
+  double posteriorElementDensity = 1.5; ///< pedicles, transverse and spinous processes (mixture)
 
   // Body: elliptic cylinder along z.
-  Eigen::Vector3d bodyCentre{ -25, 35, 0 }; ///< its z is the middle of the cylinder
-  Eigen::Vector2d bodySemiAxes{ 170, 120 }; ///< along x (width) and y (depth)
+  Eigen::Vector3d bodyCentre { -25, 35, 0 }; ///< its z is the middle of the cylinder
+  Eigen::Vector2d bodySemiAxes { 170, 120 }; ///< along x (width) and y (depth)
   double bodyHalfLength = 300;
 
   // Heart: soft tissue that displaces lung; not scaled by `scale`. Axes: e1 = the long axis
   // (base → apex, semi-axis heartSemiAxes[0]), e2 = normalize(e1 × ẑ) (heartSemiAxes[1]),
   // e3 = e1 × e2 (heartSemiAxes[2]).
-  Eigen::Vector3d heartCentre{ 0, 0, 0 };
-  Eigen::Vector3d heartLongAxis{ 0.55, -0.45, -0.70 };
-  Eigen::Vector3d heartSemiAxes{ 60, 45, 40 };
+  Eigen::Vector3d heartCentre { 0, 0, 0 };
+  Eigen::Vector3d heartLongAxis { 0.55, -0.45, -0.70 };
+  Eigen::Vector3d heartSemiAxes { 60, 45, 40 };
 
   // Lungs: two axis-aligned ellipsoids at lungDensity, either side of the mediastinum; the heart
   // and the diaphragm domes are cut out of them.
-  double lungLateralOffset = 95; ///< centre's |x| from the body centre
+  double lungLateralOffset = 95;  ///< centre's |x| from the body centre
   double lungPosteriorOffset = 8; ///< centre's y from the body centre
   double lungCentreZ = 20;
-  Eigen::Vector3d lungSemiAxes{ 55, 88, 150 };
+  Eigen::Vector3d lungSemiAxes { 55, 88, 150 };
 
   // Diaphragm: two dome-shaped ellipsoids (the abdomen and the liver below the right dome, the
   // spleen and stomach below the left one, all soft tissue); their tops bound the lungs below.
   double rightDomeTopZ = -35;
   double leftDomeTopZ = -55;
   double domeLateralOffset = 70; ///< dome centre's |x| from the body centre
-  Eigen::Vector3d domeSemiAxes{ 115, 125, 90 };
+  Eigen::Vector3d domeSemiAxes { 115, 125, 90 };
 
   // Spine: thoracic vertebral bodies as short elliptic cylinders along z (cortical shell around a
   // trabecular core), with optional pedicles, transverse and spinous processes.
@@ -186,23 +179,22 @@ struct ThoraxOptions
 
   // Ribs: one pair per vertebra level (up to `vertebrae`), tubes of elliptical section.
   unsigned ribPairs = 12;
-  double ribRadius = 5.5;   ///< semi-axis across the rib (cranio-caudal)
-  double ribRatio = 0.5;    ///< thickness / height of the section
-  double ribInset = 22;     ///< how far inside the body wall the ribs run
-  double ribSlope = 30;     ///< drop toward the front: ribSlope·Δφ^1.25 mm, Δφ (rad) from the back
+  double ribRadius = 5.5; ///< semi-axis across the rib (cranio-caudal)
+  double ribRatio = 0.5;  ///< thickness / height of the section
+  double ribInset = 22;   ///< how far inside the body wall the ribs run
+  double ribSlope = 30;   ///< drop toward the front: ribSlope·Δφ^1.25 mm, Δφ (rad) from the back
 
   // Soft-tissue texture: random Gaussian density bumps inside the body.
   unsigned textureBumps = 32;
-  double textureDensity = 0.06;             ///< largest |δρ|, g/cm³
-  Eigen::Vector2d textureSigma{ 15, 50 };   ///< range of σ, mm
+  double textureDensity = 0.06;            ///< largest |δρ|, g/cm³
+  Eigen::Vector2d textureSigma { 15, 50 }; ///< range of σ, mm
 
   /** Section length of the bone cylinders (SceneGeometryOptions::sectionLength), mm. */
   double boneSectionLength = 2.0;
 
   /** Throws vdrr::InputError naming the field (`thorax.body_semi_axes[1]`) and the value unless
    * every number is finite and every size, density and count is in range. */
-  void
-  Validate() const;
+  void Validate() const;
 };
 
 class ThoraxRandom;
@@ -234,19 +226,16 @@ public:
   const ThoraxOptions & Options() const { return m_Options; }
 
   /** Material ids in image order: {"soft_tissue", "bone"}. */
-  std::vector<std::string>
-  Materials() const;
+  std::vector<std::string> Materials() const;
 
   /** Mass-thickness images (g/cm²), one per material in Materials() order. All views must share one
    * detector (ProjectionGeometry::HasCommonDetector); supersampling >= 1. Throws
    * std::invalid_argument otherwise. */
-  std::vector<ImageType::Pointer>
-  Project(const ProjectionGeometry & geometry, unsigned supersampling = 1) const;
+  std::vector<ImageType::Pointer> Project(const ProjectionGeometry & geometry, unsigned supersampling = 1) const;
 
   /** Soft-tissue mass thickness (g/cm²) of the analytic part (body, lungs, heart, diaphragm,
    * texture) along the segment from `from` to `to`, bone displacement not subtracted. */
-  double
-  SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const;
+  double SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const;
 
   /** The skeleton: objects in priority order (trabecular cores, posterior elements, cortical
    * bone), μ per mm = 0.1 × bone volume fraction × corticalBoneDensity. */
@@ -268,8 +257,7 @@ public:
   unsigned GetNumberOfWorkUnits() const { return m_NumberOfWorkUnits; }
 
 private:
-  void
-  BuildSkeleton(ThoraxRandom & random);
+  void BuildSkeleton(ThoraxRandom & random);
 
   ThoraxOptions m_Options;
   EllipticCylinderShape m_Body;

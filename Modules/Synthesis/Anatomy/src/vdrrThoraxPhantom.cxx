@@ -32,7 +32,7 @@ MaterialId(ThoraxMaterial material)
 LineInterval
 LineInterval::Clipped(double tMin, double tMax) const
 {
-  return LineInterval{ std::max(enter, tMin), std::min(exit, tMax) };
+  return LineInterval { std::max(enter, tMin), std::min(exit, tMax) };
 }
 
 namespace
@@ -47,8 +47,8 @@ Merge(std::vector<LineInterval> pieces)
 {
   pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const LineInterval & i) { return i.IsEmpty(); }),
                pieces.end());
-  std::sort(pieces.begin(), pieces.end(),
-            [](const LineInterval & a, const LineInterval & b) { return a.enter < b.enter; });
+  std::sort(
+    pieces.begin(), pieces.end(), [](const LineInterval & a, const LineInterval & b) { return a.enter < b.enter; });
   std::vector<LineInterval> merged;
   for (const LineInterval & p : pieces)
   {
@@ -72,7 +72,7 @@ QuadraticInterval(double a, double b, double c)
   const double discriminant = b * b - 4 * a * c;
   if (!(discriminant > 0) || !(a > 0))
   {
-    return LineInterval{ 0, 0 };
+    return LineInterval { 0, 0 };
   }
   const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
   double t1 = q / a;
@@ -81,7 +81,7 @@ QuadraticInterval(double a, double b, double c)
   {
     std::swap(t1, t2);
   }
-  return LineInterval{ t1, t2 };
+  return LineInterval { t1, t2 };
 }
 
 } // namespace
@@ -140,12 +140,13 @@ EllipticCylinderShape::EllipticCylinderShape(const Eigen::Vector2d & centreXY,
   , m_SemiAxes(semiAxes)
   , m_ZMin(zMin)
   , m_ZMax(zMax)
-{}
+{
+}
 
 LineInterval
 EllipticCylinderShape::Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const
 {
-  LineInterval side{ -Infinity, Infinity };
+  LineInterval side { -Infinity, Infinity };
   const Eigen::Vector2d q0((origin.x() - m_Centre.x()) / m_SemiAxes.x(), (origin.y() - m_Centre.y()) / m_SemiAxes.y());
   const Eigen::Vector2d qd(direction.x() / m_SemiAxes.x(), direction.y() / m_SemiAxes.y());
   const double a = qd.squaredNorm();
@@ -155,18 +156,18 @@ EllipticCylinderShape::Intersect(const Eigen::Vector3d & origin, const Eigen::Ve
   }
   else if (q0.squaredNorm() > 1)
   {
-    return LineInterval{ 0, 0 }; // parallel to the axis, outside
+    return LineInterval { 0, 0 }; // parallel to the axis, outside
   }
-  LineInterval slab{ -Infinity, Infinity };
+  LineInterval slab { -Infinity, Infinity };
   if (direction.z() != 0)
   {
     const double t1 = (m_ZMin - origin.z()) / direction.z();
     const double t2 = (m_ZMax - origin.z()) / direction.z();
-    slab = LineInterval{ std::min(t1, t2), std::max(t1, t2) };
+    slab = LineInterval { std::min(t1, t2), std::max(t1, t2) };
   }
   else if (origin.z() < m_ZMin || origin.z() > m_ZMax)
   {
-    return LineInterval{ 0, 0 };
+    return LineInterval { 0, 0 };
   }
   return side.Clipped(slab.enter, slab.exit);
 }
@@ -220,7 +221,7 @@ RequireNonNegative(const std::string & field, double value)
   }
 }
 
-template <int N>
+template<int N>
 void
 RequirePositive(const std::string & field, const Eigen::Matrix<double, N, 1> & value)
 {
@@ -230,7 +231,7 @@ RequirePositive(const std::string & field, const Eigen::Matrix<double, N, 1> & v
   }
 }
 
-template <int N>
+template<int N>
 void
 RequireFinite(const std::string & field, const Eigen::Matrix<double, N, 1> & value)
 {
@@ -245,9 +246,10 @@ RequireMixture(const std::string & field, double value, double soft, double cort
 {
   if (!std::isfinite(value) || value < soft || value > cortical)
   {
-    throw InputError("", field,
-                     "expected a density between soft_tissue_density (" + Number(soft) + ") and cortical_bone_density (" +
-                       Number(cortical) + "), got " + Number(value));
+    throw InputError("",
+                     field,
+                     "expected a density between soft_tissue_density (" + Number(soft) +
+                       ") and cortical_bone_density (" + Number(cortical) + "), got " + Number(value));
   }
 }
 
@@ -262,14 +264,16 @@ ThoraxOptions::Validate() const
   RequireNonNegative("thorax.lung_density", lungDensity);
   if (lungDensity > softTissueDensity)
   {
-    throw InputError("", "thorax.lung_density",
+    throw InputError("",
+                     "thorax.lung_density",
                      "expected at most soft_tissue_density (" + Number(softTissueDensity) + "), got " +
                        Number(lungDensity));
   }
   RequirePositive("thorax.cortical_bone_density", corticalBoneDensity);
   if (!(corticalBoneDensity > softTissueDensity))
   {
-    throw InputError("", "thorax.cortical_bone_density",
+    throw InputError("",
+                     "thorax.cortical_bone_density",
                      "expected more than soft_tissue_density (" + Number(softTissueDensity) + "), got " +
                        Number(corticalBoneDensity));
   }
@@ -303,7 +307,8 @@ ThoraxOptions::Validate() const
   RequirePositive("thorax.vertebral_depth_ratio", vertebralDepthRatio);
   if (vertebralDepthRatio > 1)
   {
-    throw InputError("", "thorax.vertebral_depth_ratio", "expected a ratio in (0, 1], got " + Number(vertebralDepthRatio));
+    throw InputError(
+      "", "thorax.vertebral_depth_ratio", "expected a ratio in (0, 1], got " + Number(vertebralDepthRatio));
   }
   RequirePositive("thorax.vertebral_height", vertebralHeight);
   RequireNonNegative("thorax.intervertebral_gap", intervertebralGap);
@@ -312,7 +317,8 @@ ThoraxOptions::Validate() const
   const double smallestBody = 0.8 * std::min(vertebralRadius * vertebralDepthRatio, 0.5 * vertebralHeight);
   if (!(corticalShell < smallestBody))
   {
-    throw InputError("", "thorax.cortical_shell",
+    throw InputError("",
+                     "thorax.cortical_shell",
                      "expected less than " + Number(smallestBody) + " mm (the smallest vertebral body), got " +
                        Number(corticalShell));
   }
@@ -321,7 +327,8 @@ ThoraxOptions::Validate() const
   RequireNonNegative("thorax.kyphosis", kyphosis);
   if (ribPairs > vertebrae)
   {
-    throw InputError("", "thorax.rib_pairs",
+    throw InputError("",
+                     "thorax.rib_pairs",
                      "expected at most one pair per vertebra (" + std::to_string(vertebrae) + "), got " +
                        std::to_string(ribPairs));
   }
@@ -333,23 +340,26 @@ ThoraxOptions::Validate() const
   }
   if (!(0.9 * ribRadius * ribRatio > corticalShell))
   {
-    throw InputError("", "thorax.cortical_shell",
+    throw InputError("",
+                     "thorax.cortical_shell",
                      "expected less than the ribs' half-thickness " + Number(0.9 * ribRadius * ribRatio) + " mm, got " +
                        Number(corticalShell));
   }
   RequireNonNegative("thorax.rib_inset", ribInset);
   if (!(ribInset < 0.5 * std::min(bodySemiAxes.x(), bodySemiAxes.y())))
   {
-    throw InputError("", "thorax.rib_inset",
-                     "expected less than half the smaller body semi-axis, got " + Number(ribInset));
+    throw InputError(
+      "", "thorax.rib_inset", "expected less than half the smaller body semi-axis, got " + Number(ribInset));
   }
   RequireNonNegative("thorax.rib_slope", ribSlope);
   RequireNonNegative("thorax.texture_density", textureDensity);
   RequirePositive("thorax.texture_sigma", textureSigma);
   if (textureSigma[0] > textureSigma[1])
   {
-    throw InputError("", "thorax.texture_sigma",
-                     "expected [smallest, largest], got [" + Number(textureSigma[0]) + ", " + Number(textureSigma[1]) + "]");
+    throw InputError("",
+                     "thorax.texture_sigma",
+                     "expected [smallest, largest], got [" + Number(textureSigma[0]) + ", " + Number(textureSigma[1]) +
+                       "]");
   }
   RequirePositive("thorax.bone_section_length", boneSectionLength);
 }
@@ -365,22 +375,14 @@ public:
   ThoraxRandom(std::uint64_t seed, double variation)
     : m_Engine(seed)
     , m_Variation(variation)
-  {}
+  {
+  }
 
   /** Uniform in [0, 1). */
-  double
-  Uniform()
-  {
-    return static_cast<double>(m_Engine() >> 11) * 0x1.0p-53;
-  }
-  double
-  Uniform(double a, double b)
-  {
-    return a + (b - a) * Uniform();
-  }
+  double Uniform() { return static_cast<double>(m_Engine() >> 11) * 0x1.0p-53; }
+  double Uniform(double a, double b) { return a + (b - a) * Uniform(); }
   /** Standard normal by Box–Muller, clamped to ±2.5 so that no draw makes a monster. */
-  double
-  Normal()
+  double Normal()
   {
     const double u1 = 1 - Uniform(); // (0, 1]
     const double u2 = Uniform();
@@ -388,17 +390,9 @@ public:
     return std::clamp(z, -2.5, 2.5);
   }
   /** A jitter of standard deviation `sd`, times the options' variation. */
-  double
-  Jitter(double sd)
-  {
-    return m_Variation * sd * Normal();
-  }
+  double Jitter(double sd) { return m_Variation * sd * Normal(); }
   /** 1 + a relative jitter. */
-  double
-  Factor(double relativeSd)
-  {
-    return 1 + Jitter(relativeSd);
-  }
+  double Factor(double relativeSd) { return 1 + Jitter(relativeSd); }
 
 private:
   std::mt19937_64 m_Engine;
@@ -485,11 +479,11 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
   const auto place = [&](const Eigen::Vector3d & p) -> Eigen::Vector3d { return h + s * (p - h); };
 
   // Body.
-  const Eigen::Vector3d bodyCentre =
-    place(o.bodyCentre) + s * Eigen::Vector3d(random.Jitter(4), random.Jitter(4), 0);
-  const Eigen::Vector2d bodySemi(s * o.bodySemiAxes.x() * random.Factor(0.03), s * o.bodySemiAxes.y() * random.Factor(0.03));
-  m_Body = EllipticCylinderShape(bodyCentre.head<2>(), bodySemi, bodyCentre.z() - s * o.bodyHalfLength,
-                                 bodyCentre.z() + s * o.bodyHalfLength);
+  const Eigen::Vector3d bodyCentre = place(o.bodyCentre) + s * Eigen::Vector3d(random.Jitter(4), random.Jitter(4), 0);
+  const Eigen::Vector2d bodySemi(s * o.bodySemiAxes.x() * random.Factor(0.03),
+                                 s * o.bodySemiAxes.y() * random.Factor(0.03));
+  m_Body = EllipticCylinderShape(
+    bodyCentre.head<2>(), bodySemi, bodyCentre.z() - s * o.bodyHalfLength, bodyCentre.z() + s * o.bodyHalfLength);
 
   // Heart: given exactly.
   {
@@ -506,8 +500,8 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
   for (int side = 0; side < 2; ++side)
   {
     const double sign = side == 0 ? -1.0 : 1.0;
-    const Eigen::Vector3d lungMean(o.bodyCentre.x() + sign * o.lungLateralOffset, o.bodyCentre.y() + o.lungPosteriorOffset,
-                                   o.lungCentreZ);
+    const Eigen::Vector3d lungMean(
+      o.bodyCentre.x() + sign * o.lungLateralOffset, o.bodyCentre.y() + o.lungPosteriorOffset, o.lungCentreZ);
     const Eigen::Vector3d lungCentre = place(lungMean) + (bodyCentre - place(o.bodyCentre)) +
                                        s * Eigen::Vector3d(random.Jitter(4), random.Jitter(4), random.Jitter(5));
     Eigen::Vector3d lungSemi = s * o.lungSemiAxes;
@@ -524,7 +518,8 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
       domeSemi[k] *= random.Factor(0.04);
     }
     const double domeTop = place(Eigen::Vector3d(0, 0, top)).z() + s * random.Jitter(6);
-    const Eigen::Vector3d domeCentre(bodyCentre.x() + sign * s * o.domeLateralOffset, bodyCentre.y(), domeTop - domeSemi.z());
+    const Eigen::Vector3d domeCentre(
+      bodyCentre.x() + sign * s * o.domeLateralOffset, bodyCentre.y(), domeTop - domeSemi.z());
     m_Domes[side] = EllipsoidShape(domeCentre, Eigen::Matrix3d::Identity(), domeSemi);
   }
 
@@ -541,7 +536,8 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
       x = random.Uniform(-1, 1);
       y = random.Uniform(-1, 1);
     } while (x * x + y * y > 1);
-    bump.centre = Eigen::Vector3d(bodyCentre.x() + 0.75 * bodySemi.x() * x, bodyCentre.y() + 0.75 * bodySemi.y() * y,
+    bump.centre = Eigen::Vector3d(bodyCentre.x() + 0.75 * bodySemi.x() * x,
+                                  bodyCentre.y() + 0.75 * bodySemi.y() * y,
                                   h.z() + s * random.Uniform(-150, 150));
     bump.sigma = s * random.Uniform(o.textureSigma[0], o.textureSigma[1]);
     bump.density = o.textureDensity * random.Uniform(-1, 1);
@@ -564,9 +560,9 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
   // μ per mm whose line integral over mm is the bone mass thickness in g/cm² (0.1 cm per mm).
   const auto mu = [&](double density) { return 0.1 * o.corticalBoneDensity * fraction(density); };
 
-  SceneObject trabecular{ "trabecular_bone", mu(o.trabecularBoneDensity), {}, std::nullopt };
-  SceneObject posterior{ "posterior_elements", mu(o.posteriorElementDensity), {}, std::nullopt };
-  SceneObject cortical{ "cortical_bone", mu(o.corticalBoneDensity), {}, std::nullopt };
+  SceneObject trabecular { "trabecular_bone", mu(o.trabecularBoneDensity), {}, std::nullopt };
+  SceneObject posterior { "posterior_elements", mu(o.posteriorElementDensity), {}, std::nullopt };
+  SceneObject cortical { "cortical_bone", mu(o.corticalBoneDensity), {}, std::nullopt };
 
   const unsigned n = o.vertebrae;
   // The spine lies on the body's midline.
@@ -612,8 +608,12 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
     cortical.cylinders.push_back(
       StraightCylinder(id + "_body", L.centre - half, L.centre + half, L.radius, o.vertebralDepthRatio, ex));
     const Eigen::Vector3d coreHalf = (0.5 * L.height - shell) * ez;
-    trabecular.cylinders.push_back(StraightCylinder(id + "_core", L.centre - coreHalf, L.centre + coreHalf,
-                                                    L.radius - shell, (L.depth - shell) / (L.radius - shell), ex));
+    trabecular.cylinders.push_back(StraightCylinder(id + "_core",
+                                                    L.centre - coreHalf,
+                                                    L.centre + coreHalf,
+                                                    L.radius - shell,
+                                                    (L.depth - shell) / (L.radius - shell),
+                                                    ex));
     if (o.posteriorElements)
     {
       const double r = L.radius;
@@ -686,8 +686,8 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
       // The flat of the rib faces the body wall: its section's long axis is (about) cranio-caudal.
       const double radius = s * o.ribRadius * random.Factor(0.05);
       cortical.cylinders.push_back(CurvedCylinder(name, points, radius, o.ribRatio, ez));
-      trabecular.cylinders.push_back(CurvedCylinder(name + "_marrow", points, radius - shell,
-                                                    (radius * o.ribRatio - shell) / (radius - shell), ez));
+      trabecular.cylinders.push_back(
+        CurvedCylinder(name + "_marrow", points, radius - shell, (radius * o.ribRatio - shell) / (radius - shell), ez));
     }
   }
 
@@ -721,15 +721,16 @@ ThoraxPhantom::SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen
   if (!body.IsEmpty())
   {
     // Lungs (inside the body) less the heart and what lies below the diaphragm.
-    const std::vector<LineInterval> lungs{ m_Lungs[0].Intersect(from, d).Clipped(body.enter, body.exit),
-                                           m_Lungs[1].Intersect(from, d).Clipped(body.enter, body.exit) };
+    const std::vector<LineInterval> lungs { m_Lungs[0].Intersect(from, d).Clipped(body.enter, body.exit),
+                                            m_Lungs[1].Intersect(from, d).Clipped(body.enter, body.exit) };
     double lungLength = 0;
     if (!lungs[0].IsEmpty() || !lungs[1].IsEmpty())
     {
-      lungLength = LengthOfDifference(lungs, { m_Heart.Intersect(from, d), m_Domes[0].Intersect(from, d),
-                                               m_Domes[1].Intersect(from, d) });
+      lungLength = LengthOfDifference(
+        lungs, { m_Heart.Intersect(from, d), m_Domes[0].Intersect(from, d), m_Domes[1].Intersect(from, d) });
     }
-    mass = m_Options.softTissueDensity * body.Length() - (m_Options.softTissueDensity - m_Options.lungDensity) * lungLength;
+    mass =
+      m_Options.softTissueDensity * body.Length() - (m_Options.softTissueDensity - m_Options.lungDensity) * lungLength;
   }
   // Gaussian bumps, integrated in closed form over the segment:
   // ∫₀ᴸ exp(−((t − t₀)² + δ²)/(2σ²)) dt = exp(−δ²/(2σ²))·σ·√(π/2)·[erf((L − t₀)/(σ√2)) + erf(t₀/(σ√2))].

@@ -44,7 +44,8 @@ main(int argc, char * argv[])
   for (const Named & n : views)
   {
     vdrr::ProjectionGeometry geometry;
-    geometry.AddView(vdrr::ProjectionView::FromCArm(n.name, vdrr::CArmAngles{ n.primary, n.secondary, 1100, 750 }, detector));
+    geometry.AddView(
+      vdrr::ProjectionView::FromCArm(n.name, vdrr::CArmAngles { n.primary, n.secondary, 1100, 750 }, detector));
     const auto start = std::chrono::steady_clock::now();
     const auto images = phantom.Project(geometry);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -21,7 +21,7 @@ CArmGeometry(double primary, double secondary, unsigned pixels, double spacing)
   detector.size = { pixels, pixels };
   detector.spacing = Eigen::Vector2d(spacing, spacing);
   ProjectionGeometry geometry;
-  geometry.AddView(ProjectionView::FromCArm("view", CArmAngles{ primary, secondary, 1100, 750 }, detector));
+  geometry.AddView(ProjectionView::FromCArm("view", CArmAngles { primary, secondary, 1100, 750 }, detector));
   return geometry;
 }
 
@@ -59,7 +59,8 @@ TEST(ThoraxShapes, EllipsoidChordsMatchClosedForms)
   const EllipsoidShape aligned(c, Eigen::Matrix3d::Identity(), Eigen::Vector3d(30, 20, 10));
   // Along x at y offset 5: 2a·√(1 − y²/b²).
   EXPECT_NEAR(aligned.Intersect(c + Eigen::Vector3d(-100, 5, 0), Eigen::Vector3d::UnitX()).Length(),
-              2 * 30 * std::sqrt(1 - 25.0 / 400), 1e-9);
+              2 * 30 * std::sqrt(1 - 25.0 / 400),
+              1e-9);
   EXPECT_TRUE(aligned.Intersect(c + Eigen::Vector3d(-100, 20.5, 0), Eigen::Vector3d::UnitX()).IsEmpty());
 
   const Eigen::Matrix3d axes = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
@@ -86,7 +87,8 @@ TEST(ThoraxShapes, CappedEllipticCylinderChordsMatchClosedForms)
   const EllipticCylinderShape cylinder(Eigen::Vector2d(-25, 35), Eigen::Vector2d(170, 120), -300, 300);
   // Across the axis along y at x offset 40 from the centre: 2b·√(1 − x²/a²).
   EXPECT_NEAR(cylinder.Intersect(Eigen::Vector3d(15, 900, 10), -Eigen::Vector3d::UnitY()).Length(),
-              2 * 120 * std::sqrt(1 - 1600.0 / (170 * 170)), 1e-9);
+              2 * 120 * std::sqrt(1 - 1600.0 / (170 * 170)),
+              1e-9);
   // Along the axis: the caps, 2H.
   EXPECT_NEAR(cylinder.Intersect(Eigen::Vector3d(0, 0, -1000), Eigen::Vector3d::UnitZ()).Length(), 600, 1e-9);
   EXPECT_TRUE(cylinder.Intersect(Eigen::Vector3d(200, 0, -1000), Eigen::Vector3d::UnitZ()).IsEmpty());
@@ -116,7 +118,7 @@ TEST(ThoraxShapes, LengthOfDifference)
 TEST(ThoraxPhantom, MaterialsAndBoneScene)
 {
   const ThoraxPhantom phantom(PlainOptions());
-  EXPECT_EQ(phantom.Materials(), (std::vector<std::string>{ "soft_tissue", "bone" }));
+  EXPECT_EQ(phantom.Materials(), (std::vector<std::string> { "soft_tissue", "bone" }));
   EXPECT_STREQ(MaterialId(ThoraxMaterial::Bone), "bone");
   const Scene & scene = phantom.BoneScene();
   ASSERT_EQ(scene.objects.size(), 3u);
@@ -138,14 +140,16 @@ TEST(ThoraxPhantom, SoftTissueAlongClosedFormRays)
   const double cx = options.bodyCentre.x(), a = options.bodySemiAxes.x(), b = options.bodySemiAxes.y();
   const double depth = 2 * b * std::sqrt(1 - cx * cx / (a * a));
   EXPECT_NEAR(phantom.SoftTissueMassThickness(Eigen::Vector3d(0, 750, 0), Eigen::Vector3d(0, -350, 0)),
-              0.1 * options.softTissueDensity * depth, 1e-9);
+              0.1 * options.softTissueDensity * depth,
+              1e-9);
   // Through the middle of the left lung, above the dome and beside the heart.
   const double x = cx + options.lungLateralOffset, z = 60;
   const double body = 2 * b * std::sqrt(1 - std::pow((x - cx) / a, 2));
-  const double lung = 2 * options.lungSemiAxes.y() *
-                      std::sqrt(1 - std::pow((z - options.lungCentreZ) / options.lungSemiAxes.z(), 2));
+  const double lung =
+    2 * options.lungSemiAxes.y() * std::sqrt(1 - std::pow((z - options.lungCentreZ) / options.lungSemiAxes.z(), 2));
   EXPECT_NEAR(phantom.SoftTissueMassThickness(Eigen::Vector3d(x, 750, z), Eigen::Vector3d(x, -350, z)),
-              0.1 * (options.softTissueDensity * body - (options.softTissueDensity - options.lungDensity) * lung), 1e-9);
+              0.1 * (options.softTissueDensity * body - (options.softTissueDensity - options.lungDensity) * lung),
+              1e-9);
   // A Gaussian bump alone adds δρ·σ·√(2π) at its centre (the segment spans many σ).
   ThoraxOptions bumpy = options;
   bumpy.textureBumps = 1;
@@ -153,12 +157,13 @@ TEST(ThoraxPhantom, SoftTissueAlongClosedFormRays)
   const DensityBump & bump = textured.TextureBumps().front();
   const Eigen::Vector3d from = bump.centre + Eigen::Vector3d(0, 700, 0), to = bump.centre - Eigen::Vector3d(0, 700, 0);
   EXPECT_NEAR(textured.SoftTissueMassThickness(from, to) - phantom.SoftTissueMassThickness(from, to),
-              0.1 * bump.density * bump.sigma * std::sqrt(2 * M_PI), 1e-9);
+              0.1 * bump.density * bump.sigma * std::sqrt(2 * M_PI),
+              1e-9);
 }
 
 TEST(ThoraxPhantom, PaViewLayoutBoundsAndSpine)
 {
-  ThoraxPhantom phantom(ThoraxOptions{});
+  ThoraxPhantom phantom(ThoraxOptions {});
   const unsigned n = 96;
   const double spacing = 1.6; // 154 mm, as the angiograms' detector
   const ProjectionGeometry geometry = CArmGeometry(0, 0, n, spacing);
@@ -172,7 +177,7 @@ TEST(ThoraxPhantom, PaViewLayoutBoundsAndSpine)
     EXPECT_EQ(size[2], 1u);
     EXPECT_DOUBLE_EQ(image->GetSpacing()[0], spacing);
     EXPECT_DOUBLE_EQ(image->GetOrigin()[0], -0.5 * (n - 1) * spacing);
-    for (std::size_t p = 0; p < std::size_t{ n } * n; ++p)
+    for (std::size_t p = 0; p < std::size_t { n } * n; ++p)
     {
       const float value = image->GetBufferPointer()[p];
       ASSERT_TRUE(std::isfinite(value) && value >= 0) << p;
@@ -224,7 +229,7 @@ TEST(ThoraxPhantom, DeterministicAndSeeded)
 TEST(ThoraxPhantom, IndependentOfWorkUnits)
 {
   const ProjectionGeometry geometry = CArmGeometry(-30, 20, 32, 4.8);
-  ThoraxPhantom phantom(ThoraxOptions{});
+  ThoraxPhantom phantom(ThoraxOptions {});
   phantom.SetNumberOfWorkUnits(1);
   const auto one = phantom.Project(geometry, 2);
   phantom.SetNumberOfWorkUnits(5);
@@ -237,8 +242,10 @@ TEST(ThoraxPhantom, ScaleGrowsTheChest)
   ThoraxOptions small = PlainOptions(), large = PlainOptions();
   large.scale = 1.2;
   const Eigen::Vector3d from(0, 900, 0), to(0, -500, 0);
-  EXPECT_NEAR(ThoraxPhantom(large).SoftTissueMassThickness(from, to) / ThoraxPhantom(small).SoftTissueMassThickness(from, to),
-              1.2, 1e-9);
+  EXPECT_NEAR(ThoraxPhantom(large).SoftTissueMassThickness(from, to) /
+                ThoraxPhantom(small).SoftTissueMassThickness(from, to),
+              1.2,
+              1e-9);
   // The heart does not scale.
   EXPECT_EQ(ThoraxPhantom(large).Heart().SemiAxes(), small.heartSemiAxes);
 }
@@ -261,23 +268,23 @@ TEST(ThoraxPhantom, RejectsBadOptions)
   o.scale = -3;
   EXPECT_NE(fieldOf(o).find("thorax.scale | "), std::string::npos);
   EXPECT_NE(fieldOf(o).find("got -3"), std::string::npos);
-  o = ThoraxOptions{};
+  o = ThoraxOptions {};
   o.bodySemiAxes.y() = std::nan("");
   EXPECT_EQ(fieldOf(o).rfind("thorax.body_semi_axes[1]", 0), 0u);
-  o = ThoraxOptions{};
+  o = ThoraxOptions {};
   o.trabecularBoneDensity = 2.5;
   EXPECT_EQ(fieldOf(o).rfind("thorax.trabecular_bone_density", 0), 0u);
-  o = ThoraxOptions{};
+  o = ThoraxOptions {};
   o.ribPairs = 13;
   EXPECT_EQ(fieldOf(o).rfind("thorax.rib_pairs", 0), 0u);
-  o = ThoraxOptions{};
+  o = ThoraxOptions {};
   o.corticalShell = 5;
   EXPECT_EQ(fieldOf(o).rfind("thorax.cortical_shell", 0), 0u);
-  o = ThoraxOptions{};
+  o = ThoraxOptions {};
   o.heartLongAxis = Eigen::Vector3d::Zero();
   EXPECT_EQ(fieldOf(o).rfind("thorax.heart_long_axis", 0), 0u);
 
   const ThoraxPhantom phantom(PlainOptions());
   EXPECT_THROW(phantom.Project(CArmGeometry(0, 0, 8, 1), 0), std::invalid_argument);
-  EXPECT_THROW(phantom.Project(ProjectionGeometry{}), std::invalid_argument);
+  EXPECT_THROW(phantom.Project(ProjectionGeometry {}), std::invalid_argument);
 }

@@ -14,16 +14,15 @@ namespace vdrr
 /** A run of frames: the bolus along the tree and, optionally, the heart beating. */
 struct SequenceParameters
 {
-  unsigned frames = 0;      ///< 0: one still frame with the tree full of contrast
-  double frameRate = 15;    ///< frames per second (clinical coronary cine: 7.5 to 30)
-  double startTime = 0;     ///< s, time of the first frame
+  unsigned frames = 0;   ///< 0: one still frame with the tree full of contrast
+  double frameRate = 15; ///< frames per second (clinical coronary cine: 7.5 to 30)
+  double startTime = 0;  ///< s, time of the first frame
   BolusParameters bolus;
   bool motion = false;
   CardiacMotionParameters cardiac;
   HeartGeometry heart;
 
-  void
-  Validate() const;
+  void Validate() const;
 };
 
 /** Everything `vdrr-angiogram` and a dataset manifest's "imaging" block set. */
@@ -33,19 +32,19 @@ struct AngiogramSettings
   SequenceParameters sequence;
   double concentration = 300; ///< mg iodine / ml in the vessels of a still frame
   bool labels = true;
-  std::uint32_t seed = 1;     ///< noise of the first frame; frame f, view v: seed + 1000·f + v
+  std::uint32_t seed = 1; ///< noise of the first frame; frame f, view v: seed + 1000·f + v
 };
 
 /** Read the settings from JSON (the manifest's "imaging" block and `vdrr-angiogram --settings`):
  * keys as in the manifest documentation; unknown keys are errors naming the nearest known one;
  * values are checked (vdrr::InputError naming `file`, the JSON path and the value). */
-AngiogramSettings
-ParseAngiogramSettings(const nlohmann::json & document, const std::string & file, const std::string & path,
-                       AngiogramSettings defaults = {});
+AngiogramSettings ParseAngiogramSettings(const nlohmann::json & document,
+                                         const std::string & file,
+                                         const std::string & path,
+                                         AngiogramSettings defaults = {});
 
 /** The settings as JSON (every key), for the index files and for reproducing a run. */
-nlohmann::json
-AngiogramSettingsToJson(const AngiogramSettings & settings);
+nlohmann::json AngiogramSettingsToJson(const AngiogramSettings & settings);
 
 } // namespace vdrr
 

@@ -28,34 +28,31 @@ struct AngiogramFileNames
 
 /** Stage (write under temporary names, for StagedOutputs::Commit) one frame: the displayed images,
  * the iodine stack, and with labels the mask, label map, depth and projected centrelines per view. */
-void
-StageAngiogramFrame(StagedOutputs & outputs,
-                    const std::filesystem::path & directory,
-                    const AngiogramFileNames & names,
-                    const AngiogramRenderer::Frame & frame,
-                    const std::vector<AngiogramRenderer::DisplayedView> & images,
-                    const CompiledScene & vessels,
-                    const ProjectionGeometry & geometry);
-
-/** Stage one displayed frame (8- or 16-bit PNG, whichever it holds) as `file`. */
-void
-StageDisplayedView(StagedOutputs & outputs, const std::filesystem::path & file,
-                   const AngiogramRenderer::DisplayedView & view);
-
-/** Stage one view's labels: mask, label map, depth and projected centrelines. */
-void
-StageAngiogramViewLabels(StagedOutputs & outputs,
+void StageAngiogramFrame(StagedOutputs & outputs,
                          const std::filesystem::path & directory,
                          const AngiogramFileNames & names,
                          const AngiogramRenderer::Frame & frame,
-                         unsigned view,
+                         const std::vector<AngiogramRenderer::DisplayedView> & images,
                          const CompiledScene & vessels,
                          const ProjectionGeometry & geometry);
 
+/** Stage one displayed frame (8- or 16-bit PNG, whichever it holds) as `file`. */
+void StageDisplayedView(StagedOutputs & outputs,
+                        const std::filesystem::path & file,
+                        const AngiogramRenderer::DisplayedView & view);
+
+/** Stage one view's labels: mask, label map, depth and projected centrelines. */
+void StageAngiogramViewLabels(StagedOutputs & outputs,
+                              const std::filesystem::path & directory,
+                              const AngiogramFileNames & names,
+                              const AngiogramRenderer::Frame & frame,
+                              unsigned view,
+                              const CompiledScene & vessels,
+                              const ProjectionGeometry & geometry);
+
 /** Write a 2-D image with ITK (the file name's extension picks the format) to `file`. */
-template <typename TImage>
-void
-WriteImage(const TImage * image, const std::string & file);
+template<typename TImage>
+void WriteImage(const TImage * image, const std::string & file);
 
 } // namespace vdrr
 

@@ -39,7 +39,7 @@ struct AngiogramParameters
   // grid a chest still gives a scatter fraction of 0.4-0.5, and the panel's and focal spot's blur
   // at the heart's magnification is about 0.35 mm. Fields: photonsPerPixel (ignored, see above),
   // scatterFraction, scatterSigmaMm, blurSigmaMm, electronicNoise, seed.
-  DetectorParameters detector{ 2000, 0.45, 40, 0.35, 0, 0 };
+  DetectorParameters detector { 2000, 0.45, 40, 0.35, 0, 0 };
   bool noise = true;
   // Display (XADisplayImageFilter): log, window by percentiles, gamma, unsharp masking.
   double blackPercentile = 0.5;
@@ -48,7 +48,7 @@ struct AngiogramParameters
   double displayMinimum = 0.18; ///< grey level (fraction of full scale) shown for the black percentile
   double displayMaximum = 0.76; ///< and for the white one: clinical frames keep off both ends
   unsigned displayBits = 8;     ///< 8 or 16: the displayed frames' depth (XA exports use both)
-  double edgeEnhancement = 4;          ///< the unsharp masking of cardiac systems' image processing
+  double edgeEnhancement = 4;   ///< the unsharp masking of cardiac systems' image processing
   double edgeEnhancementSigmaMm = 8;
   // Vessel rendering (ExactProjector).
   unsigned supersampling = 2;
@@ -56,15 +56,14 @@ struct AngiogramParameters
   unsigned workUnits = 0; ///< 0: ITK's default
 
   /** Throws std::invalid_argument naming the field when a value is impossible. */
-  void
-  Validate() const;
+  void Validate() const;
 };
 
 /** How a frame is exposed and windowed. A C-arm holds both during a run, so that the image does
  * not pump as the contrast comes and goes: a sequence takes them from one frame and fixes them. */
 struct AngiogramDisplaySettings
 {
-  double photonsPerPixel = -1;                ///< < 0: the exposure control's (PhotonsPerPixel)
+  double photonsPerPixel = -1;                 ///< < 0: the exposure control's (PhotonsPerPixel)
   std::optional<std::array<double, 2>> window; ///< black and white levels in quanta; none: percentiles
 };
 
@@ -109,12 +108,10 @@ public:
   const std::vector<StackType::Pointer> & Anatomy() const { return m_Anatomy; }
 
   /** Render the vessels (μ in iodine g/cm² per mm) through every view; labels when asked. */
-  Frame
-  Render(const CompiledScene & vessels, bool labels) const;
+  Frame Render(const CompiledScene & vessels, bool labels) const;
 
   /** Photons per pixel without the patient that the exposure control gives view `view`. */
-  double
-  PhotonsPerPixel(const Frame & frame, unsigned view) const;
+  double PhotonsPerPixel(const Frame & frame, unsigned view) const;
 
   using DisplaySettings = AngiogramDisplaySettings;
 
@@ -124,12 +121,14 @@ public:
     DisplayImageType::Pointer image;
     Display16ImageType::Pointer image16;
     double photonsPerPixel = 0;
-    std::array<double, 2> window{ { 0, 0 } }; ///< the levels applied
+    std::array<double, 2> window { { 0, 0 } }; ///< the levels applied
   };
 
   /** One view through the detector and the display; `seed` draws its noise. */
-  DisplayedView
-  Display(const Frame & frame, unsigned view, std::uint32_t seed, const DisplaySettings & settings = {}) const;
+  DisplayedView Display(const Frame & frame,
+                        unsigned view,
+                        std::uint32_t seed,
+                        const DisplaySettings & settings = {}) const;
 
 private:
   AngiogramParameters m_Parameters;
@@ -139,9 +138,8 @@ private:
 };
 
 /** One view of a stack as a 2-D image with the stack's in-plane origin and spacing. */
-template <typename TPixel>
-typename itk::Image<TPixel, 2>::Pointer
-ExtractView(const itk::Image<TPixel, 3> * stack, unsigned view);
+template<typename TPixel>
+typename itk::Image<TPixel, 2>::Pointer ExtractView(const itk::Image<TPixel, 3> * stack, unsigned view);
 
 } // namespace vdrr
 

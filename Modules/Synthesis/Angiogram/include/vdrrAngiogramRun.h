@@ -25,12 +25,11 @@ struct AngiogramRunSummary
  * In a run the exposure (photons per pixel, from the first frame) and the display window (from the
  * frame holding most iodine) are held for every frame of a view, as a C-arm holds them: contrast
  * arriving darkens the vessels instead of re-windowing the image. */
-AngiogramRunSummary
-RunAngiogram(const AngiogramSettings & settings,
-             const Scene & vessels,
-             const ProjectionGeometry & geometry,
-             const std::filesystem::path & directory,
-             const std::function<void(double)> & progress = {});
+AngiogramRunSummary RunAngiogram(const AngiogramSettings & settings,
+                                 const Scene & vessels,
+                                 const ProjectionGeometry & geometry,
+                                 const std::filesystem::path & directory,
+                                 const std::function<void(double)> & progress = {});
 
 } // namespace vdrr
 

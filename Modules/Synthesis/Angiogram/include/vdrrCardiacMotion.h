@@ -22,30 +22,29 @@ struct HeartGeometry
  * about 10° (left-ventricular torsion). */
 struct CardiacMotionParameters
 {
-  double heartRate = 70;               ///< beats per minute
-  double systoleFraction = 0.35;       ///< fraction of the cycle from end diastole to end systole
+  double heartRate = 70;         ///< beats per minute
+  double systoleFraction = 0.35; ///< fraction of the cycle from end diastole to end systole
   double longitudinalShortening = 0.12;
   double radialContraction = 0.12;
-  double twistDeg = 10;                ///< apex relative to base at end systole
+  double twistDeg = 10; ///< apex relative to base at end systole
 
   /** Throws std::invalid_argument naming the field when a value is impossible. */
-  void
-  Validate() const;
+  void Validate() const;
 };
 
 /** Contraction in [0, 1] at `time` s (end diastole at t = 0): a raised cosine up to end systole, and
  * a slower raised cosine back over diastole; smooth and periodic. */
-double
-CardiacContraction(const CardiacMotionParameters & motion, double time);
+double CardiacContraction(const CardiacMotionParameters & motion, double time);
 
 /** Where a point at end diastole is at contraction `k` in [0, 1]. */
-Eigen::Vector3d
-DeformPoint(const Eigen::Vector3d & x, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion);
+Eigen::Vector3d DeformPoint(const Eigen::Vector3d & x,
+                            double k,
+                            const HeartGeometry & heart,
+                            const CardiacMotionParameters & motion);
 
 /** The scene moved with the heart: centreline points and Hermite end points are deformed, Hermite
  * tangents mapped by the deformation's Jacobian; radii and μ are kept. */
-Scene
-DeformScene(const Scene & scene, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion);
+Scene DeformScene(const Scene & scene, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion);
 
 } // namespace vdrr
 

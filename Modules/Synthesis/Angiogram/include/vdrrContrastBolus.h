@@ -27,24 +27,24 @@ struct BolusParameters
   double washoutTime = 0.6;       ///< s, time constant of the washout
 
   /** Throws std::invalid_argument naming the field when a value is impossible. */
-  void
-  Validate() const;
+  void Validate() const;
 };
 
 /** Concentration in mg iodine / ml at `distance` mm from the root at `time` s. */
-double
-BolusConcentration(const BolusParameters & bolus, double distance, double time);
+double BolusConcentration(const BolusParameters & bolus, double distance, double time);
 
 /** Turn a vessel scene into its iodine at `time`: every cylinder gets μ = 0.1·c_peak (c in g/ml),
  * so that its line integral is the iodine mass thickness in g/cm² at peak concentration, and a μ
  * scale profile c(s, t)/c_peak sampled every `step` mm along it (knots along distance). The tree
  * comes from `tree` (VesselTree of the same scene compiled). */
-Scene
-ApplyBolus(const Scene & scene, const VesselTree & tree, const BolusParameters & bolus, double time, double step = 0.5);
+Scene ApplyBolus(const Scene & scene,
+                 const VesselTree & tree,
+                 const BolusParameters & bolus,
+                 double time,
+                 double step = 0.5);
 
 /** The same without a bolus: every vessel filled at `concentration` mg/ml (μ = 0.1·c in g/ml). */
-Scene
-FillWithContrast(const Scene & scene, double concentration);
+Scene FillWithContrast(const Scene & scene, double concentration);
 
 } // namespace vdrr
 

@@ -18,11 +18,11 @@ struct RandomViews
 {
   unsigned count = 10;
   std::uint64_t seed = 1;
-  std::array<double, 2> primaryDeg{ { -45, 60 } };   ///< RAO < 0 < LAO
-  std::array<double, 2> secondaryDeg{ { -35, 35 } }; ///< caudal < 0 < cranial
-  std::array<double, 2> sid{ { 950, 1200 } };
-  std::array<double, 2> sod{ { 700, 800 } };
-  DetectorSpec detector{ { { 512, 512 } }, Eigen::Vector2d(0.308, 0.308) };
+  std::array<double, 2> primaryDeg { { -45, 60 } };   ///< RAO < 0 < LAO
+  std::array<double, 2> secondaryDeg { { -35, 35 } }; ///< caudal < 0 < cranial
+  std::array<double, 2> sid { { 950, 1200 } };
+  std::array<double, 2> sod { { 700, 800 } };
+  DetectorSpec detector { { { 512, 512 } }, Eigen::Vector2d(0.308, 0.308) };
 };
 
 /** A dataset manifest (`vdrr-dataset MANIFEST`): trees × views × noise draws. */
@@ -43,19 +43,17 @@ struct DatasetManifest
 };
 
 /** Read and check a manifest; every problem is a vdrr::InputError naming the file and JSON path. */
-DatasetManifest
-ReadDatasetManifest(const std::string & file);
+DatasetManifest ReadDatasetManifest(const std::string & file);
 
 /** The views of a manifest (drawn deterministically from its seed, or read from its file). */
-ProjectionGeometry
-DatasetViews(const DatasetManifest & manifest);
+ProjectionGeometry DatasetViews(const DatasetManifest & manifest);
 
 /** What a dataset run did. */
 struct DatasetSummary
 {
-  std::size_t images = 0;      ///< images the dataset holds
-  std::size_t rendered = 0;    ///< images rendered by this run
-  std::size_t skipped = 0;     ///< images found finished and kept
+  std::size_t images = 0;   ///< images the dataset holds
+  std::size_t rendered = 0; ///< images rendered by this run
+  std::size_t skipped = 0;  ///< images found finished and kept
 };
 
 /** Progress of a dataset run: items (tree × view) done of all, images done. */
@@ -71,8 +69,9 @@ using DatasetProgress = std::function<void(std::size_t itemsDone, std::size_t it
  * marker: its files are written under hidden temporary names (StagedOutputs), which a run killed by a
  * signal may leave behind and the next run removes before redoing the item. Noise seeds are
  * seed + 10^6·tree + 1000·view + draw (32 bits), distinct for up to 4000 trees and 1000 views. */
-DatasetSummary
-RunDataset(const DatasetManifest & manifest, const std::filesystem::path & directory, const DatasetProgress & progress = {});
+DatasetSummary RunDataset(const DatasetManifest & manifest,
+                          const std::filesystem::path & directory,
+                          const DatasetProgress & progress = {});
 
 } // namespace vdrr
 

@@ -12,10 +12,10 @@ namespace vdrr
 struct VesselBranch
 {
   int cylinder = -1;
-  int parent = -1;                 ///< the cylinder it branches from, -1 for a root (an ostium)
-  double junctionDistance = 0;     ///< mm along the parent where this cylinder starts
-  double distanceFromRoot = 0;     ///< mm along the tree from the root's start to this cylinder's start
-  double length = 0;               ///< mm, along the curve
+  int parent = -1;             ///< the cylinder it branches from, -1 for a root (an ostium)
+  double junctionDistance = 0; ///< mm along the parent where this cylinder starts
+  double distanceFromRoot = 0; ///< mm along the tree from the root's start to this cylinder's start
+  double length = 0;           ///< mm, along the curve
 };
 
 /** \class VesselTree
@@ -39,8 +39,7 @@ public:
   double DistanceFromRoot(int cylinder, double z) const { return m_Branches.at(cylinder).distanceFromRoot + z; }
 
   /** The largest distance from a root to the end of any cylinder. */
-  double
-  MaximumDistance() const;
+  double MaximumDistance() const;
 
 private:
   std::vector<VesselBranch> m_Branches;

@@ -57,7 +57,7 @@ AngiogramFileNames::Iodine() const
   return prefix + "iodine.mha";
 }
 
-template <typename TImage>
+template<typename TImage>
 void
 WriteImage(const TImage * image, const std::string & file)
 {
@@ -74,19 +74,22 @@ template void WriteImage(const itk::Image<float, 2> *, const std::string &);
 template void WriteImage(const itk::Image<float, 3> *, const std::string &);
 
 void
-StageDisplayedView(StagedOutputs & outputs, const std::filesystem::path & file,
+StageDisplayedView(StagedOutputs & outputs,
+                   const std::filesystem::path & file,
                    const AngiogramRenderer::DisplayedView & view)
 {
-  outputs.Stage(file, [&](const std::string & path) {
-    if (view.image16)
-    {
-      WriteImage(view.image16.GetPointer(), path);
-    }
-    else
-    {
-      WriteImage(view.image.GetPointer(), path);
-    }
-  });
+  outputs.Stage(file,
+                [&](const std::string & path)
+                {
+                  if (view.image16)
+                  {
+                    WriteImage(view.image16.GetPointer(), path);
+                  }
+                  else
+                  {
+                    WriteImage(view.image.GetPointer(), path);
+                  }
+                });
 }
 
 void
@@ -102,7 +105,8 @@ StageAngiogramFrame(StagedOutputs & outputs,
   {
     StageDisplayedView(outputs, directory / names.Image(v), images[v]);
   }
-  outputs.Stage(directory / names.Iodine(), [&](const std::string & path) { WriteImage(frame.iodine.GetPointer(), path); });
+  outputs.Stage(directory / names.Iodine(),
+                [&](const std::string & path) { WriteImage(frame.iodine.GetPointer(), path); });
   if (!frame.labels)
   {
     return;
@@ -128,7 +132,8 @@ StageAngiogramViewLabels(StagedOutputs & outputs,
     const auto cylinders = ExtractView<std::int32_t>(frame.labels.GetPointer(), v);
     auto mask = MaskType::New();
     auto labels = LabelType::New();
-    for (itk::ImageBase<2> * image : { static_cast<itk::ImageBase<2> *>(mask), static_cast<itk::ImageBase<2> *>(labels) })
+    for (itk::ImageBase<2> * image :
+         { static_cast<itk::ImageBase<2> *>(mask), static_cast<itk::ImageBase<2> *>(labels) })
     {
       image->CopyInformation(cylinders);
       image->SetRegions(cylinders->GetLargestPossibleRegion());
@@ -141,14 +146,17 @@ StageAngiogramViewLabels(StagedOutputs & outputs,
     {
       mask->GetBufferPointer()[i] = c[i] >= 0 ? 255 : 0;
       // Cylinder index + 1; a 16-bit PNG holds 65534 cylinders, far more than any tree has.
-      labels->GetBufferPointer()[i] = static_cast<unsigned short>(c[i] >= 0 ? std::min<std::int32_t>(c[i] + 1, 65535) : 0);
+      labels->GetBufferPointer()[i] =
+        static_cast<unsigned short>(c[i] >= 0 ? std::min<std::int32_t>(c[i] + 1, 65535) : 0);
     }
     outputs.Stage(directory / names.Mask(v), [&](const std::string & path) { WriteImage(mask.GetPointer(), path); });
-    outputs.Stage(directory / names.Labels(v), [&](const std::string & path) { WriteImage(labels.GetPointer(), path); });
+    outputs.Stage(directory / names.Labels(v),
+                  [&](const std::string & path) { WriteImage(labels.GetPointer(), path); });
     const auto depth = ExtractView<float>(frame.depth.GetPointer(), v);
     outputs.Stage(directory / names.Depth(v), [&](const std::string & path) { WriteImage(depth.GetPointer(), path); });
     const auto centrelines = ProjectCentrelines(vessels, geometry.View(v));
-    outputs.StageText(directory / names.Centrelines(v), CentrelinesToJson(geometry.View(v), centrelines).dump(1) + "\n");
+    outputs.StageText(directory / names.Centrelines(v),
+                      CentrelinesToJson(geometry.View(v), centrelines).dump(1) + "\n");
   }
 }
 

@@ -7,8 +7,8 @@
 
 #include "itkImageRegionConstIterator.h"
 
-#include <algorithm>
 #include "vdrrInputError.h"
+#include <algorithm>
 
 #include <cmath>
 #include <sstream>
@@ -32,19 +32,45 @@ Finite(double v)
 void
 AngiogramParameters::Validate() const
 {
-  RequireParameter(Finite(energyKeV) && energyKeV >= 0, "beam.energy_kev", "0 (a spectrum) or an energy in [10, 150] keV", energyKeV);
-  RequireParameter(Finite(detectorQuanta) && detectorQuanta >= 0 && detectorQuanta <= 1e9, "detector.quanta", "quanta per pixel in [0, 1e9]", detectorQuanta);
-  RequireParameter(Finite(waterSlabMm) && waterSlabMm >= 0 && waterSlabMm <= 1000, "anatomy.water_slab_mm", "a thickness in [0, 1000] mm", waterSlabMm);
-  RequireParameter(Finite(blackPercentile) && blackPercentile >= 0 && blackPercentile < 100, "display.black_percentile", "a percentile in [0, 100)", blackPercentile);
-  RequireParameter(Finite(whitePercentile) && whitePercentile > blackPercentile && whitePercentile <= 100, "display.white_percentile", "a percentile above the black one and at most 100", whitePercentile);
+  RequireParameter(
+    Finite(energyKeV) && energyKeV >= 0, "beam.energy_kev", "0 (a spectrum) or an energy in [10, 150] keV", energyKeV);
+  RequireParameter(Finite(detectorQuanta) && detectorQuanta >= 0 && detectorQuanta <= 1e9,
+                   "detector.quanta",
+                   "quanta per pixel in [0, 1e9]",
+                   detectorQuanta);
+  RequireParameter(Finite(waterSlabMm) && waterSlabMm >= 0 && waterSlabMm <= 1000,
+                   "anatomy.water_slab_mm",
+                   "a thickness in [0, 1000] mm",
+                   waterSlabMm);
+  RequireParameter(Finite(blackPercentile) && blackPercentile >= 0 && blackPercentile < 100,
+                   "display.black_percentile",
+                   "a percentile in [0, 100)",
+                   blackPercentile);
+  RequireParameter(Finite(whitePercentile) && whitePercentile > blackPercentile && whitePercentile <= 100,
+                   "display.white_percentile",
+                   "a percentile above the black one and at most 100",
+                   whitePercentile);
   RequireParameter(Finite(gamma) && gamma > 0 && gamma <= 10, "display.gamma", "a value in (0, 10]", gamma);
-  RequireParameter(Finite(displayMinimum) && displayMinimum >= 0 && displayMinimum < 1, "display.output_minimum", "a grey level in [0, 1)", displayMinimum);
-  RequireParameter(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1, "display.output_maximum", "a grey level above output_minimum and at most 1", displayMaximum);
-  RequireParameter(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10, "display.edge_enhancement", "a strength in [0, 10]", edgeEnhancement);
-  RequireParameter(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0, "display.edge_sigma_mm", "a positive size in mm", edgeEnhancementSigmaMm);
+  RequireParameter(Finite(displayMinimum) && displayMinimum >= 0 && displayMinimum < 1,
+                   "display.output_minimum",
+                   "a grey level in [0, 1)",
+                   displayMinimum);
+  RequireParameter(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1,
+                   "display.output_maximum",
+                   "a grey level above output_minimum and at most 1",
+                   displayMaximum);
+  RequireParameter(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10,
+                   "display.edge_enhancement",
+                   "a strength in [0, 10]",
+                   edgeEnhancement);
+  RequireParameter(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0,
+                   "display.edge_sigma_mm",
+                   "a positive size in mm",
+                   edgeEnhancementSigmaMm);
   RequireParameter(displayBits == 8 || displayBits == 16, "display.bits", "8 or 16", displayBits);
   RequireParameter(supersampling >= 1 && supersampling <= 8, "supersampling", "an integer in [1, 8]", supersampling);
-  RequireParameter(Finite(sectionLength) && sectionLength > 0, "section_length_mm", "a positive length in mm", sectionLength);
+  RequireParameter(
+    Finite(sectionLength) && sectionLength > 0, "section_length_mm", "a positive length in mm", sectionLength);
   ValidateDetectorParameters(detector);
   if (anatomy)
   {
@@ -52,7 +78,7 @@ AngiogramParameters::Validate() const
   }
 }
 
-template <typename TPixel>
+template<typename TPixel>
 typename itk::Image<TPixel, 2>::Pointer
 ExtractView(const itk::Image<TPixel, 3> * stack, unsigned view)
 {
@@ -98,10 +124,11 @@ AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, con
   const Spectrum spectrum =
     m_Parameters.energyKeV > 0
       ? Spectrum::Monochromatic(m_Parameters.energyKeV)
-      : Spectrum::Tungsten(m_Parameters.kVp, m_Parameters.filtrationAlMm, m_Parameters.filtrationCuMm,
-                           m_Parameters.spectrumBinKeV);
+      : Spectrum::Tungsten(
+          m_Parameters.kVp, m_Parameters.filtrationAlMm, m_Parameters.filtrationCuMm, m_Parameters.spectrumBinKeV);
   m_Physics = std::make_unique<PolychromaticModel>(
-    spectrum, std::vector<Material>{ Material::Iodine, Material::SoftTissue, Material::CorticalBone },
+    spectrum,
+    std::vector<Material> { Material::Iodine, Material::SoftTissue, Material::CorticalBone },
     m_Parameters.response);
   if (m_Parameters.anatomy)
   {
@@ -179,7 +206,10 @@ AngiogramRenderer::PhotonsPerPixel(const Frame & frame, unsigned view) const
 }
 
 AngiogramRenderer::DisplayedView
-AngiogramRenderer::Display(const Frame & frame, unsigned view, std::uint32_t seed, const DisplaySettings & settings) const
+AngiogramRenderer::Display(const Frame & frame,
+                           unsigned view,
+                           std::uint32_t seed,
+                           const DisplaySettings & settings) const
 {
   const double photonsPerPixel = settings.photonsPerPixel < 0 ? PhotonsPerPixel(frame, view) : settings.photonsPerPixel;
   auto transmission = ExtractView<float>(frame.transmission.GetPointer(), view);
@@ -195,7 +225,8 @@ AngiogramRenderer::Display(const Frame & frame, unsigned view, std::uint32_t see
   detect->SetParameters(detector);
   DisplayedView out;
   out.photonsPerPixel = photonsPerPixel;
-  const auto show = [&](auto display) {
+  const auto show = [&](auto display)
+  {
     display->SetInput(detect->GetOutput());
     display->SetBlackPercentile(m_Parameters.blackPercentile);
     display->SetWhitePercentile(m_Parameters.whitePercentile);

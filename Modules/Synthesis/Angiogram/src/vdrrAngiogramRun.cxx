@@ -48,7 +48,8 @@ RunAngiogram(const AngiogramSettings & settings,
   StagedOutputs outputs;
   AngiogramRunSummary summary;
   summary.views = views;
-  const auto report = [&](double f) {
+  const auto report = [&](double f)
+  {
     if (progress)
     {
       progress(f);
@@ -65,7 +66,7 @@ RunAngiogram(const AngiogramSettings & settings,
       images.push_back(renderer.Display(frame, v, settings.seed + v));
       report((v + 1.0) / views);
     }
-    StageAngiogramFrame(outputs, directory, AngiogramFileNames{}, frame, images, compiled, geometry);
+    StageAngiogramFrame(outputs, directory, AngiogramFileNames {}, frame, images, compiled, geometry);
     summary.frames = 1;
   }
   else
@@ -100,7 +101,7 @@ RunAngiogram(const AngiogramSettings & settings,
       const CompiledScene compiled(scene, geometryOptions);
       r.frame = renderer.Render(compiled, settings.labels);
       // Labels and the iodine stack are written now; the displayed images wait for the window.
-      AngiogramFileNames names{ FramePrefix(f) };
+      AngiogramFileNames names { FramePrefix(f) };
       StageAngiogramFrame(outputs, directory, names, r.frame, {}, compiled, geometry);
       csv << f << ',' << r.time << ',' << r.contraction;
       double total = 0;
@@ -134,8 +135,9 @@ RunAngiogram(const AngiogramSettings & settings,
       held.window = renderer.Display(frames[fullest].frame, v, settings.seed + 1000 * fullest + v, held).window;
       for (unsigned f = 0; f < frames.size(); ++f)
       {
-        AngiogramFileNames names{ FramePrefix(f) };
-        StageDisplayedView(outputs, directory / names.Image(v),
+        AngiogramFileNames names { FramePrefix(f) };
+        StageDisplayedView(outputs,
+                           directory / names.Image(v),
                            renderer.Display(frames[f].frame, v, settings.seed + 1000 * f + v, held));
       }
       report(0.8 + 0.2 * (v + 1.0) / views);

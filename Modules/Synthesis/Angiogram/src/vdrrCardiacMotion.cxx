@@ -1,7 +1,7 @@
 #include "vdrrCardiacMotion.h"
 
-#include <algorithm>
 #include "vdrrInputError.h"
+#include <algorithm>
 
 #include <cmath>
 #include <sstream>
@@ -20,11 +20,24 @@ constexpr double Pi = 3.14159265358979323846;
 void
 CardiacMotionParameters::Validate() const
 {
-  RequireParameter(std::isfinite(heartRate) && heartRate > 0 && heartRate <= 300, "motion.heart_rate", "a rate in (0, 300] beats per minute", heartRate);
-  RequireParameter(std::isfinite(systoleFraction) && systoleFraction > 0 && systoleFraction < 1, "motion.systole_fraction", "a fraction in (0, 1)", systoleFraction);
-  RequireParameter(std::isfinite(longitudinalShortening) && longitudinalShortening >= 0 && longitudinalShortening < 0.5, "motion.longitudinal_shortening", "a fraction in [0, 0.5)", longitudinalShortening);
-  RequireParameter(std::isfinite(radialContraction) && radialContraction >= 0 && radialContraction < 0.5, "motion.radial_contraction", "a fraction in [0, 0.5)", radialContraction);
-  RequireParameter(std::isfinite(twistDeg) && std::abs(twistDeg) <= 45, "motion.twist_deg", "an angle within ±45°", twistDeg);
+  RequireParameter(std::isfinite(heartRate) && heartRate > 0 && heartRate <= 300,
+                   "motion.heart_rate",
+                   "a rate in (0, 300] beats per minute",
+                   heartRate);
+  RequireParameter(std::isfinite(systoleFraction) && systoleFraction > 0 && systoleFraction < 1,
+                   "motion.systole_fraction",
+                   "a fraction in (0, 1)",
+                   systoleFraction);
+  RequireParameter(std::isfinite(longitudinalShortening) && longitudinalShortening >= 0 && longitudinalShortening < 0.5,
+                   "motion.longitudinal_shortening",
+                   "a fraction in [0, 0.5)",
+                   longitudinalShortening);
+  RequireParameter(std::isfinite(radialContraction) && radialContraction >= 0 && radialContraction < 0.5,
+                   "motion.radial_contraction",
+                   "a fraction in [0, 0.5)",
+                   radialContraction);
+  RequireParameter(
+    std::isfinite(twistDeg) && std::abs(twistDeg) <= 45, "motion.twist_deg", "an angle within ±45°", twistDeg);
 }
 
 double
@@ -73,7 +86,8 @@ DeformScene(const Scene & scene, double k, const HeartGeometry & heart, const Ca
   const auto deform = [&](const Eigen::Vector3d & x) { return DeformPoint(x, k, heart, motion); };
   // Tangents by central differences of the deformation, a step small against the heart and large
   // against round-off.
-  const auto mapTangent = [&](const Eigen::Vector3d & x, const Eigen::Vector3d & t) {
+  const auto mapTangent = [&](const Eigen::Vector3d & x, const Eigen::Vector3d & t)
+  {
     const double h = 1e-3;
     const double n = t.norm();
     if (n == 0)

@@ -21,9 +21,15 @@ void
 BolusParameters::Validate() const
 {
   const auto finite = [](double v) { return std::isfinite(v); };
-  RequireParameter(finite(peakConcentration) && peakConcentration > 0 && peakConcentration <= 1000, "bolus.peak_concentration", "a concentration in (0, 1000] mg/ml", peakConcentration);
+  RequireParameter(finite(peakConcentration) && peakConcentration > 0 && peakConcentration <= 1000,
+                   "bolus.peak_concentration",
+                   "a concentration in (0, 1000] mg/ml",
+                   peakConcentration);
   RequireParameter(finite(arrivalTime), "bolus.arrival_time", "a finite time in s", arrivalTime);
-  RequireParameter(finite(injectionDuration) && injectionDuration >= 0, "bolus.injection_duration", "a duration >= 0 s", injectionDuration);
+  RequireParameter(finite(injectionDuration) && injectionDuration >= 0,
+                   "bolus.injection_duration",
+                   "a duration >= 0 s",
+                   injectionDuration);
   RequireParameter(finite(velocity) && velocity > 0, "bolus.velocity", "a positive speed in mm/s", velocity);
   RequireParameter(finite(riseTime) && riseTime > 0, "bolus.rise_time", "a positive time in s", riseTime);
   RequireParameter(finite(dispersion) && dispersion >= 0, "bolus.dispersion", "a value >= 0 s/mm", dispersion);
@@ -37,7 +43,8 @@ BolusConcentration(const BolusParameters & bolus, double distance, double time)
   const double width = bolus.riseTime + bolus.dispersion * distance;
   // Logistic front: 12% to 88% over one width.
   const double front = 1.0 / (1.0 + std::exp(-4.0 * tau / width));
-  const double washout = tau <= bolus.injectionDuration ? 1.0 : std::exp(-(tau - bolus.injectionDuration) / bolus.washoutTime);
+  const double washout =
+    tau <= bolus.injectionDuration ? 1.0 : std::exp(-(tau - bolus.injectionDuration) / bolus.washoutTime);
   return bolus.peakConcentration * front * washout;
 }
 

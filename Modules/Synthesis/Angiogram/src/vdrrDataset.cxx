@@ -46,8 +46,13 @@ NoiseSeed(const DatasetManifest & m, std::size_t tree, std::size_t view, std::si
 /** What an item (a tree's view) was made from: a `done` marker holding anything else is stale, and
  * the item is made again. */
 std::string
-ItemFingerprint(const DatasetManifest & m, const std::string & treeSource, std::uint64_t treeSeed,
-                const AngiogramSettings & settings, const ProjectionView & view, std::size_t tree, std::size_t v)
+ItemFingerprint(const DatasetManifest & m,
+                const std::string & treeSource,
+                std::uint64_t treeSeed,
+                const AngiogramSettings & settings,
+                const ProjectionView & view,
+                std::size_t tree,
+                std::size_t v)
 {
   nlohmann::json j;
   j["tree"] = { { "source", treeSource }, { "seed", treeSeed } };
@@ -113,26 +118,28 @@ ReadDatasetManifest(const std::string & file)
   {
     throw InputError(file, "trees", "missing: give {\"preset\", \"count\", \"first_seed\"} or {\"files\": [...]}");
   }
-  r.Object("trees", [&](ObjectReader & t) {
-    std::string preset = ToString(m.preset);
-    t.String("preset", preset);
-    try
-    {
-      m.preset = ParseTreePreset(preset);
-    }
-    catch (const std::invalid_argument & e)
-    {
-      throw InputError(file, "trees.preset", e.what());
-    }
-    // Noise seeds are seed + 10^6·tree + 1000·view + draw in 32 bits: distinct up to 4294 trees.
-    t.Count("count", m.trees, 1, 4000, "a number of trees in [1, 4000]");
-    t.Count("first_seed", m.firstSeed, 0, 1.8e19, "a non-negative integer seed");
-    t.Strings("files", m.treeFiles);
-    if (t.Has("files") && (t.Has("preset") || t.Has("count") || t.Has("first_seed")))
-    {
-      throw InputError(file, "trees.files", "give either files or preset/count/first_seed, not both");
-    }
-  });
+  r.Object("trees",
+           [&](ObjectReader & t)
+           {
+             std::string preset = ToString(m.preset);
+             t.String("preset", preset);
+             try
+             {
+               m.preset = ParseTreePreset(preset);
+             }
+             catch (const std::invalid_argument & e)
+             {
+               throw InputError(file, "trees.preset", e.what());
+             }
+             // Noise seeds are seed + 10^6·tree + 1000·view + draw in 32 bits: distinct up to 4294 trees.
+             t.Count("count", m.trees, 1, 4000, "a number of trees in [1, 4000]");
+             t.Count("first_seed", m.firstSeed, 0, 1.8e19, "a non-negative integer seed");
+             t.Strings("files", m.treeFiles);
+             if (t.Has("files") && (t.Has("preset") || t.Has("count") || t.Has("first_seed")))
+             {
+               throw InputError(file, "trees.files", "give either files or preset/count/first_seed, not both");
+             }
+           });
   if (!m.treeFiles.empty())
   {
     if (m.treeFiles.size() > 4000)
@@ -153,45 +160,54 @@ ReadDatasetManifest(const std::string & file)
   {
     throw InputError(file, "views", "missing: give {\"file\": \"x.views.json\"} or {\"random\": {...}}");
   }
-  r.Object("views", [&](ObjectReader & v) {
-    v.String("file", m.viewsFile);
-    if (v.Has("random"))
+  r.Object(
+    "views",
+    [&](ObjectReader & v)
     {
-      RandomViews random;
-      v.Object("random", [&](ObjectReader & x) {
-        x.Count("count", random.count, 1, 1000, "a number of views in [1, 1000]");
-        x.Count("seed", random.seed, 0, 1.8e19, "a non-negative integer seed");
-        x.Pair("primary_deg", random.primaryDeg, -180, 180, "[min, max] degrees within [-180, 180]");
-        x.Pair("secondary_deg", random.secondaryDeg, -90, 90, "[min, max] degrees within [-90, 90]");
-        x.Pair("sid", random.sid, 1, 1e5, "[min, max] mm");
-        x.Pair("sod", random.sod, 1, 1e5, "[min, max] mm");
-        x.Object("detector", [&](ObjectReader & d) {
-          std::array<double, 2> size{ { double(random.detector.size[0]), double(random.detector.size[1]) } };
-          std::array<double, 2> spacing{ { random.detector.spacing.x(), random.detector.spacing.y() } };
-          d.Two("size", size, 1, 16384, "[columns, rows], each in [1, 16384]");
-          d.Two("spacing", spacing, 1e-3, 100, "[u, v] mm, each in [0.001, 100]");
-          if (size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
-          {
-            throw InputError(file, "views.random.detector.size", "expected whole numbers of pixels");
-          }
-          random.detector.size = { static_cast<unsigned>(size[0]), static_cast<unsigned>(size[1]) };
-          random.detector.spacing = Eigen::Vector2d(spacing[0], spacing[1]);
-        });
-      });
-      if (!(random.sod[1] < random.sid[0]))
+      v.String("file", m.viewsFile);
+      if (v.Has("random"))
       {
-        std::ostringstream s;
-        s << "the isocentre must lie between source and detector: every sod (up to " << random.sod[1]
-          << " mm) must be below every sid (from " << random.sid[0] << " mm)";
-        throw InputError(file, "views.random.sod", s.str());
+        RandomViews random;
+        v.Object(
+          "random",
+          [&](ObjectReader & x)
+          {
+            x.Count("count", random.count, 1, 1000, "a number of views in [1, 1000]");
+            x.Count("seed", random.seed, 0, 1.8e19, "a non-negative integer seed");
+            x.Pair("primary_deg", random.primaryDeg, -180, 180, "[min, max] degrees within [-180, 180]");
+            x.Pair("secondary_deg", random.secondaryDeg, -90, 90, "[min, max] degrees within [-90, 90]");
+            x.Pair("sid", random.sid, 1, 1e5, "[min, max] mm");
+            x.Pair("sod", random.sod, 1, 1e5, "[min, max] mm");
+            x.Object(
+              "detector",
+              [&](ObjectReader & d)
+              {
+                std::array<double, 2> size { { double(random.detector.size[0]), double(random.detector.size[1]) } };
+                std::array<double, 2> spacing { { random.detector.spacing.x(), random.detector.spacing.y() } };
+                d.Two("size", size, 1, 16384, "[columns, rows], each in [1, 16384]");
+                d.Two("spacing", spacing, 1e-3, 100, "[u, v] mm, each in [0.001, 100]");
+                if (size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+                {
+                  throw InputError(file, "views.random.detector.size", "expected whole numbers of pixels");
+                }
+                random.detector.size = { static_cast<unsigned>(size[0]), static_cast<unsigned>(size[1]) };
+                random.detector.spacing = Eigen::Vector2d(spacing[0], spacing[1]);
+              });
+          });
+        if (!(random.sod[1] < random.sid[0]))
+        {
+          std::ostringstream s;
+          s << "the isocentre must lie between source and detector: every sod (up to " << random.sod[1]
+            << " mm) must be below every sid (from " << random.sid[0] << " mm)";
+          throw InputError(file, "views.random.sod", s.str());
+        }
+        m.randomViews = random;
       }
-      m.randomViews = random;
-    }
-    if (m.viewsFile.empty() == !m.randomViews)
-    {
-      throw InputError(file, "views", "give exactly one of \"file\" and \"random\"");
-    }
-  });
+      if (m.viewsFile.empty() == !m.randomViews)
+      {
+        throw InputError(file, "views", "give exactly one of \"file\" and \"random\"");
+      }
+    });
   if (r.Has("imaging"))
   {
     m.imaging = ParseAngiogramSettings(document["imaging"], file, "imaging");
@@ -232,7 +248,8 @@ DatasetViews(const DatasetManifest & m)
   }
   const RandomViews & r = *m.randomViews;
   std::mt19937_64 random(r.seed);
-  const auto draw = [&](const std::array<double, 2> & range) { return range[0] + (range[1] - range[0]) * Uniform(random); };
+  const auto draw = [&](const std::array<double, 2> & range)
+  { return range[0] + (range[1] - range[0]) * Uniform(random); };
   ProjectionGeometry geometry;
   for (unsigned v = 0; v < r.count; ++v)
   {
@@ -242,8 +259,13 @@ DatasetViews(const DatasetManifest & m)
     angles.sid = draw(r.sid);
     angles.sod = draw(r.sod);
     char name[64];
-    std::snprintf(name, sizeof(name), "%s%.0f_%s%.0f", angles.primaryDeg >= 0 ? "LAO" : "RAO", std::abs(angles.primaryDeg),
-                  angles.secondaryDeg >= 0 ? "CRA" : "CAU", std::abs(angles.secondaryDeg));
+    std::snprintf(name,
+                  sizeof(name),
+                  "%s%.0f_%s%.0f",
+                  angles.primaryDeg >= 0 ? "LAO" : "RAO",
+                  std::abs(angles.primaryDeg),
+                  angles.secondaryDeg >= 0 ? "CRA" : "CAU",
+                  std::abs(angles.secondaryDeg));
     geometry.AddView(ProjectionView::FromCArm(name, angles, r.detector));
   }
   geometry.Validate();
@@ -260,9 +282,10 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
   const std::size_t items = std::size_t(m.trees) * views;
   std::size_t itemsDone = 0;
   std::ostringstream index;
-  index << "image,tree,tree_seed,tree_source,view,view_name,primary_deg,secondary_deg,sid_mm,sod_mm,noise_draw,noise_seed,"
-           "kvp,energy_kev,concentration_mg_per_ml,detector_quanta,scatter_fraction,anatomy_seed,mask,labels,depth,"
-           "centrelines\n";
+  index
+    << "image,tree,tree_seed,tree_source,view,view_name,primary_deg,secondary_deg,sid_mm,sod_mm,noise_draw,noise_seed,"
+       "kvp,energy_kev,concentration_mg_per_ml,detector_quanta,scatter_fraction,anatomy_seed,mask,labels,depth,"
+       "centrelines\n";
   for (unsigned t = 0; t < m.trees; ++t)
   {
     const std::filesystem::path treeDir = directory / Numbered("tree", t);
@@ -278,7 +301,8 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     for (unsigned v = 0; v < views; ++v)
     {
       const auto & carm = geometry.View(v).CArm();
-      const auto angle = [&](double CArmAngles::*member) {
+      const auto angle = [&](double CArmAngles::*member)
+      {
         std::ostringstream text;
         if (carm)
         {
@@ -289,16 +313,18 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
         const std::string rel = Numbered("tree", t) + "/" + Numbered("view", v) + "/";
-        index << rel << Numbered("image", n, 2) << ".png," << t << ',' << (m.treeFiles.empty() ? std::to_string(treeSeed) : "")
-              << ',' << source << ',' << v << ',' << geometry.View(v).Name() << ',' << angle(&CArmAngles::primaryDeg) << ','
+        index << rel << Numbered("image", n, 2) << ".png," << t << ','
+              << (m.treeFiles.empty() ? std::to_string(treeSeed) : "") << ',' << source << ',' << v << ','
+              << geometry.View(v).Name() << ',' << angle(&CArmAngles::primaryDeg) << ','
               << angle(&CArmAngles::secondaryDeg) << ',' << angle(&CArmAngles::sid) << ',' << angle(&CArmAngles::sod)
-              << ',' << n << ',' << NoiseSeed(m, t, v, n)
-              << ',' << settings.imaging.kVp << ',' << settings.imaging.energyKeV << ',' << settings.concentration << ','
-              << settings.imaging.detectorQuanta << ',' << settings.imaging.detector.scatterFraction << ','
+              << ',' << n << ',' << NoiseSeed(m, t, v, n) << ',' << settings.imaging.kVp << ','
+              << settings.imaging.energyKeV << ',' << settings.concentration << ',' << settings.imaging.detectorQuanta
+              << ',' << settings.imaging.detector.scatterFraction << ','
               << (settings.imaging.anatomy ? std::to_string(settings.imaging.thorax.seed) : "");
         if (settings.labels)
         {
-          index << ',' << rel << "mask.png," << rel << "labels.png," << rel << "depth.mha," << rel << "centrelines.json\n";
+          index << ',' << rel << "mask.png," << rel << "labels.png," << rel << "depth.mha," << rel
+                << "centrelines.json\n";
         }
         else
         {
@@ -362,8 +388,10 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     catch (const std::invalid_argument & e)
     {
       // A tree that cannot be built (a bend too tight for its radius), named as the user gave it.
-      throw InputError(m.treeFiles.empty() ? (treeDir / "tree.scene.json").string() : Resolve(m.file, m.treeFiles[t]).string(),
-                       "", e.what());
+      throw InputError(m.treeFiles.empty() ? (treeDir / "tree.scene.json").string()
+                                           : Resolve(m.file, m.treeFiles[t]).string(),
+                       "",
+                       e.what());
     }
     const CompiledScene & compiled = *compiledTree;
     const auto frame = renderer.Render(compiled, settings.labels);
@@ -375,7 +403,8 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       StagedOutputs outputs;
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
-        StageDisplayedView(outputs, dir / (Numbered("image", n, 2) + ".png"), renderer.Display(frame, v, NoiseSeed(m, t, v, n)));
+        StageDisplayedView(
+          outputs, dir / (Numbered("image", n, 2) + ".png"), renderer.Display(frame, v, NoiseSeed(m, t, v, n)));
       }
       AngiogramFileNames names;
       names.numberViews = false;
@@ -399,15 +428,19 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
   finals.StageText(directory / "views.json", ViewsToJson(geometry).dump(2) + "\n");
   nlohmann::json run;
   run["format"] = "vesseldrr-dataset/1";
-  run["trees"] = m.treeFiles.empty() ? nlohmann::json{ { "preset", ToString(m.preset) }, { "count", m.trees }, { "first_seed", m.firstSeed } }
-                                     : nlohmann::json{ { "files", [&] {
-                                         std::vector<std::string> files;
-                                         for (const auto & f : m.treeFiles)
-                                         {
-                                           files.push_back(std::filesystem::absolute(Resolve(m.file, f)).string());
-                                         }
-                                         return files;
-                                       }() } };
+  run["trees"] =
+    m.treeFiles.empty()
+      ? nlohmann::json { { "preset", ToString(m.preset) }, { "count", m.trees }, { "first_seed", m.firstSeed } }
+      : nlohmann::json { { "files",
+                           [&]
+                           {
+                             std::vector<std::string> files;
+                             for (const auto & f : m.treeFiles)
+                             {
+                               files.push_back(std::filesystem::absolute(Resolve(m.file, f)).string());
+                             }
+                             return files;
+                           }() } };
   run["views"] = { { "file", "views.json" } };
   run["noise_draws"] = m.noiseDraws;
   run["anatomy_per_tree"] = m.anatomyPerTree;

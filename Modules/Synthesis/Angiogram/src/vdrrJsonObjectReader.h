@@ -39,12 +39,13 @@ public:
     }
     if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < lo || it->get<double>() > hi)
     {
-      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(
+        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
     }
     field = it->get<double>();
   }
 
-  template <typename TUnsigned>
+  template<typename TUnsigned>
   void Count(const char * key, TUnsigned & field, double lo, double hi, const char * what)
   {
     m_Known.push_back(key);
@@ -55,7 +56,8 @@ public:
     }
     if (!it->is_number_integer() || it->get<double>() < lo || it->get<double>() > hi)
     {
-      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(
+        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
     }
     field = static_cast<TUnsigned>(it->get<std::int64_t>());
   }
@@ -113,14 +115,16 @@ public:
     }
     if (!it->is_array() || it->empty())
     {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected a non-empty array of strings, got " + ShownJsonValue(&*it));
+      throw InputError(
+        m_File, JsonMember(m_Path, key), "expected a non-empty array of strings, got " + ShownJsonValue(&*it));
     }
     field.clear();
     for (std::size_t i = 0; i < it->size(); ++i)
     {
       if (!(*it)[i].is_string())
       {
-        throw InputError(m_File, JsonElement(JsonMember(m_Path, key), i), "expected a string, got " + ShownJsonValue(&(*it)[i]));
+        throw InputError(
+          m_File, JsonElement(JsonMember(m_Path, key), i), "expected a string, got " + ShownJsonValue(&(*it)[i]));
       }
       field.push_back((*it)[i].get<std::string>());
     }
@@ -141,7 +145,8 @@ public:
                     (*it)[1].get<double>() <= hi;
     if (!ok)
     {
-      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(
+        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
     }
     field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
   }
@@ -158,12 +163,12 @@ public:
     {
       return;
     }
-    const auto ok = [&](const nlohmann::json & v) {
-      return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= lo && v.get<double>() <= hi;
-    };
+    const auto ok = [&](const nlohmann::json & v)
+    { return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= lo && v.get<double>() <= hi; };
     if (!it->is_array() || it->size() != 2 || !ok((*it)[0]) || !ok((*it)[1]))
     {
-      throw InputError(m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(
+        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
     }
     field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
   }
@@ -179,7 +184,8 @@ public:
     {
       if (std::find(m_Known.begin(), m_Known.end(), key) == m_Known.end())
       {
-        throw InputError(m_File, JsonMember(m_Path, key), "unknown key" + NearestSuggestion(key, m_Known, "known keys"));
+        throw InputError(
+          m_File, JsonMember(m_Path, key), "unknown key" + NearestSuggestion(key, m_Known, "known keys"));
       }
     }
   }

@@ -57,7 +57,7 @@ TEST(AngiogramLabels, CentrelinesLieOnTheMaskAndOnThePathLengthRidge)
   for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
   {
     const std::int32_t * labels = frame.labels->GetBufferPointer() + v * columns * rows;
-    const Stack iodine{ frame.iodine->GetBufferPointer() + v * columns * rows, columns, rows };
+    const Stack iodine { frame.iodine->GetBufferPointer() + v * columns * rows, columns, rows };
     for (const auto & line : vdrr::ProjectCentrelines(compiled, geometry.View(v)))
     {
       for (std::size_t k = 1; k + 1 < line.pixels.size(); ++k)
@@ -112,8 +112,8 @@ TEST(AngiogramLabels, CentrelinesLieOnTheMaskAndOnThePathLengthRidge)
       }
     }
   }
-  std::cout << "centreline samples on the mask: " << onMask << " of " << tested << "; at the path-length ridge within 1 px: "
-            << onRidge << " of " << ridgeTested << '\n';
+  std::cout << "centreline samples on the mask: " << onMask << " of " << tested
+            << "; at the path-length ridge within 1 px: " << onRidge << " of " << ridgeTested << '\n';
   ASSERT_GT(tested, 1000u);
   ASSERT_GT(ridgeTested, 300u);
   EXPECT_EQ(onMask, tested);

@@ -9,8 +9,8 @@ TEST(ContrastBolus, ArrivesFillsAndWashesOut)
   bolus.dispersion = 0;
   // At the front's midpoint the concentration is half the peak, wherever it is along the tree.
   EXPECT_NEAR(vdrr::BolusConcentration(bolus, 0, bolus.arrivalTime), 0.5 * bolus.peakConcentration, 1e-9);
-  EXPECT_NEAR(vdrr::BolusConcentration(bolus, 60, bolus.arrivalTime + 60 / bolus.velocity),
-              0.5 * bolus.peakConcentration, 1e-9);
+  EXPECT_NEAR(
+    vdrr::BolusConcentration(bolus, 60, bolus.arrivalTime + 60 / bolus.velocity), 0.5 * bolus.peakConcentration, 1e-9);
   // Well before arrival: nothing; during the plateau: the peak; after: exponential washout.
   EXPECT_LT(vdrr::BolusConcentration(bolus, 100, 0), 1e-6 * bolus.peakConcentration);
   const double plateau = bolus.arrivalTime + 1.0;

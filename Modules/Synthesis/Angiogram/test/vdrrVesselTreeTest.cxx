@@ -1,5 +1,5 @@
-#include "vdrrSceneJson.h"
 #include "vdrrVesselTree.h"
+#include "vdrrSceneJson.h"
 
 #include <gtest/gtest.h>
 

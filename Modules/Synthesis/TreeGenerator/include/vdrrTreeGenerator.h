@@ -4,8 +4,8 @@
 #include "vdrrScene.h"
 
 #include "vdrrEigen.h"
-#include <nlohmann/json.hpp>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,10 +23,8 @@ enum class TreePreset
 };
 
 /** "lca" | "rca" | "random"; anything else throws std::invalid_argument naming the value. */
-TreePreset
-ParseTreePreset(const std::string & text);
-const char *
-ToString(TreePreset preset);
+TreePreset ParseTreePreset(const std::string & text);
+const char * ToString(TreePreset preset);
 
 struct TreeGeneratorOptions
 {
@@ -52,10 +50,9 @@ struct TreeGeneratorOptions
  * perpendicular to it; axis 2 = axis 1 × axis 0 points to the patient's left (the lateral wall). */
 struct HeartEllipsoid
 {
-  Eigen::Matrix3d axes;        ///< columns: long axis, anterior axis, lateral axis (orthonormal)
-  Eigen::Vector3d semiAxes;    ///< 60, 40, 45 mm
-  static HeartEllipsoid
-  Default();
+  Eigen::Matrix3d axes;     ///< columns: long axis, anterior axis, lateral axis (orthonormal)
+  Eigen::Vector3d semiAxes; ///< 60, 40, 45 mm
+  static HeartEllipsoid Default();
 };
 
 /** One cylinder of the generated tree with its place in the topology.
@@ -67,9 +64,9 @@ struct HeartEllipsoid
  * and parents come before their children. */
 struct TreeSegment
 {
-  std::string name;    ///< cylinder name: "LM", "LAD-2", "D1", "OM1.1", "PDA", "S004-1", ...
-  std::string vessel;  ///< the vessel the piece belongs to: "LAD", "D1", "OM1.1", "S004", ...
-  int parent = -1;     ///< index of the parent segment, -1 for the root
+  std::string name;          ///< cylinder name: "LM", "LAD-2", "D1", "OM1.1", "PDA", "S004-1", ...
+  std::string vessel;        ///< the vessel the piece belongs to: "LAD", "D1", "OM1.1", "S004", ...
+  int parent = -1;           ///< index of the parent segment, -1 for the root
   std::vector<int> children; ///< none (a terminal segment) or two: continuation first
   int parentPoint = -1;      ///< index of the parent's centreline point where this segment starts (its last)
   double parentDistance = 0; ///< distance along the parent where it starts (the parent's length)
@@ -103,8 +100,7 @@ struct GeneratedTree
  * the parent and its two children may overlap: 4 r0 + 2. The generator keeps every pair of
  * centreline samples of different segments at least the sum of their radii apart, except pairs
  * of segments that share a bifurcation when both samples lie within this distance of it. */
-double
-JunctionNeighbourhood(double parentEndRadius);
+double JunctionNeighbourhood(double parentEndRadius);
 
 /** Grow a tree. The same options give the same tree, byte for byte once written (one
  * std::mt19937_64 stream, uniform variates made from its raw 64-bit output here rather than by
@@ -145,18 +141,15 @@ JunctionNeighbourhood(double parentEndRadius);
  *   every segment 1–150 long. Radii never increase along a segment.
  *
  * Throws std::invalid_argument for options out of range. */
-GeneratedTree
-GenerateTree(const TreeGeneratorOptions & options);
+GeneratedTree GenerateTree(const TreeGeneratorOptions & options);
 
 /** The per-segment table as JSON ("vesseldrr-tree-topology/1"): preset, seed, Murray exponent and
  * one entry per segment with the fields of TreeSegment (parent also by name). */
-nlohmann::ordered_json
-TopologyToJson(const GeneratedTree & tree);
+nlohmann::ordered_json TopologyToJson(const GeneratedTree & tree);
 
 /** Arc length of a centreline trajectory at each of its points (0 at the first), by Gauss–Legendre
  * quadrature of |t'(u)| over each span of the curve vdrr::MakeTrajectory builds from it. */
-std::vector<double>
-CentrelineArcLengths(const TrajectorySpec & spec);
+std::vector<double> CentrelineArcLengths(const TrajectorySpec & spec);
 
 } // namespace vdrr
 

@@ -19,11 +19,11 @@ namespace
 {
 
 constexpr double Pi = 3.14159265358979323846;
-constexpr double StepLength = 1.0;       // mm between centreline points
-constexpr double ClearanceMargin = 0.5;  // mm added to the sum of radii while growing
-constexpr double RepulsionRange = 4.0;   // mm beyond the sum of radii where neighbours push
-constexpr double MaximumTaper = 0.04;    // relative radius loss per mm
-constexpr double CellSize = 6.0;         // mm, spatial hash of the samples grown so far
+constexpr double StepLength = 1.0;      // mm between centreline points
+constexpr double ClearanceMargin = 0.5; // mm added to the sum of radii while growing
+constexpr double RepulsionRange = 4.0;  // mm beyond the sum of radii where neighbours push
+constexpr double MaximumTaper = 0.04;   // relative radius loss per mm
+constexpr double CellSize = 6.0;        // mm, spatial hash of the samples grown so far
 
 /** Uniform variates from the raw 64-bit output of std::mt19937_64, whose sequence the standard
  * fixes; the standard distributions are implementation-defined. */
@@ -32,27 +32,12 @@ class Random
 public:
   explicit Random(std::uint64_t seed)
     : m_Engine(seed)
-  {}
-  double
-  Uniform()
   {
-    return static_cast<double>(m_Engine() >> 11) * (1.0 / 9007199254740992.0);
   }
-  double
-  Uniform(double a, double b)
-  {
-    return a + (b - a) * Uniform();
-  }
-  bool
-  Chance(double p)
-  {
-    return Uniform() < p;
-  }
-  int
-  Sign()
-  {
-    return Uniform() < 0.5 ? -1 : 1;
-  }
+  double Uniform() { return static_cast<double>(m_Engine() >> 11) * (1.0 / 9007199254740992.0); }
+  double Uniform(double a, double b) { return a + (b - a) * Uniform(); }
+  bool Chance(double p) { return Uniform() < p; }
+  int Sign() { return Uniform() < 0.5 ? -1 : 1; }
 
 private:
   std::mt19937_64 m_Engine;
@@ -65,24 +50,19 @@ public:
   Surface(const HeartEllipsoid & heart, double offset)
     : m_Axes(heart.axes)
     , m_Semi(heart.semiAxes + Eigen::Vector3d::Constant(offset))
-  {}
-
-  Eigen::Vector3d
-  Axis(int i) const
   {
-    return m_Axes.col(i);
   }
 
+  Eigen::Vector3d Axis(int i) const { return m_Axes.col(i); }
+
   /** Radial projection in the ellipsoid's scaled coordinates: cheap, smooth and exact on the surface. */
-  Eigen::Vector3d
-  Project(const Eigen::Vector3d & p) const
+  Eigen::Vector3d Project(const Eigen::Vector3d & p) const
   {
     const Eigen::Vector3d local = m_Axes.transpose() * p;
     return p / local.cwiseQuotient(m_Semi).norm();
   }
 
-  Eigen::Vector3d
-  Normal(const Eigen::Vector3d & p) const
+  Eigen::Vector3d Normal(const Eigen::Vector3d & p) const
   {
     const Eigen::Vector3d local = m_Axes.transpose() * p;
     return (m_Axes * local.cwiseQuotient(m_Semi.cwiseProduct(m_Semi))).normalized();
@@ -90,8 +70,7 @@ public:
 
   /** The surface point in ellipsoidal angles: theta 0 at the base, π at the apex; phi from the
    * anterior axis toward the lateral one. */
-  Eigen::Vector3d
-  At(double theta, double phi) const
+  Eigen::Vector3d At(double theta, double phi) const
   {
     const Eigen::Vector3d local(-m_Semi[0] * std::cos(theta),
                                 m_Semi[1] * std::sin(theta) * std::cos(phi),
@@ -100,8 +79,7 @@ public:
   }
 
   /** Where the ray from an inside point c along d leaves the ellipsoid. */
-  Eigen::Vector3d
-  RayHit(const Eigen::Vector3d & c, const Eigen::Vector3d & d) const
+  Eigen::Vector3d RayHit(const Eigen::Vector3d & c, const Eigen::Vector3d & d) const
   {
     const Eigen::Vector3d lc = (m_Axes.transpose() * c).cwiseQuotient(m_Semi);
     const Eigen::Vector3d ld = (m_Axes.transpose() * d).cwiseQuotient(m_Semi);
@@ -113,8 +91,7 @@ public:
   }
 
   /** The vector v with its normal component (at p) removed, normalised. */
-  Eigen::Vector3d
-  Tangential(const Eigen::Vector3d & p, const Eigen::Vector3d & v) const
+  Eigen::Vector3d Tangential(const Eigen::Vector3d & p, const Eigen::Vector3d & v) const
   {
     const Eigen::Vector3d n = Normal(p);
     return (v - v.dot(n) * n).normalized();
@@ -142,14 +119,12 @@ struct Guide
   Eigen::Vector3d g2 = Eigen::Vector3d::UnitY();
   double psiEnd = 0;
 
-  Eigen::Vector3d
-  Point(const Surface & surface, double psi) const
+  Eigen::Vector3d Point(const Surface & surface, double psi) const
   {
     return surface.RayHit(centre, std::cos(psi) * g1 + std::sin(psi) * g2);
   }
   /** Angle of p about the centre in the plane, unwrapped to be near `near`. */
-  double
-  Psi(const Eigen::Vector3d & p, double near) const
+  double Psi(const Eigen::Vector3d & p, double near) const
   {
     const Eigen::Vector3d d = p - centre;
     double psi = std::atan2(d.dot(g2), d.dot(g1));
@@ -159,8 +134,7 @@ struct Guide
       psi -= 2 * Pi;
     return psi;
   }
-  double
-  ArcLength(const Surface & surface, double from, double to) const
+  double ArcLength(const Surface & surface, double from, double to) const
   {
     if (from >= to)
       return 0;
@@ -175,11 +149,7 @@ struct Guide
     }
     return length;
   }
-  double
-  RemainingLength(const Surface & surface, double psi) const
-  {
-    return ArcLength(surface, psi, psiEnd);
-  }
+  double RemainingLength(const Surface & surface, double psi) const { return ArcLength(surface, psi, psiEnd); }
 };
 
 /** What kind of branch a candidate bifurcation starts; named kinds get anatomical plans. */
@@ -195,10 +165,10 @@ enum class BranchKind
 
 struct Candidate
 {
-  double at = 0;        ///< distance along the vessel, or the guide angle when atGuide
+  double at = 0; ///< distance along the vessel, or the guide angle when atGuide
   bool atGuide = false;
-  double k = 0.5;       ///< side radius / parent end radius
-  int side = 0;         ///< +1 / -1 around the normal; 0: from sideVector
+  double k = 0.5; ///< side radius / parent end radius
+  int side = 0;   ///< +1 / -1 around the normal; 0: from sideVector
   Eigen::Vector3d sideVector = Eigen::Vector3d::Zero();
   BranchKind kind = BranchKind::Generic;
   std::string name;             ///< the side vessel's name for named kinds (a prefix when numbered)
@@ -210,7 +180,7 @@ struct Candidate
 struct VesselPlan
 {
   std::string name;
-  double length = 50;       ///< planned; a guide may end the vessel before
+  double length = 50; ///< planned; a guide may end the vessel before
   double terminalRadius = 0.5;
   Guide guide;
   bool hasTarget = false;
@@ -234,7 +204,7 @@ struct Piece
   double angleDeg = 0;
   std::vector<Eigen::Vector3d> points;
   std::vector<double> radii;
-  int firstSample = 0; ///< sample index of points[sampleOffset]
+  int firstSample = 0;  ///< sample index of points[sampleOffset]
   int sampleOffset = 1; ///< the root's first point is a sample; a child's is its parent's last
 };
 
@@ -254,16 +224,11 @@ struct Sample
 struct CellKey
 {
   int x, y, z;
-  bool
-  operator==(const CellKey & o) const
-  {
-    return x == o.x && y == o.y && z == o.z;
-  }
+  bool operator==(const CellKey & o) const { return x == o.x && y == o.y && z == o.z; }
 };
 struct CellHash
 {
-  std::size_t
-  operator()(const CellKey & k) const
+  std::size_t operator()(const CellKey & k) const
   {
     return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
            (static_cast<std::size_t>(k.z) * 83492791u);
@@ -273,7 +238,8 @@ struct CellHash
 CellKey
 CellOf(const Eigen::Vector3d & p)
 {
-  return { static_cast<int>(std::floor(p.x() / CellSize)), static_cast<int>(std::floor(p.y() / CellSize)),
+  return { static_cast<int>(std::floor(p.x() / CellSize)),
+           static_cast<int>(std::floor(p.y() / CellSize)),
            static_cast<int>(std::floor(p.z() / CellSize)) };
 }
 
@@ -293,10 +259,10 @@ public:
     , m_Heart(HeartEllipsoid::Default())
     , m_Surface(m_Heart, options.surfaceOffset)
     , m_Random(options.seed)
-  {}
+  {
+  }
 
-  GeneratedTree
-  Run();
+  GeneratedTree Run();
 
 private:
   struct Mark
@@ -307,14 +273,12 @@ private:
     int vesselCounter;
   };
 
-  Mark
-  MarkNow() const
+  Mark MarkNow() const
   {
     return { m_Pieces.size(), m_Samples.size(), m_Junctions.size(), m_SubCounter, m_NamedCounter, m_VesselCounter };
   }
 
-  void
-  Rollback(const Mark & mark)
+  void Rollback(const Mark & mark)
   {
     // Samples are appended in order, so each is the last of its cell when it is removed.
     while (m_Samples.size() > mark.samples)
@@ -330,16 +294,21 @@ private:
     m_VesselCounter = mark.vesselCounter;
   }
 
-  void
-  AddSample(const Eigen::Vector3d & p, double radius, int piece)
+  void AddSample(const Eigen::Vector3d & p, double radius, int piece)
   {
     m_Grid[CellOf(p)].push_back(static_cast<int>(m_Samples.size()));
     m_Samples.push_back({ p, radius, piece });
   }
 
-  int
-  NewPiece(const std::string & vessel, int parent, int startJunction, int generation, int order, bool side,
-           double angleDeg, const Eigen::Vector3d & start, double radius)
+  int NewPiece(const std::string & vessel,
+               int parent,
+               int startJunction,
+               int generation,
+               int order,
+               bool side,
+               double angleDeg,
+               const Eigen::Vector3d & start,
+               double radius)
   {
     Piece piece;
     piece.vessel = vessel;
@@ -363,8 +332,7 @@ private:
 
   /** Set the radii of a piece's points: exponential from its start radius at rate `rate`, and its
    * samples' radii to the same values. */
-  void
-  SetPieceRadii(int index, double rate)
+  void SetPieceRadii(int index, double rate)
   {
     Piece & piece = m_Pieces[index];
     const double r = piece.radii.front();
@@ -377,8 +345,7 @@ private:
     UpdateSamples(index);
   }
 
-  void
-  UpdateSamples(int index)
+  void UpdateSamples(int index)
   {
     const Piece & piece = m_Pieces[index];
     for (std::size_t k = piece.sampleOffset; k < piece.points.size(); ++k)
@@ -387,8 +354,7 @@ private:
     }
   }
 
-  bool
-  Exempt(int pieceA, const Eigen::Vector3d & a, int pieceB, const Eigen::Vector3d & b) const
+  bool Exempt(int pieceA, const Eigen::Vector3d & a, int pieceB, const Eigen::Vector3d & b) const
   {
     const Piece & A = m_Pieces[pieceA];
     const Piece & B = m_Pieces[pieceB];
@@ -406,8 +372,7 @@ private:
   /** Whether p (of piece `piece`, radius at most r) would come too close to another segment; also
    * the push (a tangential vector) of the segments nearby. */
   /** Reserve a guided vessel's groove ahead of it; returns how many points were added. */
-  std::size_t
-  Reserve(const VesselPlan & plan, const Eigen::Vector3d & start, double radius, int vessel)
+  std::size_t Reserve(const VesselPlan & plan, const Eigen::Vector3d & start, double radius, int vessel)
   {
     if (!plan.guide.active)
       return 0;
@@ -423,8 +388,7 @@ private:
     return static_cast<std::size_t>(std::max(n, 0));
   }
 
-  void
-  Unreserve(std::size_t count)
+  void Unreserve(std::size_t count)
   {
     for (std::size_t i = 0; i < count; ++i)
     {
@@ -435,8 +399,7 @@ private:
 
   /** Reserved points are exempt near a bifurcation of the piece (twice as far as segments sharing
    * it are: the vessel that will run there wanders off its groove by a few millimetres). */
-  bool
-  ExemptReserved(int piece, const Eigen::Vector3d & a, const Eigen::Vector3d & b) const
+  bool ExemptReserved(int piece, const Eigen::Vector3d & a, const Eigen::Vector3d & b) const
   {
     const Piece & A = m_Pieces[piece];
     for (int ja : { A.startJunction, A.endJunction })
@@ -450,8 +413,7 @@ private:
     return false;
   }
 
-  bool
-  Blocked(const Eigen::Vector3d & p, double r, int piece, int vessel, Eigen::Vector3d * push) const
+  bool Blocked(const Eigen::Vector3d & p, double r, int piece, int vessel, Eigen::Vector3d * push) const
   {
     const CellKey c = CellOf(p);
     bool blocked = false;
@@ -507,8 +469,11 @@ private:
    * the terminal radius at the end), counting the Murray drops of the candidates before it. */
   /** Whether a continuation could walk its first millimetres past its new sibling: otherwise
    * the bifurcation would leave a stub. The probe piece is a scratch copy that is taken back. */
-  bool
-  ContinuationIsFree(const Eigen::Vector3d & start, Eigen::Vector3d heading, double radius, int parentPiece, int vessel)
+  bool ContinuationIsFree(const Eigen::Vector3d & start,
+                          Eigen::Vector3d heading,
+                          double radius,
+                          int parentPiece,
+                          int vessel)
   {
     const Mark mark = MarkNow();
     const int probe = NewPiece("", parentPiece, m_Pieces[parentPiece].endJunction, 0, 0, false, 0, start, radius);
@@ -525,8 +490,8 @@ private:
     return free;
   }
 
-  double
-  TaperRate(const VesselPlan & plan, std::size_t nextCandidate, double r, double s, double psi, double remaining) const
+  double TaperRate(const VesselPlan & plan, std::size_t nextCandidate, double r, double s, double psi, double remaining)
+    const
   {
     double factor = 1;
     double target = plan.terminalRadius;
@@ -547,8 +512,7 @@ private:
     return std::clamp(rate, 0.0, MaximumTaper);
   }
 
-  std::vector<Candidate>
-  GenericCandidates(double radius, double length)
+  std::vector<Candidate> GenericCandidates(double radius, double length)
   {
     std::vector<Candidate> candidates;
     const double spacing = std::max(12.0, 4 * radius + 8);
@@ -567,8 +531,7 @@ private:
 
   /** A guide along the plane through the heart's centre that holds p and the heading: on the
    * ellipsoid, the smooth curve that leaves p in that direction; psiEnd where its arc is `length`. */
-  Guide
-  PlaneGuide(const Eigen::Vector3d & p, const Eigen::Vector3d & heading, double length) const
+  Guide PlaneGuide(const Eigen::Vector3d & p, const Eigen::Vector3d & heading, double length) const
   {
     Guide guide;
     guide.active = true;
@@ -586,17 +549,15 @@ private:
   /** Small unnamed branches between a main vessel's named ones (the LAD's right-ventricular twigs,
    * the RCA's further RV branches), at least `gap` mm from any other bifurcation; candidates stay
    * in the order the vessel reaches them. */
-  void
-  AddSmallBranches(VesselPlan & plan, double psiStart, double gap, const Eigen::Vector3d & sideVector)
+  void AddSmallBranches(VesselPlan & plan, double psiStart, double gap, const Eigen::Vector3d & sideVector)
   {
-    auto position = [&](const Candidate & c) {
-      return c.atGuide ? plan.guide.ArcLength(m_Surface, psiStart, c.at) : c.at;
-    };
+    auto position = [&](const Candidate & c)
+    { return c.atGuide ? plan.guide.ArcLength(m_Surface, psiStart, c.at) : c.at; };
     std::vector<std::pair<double, Candidate>> all;
     for (const Candidate & c : plan.candidates)
       all.emplace_back(position(c), c);
-    const double end = plan.guide.active ? std::min(plan.length, plan.guide.RemainingLength(m_Surface, psiStart))
-                                         : plan.length;
+    const double end =
+      plan.guide.active ? std::min(plan.length, plan.guide.RemainingLength(m_Surface, psiStart)) : plan.length;
     for (double at = m_Random.Uniform(12, 20); at < end - 15; at += m_Random.Uniform(12, 20))
     {
       Candidate c;
@@ -614,8 +575,10 @@ private:
       plan.candidates.push_back(c);
   }
 
-  VesselPlan
-  GenericPlan(const std::string & name, double radius, const Eigen::Vector3d & at, const Eigen::Vector3d & heading)
+  VesselPlan GenericPlan(const std::string & name,
+                         double radius,
+                         const Eigen::Vector3d & at,
+                         const Eigen::Vector3d & heading)
   {
     VesselPlan plan;
     plan.name = name;
@@ -629,8 +592,7 @@ private:
     return plan;
   }
 
-  std::string
-  SubName(const std::string & vessel)
+  std::string SubName(const std::string & vessel)
   {
     if (m_Options.preset == TreePreset::Random)
     {
@@ -645,8 +607,7 @@ private:
   }
 
   /** Angles of the surface point p: (theta, phi) as in Surface::At. */
-  std::pair<double, double>
-  AnglesOf(const Eigen::Vector3d & p) const
+  std::pair<double, double> AnglesOf(const Eigen::Vector3d & p) const
   {
     const Eigen::Vector3d l = m_Heart.axes.transpose() * p;
     const Eigen::Vector3d semi = m_Heart.semiAxes + Eigen::Vector3d::Constant(m_Options.surfaceOffset);
@@ -654,9 +615,11 @@ private:
     return { std::atan2(std::hypot(s.y(), s.z()), -s.x()), std::atan2(s.z(), s.y()) };
   }
 
-  VesselPlan
-  SidePlan(const Candidate & c, const std::string & parentVessel, const Eigen::Vector3d & at, double radius,
-           const Eigen::Vector3d & heading)
+  VesselPlan SidePlan(const Candidate & c,
+                      const std::string & parentVessel,
+                      const Eigen::Vector3d & at,
+                      double radius,
+                      const Eigen::Vector3d & heading)
   {
     const double phi = AnglesOf(at).second;
     VesselPlan plan;
@@ -703,10 +666,17 @@ private:
 
   /** Grow one vessel (and, depth first, its side branches) from a bifurcation or the ostium;
    * returns its length. */
-  double
-  GrowVessel(VesselPlan plan, int startJunction, int parentPiece, const Eigen::Vector3d & start,
-             Eigen::Vector3d heading, double startRadius, int generation, int order, bool side, double angleDeg,
-             int vessel = -1);
+  double GrowVessel(VesselPlan plan,
+                    int startJunction,
+                    int parentPiece,
+                    const Eigen::Vector3d & start,
+                    Eigen::Vector3d heading,
+                    double startRadius,
+                    int generation,
+                    int order,
+                    bool side,
+                    double angleDeg,
+                    int vessel = -1);
 
   TreeGeneratorOptions m_Options;
   HeartEllipsoid m_Heart;
@@ -733,9 +703,17 @@ public:
 };
 
 double
-Grower::GrowVessel(VesselPlan plan, int startJunction, int parentPiece, const Eigen::Vector3d & start,
-                   Eigen::Vector3d heading, double startRadius, int generation, int order, bool side,
-                   double angleDeg, int vessel)
+Grower::GrowVessel(VesselPlan plan,
+                   int startJunction,
+                   int parentPiece,
+                   const Eigen::Vector3d & start,
+                   Eigen::Vector3d heading,
+                   double startRadius,
+                   int generation,
+                   int order,
+                   bool side,
+                   double angleDeg,
+                   int vessel)
 {
   // A vessel reserved by its caller keeps that reservation; others reserve their own groove.
   std::size_t reserved = 0;
@@ -759,7 +737,8 @@ Grower::GrowVessel(VesselPlan plan, int startJunction, int parentPiece, const Ei
   Eigen::Vector3d p = start;
   std::size_t next = 0;
   double psi = plan.guide.active ? plan.guide.Psi(p, 0) : 0;
-  auto remaining = [&](double at, double angle) {
+  auto remaining = [&](double at, double angle)
+  {
     return plan.guide.active ? std::min(plan.length - at, plan.guide.RemainingLength(m_Surface, angle))
                              : plan.length - at;
   };
@@ -853,8 +832,8 @@ Grower::GrowVessel(VesselPlan plan, int startJunction, int parentPiece, const Ei
       m_Pieces[piece].endJunction = junction;
       VesselPlan sidePlan = SidePlan(c, plan.name, p, r2, sideHeading);
       const double minimumLength = std::max(8.0, 0.35 * sidePlan.length);
-      const double grown = GrowVessel(sidePlan, junction, piece, p, sideHeading, r2, generation + 1, order + 1, true,
-                                      theta2 * 180 / Pi);
+      const double grown =
+        GrowVessel(sidePlan, junction, piece, p, sideHeading, r2, generation + 1, order + 1, true, theta2 * 180 / Pi);
       if (grown < minimumLength || !ContinuationIsFree(p, continuation, r1, piece, vessel))
       {
         Rollback(mark);
@@ -930,7 +909,7 @@ Grower::GrowLca()
   // Diagonals leave the LAD toward the lateral wall, marginals the LCX toward the apex.
   double at = m_Random.Uniform(22, 32);
   const int diagonals = m_Random.Chance(0.6) ? 3 : 2;
-  const std::array<std::pair<double, double>, 3> diagonalK{ { { 0.6, 0.72 }, { 0.55, 0.68 }, { 0.5, 0.65 } } };
+  const std::array<std::pair<double, double>, 3> diagonalK { { { 0.6, 0.72 }, { 0.55, 0.68 }, { 0.5, 0.65 } } };
   for (int i = 0; i < diagonals; ++i)
   {
     Candidate d;
@@ -973,7 +952,7 @@ Grower::GrowLca()
   const Eigen::Vector3d lcxHeading = Turn(incoming, n, sign * theta2);
 
   // Walk the LM backward from the bifurcation to its ostium, then turn it round.
-  std::vector<Eigen::Vector3d> back{ J };
+  std::vector<Eigen::Vector3d> back { J };
   Eigen::Vector3d h = -incoming;
   Eigen::Vector3d p = J;
   const double phase = m_Random.Uniform(0, 2 * Pi);
@@ -1041,7 +1020,8 @@ Grower::GrowRca()
   const Eigen::Vector3d towardRight = std::sin(phiR) * e2 - std::cos(phiR) * e3;
   if (rca.guide.g2.dot(towardRight) < 0)
     rca.guide.g2 = -rca.guide.g2;
-  auto ringAngle = [&](double phi) {
+  auto ringAngle = [&](double phi)
+  {
     const Eigen::Vector3d d = std::cos(phi) * e2 + std::sin(phi) * e3;
     double psi = std::atan2(d.dot(rca.guide.g2), d.dot(rca.guide.g1));
     if (psi < 0)
@@ -1156,7 +1136,8 @@ Grower::Assemble() const
   // Continuation first among the children.
   for (TreeSegment & segment : tree.segments)
   {
-    std::stable_sort(segment.children.begin(), segment.children.end(),
+    std::stable_sort(segment.children.begin(),
+                     segment.children.end(),
                      [&](int a, int b) { return !tree.segments[a].sideBranch && tree.segments[b].sideBranch; });
   }
   tree.scene.objects.push_back(std::move(object));
@@ -1230,9 +1211,10 @@ CentrelineArcLengths(const TrajectorySpec & spec)
   const std::vector<double> breaks = trajectory->Breakpoints();
   // 5-point Gauss–Legendre on each half of each span.
   static const double x[5] = { -0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640 };
-  static const double w[5] = { 0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
-                               0.2369268850561891 };
-  std::vector<double> arc{ 0.0 };
+  static const double w[5] = {
+    0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891
+  };
+  std::vector<double> arc { 0.0 };
   for (std::size_t k = 0; k + 1 < breaks.size(); ++k)
   {
     double length = 0;

@@ -6,14 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <unistd.h>
-#include <cmath>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
+#include <unistd.h>
 #include <unordered_map>
 
 namespace
@@ -28,8 +28,7 @@ struct Range
 {
   double low = 1e300;
   double high = -1e300;
-  void
-  Add(double v)
+  void Add(double v)
   {
     low = std::min(low, v);
     high = std::max(high, v);
@@ -120,11 +119,13 @@ CheckClearance(const GeneratedTree & tree, const vdrr::CompiledScene & compiled)
     }
   }
   // Junction j is the end of segment j (when it has children); a segment touches its parent's.
-  auto shares = [&](int a, int b, int j) {
+  auto shares = [&](int a, int b, int j)
+  {
     auto touches = [&](int s) { return s == j || tree.segments[s].parent == j; };
     return !tree.segments[j].children.empty() && touches(a) && touches(b);
   };
-  auto exempt = [&](const Sample & a, const Sample & b) {
+  auto exempt = [&](const Sample & a, const Sample & b)
+  {
     for (int j : { a.segment, tree.segments[a.segment].parent })
     {
       if (j < 0 || !shares(a.segment, b.segment, j))
@@ -137,10 +138,11 @@ CheckClearance(const GeneratedTree & tree, const vdrr::CompiledScene & compiled)
     return false;
   };
   const double cell = 2 * rmax + 0.01;
-  auto key = [&](const Eigen::Vector3d & p) {
-    return std::array<long, 3>{ static_cast<long>(std::floor(p.x() / cell)),
-                                static_cast<long>(std::floor(p.y() / cell)),
-                                static_cast<long>(std::floor(p.z() / cell)) };
+  auto key = [&](const Eigen::Vector3d & p)
+  {
+    return std::array<long, 3> { static_cast<long>(std::floor(p.x() / cell)),
+                                 static_cast<long>(std::floor(p.y() / cell)),
+                                 static_cast<long>(std::floor(p.z() / cell)) };
   };
   std::map<std::array<long, 3>, std::vector<int>> grid;
   for (std::size_t i = 0; i < samples.size(); ++i)
@@ -222,7 +224,7 @@ CheckPreset(TreePreset preset)
     EXPECT_LT(residual, 1e-9);
 
     std::unique_ptr<vdrr::CompiledScene> compiled;
-    ASSERT_NO_THROW(compiled = std::make_unique<vdrr::CompiledScene>(written, vdrr::SceneGeometryOptions{}));
+    ASSERT_NO_THROW(compiled = std::make_unique<vdrr::CompiledScene>(written, vdrr::SceneGeometryOptions {}));
     const Clearance clearance = CheckClearance(tree, *compiled);
     gap.Add(clearance.worstGap);
     checked += clearance.checkedPairs;
@@ -303,9 +305,8 @@ CheckPreset(TreePreset preset)
   EXPECT_EQ(texts.size(), static_cast<std::size_t>(Seeds));
   std::cout << vdrr::ToString(preset) << " over " << Seeds << " seeds: segments " << segments << ", Murray residual "
             << murray << ", worst clearance (distance - r_a - r_b, mm) " << gap << " over " << checked
-            << " pairs of samples closer than a grid cell (" << exempted << " exempt at junctions), radius "
-            << radius << ", distal diameter "
-            << distalDiameter << ", segment length " << segmentLength;
+            << " pairs of samples closer than a grid cell (" << exempted << " exempt at junctions), radius " << radius
+            << ", distal diameter " << distalDiameter << ", segment length " << segmentLength;
   if (preset == TreePreset::Lca)
     std::cout << ", LM diameter " << lmDiameter << ", LM length " << lmLength << ", LAD proximal diameter "
               << ladDiameter << ", LAD " << lad << ", LCX " << lcx;
@@ -492,7 +493,7 @@ TEST(TreeGenerator, LiesOnTheHeart)
 {
   const auto heart = vdrr::HeartEllipsoid::Default();
   EXPECT_NEAR((heart.axes.transpose() * heart.axes - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
-  EXPECT_GT(heart.axes.col(2).x(), 0.5); // the lateral axis points to the patient's left
+  EXPECT_GT(heart.axes.col(2).x(), 0.5);  // the lateral axis points to the patient's left
   EXPECT_LT(heart.axes.col(1).y(), -0.5); // the anterior axis points forward (−y)
   for (TreePreset preset : { TreePreset::Lca, TreePreset::Rca, TreePreset::Random })
   {
@@ -515,7 +516,8 @@ TEST(TreeGenerator, LiesOnTheHeart)
 
 TEST(TreeGenerator, RefusesBadOptions)
 {
-  auto bad = [](auto change) {
+  auto bad = [](auto change)
+  {
     auto options = Options(TreePreset::Lca, 1);
     change(options);
     EXPECT_THROW(vdrr::GenerateTree(options), std::invalid_argument);
