@@ -46,20 +46,20 @@ add_subdirectory(Modules/IO/Projection)
 add_subdirectory(Modules/IO/Scene)
 add_subdirectory(Modules/IO/VesselFormats)
 add_subdirectory(Modules/Filtering/Projection)
-# Synthesis and analysis modules (issue 4); added while under construction.
-foreach(module Physics/XRay Filtering/Detector Synthesis/TreeGenerator Synthesis/Anatomy
-    Synthesis/Angiogram Analysis/Comparison)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Modules/${module}/CMakeLists.txt)
-    add_subdirectory(Modules/${module})
-  endif()
-endforeach()
+add_subdirectory(Modules/Physics/XRay)
+add_subdirectory(Modules/Filtering/Detector)
+add_subdirectory(Modules/Synthesis/TreeGenerator)
+add_subdirectory(Modules/Synthesis/Anatomy)
+add_subdirectory(Modules/Synthesis/Angiogram)
+add_subdirectory(Modules/Analysis/Comparison)
 
 if(VesselDRR_BUILD_APPLICATIONS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(Applications)
 endif()
 
-if(VesselDRR_BUILD_TESTING)
+# The suite under Testing/ runs the applications, so it needs them; the modules' unit tests do not.
+if(VesselDRR_BUILD_TESTING AND VesselDRR_BUILD_APPLICATIONS)
   add_subdirectory(Testing)
 endif()
 

@@ -19,17 +19,11 @@ vdrr_add_application(vdrr-bench Bench/vdrrBench.cxx)
 vdrr_add_application(vdrr-convert Convert/vdrrConvert.cxx)
 target_compile_definitions(vdrr-bench PRIVATE VDRR_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 
-# Issue 4 applications; each is added once its module and source exist.
-foreach(app generate:Generate/vdrrGenerate.cxx:VesselDRRTreeGenerator
-    compare:Compare/vdrrCompare.cxx:VesselDRRComparison
-    angiogram:Angiogram/vdrrAngiogram.cxx:VesselDRRAngiogram
-    dataset:Dataset/vdrrDataset.cxx:VesselDRRAngiogram)
-  string(REPLACE ":" ";" parts ${app})
-  list(GET parts 0 name)
-  list(GET parts 1 source)
-  list(GET parts 2 library)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source} AND TARGET ${library})
-    vdrr_add_application(vdrr-${name} ${source})
-    target_link_libraries(vdrr-${name} PRIVATE ${library})
-  endif()
-endforeach()
+vdrr_add_application(vdrr-generate Generate/vdrrGenerate.cxx)
+target_link_libraries(vdrr-generate PRIVATE VesselDRRTreeGenerator)
+vdrr_add_application(vdrr-compare Compare/vdrrCompare.cxx)
+target_link_libraries(vdrr-compare PRIVATE VesselDRRComparison)
+vdrr_add_application(vdrr-angiogram Angiogram/vdrrAngiogram.cxx)
+target_link_libraries(vdrr-angiogram PRIVATE VesselDRRAngiogram)
+vdrr_add_application(vdrr-dataset Dataset/vdrrDataset.cxx)
+target_link_libraries(vdrr-dataset PRIVATE VesselDRRAngiogram)

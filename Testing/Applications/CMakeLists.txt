@@ -90,110 +90,104 @@ vdrr_add_failure_test(SwcUnitsUnknown "--swc-units: expected mm or um, got 'furl
 
 # vdrr-generate, vdrr-angiogram and vdrr-dataset (issue 4): the documented outputs, a run of frames,
 # a resumed dataset, and one-line failures.
-if(TARGET vdrr-angiogram AND TARGET vdrr-dataset AND TARGET vdrr-generate)
-  add_test(NAME Generate.LcaTree
-    COMMAND vdrr-generate --preset lca --seed 4 -o ${OUT}/generated-lca.scene.json --topology ${OUT}/generated-lca.topology.json)
-  set_tests_properties(Generate.LcaTree PROPERTIES LABELS app FIXTURES_SETUP generated-tree
-    PASS_REGULAR_EXPRESSION "generated-lca.scene.json: [0-9]+ segments \\(lca, seed 4\\)")
-  add_test(NAME Angiogram.StillWithLabels
-    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram
-      "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${OUT}/generated-lca.scene.json;--views;${V}/lca-small.views.json;--quanta;300;-o;${OUT}/angiogram"
-      "-DEXPECT_FILES=view-000.png;view-001.png;view-000-mask.png;view-000-labels.png;view-000-depth.mha;view-000-centrelines.json;view-001-centrelines.json;iodine.mha;views.json;settings.json"
-      "-DEXPECT_STDOUT=^vdrr-angiogram: 1 frame × 2 views, 128x128, 80[.0-9]* kVp"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
-  # The settings it wrote reproduce the run.
-  add_test(NAME Angiogram.SettingsRoundTrip
-    COMMAND ${VDRR_ITK_TEST_DRIVER}
-      --compare ${OUT}/angiogram-again/view-001.png ${OUT}/angiogram/view-001.png
-      --compareIntensityTolerance 0 --compareNumberOfPixelsTolerance 0 --compareRadiusTolerance 0
-      $<TARGET_FILE:vdrr-angiogram> ${OUT}/generated-lca.scene.json --views ${V}/lca-small.views.json
-        --settings ${OUT}/angiogram/settings.json -o ${OUT}/angiogram-again)
-  set_tests_properties(Angiogram.StillWithLabels PROPERTIES LABELS app FIXTURES_REQUIRED generated-tree
-    FIXTURES_SETUP angiogram-still)
-  set_tests_properties(Angiogram.SettingsRoundTrip PROPERTIES LABELS app FIXTURES_REQUIRED "generated-tree;angiogram-still")
-  add_test(NAME Angiogram.RunWithBolusAndMotion
-    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-run
-      "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--frames;3;--frame-rate;2;--motion;--no-anatomy;-o;${OUT}/angiogram-run"
-      "-DEXPECT_FILES=frame-000-view-000.png;frame-002-view-001.png;frame-001-view-000-mask.png;frame-002-iodine.mha;frames.csv;views.json;settings.json"
-      "-DEXPECT_STDOUT=^vdrr-angiogram: 3 frames × 2 views"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
-  set_tests_properties(Angiogram.RunWithBolusAndMotion PROPERTIES LABELS app)
-  vdrr_add_failure_test(AngiogramConcentration "--concentration: expected a concentration in \\[0, 1000\\] mg iodine/ml, got -5"
-    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --concentration -5 -o ${OUT}/failure-AngiogramConcentration)
-  vdrr_add_failure_test(AngiogramSettingsAndOptions "--kvp: give either --settings or the imaging options, not both"
-    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --settings ${T}/angiogram.settings.json --kvp 90 -o ${OUT}/failure-AngiogramSettingsAndOptions)
-  vdrr_add_failure_test(AngiogramBadQuanta "options: detector.quanta: expected quanta per pixel in \\[0, 1e9\\], got -1"
-    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --quanta -1 -o ${OUT}/failure-AngiogramBadQuanta)
+add_test(NAME Generate.LcaTree
+  COMMAND vdrr-generate --preset lca --seed 4 -o ${OUT}/generated-lca.scene.json --topology ${OUT}/generated-lca.topology.json)
+set_tests_properties(Generate.LcaTree PROPERTIES LABELS app FIXTURES_SETUP generated-tree
+  PASS_REGULAR_EXPRESSION "generated-lca.scene.json: [0-9]+ segments \\(lca, seed 4\\)")
+add_test(NAME Angiogram.StillWithLabels
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram
+    "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${OUT}/generated-lca.scene.json;--views;${V}/lca-small.views.json;--quanta;300;-o;${OUT}/angiogram"
+    "-DEXPECT_FILES=view-000.png;view-001.png;view-000-mask.png;view-000-labels.png;view-000-depth.mha;view-000-centrelines.json;view-001-centrelines.json;iodine.mha;views.json;settings.json"
+    "-DEXPECT_STDOUT=^vdrr-angiogram: 1 frame × 2 views, 128x128, 80[.0-9]* kVp"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+# The settings it wrote reproduce the run.
+add_test(NAME Angiogram.SettingsRoundTrip
+  COMMAND ${VDRR_ITK_TEST_DRIVER}
+    --compare ${OUT}/angiogram-again/view-001.png ${OUT}/angiogram/view-001.png
+    --compareIntensityTolerance 0 --compareNumberOfPixelsTolerance 0 --compareRadiusTolerance 0
+    $<TARGET_FILE:vdrr-angiogram> ${OUT}/generated-lca.scene.json --views ${V}/lca-small.views.json
+      --settings ${OUT}/angiogram/settings.json -o ${OUT}/angiogram-again)
+set_tests_properties(Angiogram.StillWithLabels PROPERTIES LABELS app FIXTURES_REQUIRED generated-tree
+  FIXTURES_SETUP angiogram-still)
+set_tests_properties(Angiogram.SettingsRoundTrip PROPERTIES LABELS app FIXTURES_REQUIRED "generated-tree;angiogram-still")
+add_test(NAME Angiogram.RunWithBolusAndMotion
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-run
+    "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--frames;3;--frame-rate;2;--motion;--no-anatomy;-o;${OUT}/angiogram-run"
+    "-DEXPECT_FILES=frame-000-view-000.png;frame-002-view-001.png;frame-001-view-000-mask.png;frame-002-iodine.mha;frames.csv;views.json;settings.json"
+    "-DEXPECT_STDOUT=^vdrr-angiogram: 3 frames × 2 views"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Angiogram.RunWithBolusAndMotion PROPERTIES LABELS app)
+vdrr_add_failure_test(AngiogramConcentration "--concentration: expected a concentration in \\[0, 1000\\] mg iodine/ml, got -5"
+  $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --concentration -5 -o ${OUT}/failure-AngiogramConcentration)
+vdrr_add_failure_test(AngiogramSettingsAndOptions "--kvp: give either --settings or the imaging options, not both"
+  $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --settings ${T}/angiogram.settings.json --kvp 90 -o ${OUT}/failure-AngiogramSettingsAndOptions)
+vdrr_add_failure_test(AngiogramBadQuanta "options: detector.quanta: expected quanta per pixel in \\[0, 1e9\\], got -1"
+  $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --quanta -1 -o ${OUT}/failure-AngiogramBadQuanta)
 
-  # A dataset, then the same command again: everything is kept, nothing rendered twice.
-  add_test(NAME Dataset.Small
-    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/dataset
-      "-DCOMMAND=$<TARGET_FILE:vdrr-dataset>;${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json;-o;${OUT}/dataset"
-      "-DEXPECT_FILES=index.csv;manifest.json;views.json;tree-000/tree.scene.json;tree-000/topology.json;tree-001/view-001/image-01.png;tree-001/view-001/mask.png;tree-001/view-001/labels.png;tree-001/view-001/depth.mha;tree-001/view-001/centrelines.json;tree-001/view-001/done"
-      "-DEXPECT_STDOUT=^vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
-  add_test(NAME Dataset.Resume
-    COMMAND $<TARGET_FILE:vdrr-dataset> ${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json -o ${OUT}/dataset)
-  set_tests_properties(Dataset.Small PROPERTIES LABELS app FIXTURES_SETUP dataset)
-  set_tests_properties(Dataset.Resume PROPERTIES LABELS app FIXTURES_REQUIRED dataset
-    PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(0 rendered, 8 kept\\)")
-  # The same dataset with another exposure: every view was made with the old one and is made again.
-  add_test(NAME Dataset.ResumeRedoesWhatChanged
-    COMMAND $<TARGET_FILE:vdrr-dataset> ${T}/small-changed.dataset.json -o ${OUT}/dataset)
-  set_tests_properties(Dataset.ResumeRedoesWhatChanged PROPERTIES LABELS app FIXTURES_REQUIRED dataset
-    DEPENDS Dataset.Resume PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)")
-endif()
+# A dataset, then the same command again: everything is kept, nothing rendered twice.
+add_test(NAME Dataset.Small
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/dataset
+    "-DCOMMAND=$<TARGET_FILE:vdrr-dataset>;${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json;-o;${OUT}/dataset"
+    "-DEXPECT_FILES=index.csv;manifest.json;views.json;tree-000/tree.scene.json;tree-000/topology.json;tree-001/view-001/image-01.png;tree-001/view-001/mask.png;tree-001/view-001/labels.png;tree-001/view-001/depth.mha;tree-001/view-001/centrelines.json;tree-001/view-001/done"
+    "-DEXPECT_STDOUT=^vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Dataset.Resume
+  COMMAND $<TARGET_FILE:vdrr-dataset> ${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json -o ${OUT}/dataset)
+set_tests_properties(Dataset.Small PROPERTIES LABELS app FIXTURES_SETUP dataset)
+set_tests_properties(Dataset.Resume PROPERTIES LABELS app FIXTURES_REQUIRED dataset
+  PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(0 rendered, 8 kept\\)")
+# The same dataset with another exposure: every view was made with the old one and is made again.
+add_test(NAME Dataset.ResumeRedoesWhatChanged
+  COMMAND $<TARGET_FILE:vdrr-dataset> ${T}/small-changed.dataset.json -o ${OUT}/dataset)
+set_tests_properties(Dataset.ResumeRedoesWhatChanged PROPERTIES LABELS app FIXTURES_REQUIRED dataset
+  DEPENDS Dataset.Resume PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)")
 
 # Data/Angiograms: the committed samples are what `Tools/run angiograms` makes (bit for bit), and
 # vdrr-compare reads them, pairwise and against the reference angiograms when those are present.
-if(TARGET vdrr-angiogram AND TARGET vdrr-generate AND TARGET vdrr-compare)
-  set(A ${PROJECT_SOURCE_DIR}/Data/Angiograms)
-  add_test(NAME Angiograms.SampleTree
-    COMMAND vdrr-generate --preset lca --seed 1 -o ${OUT}/sample-lca.scene.json)
-  set_tests_properties(Angiograms.SampleTree PROPERTIES LABELS app FIXTURES_SETUP sample-tree)
-  add_test(NAME Angiograms.SamplesAreReproducible
-    COMMAND ${VDRR_ITK_TEST_DRIVER}
-      --compare ${OUT}/sample-lca/view-000.png ${A}/lca-rao28-cau18.png
-      --compareIntensityTolerance 0 --compareNumberOfPixelsTolerance 0 --compareRadiusTolerance 0
-      $<TARGET_FILE:vdrr-angiogram> ${OUT}/sample-lca.scene.json --views ${V}/lca-clinical.views.json --seed 1
-        --no-labels -o ${OUT}/sample-lca)
-  set_tests_properties(Angiograms.SamplesAreReproducible PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree)
-  add_test(NAME Compare.SampleFrames
-    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples
-      "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/compare-samples/report.json;--panel;${OUT}/compare-samples/panel.png"
-      "-DEXPECT_FILES=report.json;panel.png"
-      "-DEXPECT_STDOUT=SSIM"
+set(A ${PROJECT_SOURCE_DIR}/Data/Angiograms)
+add_test(NAME Angiograms.SampleTree
+  COMMAND vdrr-generate --preset lca --seed 1 -o ${OUT}/sample-lca.scene.json)
+set_tests_properties(Angiograms.SampleTree PROPERTIES LABELS app FIXTURES_SETUP sample-tree)
+add_test(NAME Angiograms.SamplesAreReproducible
+  COMMAND ${VDRR_ITK_TEST_DRIVER}
+    --compare ${OUT}/sample-lca/view-000.png ${A}/lca-rao28-cau18.png
+    --compareIntensityTolerance 0 --compareNumberOfPixelsTolerance 0 --compareRadiusTolerance 0
+    $<TARGET_FILE:vdrr-angiogram> ${OUT}/sample-lca.scene.json --views ${V}/lca-clinical.views.json --seed 1
+      --no-labels -o ${OUT}/sample-lca)
+set_tests_properties(Angiograms.SamplesAreReproducible PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree)
+add_test(NAME Compare.SampleFrames
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples
+    "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/compare-samples/report.json;--panel;${OUT}/compare-samples/panel.png"
+    "-DEXPECT_FILES=report.json;panel.png"
+    "-DEXPECT_STDOUT=SSIM"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Compare.SampleFrames PROPERTIES LABELS app)
+set(references ${PROJECT_SOURCE_DIR}/../shared/reference-angiograms)
+if(EXISTS ${references}/README.md)
+  add_test(NAME Compare.SamplesAgainstReferences
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-references
+      "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${references};${A}/lca-rao28-cau18.png;${A}/lca-lao42-cau42.png;${A}/lca-run-frame-010.png;-o;${OUT}/compare-references/report.json;--markdown;${OUT}/compare-references/table.md"
+      "-DEXPECT_FILES=report.json;table.md"
+      "-DEXPECT_STDOUT=^vdrr-compare: 3 synthetic vs [0-9]+ reference images: [0-9]+ of 19 statistics in the reference range"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
-  set_tests_properties(Compare.SampleFrames PROPERTIES LABELS app)
-  set(references ${PROJECT_SOURCE_DIR}/../shared/reference-angiograms)
-  if(EXISTS ${references}/README.md)
-    add_test(NAME Compare.SamplesAgainstReferences
-      COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-references
-        "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${references};${A}/lca-rao28-cau18.png;${A}/lca-lao42-cau42.png;${A}/lca-run-frame-010.png;-o;${OUT}/compare-references/report.json;--markdown;${OUT}/compare-references/table.md"
-        "-DEXPECT_FILES=report.json;table.md"
-        "-DEXPECT_STDOUT=^vdrr-compare: 3 synthetic vs [0-9]+ reference images: [0-9]+ of 19 statistics in the reference range"
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
-    set_tests_properties(Compare.SamplesAgainstReferences PROPERTIES LABELS app)
-  else()
-    message(STATUS "../shared/reference-angiograms is absent: Compare.SamplesAgainstReferences is not added")
-  endif()
+  set_tests_properties(Compare.SamplesAgainstReferences PROPERTIES LABELS app)
+else()
+  message(STATUS "../shared/reference-angiograms is absent: Compare.SamplesAgainstReferences is not added")
 endif()
 
 # vdrr-angiogram --bits 16 writes 16-bit frames (and 8-bit ones by default).
-if(TARGET vdrr-angiogram)
-  add_test(NAME Angiogram.SixteenBit
-    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-16
-      "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--no-anatomy;--no-labels;--bits;16;-o;${OUT}/angiogram-16"
-      "-DEXPECT_FILES=view-000.png;view-001.png;iodine.mha;settings.json"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
-  add_test(NAME Angiogram.SixteenBitDepth
-    COMMAND ${CMAKE_COMMAND} -DFILE=${OUT}/angiogram-16/view-001.png -DDEPTH=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPngDepth.cmake)
-  add_test(NAME Angiogram.EightBitDepth
-    COMMAND ${CMAKE_COMMAND} -DFILE=${PROJECT_SOURCE_DIR}/Data/Angiograms/lca-rao28-cau18.png -DDEPTH=8
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPngDepth.cmake)
-  set_tests_properties(Angiogram.SixteenBit PROPERTIES LABELS app FIXTURES_SETUP angiogram-16)
-  set_tests_properties(Angiogram.SixteenBitDepth PROPERTIES LABELS app FIXTURES_REQUIRED angiogram-16)
-  set_tests_properties(Angiogram.EightBitDepth PROPERTIES LABELS app)
-  vdrr_add_failure_test(AngiogramBits "options: display.bits: expected 8 or 16, got 12"
-    $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --bits 12 -o ${OUT}/failure-AngiogramBits)
-endif()
+add_test(NAME Angiogram.SixteenBit
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-16
+    "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--no-anatomy;--no-labels;--bits;16;-o;${OUT}/angiogram-16"
+    "-DEXPECT_FILES=view-000.png;view-001.png;iodine.mha;settings.json"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Angiogram.SixteenBitDepth
+  COMMAND ${CMAKE_COMMAND} -DFILE=${OUT}/angiogram-16/view-001.png -DDEPTH=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPngDepth.cmake)
+add_test(NAME Angiogram.EightBitDepth
+  COMMAND ${CMAKE_COMMAND} -DFILE=${PROJECT_SOURCE_DIR}/Data/Angiograms/lca-rao28-cau18.png -DDEPTH=8
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPngDepth.cmake)
+set_tests_properties(Angiogram.SixteenBit PROPERTIES LABELS app FIXTURES_SETUP angiogram-16)
+set_tests_properties(Angiogram.SixteenBitDepth PROPERTIES LABELS app FIXTURES_REQUIRED angiogram-16)
+set_tests_properties(Angiogram.EightBitDepth PROPERTIES LABELS app)
+vdrr_add_failure_test(AngiogramBits "options: display.bits: expected 8 or 16, got 12"
+  $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --bits 12 -o ${OUT}/failure-AngiogramBits)

@@ -46,13 +46,9 @@ vdrr_add_fuzzer(vdrrViewsJsonFuzzer SOURCES vdrrViewsJsonFuzzer.cxx LIBS VesselD
 vdrr_add_fuzzer(vdrrRtkGeometryXmlFuzzer SOURCES vdrrRtkGeometryXmlFuzzer.cxx LIBS VesselDRRProjectionIO VesselDRRGeometry DICT rtk-xml.dict)
 
 # The vessel-tree formats (Modules/IO/VesselFormats).
-if(TARGET VesselDRRVesselIO)
-  vdrr_add_fuzzer(vdrrTreFuzzer SOURCES vdrrTreFuzzer.cxx LIBS VesselDRRVesselIO)
-  vdrr_add_fuzzer(vdrrSwcFuzzer SOURCES vdrrSwcFuzzer.cxx LIBS VesselDRRVesselIO)
-  vdrr_add_fuzzer(vdrrCsvFuzzer SOURCES vdrrCsvFuzzer.cxx LIBS VesselDRRVesselIO)
-endif()
+vdrr_add_fuzzer(vdrrTreFuzzer SOURCES vdrrTreFuzzer.cxx LIBS VesselDRRVesselIO)
+vdrr_add_fuzzer(vdrrSwcFuzzer SOURCES vdrrSwcFuzzer.cxx LIBS VesselDRRVesselIO)
+vdrr_add_fuzzer(vdrrCsvFuzzer SOURCES vdrrCsvFuzzer.cxx LIBS VesselDRRVesselIO)
 
 # Dataset manifests and their imaging settings (Modules/Synthesis/Angiogram).
-if(TARGET VesselDRRAngiogram)
-  vdrr_add_fuzzer(vdrrDatasetManifestFuzzer SOURCES vdrrDatasetManifestFuzzer.cxx LIBS VesselDRRAngiogram DICT json.dict)
-endif()
+vdrr_add_fuzzer(vdrrDatasetManifestFuzzer SOURCES vdrrDatasetManifestFuzzer.cxx LIBS VesselDRRAngiogram DICT json.dict)
