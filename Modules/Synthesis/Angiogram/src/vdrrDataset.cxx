@@ -2,6 +2,7 @@
 
 #include "vdrrAngiogramOutputs.h"
 #include "vdrrJsonObjectReader.h"
+#include "vdrrPortableRandom.h"
 #include "vdrrSceneJson.h"
 #include "vdrrVesselFormats.h"
 #include "vdrrViewsJson.h"
@@ -10,7 +11,6 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
-#include <random>
 #include <sstream>
 
 namespace vdrr
@@ -27,13 +27,6 @@ Numbered(const char * stem, std::size_t n, int width = 3)
   char text[64];
   std::snprintf(text, sizeof(text), "%s-%0*zu", stem, width, n);
   return text;
-}
-
-/** A uniform double in [0, 1) from the generator's raw bits, the same on every standard library. */
-double
-Uniform(std::mt19937_64 & random)
-{
-  return static_cast<double>(random() >> 11) * 0x1.0p-53;
 }
 
 std::uint32_t
@@ -247,9 +240,8 @@ DatasetViews(const DatasetManifest & m)
     return ReadViewsFile(Resolve(m.file, m.viewsFile).string());
   }
   const RandomViews & r = *m.randomViews;
-  std::mt19937_64 random(r.seed);
-  const auto draw = [&](const std::array<double, 2> & range)
-  { return range[0] + (range[1] - range[0]) * Uniform(random); };
+  PortableRandom random(r.seed);
+  const auto draw = [&](const std::array<double, 2> & range) { return random.Uniform(range[0], range[1]); };
   ProjectionGeometry geometry;
   for (unsigned v = 0; v < r.count; ++v)
   {
