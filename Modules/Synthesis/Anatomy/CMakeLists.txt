@@ -3,7 +3,7 @@
 # rendered as one mass-thickness image per material for the polychromatic physics.
 vdrr_add_module(NAME VesselDRRAnatomy
   SOURCES src/vdrrThoraxPhantom.cxx
-  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRGeometry VesselDRRProjection ${ITK_LIBRARIES})
+  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRGeometry VesselDRRProjection VesselDRRHeart ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

@@ -12,7 +12,7 @@ vdrr_add_module(NAME VesselDRRAngiogram
     src/vdrrAngiogramOptions.cxx
     src/vdrrAngiogramRun.cxx
     src/vdrrDataset.cxx
-  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRSceneIO VesselDRRVesselIO VesselDRRTreeGenerator VesselDRRAnatomy VesselDRRXRay VesselDRRDetector nlohmann_json::nlohmann_json
+  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRSceneIO VesselDRRVesselIO VesselDRRTreeGenerator VesselDRRHeart VesselDRRAnatomy VesselDRRXRay VesselDRRDetector nlohmann_json::nlohmann_json
     ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

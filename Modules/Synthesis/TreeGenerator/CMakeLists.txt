@@ -2,7 +2,7 @@
 # branching angles, tortuosity) on an ellipsoidal epicardium, as scenes with their topology.
 vdrr_add_module(NAME VesselDRRTreeGenerator
   SOURCES src/vdrrTreeGenerator.cxx
-  PUBLIC_DEPENDS VesselDRRGeometry nlohmann_json::nlohmann_json)
+  PUBLIC_DEPENDS VesselDRRGeometry VesselDRRHeart nlohmann_json::nlohmann_json)
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

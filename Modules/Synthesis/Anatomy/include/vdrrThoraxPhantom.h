@@ -3,6 +3,7 @@
 
 #include "vdrrEigen.h"
 #include "vdrrGeneralizedCylinder.h"
+#include "vdrrHeartModel.h"
 #include "vdrrProjectionGeometry.h"
 #include "vdrrScene.h"
 
@@ -143,12 +144,9 @@ struct ThoraxOptions
   Eigen::Vector2d bodySemiAxes { 170, 120 }; ///< along x (width) and y (depth)
   double bodyHalfLength = 300;
 
-  // Heart: soft tissue that displaces lung; not scaled by `scale`. Axes: e1 = the long axis
-  // (base → apex, semi-axis heartSemiAxes[0]), e2 = normalize(e1 × ẑ) (heartSemiAxes[1]),
-  // e3 = e1 × e2 (heartSemiAxes[2]).
-  Eigen::Vector3d heartCentre { 0, 0, 0 };
-  Eigen::Vector3d heartLongAxis { 0.55, -0.45, -0.70 };
-  Eigen::Vector3d heartSemiAxes { 60, 45, 40 };
+  // Heart: soft tissue that displaces lung; not scaled by `scale`. The same model the tree generator
+  // grows the coronaries on (vdrr::HeartModel), so that the vessels lie on the heart's shadow.
+  HeartModel heart;
 
   // Lungs: two axis-aligned ellipsoids at lungDensity, either side of the mediastinum; the heart
   // and the diaphragm domes are cut out of them.

@@ -2,6 +2,7 @@
 
 #include "vdrrExactProjector.h"
 #include "vdrrInputError.h"
+#include "vdrrPortableRandom.h"
 #include "vdrrVesselProjectionImageFilter.h"
 
 #include "itkMultiThreaderBase.h"
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -283,13 +283,7 @@ ThoraxOptions::Validate() const
   RequireFinite("thorax.body_centre", bodyCentre);
   RequirePositive("thorax.body_semi_axes", bodySemiAxes);
   RequirePositive("thorax.body_half_length", bodyHalfLength);
-  RequireFinite("thorax.heart_centre", heartCentre);
-  RequireFinite("thorax.heart_long_axis", heartLongAxis);
-  if (!(heartLongAxis.norm() > 0))
-  {
-    throw InputError("", "thorax.heart_long_axis", "expected a non-zero vector, got (0, 0, 0)");
-  }
-  RequirePositive("thorax.heart_semi_axes", heartSemiAxes);
+  heart.Validate("thorax.heart");
   RequireNonNegative("thorax.lung_lateral_offset", lungLateralOffset);
   RequireFinite("thorax.lung_posterior_offset", lungPosteriorOffset);
   RequireFinite("thorax.lung_centre_z", lungCentreZ);
@@ -367,35 +361,26 @@ ThoraxOptions::Validate() const
 // ---------------------------------------------------------------------------------------------
 // Anatomy
 
-/** The seed's stream: mt19937_64 (its output sequence is fixed by the C++ standard) with our own
- * uniform and normal transforms, so that a seed makes the same anatomy with any standard library. */
+/** The anatomy's variation, drawn from the seed's PortableRandom stream: jitters of a given
+ * standard deviation times the options' variation, from normals clamped to ±2.5 so that no draw
+ * makes a monster. */
 class ThoraxRandom
 {
 public:
   ThoraxRandom(std::uint64_t seed, double variation)
-    : m_Engine(seed)
+    : m_Random(seed)
     , m_Variation(variation)
   {
   }
 
-  /** Uniform in [0, 1). */
-  double Uniform() { return static_cast<double>(m_Engine() >> 11) * 0x1.0p-53; }
-  double Uniform(double a, double b) { return a + (b - a) * Uniform(); }
-  /** Standard normal by Box–Muller, clamped to ±2.5 so that no draw makes a monster. */
-  double Normal()
-  {
-    const double u1 = 1 - Uniform(); // (0, 1]
-    const double u2 = Uniform();
-    const double z = std::sqrt(-2 * std::log(u1)) * std::cos(2 * Pi * u2);
-    return std::clamp(z, -2.5, 2.5);
-  }
+  double Uniform(double a, double b) { return m_Random.Uniform(a, b); }
   /** A jitter of standard deviation `sd`, times the options' variation. */
-  double Jitter(double sd) { return m_Variation * sd * Normal(); }
+  double Jitter(double sd) { return m_Variation * sd * std::clamp(m_Random.Normal(), -2.5, 2.5); }
   /** 1 + a relative jitter. */
   double Factor(double relativeSd) { return 1 + Jitter(relativeSd); }
 
 private:
-  std::mt19937_64 m_Engine;
+  PortableRandom m_Random;
   double m_Variation;
 };
 
@@ -474,7 +459,7 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
   const ThoraxOptions & o = m_Options;
   ThoraxRandom random(o.seed, o.variation);
   const double s = o.scale;
-  const Eigen::Vector3d & h = o.heartCentre;
+  const Eigen::Vector3d & h = o.heart.centre;
   // Positions are scaled about the heart centre; sizes by s.
   const auto place = [&](const Eigen::Vector3d & p) -> Eigen::Vector3d { return h + s * (p - h); };
 
@@ -486,15 +471,7 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
     bodyCentre.head<2>(), bodySemi, bodyCentre.z() - s * o.bodyHalfLength, bodyCentre.z() + s * o.bodyHalfLength);
 
   // Heart: given exactly.
-  {
-    const Eigen::Vector3d e1 = o.heartLongAxis.normalized();
-    Eigen::Vector3d e2 = e1.cross(Eigen::Vector3d::UnitZ());
-    e2 = e2.norm() > 1e-9 ? e2.normalized() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d e3 = e1.cross(e2);
-    Eigen::Matrix3d axes;
-    axes << e1, e2, e3;
-    m_Heart = EllipsoidShape(h, axes, o.heartSemiAxes);
-  }
+  m_Heart = EllipsoidShape(o.heart.centre, o.heart.Axes(), o.heart.semiAxes);
 
   // Lungs and diaphragm domes: index 0 is the right side (x < body centre), 1 the left.
   for (int side = 0; side < 2; ++side)
@@ -554,7 +531,7 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
 {
   const ThoraxOptions & o = m_Options;
   const double s = o.scale;
-  const Eigen::Vector3d & h = o.heartCentre;
+  const Eigen::Vector3d & h = o.heart.centre;
   const auto fraction = [&](double density)
   { return (density - o.softTissueDensity) / (o.corticalBoneDensity - o.softTissueDensity); };
   // μ per mm whose line integral over mm is the bone mass thickness in g/cm² (0.1 cm per mm).

@@ -247,7 +247,25 @@ TEST(ThoraxPhantom, ScaleGrowsTheChest)
               1.2,
               1e-9);
   // The heart does not scale.
-  EXPECT_EQ(ThoraxPhantom(large).Heart().SemiAxes(), small.heartSemiAxes);
+  EXPECT_EQ(ThoraxPhantom(large).Heart().SemiAxes(), small.heart.semiAxes);
+}
+
+TEST(ThoraxPhantom, DrawsTheHeartTheTreesGrowOn)
+{
+  // The phantom's heart is the generator's epicardium (vdrr::HeartModel): same centre, frame and
+  // semi-axes, so the coronaries lie on the heart's shadow.
+  const HeartModel heart;
+  const ThoraxPhantom phantom(PlainOptions());
+  EXPECT_EQ(phantom.Heart().Centre(), heart.centre);
+  EXPECT_EQ(phantom.Heart().Axes(), heart.Axes());
+  EXPECT_EQ(phantom.Heart().SemiAxes(), heart.semiAxes);
+  // Along a ray from the centre, 1 mm short of the model's surface is inside the drawn heart and
+  // 1 mm beyond it is outside.
+  const Eigen::Vector3d direction = heart.Axes() * Eigen::Vector3d(0.3, 0.8, 0.5).normalized();
+  const Eigen::Vector3d local = heart.Axes().transpose() * direction;
+  const double onSurface = 1 / local.cwiseQuotient(heart.semiAxes).norm();
+  EXPECT_TRUE(phantom.Heart().Contains(heart.centre + (onSurface - 1) * direction));
+  EXPECT_FALSE(phantom.Heart().Contains(heart.centre + (onSurface + 1) * direction));
 }
 
 TEST(ThoraxPhantom, RejectsBadOptions)
@@ -281,8 +299,8 @@ TEST(ThoraxPhantom, RejectsBadOptions)
   o.corticalShell = 5;
   EXPECT_EQ(fieldOf(o).rfind("thorax.cortical_shell", 0), 0u);
   o = ThoraxOptions {};
-  o.heartLongAxis = Eigen::Vector3d::Zero();
-  EXPECT_EQ(fieldOf(o).rfind("thorax.heart_long_axis", 0), 0u);
+  o.heart.longAxis = Eigen::Vector3d::Zero();
+  EXPECT_EQ(fieldOf(o).rfind("thorax.heart.long_axis", 0), 0u);
 
   const ThoraxPhantom phantom(PlainOptions());
   EXPECT_THROW(phantom.Project(CArmGeometry(0, 0, 8, 1), 0), std::invalid_argument);

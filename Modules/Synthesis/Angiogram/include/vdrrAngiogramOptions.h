@@ -20,7 +20,7 @@ struct SequenceParameters
   BolusParameters bolus;
   bool motion = false;
   CardiacMotionParameters cardiac;
-  HeartGeometry heart;
+  HeartModel heart;
 
   void Validate() const;
 };

@@ -1,20 +1,11 @@
 #ifndef vdrrCardiacMotion_h
 #define vdrrCardiacMotion_h
 
+#include "vdrrHeartModel.h"
 #include "vdrrScene.h"
 
 namespace vdrr
 {
-
-/** The heart the coronary tree lies on, in patient LPS coordinates with the isocentre at the origin
- * (the generator's and the thorax phantom's convention): an ellipsoid centred at `centre` with its
- * long axis from base to apex along `longAxis`, `longSemiAxis` mm from centre to apex. */
-struct HeartGeometry
-{
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Vector3d longAxis = Eigen::Vector3d(0.55, -0.45, -0.70).normalized();
-  double longSemiAxis = 60;
-};
 
 /** Contraction of the epicardial surface the coronaries ride on, between end diastole (0) and end
  * systole (1). Typical adult figures: the base descends toward the nearly fixed apex by 10–15% of
@@ -39,12 +30,12 @@ double CardiacContraction(const CardiacMotionParameters & motion, double time);
 /** Where a point at end diastole is at contraction `k` in [0, 1]. */
 Eigen::Vector3d DeformPoint(const Eigen::Vector3d & x,
                             double k,
-                            const HeartGeometry & heart,
+                            const HeartModel & heart,
                             const CardiacMotionParameters & motion);
 
 /** The scene moved with the heart: centreline points and Hermite end points are deformed, Hermite
  * tangents mapped by the deformation's Jacobian; radii and μ are kept. */
-Scene DeformScene(const Scene & scene, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion);
+Scene DeformScene(const Scene & scene, double k, const HeartModel & heart, const CardiacMotionParameters & motion);
 
 } // namespace vdrr
 

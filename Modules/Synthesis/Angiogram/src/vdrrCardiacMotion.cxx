@@ -57,24 +57,24 @@ CardiacContraction(const CardiacMotionParameters & motion, double time)
 }
 
 Eigen::Vector3d
-DeformPoint(const Eigen::Vector3d & x, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion)
+DeformPoint(const Eigen::Vector3d & x, double k, const HeartModel & heart, const CardiacMotionParameters & motion)
 {
-  const Eigen::Vector3d axis = heart.longAxis.normalized();
-  const Eigen::Vector3d apex = heart.centre + heart.longSemiAxis * axis;
+  const Eigen::Vector3d axis = heart.LongAxisDirection();
+  const Eigen::Vector3d apex = heart.Apex();
   const Eigen::Vector3d d = x - apex;
   // Coordinates relative to the apex: l ≤ 0 toward the base along the long axis, and the radial part.
   const double l = d.dot(axis);
   const Eigen::Vector3d radial = d - l * axis;
   const double lContracted = l * (1.0 - motion.longitudinalShortening * k);
   // Torsion: the apex turns against the base, proportionally to the distance from the base.
-  const double fromBase = std::clamp(1.0 + l / (2.0 * heart.longSemiAxis), 0.0, 1.0);
+  const double fromBase = std::clamp(1.0 + l / (2.0 * heart.semiAxes[0]), 0.0, 1.0);
   const double angle = motion.twistDeg * Pi / 180.0 * k * fromBase;
   const Eigen::Vector3d turned = Eigen::AngleAxisd(angle, axis) * radial;
   return apex + lContracted * axis + (1.0 - motion.radialContraction * k) * turned;
 }
 
 Scene
-DeformScene(const Scene & scene, double k, const HeartGeometry & heart, const CardiacMotionParameters & motion)
+DeformScene(const Scene & scene, double k, const HeartModel & heart, const CardiacMotionParameters & motion)
 {
   motion.Validate();
   if (!(k >= 0 && k <= 1))

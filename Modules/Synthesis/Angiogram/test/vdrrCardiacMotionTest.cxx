@@ -19,7 +19,7 @@ TEST(CardiacMotion, ContractionIsPeriodicAndPeaksAtEndSystole)
 
 TEST(CardiacMotion, TheApexStaysAndTheBaseDescends)
 {
-  const vdrr::HeartGeometry heart;
+  const vdrr::HeartModel heart;
   vdrr::CardiacMotionParameters motion;
   const Eigen::Vector3d apex = heart.centre + heart.longSemiAxis * heart.longAxis;
   EXPECT_LT((vdrr::DeformPoint(apex, 1, heart, motion) - apex).norm(), 1e-12);
@@ -46,7 +46,7 @@ TEST(CardiacMotion, DeformedScenesKeepRadiiAndMoveTangents)
   h.radius = vdrr::RadiusProfile(1.5);
   object.cylinders.push_back(h);
   scene.objects.push_back(object);
-  const vdrr::HeartGeometry heart;
+  const vdrr::HeartModel heart;
   const vdrr::CardiacMotionParameters motion;
   const vdrr::Scene moved = vdrr::DeformScene(scene, 0.8, heart, motion);
   const auto & t = moved.objects[0].cylinders[0].trajectory;

@@ -1,6 +1,7 @@
 #ifndef vdrrTreeGenerator_h
 #define vdrrTreeGenerator_h
 
+#include "vdrrHeartModel.h"
 #include "vdrrScene.h"
 
 #include "vdrrEigen.h"
@@ -42,17 +43,8 @@ struct TreeGeneratorOptions
   double mu = 0.0975;
   /** Centrelines lie on the epicardium ellipsoid inflated by this much (mm), in [0, 5]. */
   double surfaceOffset = 1.0;
-};
-
-/** The epicardium the trees lie on: an ellipsoid centred at the origin (the C-arm isocentre) in
- * patient LPS coordinates. Axis 0 is the long axis, base → apex, along normalize(0.55, −0.45, −0.70)
- * (toward the patient's left, anterior and inferior); axis 1 is the anterior direction made
- * perpendicular to it; axis 2 = axis 1 × axis 0 points to the patient's left (the lateral wall). */
-struct HeartEllipsoid
-{
-  Eigen::Matrix3d axes;     ///< columns: long axis, anterior axis, lateral axis (orthonormal)
-  Eigen::Vector3d semiAxes; ///< 60, 40, 45 mm
-  static HeartEllipsoid Default();
+  /** The heart the tree grows on: the one the thorax phantom draws and cardiac motion contracts. */
+  HeartModel heart;
 };
 
 /** One cylinder of the generated tree with its place in the topology.

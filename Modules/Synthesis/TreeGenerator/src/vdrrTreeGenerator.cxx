@@ -1,13 +1,13 @@
 #include "vdrrTreeGenerator.h"
 
 #include "vdrrGeneralizedCylinder.h"
+#include "vdrrPortableRandom.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
 #include <map>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -25,46 +25,30 @@ constexpr double RepulsionRange = 4.0;  // mm beyond the sum of radii where neig
 constexpr double MaximumTaper = 0.04;   // relative radius loss per mm
 constexpr double CellSize = 6.0;        // mm, spatial hash of the samples grown so far
 
-/** Uniform variates from the raw 64-bit output of std::mt19937_64, whose sequence the standard
- * fixes; the standard distributions are implementation-defined. */
-class Random
-{
-public:
-  explicit Random(std::uint64_t seed)
-    : m_Engine(seed)
-  {
-  }
-  double Uniform() { return static_cast<double>(m_Engine() >> 11) * (1.0 / 9007199254740992.0); }
-  double Uniform(double a, double b) { return a + (b - a) * Uniform(); }
-  bool Chance(double p) { return Uniform() < p; }
-  int Sign() { return Uniform() < 0.5 ? -1 : 1; }
-
-private:
-  std::mt19937_64 m_Engine;
-};
-
 /** The ellipsoid the centrelines walk on (the epicardium inflated by the surface offset). */
 class Surface
 {
 public:
-  Surface(const HeartEllipsoid & heart, double offset)
-    : m_Axes(heart.axes)
+  Surface(const HeartModel & heart, double offset)
+    : m_Centre(heart.centre)
+    , m_Axes(heart.Axes())
     , m_Semi(heart.semiAxes + Eigen::Vector3d::Constant(offset))
   {
   }
 
+  const Eigen::Vector3d & Centre() const { return m_Centre; }
   Eigen::Vector3d Axis(int i) const { return m_Axes.col(i); }
 
   /** Radial projection in the ellipsoid's scaled coordinates: cheap, smooth and exact on the surface. */
   Eigen::Vector3d Project(const Eigen::Vector3d & p) const
   {
-    const Eigen::Vector3d local = m_Axes.transpose() * p;
-    return p / local.cwiseQuotient(m_Semi).norm();
+    const Eigen::Vector3d local = m_Axes.transpose() * (p - m_Centre);
+    return m_Centre + (p - m_Centre) / local.cwiseQuotient(m_Semi).norm();
   }
 
   Eigen::Vector3d Normal(const Eigen::Vector3d & p) const
   {
-    const Eigen::Vector3d local = m_Axes.transpose() * p;
+    const Eigen::Vector3d local = m_Axes.transpose() * (p - m_Centre);
     return (m_Axes * local.cwiseQuotient(m_Semi.cwiseProduct(m_Semi))).normalized();
   }
 
@@ -75,13 +59,13 @@ public:
     const Eigen::Vector3d local(-m_Semi[0] * std::cos(theta),
                                 m_Semi[1] * std::sin(theta) * std::cos(phi),
                                 m_Semi[2] * std::sin(theta) * std::sin(phi));
-    return m_Axes * local;
+    return m_Centre + m_Axes * local;
   }
 
   /** Where the ray from an inside point c along d leaves the ellipsoid. */
   Eigen::Vector3d RayHit(const Eigen::Vector3d & c, const Eigen::Vector3d & d) const
   {
-    const Eigen::Vector3d lc = (m_Axes.transpose() * c).cwiseQuotient(m_Semi);
+    const Eigen::Vector3d lc = (m_Axes.transpose() * (c - m_Centre)).cwiseQuotient(m_Semi);
     const Eigen::Vector3d ld = (m_Axes.transpose() * d).cwiseQuotient(m_Semi);
     const double a = ld.squaredNorm();
     const double b = 2 * lc.dot(ld);
@@ -97,7 +81,15 @@ public:
     return (v - v.dot(n) * n).normalized();
   }
 
+  /** Angles of the surface point p: (theta, phi) as in At(). */
+  std::pair<double, double> AnglesOf(const Eigen::Vector3d & p) const
+  {
+    const Eigen::Vector3d s = (m_Axes.transpose() * (p - m_Centre)).cwiseQuotient(m_Semi);
+    return { std::atan2(std::hypot(s.y(), s.z()), -s.x()), std::atan2(s.z(), s.y()) };
+  }
+
 private:
+  Eigen::Vector3d m_Centre;
   Eigen::Matrix3d m_Axes;
   Eigen::Vector3d m_Semi;
 };
@@ -256,8 +248,7 @@ class Grower
 public:
   Grower(const TreeGeneratorOptions & options)
     : m_Options(options)
-    , m_Heart(HeartEllipsoid::Default())
-    , m_Surface(m_Heart, options.surfaceOffset)
+    , m_Surface(options.heart, options.surfaceOffset)
     , m_Random(options.seed)
   {
   }
@@ -535,9 +526,10 @@ private:
   {
     Guide guide;
     guide.active = true;
-    guide.g1 = p.normalized();
+    guide.centre = m_Surface.Centre();
+    guide.g1 = (p - guide.centre).normalized();
     guide.g2 = (heading - heading.dot(guide.g1) * guide.g1).normalized();
-    double psi = length / p.norm();
+    double psi = length / (p - guide.centre).norm();
     for (int i = 0; i < 3; ++i)
     {
       psi *= length / guide.ArcLength(m_Surface, 0, psi);
@@ -606,22 +598,13 @@ private:
     return vessel + "." + std::to_string(++m_SubCounter[vessel]);
   }
 
-  /** Angles of the surface point p: (theta, phi) as in Surface::At. */
-  std::pair<double, double> AnglesOf(const Eigen::Vector3d & p) const
-  {
-    const Eigen::Vector3d l = m_Heart.axes.transpose() * p;
-    const Eigen::Vector3d semi = m_Heart.semiAxes + Eigen::Vector3d::Constant(m_Options.surfaceOffset);
-    const Eigen::Vector3d s = l.cwiseQuotient(semi);
-    return { std::atan2(std::hypot(s.y(), s.z()), -s.x()), std::atan2(s.z(), s.y()) };
-  }
-
   VesselPlan SidePlan(const Candidate & c,
                       const std::string & parentVessel,
                       const Eigen::Vector3d & at,
                       double radius,
                       const Eigen::Vector3d & heading)
   {
-    const double phi = AnglesOf(at).second;
+    const double phi = m_Surface.AnglesOf(at).second;
     VesselPlan plan;
     plan.terminalRadius = std::min(radius, m_Random.Uniform(0.42, 0.55));
     plan.hasTarget = true;
@@ -651,7 +634,7 @@ private:
         // Down the posterior interventricular groove: the meridian through the crux.
         plan.hasTarget = false;
         plan.guide.active = true;
-        plan.guide.centre.setZero();
+        plan.guide.centre = m_Surface.Centre();
         plan.guide.g1 = -m_Surface.Axis(0);
         plan.guide.g2 = std::cos(phi) * m_Surface.Axis(1) + std::sin(phi) * m_Surface.Axis(2);
         plan.guide.psiEnd = m_Random.Uniform(2.4, 2.8);
@@ -679,9 +662,8 @@ private:
                     int vessel = -1);
 
   TreeGeneratorOptions m_Options;
-  HeartEllipsoid m_Heart;
   Surface m_Surface;
-  Random m_Random;
+  PortableRandom m_Random;
   std::vector<Piece> m_Pieces;
   std::vector<Junction> m_Junctions;
   std::vector<Sample> m_Samples;
@@ -898,7 +880,7 @@ Grower::GrowLca()
   lcx.length = m_Random.Uniform(65, 90);
   lcx.terminalRadius = m_Random.Uniform(0.5, 0.6);
   lcx.guide.active = true;
-  lcx.guide.centre = J.dot(e1) * e1;
+  lcx.guide.centre = m_Surface.Centre() + (J - m_Surface.Centre()).dot(e1) * e1;
   lcx.guide.g1 = (J - lcx.guide.centre).normalized();
   lcx.guide.g2 = e1.cross(lcx.guide.g1);
   if (lcx.guide.g2.dot(towardLeft) < 0)
@@ -1014,7 +996,7 @@ Grower::GrowRca()
   rca.length = 250; // the groove ends it
   rca.terminalRadius = m_Random.Uniform(0.42, 0.55);
   rca.guide.active = true;
-  rca.guide.centre = start.dot(e1) * e1;
+  rca.guide.centre = m_Surface.Centre() + (start - m_Surface.Centre()).dot(e1) * e1;
   rca.guide.g1 = (start - rca.guide.centre).normalized();
   rca.guide.g2 = e1.cross(rca.guide.g1);
   const Eigen::Vector3d towardRight = std::sin(phiR) * e2 - std::cos(phiR) * e3;
@@ -1184,20 +1166,6 @@ ToString(TreePreset preset)
   return "?";
 }
 
-HeartEllipsoid
-HeartEllipsoid::Default()
-{
-  HeartEllipsoid heart;
-  const Eigen::Vector3d longAxis = Eigen::Vector3d(0.55, -0.45, -0.70).normalized();
-  const Eigen::Vector3d anterior(0, -1, 0);
-  const Eigen::Vector3d front = (anterior - anterior.dot(longAxis) * longAxis).normalized();
-  heart.axes.col(0) = longAxis;
-  heart.axes.col(1) = front;
-  heart.axes.col(2) = front.cross(longAxis); // toward the patient's left
-  heart.semiAxes = Eigen::Vector3d(60, 40, 45);
-  return heart;
-}
-
 double
 JunctionNeighbourhood(double parentEndRadius)
 {
@@ -1241,6 +1209,7 @@ GenerateTree(const TreeGeneratorOptions & options)
   CheckRange("minimum radius", options.minimumRadius, 0.2, 1.5);
   CheckRange("maximum depth", options.maximumDepth, 0, 8);
   CheckRange("surface offset", options.surfaceOffset, 0, 5);
+  options.heart.Validate("heart");
   if (!(options.mu > 0) || !std::isfinite(options.mu))
   {
     std::ostringstream s;

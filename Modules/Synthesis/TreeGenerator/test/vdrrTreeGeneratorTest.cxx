@@ -491,10 +491,11 @@ TEST(TreeGenerator, ArcLengthOfKnownCurves)
 
 TEST(TreeGenerator, LiesOnTheHeart)
 {
-  const auto heart = vdrr::HeartEllipsoid::Default();
-  EXPECT_NEAR((heart.axes.transpose() * heart.axes - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
-  EXPECT_GT(heart.axes.col(2).x(), 0.5);  // the lateral axis points to the patient's left
-  EXPECT_LT(heart.axes.col(1).y(), -0.5); // the anterior axis points forward (−y)
+  const vdrr::HeartModel heart;
+  const Eigen::Matrix3d axes = heart.Axes();
+  EXPECT_NEAR((axes.transpose() * axes - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
+  EXPECT_GT(axes.col(2).x(), 0.5);  // the lateral axis points to the patient's left
+  EXPECT_LT(axes.col(1).y(), -0.5); // the anterior axis points forward (−y)
   for (TreePreset preset : { TreePreset::Lca, TreePreset::Rca, TreePreset::Random })
   {
     auto options = Options(preset, 5);
@@ -502,14 +503,27 @@ TEST(TreeGenerator, LiesOnTheHeart)
     for (const auto & c : tree.scene.objects[0].cylinders)
       for (const auto & p : c.trajectory.points)
       {
-        const Eigen::Vector3d l = heart.axes.transpose() * p;
+        const Eigen::Vector3d l = axes.transpose() * (p - heart.centre);
+        const Eigen::Vector3d inflated = heart.semiAxes + Eigen::Vector3d::Constant(options.surfaceOffset);
+        EXPECT_NEAR(l.cwiseQuotient(inflated).norm(), 1.0, 1e-9);
+      }
+  }
+  // A heart moved elsewhere carries its tree: every point lies on the moved surface.
+  {
+    auto options = Options(TreePreset::Lca, 5);
+    options.heart.centre = Eigen::Vector3d(12, -7, 30);
+    const GeneratedTree moved = vdrr::GenerateTree(options);
+    for (const auto & c : moved.scene.objects[0].cylinders)
+      for (const auto & p : c.trajectory.points)
+      {
+        const Eigen::Vector3d l = axes.transpose() * (p - options.heart.centre);
         const Eigen::Vector3d inflated = heart.semiAxes + Eigen::Vector3d::Constant(options.surfaceOffset);
         EXPECT_NEAR(l.cwiseQuotient(inflated).norm(), 1.0, 1e-9);
       }
   }
   // The LCA's ostium is near the base (negative long-axis coordinate), on the anterior side.
   const GeneratedTree lca = vdrr::GenerateTree(Options(TreePreset::Lca, 5));
-  const Eigen::Vector3d ostium = heart.axes.transpose() * lca.scene.objects[0].cylinders[0].trajectory.points[0];
+  const Eigen::Vector3d ostium = axes.transpose() * lca.scene.objects[0].cylinders[0].trajectory.points[0];
   EXPECT_LT(ostium.x(), -25);
   EXPECT_GT(ostium.y(), 0);
 }

@@ -1,0 +1,3 @@
+vdrr_add_gtest(NAME VesselDRRHeartTests
+  SOURCES vdrrHeartModelTest.cxx
+  LIBS VesselDRRHeart)
