@@ -1,6 +1,15 @@
 #!/usr/bin/env python3
 """Generate Data/Scenes/lca.scene.json: a synthetic left coronary artery tree.
 
+Provenance, frozen: this script made the committed lca.scene.json and the
+lca-*.views.json files, and through them the regression baselines in
+Data/Baseline. It is kept beside the data it made, unchanged in what it writes,
+so that anyone can see where the fixture came from; new trees come from
+vdrr-generate. Two tests hold it to that (Testing/Formats): its output is the
+committed scene byte for byte, and its own copy of the C-arm convention
+(carm_geometry below, used by --check and --explicit-views) renders the same
+image as the library's C-arm views.
+
 The tree is one object, the union of 20 centreline cylinders whose points carry
 their radius ([x, y, z, r], mm). Epicardial vessels follow smooth curves on an
 ellipsoidal heart (semi-axes 60 mm along the long axis, 45 mm across); septal
@@ -19,13 +28,17 @@ back, z to the head) in mm with the isocentre at the origin; the tree's
 bounding box is centred on the isocentre.
 
 Usage:
-  python3 Tools/make_lca_scene.py > Data/Scenes/lca.scene.json
-  python3 Tools/make_lca_scene.py -o Data/Scenes/lca.scene.json \\
+  python3 Data/Scenes/make_lca_scene.py > Data/Scenes/lca.scene.json
+  python3 Data/Scenes/make_lca_scene.py -o Data/Scenes/lca.scene.json \\
       --views-dir Data/Views --check
+  python3 Data/Scenes/make_lca_scene.py -o /dev/null \\
+      --explicit-views lca-small-explicit.views.json
 
 --views-dir also writes the three LCA views files; --check prints, to stderr,
 each vessel's length and radii and the pixel bounding box of the projected tree
-in every view (C-arm convention of shared/FORMATS.md).
+in every view (the toolkit's C-arm convention, as ProjectionGeometry's C-arm
+views); --explicit-views writes the lca-small views as explicit source and
+detector vectors made by this script's copy of that convention.
 
 Deterministic: no randomness. Standard library only.
 """
@@ -440,7 +453,8 @@ def views_files():
 
 
 # ---------------------------------------------------------------------------
-# Fit check with the C-arm convention of shared/FORMATS.md.
+# Fit check with the toolkit's C-arm convention (patient LPS, isocentre at the
+# origin, R = Rz(primary) * Rx(-secondary); Data/README.md "Regenerating").
 
 
 def rot_z(deg, v):
@@ -493,6 +507,23 @@ def pixel_bbox(scene, views):
                    min(box[2], j - rj), max(box[3], j + rj)]
         out.append((view["name"], nu, nv, box))
     return out
+
+
+def explicit_views(views):
+    """The same views as explicit source, detector origin and axes vectors
+    (detector_origin is the centre of pixel (0, 0)), made by carm_geometry."""
+    det = views["detector"]
+    (nu, nv), (du, dv) = det["size"], det["spacing"]
+    out = []
+    for view in views["views"]:
+        c = view["carm"]
+        source, centre, u_axis, v_axis = carm_geometry(c["primary_deg"], c["secondary_deg"],
+                                                       c["sid"], c["sod"])
+        origin = combo((1.0, centre), (-0.5 * (nu - 1) * du, u_axis),
+                       (-0.5 * (nv - 1) * dv, v_axis))
+        out.append({"name": view["name"], "source": list(source), "detector_origin": list(origin),
+                    "u_axis": list(u_axis), "v_axis": list(v_axis)})
+    return {"format": "vesseldrr-views/1", "detector": det, "views": out}
 
 
 def report(vessels, scene, views_by_file, shift, out):
@@ -564,6 +595,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("-o", "--output", help="scene file to write (default: stdout)")
     parser.add_argument("--views-dir", help="also write the LCA views files into this folder")
+    parser.add_argument("--explicit-views", metavar="FILE",
+                        help="also write the lca-small views as explicit vectors (this script's C-arm copy)")
     parser.add_argument("--check", action="store_true",
                         help="print lengths, radii and per-view pixel bounding boxes to stderr")
     args = parser.parse_args()
@@ -576,6 +609,8 @@ def main():
     if args.views_dir:
         for fname, data in views.items():
             write_json(os.path.join(args.views_dir, fname), data)
+    if args.explicit_views:
+        write_json(args.explicit_views, explicit_views(views["lca-small.views.json"]))
     if args.check:
         report(vessels, scene, views, shift, sys.stderr)
 
