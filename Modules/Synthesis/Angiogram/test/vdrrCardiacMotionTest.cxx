@@ -21,11 +21,11 @@ TEST(CardiacMotion, TheApexStaysAndTheBaseDescends)
 {
   const vdrr::HeartModel heart;
   vdrr::CardiacMotionParameters motion;
-  const Eigen::Vector3d apex = heart.centre + heart.longSemiAxis * heart.longAxis;
+  const Eigen::Vector3d apex = heart.Apex();
   EXPECT_LT((vdrr::DeformPoint(apex, 1, heart, motion) - apex).norm(), 1e-12);
-  const Eigen::Vector3d base = heart.centre - heart.longSemiAxis * heart.longAxis;
+  const Eigen::Vector3d base = heart.centre - heart.semiAxes[0] * heart.LongAxisDirection();
   const Eigen::Vector3d moved = vdrr::DeformPoint(base, 1, heart, motion);
-  EXPECT_NEAR((moved - apex).norm(), (1 - motion.longitudinalShortening) * 2 * heart.longSemiAxis, 1e-9);
+  EXPECT_NEAR((moved - apex).norm(), (1 - motion.longitudinalShortening) * 2 * heart.semiAxes[0], 1e-9);
   // Nothing moves at end diastole.
   const Eigen::Vector3d x(30, -20, 10);
   EXPECT_LT((vdrr::DeformPoint(x, 0, heart, motion) - x).norm(), 1e-12);

@@ -20,7 +20,9 @@ namespace vdrr
  *
  * The frame (Axes()) is derived from the long axis alone: column 0 is the long axis, base → apex;
  * column 1 the anterior direction (−y) made perpendicular to it; column 2 = column 1 × column 0,
- * toward the patient's left (the lateral wall of the left ventricle). The default long axis
+ * toward the patient's left (the lateral wall of the left ventricle); in that order the three make
+ * a left-handed triple (determinant −1), which an ellipsoid does not mind and which keeps the
+ * generator's trees as they were grown before this model existed. The default long axis
  * normalize(0.55, −0.45, −0.70) points to the patient's left, anterior and inferior, and the
  * semi-axes 60 × 40 × 45 mm (long, anterior, lateral) are an average adult heart in diastole.
  */

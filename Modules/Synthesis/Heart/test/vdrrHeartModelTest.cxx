@@ -10,12 +10,13 @@ namespace
 
 using vdrr::HeartModel;
 
-TEST(HeartModel, FrameIsOrthonormalRightHandedAndAnatomical)
+TEST(HeartModel, FrameIsOrthonormalAndAnatomical)
 {
   const HeartModel heart;
   const Eigen::Matrix3d axes = heart.Axes();
   EXPECT_LT((axes.transpose() * axes - Eigen::Matrix3d::Identity()).norm(), 1e-12);
-  EXPECT_NEAR(axes.determinant(), 1.0, 1e-12);
+  // Long, anterior, lateral-left: a left-handed triple in LPS (see vdrrHeartModel.h).
+  EXPECT_NEAR(axes.determinant(), -1.0, 1e-12);
   // Long axis base → apex toward the patient's left (+x), anterior (−y) and inferior (−z).
   EXPECT_GT(axes(0, 0), 0);
   EXPECT_LT(axes(1, 0), 0);
