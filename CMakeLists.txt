@@ -26,8 +26,9 @@ set(VesselDRR_ITK_COMPONENTS
   ITKImageNoise ITKSmoothing ITKImageFilterBase ITKThresholding)
 find_package(ITK 5.2 REQUIRED COMPONENTS ${VesselDRR_ITK_COMPONENTS})
 include(${ITK_USE_FILE})
-# OpenCV compares our images with real angiograms (quality: SSIM, PSNR).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs quality)
+# OpenCV compares our images with real angiograms (quality: SSIM, PSNR; ximgproc: skeletons; photo:
+# inpainting the vessels out of the background).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs quality ximgproc photo)
 
 if(VesselDRR_BUILD_TESTING)
   enable_testing()

@@ -1,11 +1,13 @@
 // vdrr-compare: how close an image is to another (SSIM, PSNR, NCC, histogram distances, noise,
 // vessel contrast, vesselness), or how a set of synthetic angiograms compares with real ones,
-// statistic by statistic (a realism report), with a side-by-side panel.
+// statistic by statistic (a realism report) and, with --score, by a leave-one-out classifier and
+// improved precision and recall (a realism score), with a side-by-side panel.
 #include "vdrrApplication.h"
 #include "vdrrAtomicFile.h"
 #include "vdrrComparisonPanel.h"
 #include "vdrrGrayImage.h"
 #include "vdrrRealismReport.h"
+#include "vdrrRealismScore.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 
 namespace
@@ -21,7 +24,9 @@ namespace
 struct Options
 {
   std::vector<std::string> images;
-  std::string referenceDir;
+  std::vector<std::string> referenceDirs;
+  bool score = false;
+  int k = 3;
   std::string report;
   std::string markdown;
   std::string panel;
@@ -74,6 +79,10 @@ ComparePair(const Options & options, const vdrr::StatisticsOptions & statistics)
   {
     throw std::invalid_argument("--markdown: the table is written only with --reference-dir");
   }
+  if (options.score)
+  {
+    throw std::invalid_argument("--score: a realism score needs --reference-dir and a set of synthetic images");
+  }
   const vdrr::NamedImage a { FileName(options.images[0]), vdrr::ReadGrayImage(options.images[0]) };
   const vdrr::NamedImage b { FileName(options.images[1]), vdrr::ReadGrayImage(options.images[1]) };
   const vdrr::PairComparison comparison = vdrr::ComparePair(a, b, statistics);
@@ -115,8 +124,22 @@ CompareWithReferences(const Options & options, const vdrr::StatisticsOptions & s
   {
     synthetics.push_back({ FileName(file), vdrr::ReadGrayImage(file) });
   }
-  const std::vector<vdrr::NamedImage> references = vdrr::ReadGrayImageDirectory(options.referenceDir);
+  std::vector<vdrr::NamedImage> references;
+  for (const auto & dir : options.referenceDirs)
+  {
+    for (auto & image : vdrr::ReadGrayImageDirectory(dir))
+    {
+      references.push_back(std::move(image));
+    }
+  }
   const vdrr::RealismReport report = vdrr::CompareWithReferences(references, synthetics, statistics);
+  std::optional<vdrr::RealismScore> score;
+  if (options.score)
+  {
+    vdrr::RealismScoreOptions scoring;
+    scoring.k = options.k;
+    score = vdrr::ScoreRealism(report, scoring);
+  }
   int inRange = 0;
   for (const auto & c : report.statistics)
   {
@@ -125,16 +148,32 @@ CompareWithReferences(const Options & options, const vdrr::StatisticsOptions & s
   std::ostringstream summary;
   summary << synthetics.size() << " synthetic vs " << references.size() << " reference images: " << inRange << " of "
           << report.statistics.size() << " statistics in the reference range";
+  if (score)
+  {
+    summary << std::fixed << std::setprecision(2) << "; classifier AUC " << score->auc << ", balanced accuracy "
+            << score->balancedAccuracy << ", precision " << score->precision << ", recall " << score->recall
+            << " (k = " << score->k << ")";
+  }
+  const auto json = [&]
+  {
+    nlohmann::json j = vdrr::ToJson(report);
+    if (score)
+    {
+      j["score"] = vdrr::ToJson(*score);
+    }
+    return j;
+  };
+  const auto markdown = [&] { return vdrr::MarkdownTable(report) + (score ? "\n" + vdrr::MarkdownTable(*score) : ""); };
 
   MakeOutputFolders(options);
   vdrr::StagedOutputs outputs;
   if (!options.report.empty())
   {
-    outputs.StageText(options.report, vdrr::ToJson(report).dump(2) + "\n");
+    outputs.StageText(options.report, json().dump(2) + "\n");
   }
   if (!options.markdown.empty())
   {
-    outputs.StageText(options.markdown, vdrr::MarkdownTable(report));
+    outputs.StageText(options.markdown, markdown());
   }
   if (!options.panel.empty())
   {
@@ -155,7 +194,7 @@ CompareWithReferences(const Options & options, const vdrr::StatisticsOptions & s
   std::cout << "vdrr-compare: " << summary.str() << '\n';
   if (options.markdown.empty() && options.report.empty())
   {
-    std::cout << vdrr::MarkdownTable(report);
+    std::cout << markdown();
   }
   return 0;
 }
@@ -172,7 +211,15 @@ main(int argc, char ** argv)
                  "16-bit; colour images are converted to gray.",
                  "vdrr-compare" };
   app.add_option("images", options.images, "A B, or with --reference-dir the synthetic images")->required();
-  app.add_option("--reference-dir", options.referenceDir, "Directory of real reference angiograms");
+  app.add_option("--reference-dir", options.referenceDirs, "Directory of real reference angiograms (may repeat)")
+    ->expected(1)
+    ->allow_extra_args(false)
+    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--score",
+               options.score,
+               "Also score realism: a leave-one-out real-versus-synthetic classifier on the statistics (AUC, balanced "
+               "accuracy) and improved precision and recall (needs k + 1 images on each side)");
+  app.add_option("--k", options.k, "Neighbours of the improved precision and recall")->capture_default_str();
   app.add_option("-o,--output", options.report, "JSON report, written atomically");
   app.add_option("--markdown", options.markdown, "Markdown table of the realism report (with --reference-dir)");
   app.add_option("--panel", options.panel, "Side-by-side panel PNG: images above, Frangi vesselness below");
@@ -193,7 +240,7 @@ main(int argc, char ** argv)
                                 }
                                 vdrr::StatisticsOptions statistics;
                                 statistics.vesselness.scales = options.scales;
-                                return options.referenceDir.empty() ? ComparePair(options, statistics)
-                                                                    : CompareWithReferences(options, statistics);
+                                return options.referenceDirs.empty() ? ComparePair(options, statistics)
+                                                                     : CompareWithReferences(options, statistics);
                               });
 }

@@ -168,11 +168,19 @@ if(EXISTS ${references}/README.md)
     COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-references
       "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${references};${A}/lca-rao28-cau18.png;${A}/lca-lao42-cau42.png;${A}/lca-run-frame-010.png;-o;${OUT}/compare-references/report.json;--markdown;${OUT}/compare-references/table.md"
       "-DEXPECT_FILES=report.json;table.md"
-      "-DEXPECT_STDOUT=^vdrr-compare: 3 synthetic vs [0-9]+ reference images: [0-9]+ of 19 statistics in the reference range"
+      "-DEXPECT_STDOUT=^vdrr-compare: 3 synthetic vs [0-9]+ reference images: [0-9]+ of 24 statistics in the reference range"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
   set_tests_properties(Compare.SamplesAgainstReferences PROPERTIES LABELS app)
+  # The realism score of the seven sample frames against the seven reference frames.
+  add_test(NAME Compare.ScoreAgainstReferences
+    COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/score-references
+      "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${references};--score;${A}/lca-rao28-cau18.png;${A}/lca-lao42-cau42.png;${A}/rca-lao30.png;${A}/rca-rao30.png;${A}/lca-run-frame-002.png;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/score-references/report.json;--markdown;${OUT}/score-references/table.md"
+      "-DEXPECT_FILES=report.json;table.md"
+      "-DEXPECT_STDOUT=^vdrr-compare: 7 synthetic vs [0-9]+ reference images: [0-9]+ of 24 statistics in the reference range; classifier AUC [01]\\.[0-9][0-9], balanced accuracy [01]\\.[0-9][0-9], precision [01]\\.[0-9][0-9], recall [01]\\.[0-9][0-9] \\(k = 3\\)"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+  set_tests_properties(Compare.ScoreAgainstReferences PROPERTIES LABELS app)
 else()
-  message(STATUS "../shared/reference-angiograms is absent: Compare.SamplesAgainstReferences is not added")
+  message(STATUS "../shared/reference-angiograms is absent: Compare.SamplesAgainstReferences and Compare.ScoreAgainstReferences are not added")
 endif()
 
 # vdrr-angiogram --bits 16 writes 16-bit frames (and 8-bit ones by default).

@@ -66,6 +66,13 @@ struct ImageStatistics
   double vesselnessP95 = 0;
   double vesselnessP99 = 0;
   double vesselnessC = 0; ///< Frangi's c that was used
+
+  // Shape of the vessel network and of the background (vdrrVesselSkeleton.h, vdrrBackgroundSpectrum.h).
+  double skeletonLength = 0;      ///< skeleton length of the vessel mask / image width
+  double thinVesselFraction = 0;  ///< fraction of that skeleton at most width/128 wide
+  double branchDensity = 0;       ///< skeleton branch points per image width of skeleton
+  double spectrumSlope = 0;       ///< log–log slope of the background's power spectrum, 4–64 cycles/width
+  double largeScaleVariation = 0; ///< std/mean of the background in 16 × 16 blocks
 };
 
 /** The statistics of an 8- or 16-bit one-channel image; throws std::invalid_argument otherwise. */

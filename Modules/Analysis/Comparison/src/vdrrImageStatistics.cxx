@@ -1,6 +1,8 @@
 #include "vdrrImageStatistics.h"
 
+#include "vdrrBackgroundSpectrum.h"
 #include "vdrrGrayImage.h"
+#include "vdrrVesselSkeleton.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -398,6 +400,14 @@ ComputeStatistics(const cv::Mat & gray, const StatisticsOptions & options)
   s.noiseStd = noise.std;
   s.npsHighLowRatio = noise.highLowRatio;
   s.cnr = (s.backgroundMedian - s.vesselMedian) / s.noiseStd;
+
+  const VesselSkeletonStatistics skeleton = MeasureVesselSkeleton(vessels);
+  s.skeletonLength = skeleton.length;
+  s.thinVesselFraction = skeleton.thinFraction;
+  s.branchDensity = skeleton.branchDensity;
+  const BackgroundSpectrum background = MeasureBackgroundSpectrum(image, vessels);
+  s.spectrumSlope = background.slope;
+  s.largeScaleVariation = background.largeScaleVariation;
   return s;
 }
 
@@ -420,7 +430,12 @@ ScalarStatistics(const ImageStatistics & s)
                                                            { "cnr", s.cnr },
                                                            { "vesselnessMean", s.vesselnessMean },
                                                            { "vesselnessP95", s.vesselnessP95 },
-                                                           { "vesselnessP99", s.vesselnessP99 } };
+                                                           { "vesselnessP99", s.vesselnessP99 },
+                                                           { "skeletonLength", s.skeletonLength },
+                                                           { "thinVesselFraction", s.thinVesselFraction },
+                                                           { "branchDensity", s.branchDensity },
+                                                           { "spectrumSlope", s.spectrumSlope },
+                                                           { "largeScaleVariation", s.largeScaleVariation } };
   scalars.insert(scalars.end(), rest.begin(), rest.end());
   return scalars;
 }

@@ -1,5 +1,5 @@
 vdrr_add_gtest(NAME VesselDRRComparisonTests
-  SOURCES vdrrVesselnessTest.cxx vdrrImageStatisticsTest.cxx vdrrRealismReportTest.cxx
+  SOURCES vdrrVesselnessTest.cxx vdrrImageStatisticsTest.cxx vdrrRealismReportTest.cxx vdrrRealismScoreTest.cxx
   LIBS VesselDRRComparison)
 # Real angiograms live beside the project, never in it; the tests that read them skip without them.
 target_compile_definitions(VesselDRRComparisonTests PRIVATE
@@ -20,7 +20,7 @@ if(VesselDRR_BUILD_APPLICATIONS)
     COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-realism
       "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;--reference-dir;${D}/drawn;${D}/drawn/lines-a.png;-o;${OUT}/compare-realism/report.json;--markdown;${OUT}/compare-realism/table.md;--panel;${OUT}/compare-realism/panel.png"
       "-DEXPECT_FILES=report.json;table.md;panel.png"
-      "-DEXPECT_STDOUT=^vdrr-compare: 1 synthetic vs 2 reference images: 19 of 19 statistics in the reference range"
+      "-DEXPECT_STDOUT=^vdrr-compare: 1 synthetic vs 2 reference images: 24 of 24 statistics in the reference range"
       -P ${CHECK})
   set_tests_properties(Compare.Pair Compare.Realism PROPERTIES LABELS app)
 
@@ -47,4 +47,9 @@ if(VesselDRR_BUILD_APPLICATIONS)
     --reference-dir ${D}/drawn ${D}/float.tiff)
   vdrr_add_compare_failure_test(OneImage "^vdrr-compare: error: expected two images A B"
     ${D}/drawn/lines-a.png)
+  vdrr_add_compare_failure_test(ScoreWithoutReferences "^vdrr-compare: error: --score: a realism score needs"
+    ${D}/drawn/lines-a.png ${D}/drawn/lines-b.png --score)
+  vdrr_add_compare_failure_test(ScoreWithTooFewImages
+    "^vdrr-compare: error: realism score: expected at least 4 real and synthetic images each \\(k = 3\\), got 2 real and 1 synthetic$"
+    --reference-dir ${D}/drawn ${D}/drawn/lines-a.png --score)
 endif()
