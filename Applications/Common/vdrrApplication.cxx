@@ -1,13 +1,11 @@
 #include "vdrrApplication.h"
 
-#include "vdrrExactProjector.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
-#include "vdrrPointSamplingProjector.h"
+#include "vdrrProjectorFactory.h"
 #include "vdrrRtkGeometryXml.h"
 #include "vdrrVesselFormats.h"
 #include "vdrrViewsJson.h"
-#include "vdrrVoxelProjector.h"
 
 #include "itkCommand.h"
 #include "itkExtractImageFilter.h"
@@ -357,66 +355,41 @@ AddProjectorOptions(CLI::App & app, ProjectorOptions & options)
 Projector::Pointer
 MakeProjector(const ProjectorOptions & options)
 {
-  if (options.method == "point")
+  // Every option is checked, whichever projector it serves: a bad value is refused even where the
+  // chosen projector would ignore it.
+  RequirePositive("--delta", options.delta);
+  if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
   {
-    RequirePositive("--delta", options.delta);
-    if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
-    {
-      std::ostringstream s;
-      s << "--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " << options.dropletRadius;
-      throw std::invalid_argument(s.str());
-    }
-    auto projector = PointSamplingProjector::New();
-    projector->SetDelta(options.delta);
-    projector->SetDropletRadius(options.dropletRadius);
-    projector->SetExclusion(options.exclusion);
-    return projector.GetPointer();
+    std::ostringstream s;
+    s << "--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " << options.dropletRadius;
+    throw std::invalid_argument(s.str());
   }
-  if (options.method == "exact")
+  if (options.supersampling < 1 || options.supersampling > 64)
   {
-    if (options.supersampling < 1 || options.supersampling > 64)
-    {
-      throw std::invalid_argument("--supersampling: expected 1 to 64 rays per pixel side, got " +
-                                  std::to_string(options.supersampling));
-    }
-    auto projector = ExactProjector::New();
-    projector->SetSupersampling(options.supersampling);
-    return projector.GetPointer();
+    throw std::invalid_argument("--supersampling: expected 1 to 64 rays per pixel side, got " +
+                                std::to_string(options.supersampling));
   }
-  if (options.method == "voxel")
+  RequirePositive("--voxel-size", options.voxelSize);
+  if (options.voxelSupersampling < 1 || options.voxelSupersampling > 16)
   {
-    RequirePositive("--voxel-size", options.voxelSize);
-    if (options.voxelSupersampling < 1 || options.voxelSupersampling > 16)
-    {
-      throw std::invalid_argument("--voxel-supersampling: expected 1 to 16, got " +
-                                  std::to_string(options.voxelSupersampling));
-    }
-    auto projector = VoxelProjector::New();
-    projector->SetVoxelSize(options.voxelSize);
-    projector->SetSupersampling(options.voxelSupersampling);
-    return projector.GetPointer();
+    throw std::invalid_argument("--voxel-supersampling: expected 1 to 16, got " +
+                                std::to_string(options.voxelSupersampling));
   }
-  throw std::invalid_argument("--method: unknown projector '" + options.method + "' (known: point, exact, voxel)");
-}
-
-std::uint64_t
-EstimateSamples(const Projector & projector, const CompiledScene & scene)
-{
-  if (const auto * point = dynamic_cast<const PointSamplingProjector *>(&projector))
+  ProjectorParameters parameters;
+  parameters.Set("delta", options.delta)
+    .Set("droplet_radius", options.dropletRadius)
+    .Set("exclusion", options.exclusion)
+    .Set("supersampling", options.supersampling)
+    .Set("voxel_size", options.voxelSize)
+    .Set("voxel_supersampling", options.voxelSupersampling);
+  try
   {
-    return point->EstimateSamples(scene);
+    return ProjectorFactory::Create(options.method, parameters);
   }
-  return 0;
-}
-
-std::uint64_t
-EstimateVolumeBytes(const Projector & projector, const CompiledScene & scene)
-{
-  if (const auto * voxel = dynamic_cast<const VoxelProjector *>(&projector))
+  catch (const std::invalid_argument & e)
   {
-    return voxel->EstimateVolumeBytes(scene);
+    throw std::invalid_argument(std::string("--method: ") + e.what());
   }
-  return 0;
 }
 
 void

@@ -98,15 +98,10 @@ struct ProjectorOptions
 /** Add the projector options to a command line (`--method`, `--delta`, ...). */
 void AddProjectorOptions(CLI::App & app, ProjectorOptions & options);
 
-/** Check the options (one-line errors naming the option and value) and make the projector. */
+/** Check the options (one-line errors naming the option and value) and make the projector
+ * `--method` names through vdrr::ProjectorFactory. What a render would cost it is
+ * Projector::EstimateCost. */
 Projector::Pointer MakeProjector(const ProjectorOptions & options);
-
-/** The lattice points (point sampling) a render would test, or 0 for other methods: for refusing
- * absurd requests before any work. */
-std::uint64_t EstimateSamples(const Projector & projector, const CompiledScene & scene);
-
-/** The bytes of the voxel volume a render would allocate (voxel baseline), or 0 for other methods. */
-std::uint64_t EstimateVolumeBytes(const Projector & projector, const CompiledScene & scene);
 
 /** Write one view of a stack as an 8-bit PNG, windowing [low, high] to [0, 255]. */
 void WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file);

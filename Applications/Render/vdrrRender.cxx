@@ -86,26 +86,38 @@ Render(const Options & options)
   const auto scene = vdrr::CompileScene(sceneFile.scene, options.scene, geometryOptions);
 
   // Refuse absurd requests before any work: the images (the line-integral and intensity stacks,
-  // and the filter's copy) and, for the voxel baseline, its volume.
+  // and the filter's copy) and the projector's own cost (the voxel baseline's volume; the point
+  // sampler's lattice points).
   const auto & firstDetector = geometry.View(0).Detector();
   const double imageBytes = 3.0 * 4.0 * firstDetector.size[0] * firstDetector.size[1] * geometry.NumberOfViews();
-  const double volumeBytes = static_cast<double>(vdrr::EstimateVolumeBytes(*projector, *scene));
-  if (imageBytes + volumeBytes > options.maxMemory)
+  const vdrr::ProjectorCost cost = projector->EstimateCost(*scene, geometry);
+  const double workingBytes = static_cast<double>(cost.workingBytes);
+  if (imageBytes + workingBytes > options.maxMemory)
   {
+    const bool voxels = options.projector.method == "voxel";
     std::ostringstream s;
-    s << "the render would need about " << (imageBytes + volumeBytes) / 1e9 << " GB (" << imageBytes / 1e9
+    s << "the render would need about " << (imageBytes + workingBytes) / 1e9 << " GB (" << imageBytes / 1e9
       << " GB of images"
-      << (volumeBytes > 0 ? ", " + std::to_string(volumeBytes / 1e9) + " GB of voxels" : std::string())
-      << "), more than --max-memory " << options.maxMemory / 1e9 << " GB; "
-      << (volumeBytes > 0 ? "raise --voxel-size, " : "") << "use fewer views or pixels, or raise --max-memory";
+      << (workingBytes > 0 ? ", " + std::to_string(workingBytes / 1e9) + (voxels ? " GB of voxels" : " GB of buffers")
+                           : std::string())
+      << "), more than --max-memory " << options.maxMemory / 1e9 << " GB; " << (voxels ? "raise --voxel-size, " : "")
+      << "use fewer views or pixels, or raise --max-memory";
     throw std::invalid_argument(s.str());
   }
-  const std::uint64_t estimate = vdrr::EstimateSamples(*projector, *scene);
-  if (static_cast<double>(estimate) > options.maxSamples)
+  if (static_cast<double>(cost.workItems) > options.maxSamples)
   {
     std::ostringstream s;
-    s << "--delta " << options.projector.delta << " would test about " << static_cast<double>(estimate)
-      << " lattice points, more than --max-samples " << options.maxSamples << "; raise --delta or --max-samples";
+    if (options.projector.method == "point")
+    {
+      s << "--delta " << options.projector.delta << " would test about " << static_cast<double>(cost.workItems)
+        << " lattice points, more than --max-samples " << options.maxSamples << "; raise --delta or --max-samples";
+    }
+    else
+    {
+      s << "--method " << options.projector.method << " would take about " << static_cast<double>(cost.workItems)
+        << " work items (Projector::EstimateCost), more than --max-samples " << options.maxSamples
+        << "; use fewer views or pixels, or raise --max-samples";
+    }
     throw std::invalid_argument(s.str());
   }
 
@@ -200,7 +212,10 @@ main(int argc, char ** argv)
       app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
       app.add_option("--max-memory", options.maxMemory, "Refuse renders that would need more bytes (images, voxels)")
         ->capture_default_str();
-      app.add_option("--max-samples", options.maxSamples, "Refuse renders that would test more lattice points")
+      app
+        .add_option("--max-samples",
+                    options.maxSamples,
+                    "Refuse renders that would test more samples (lattice points, rays or voxels)")
         ->capture_default_str();
       if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
       {

@@ -1,6 +1,8 @@
 # Core/Geometry: generalised cylinders (trajectories, arc-length slicing, radius profiles,
 # rotation-minimising frames, sections and their bounds), scenes of CSG objects, and the spatial
-# index over sections (METHOD.md §1–6). Pure maths on Eigen; no ITK.
+# index over sections (METHOD.md §1–6); the quadric solids (Ellipsoid, EllipticCylinder) of anatomy and
+# the one ray-interval algebra (vdrrRayInterval.h) that every solid and projector shares. Pure maths
+# on Eigen; no ITK.
 vdrr_add_module(NAME VesselDRRGeometry
   SOURCES
     src/vdrrTrajectory.cxx
@@ -10,6 +12,8 @@ vdrr_add_module(NAME VesselDRRGeometry
     src/vdrrSection.cxx
     src/vdrrGeneralizedCylinder.cxx
     src/vdrrSectionIndex.cxx
+    src/vdrrEllipsoid.cxx
+    src/vdrrEllipticCylinder.cxx
   PUBLIC_DEPENDS Eigen3::Eigen VesselDRRCommon)
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

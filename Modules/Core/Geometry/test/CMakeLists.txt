@@ -7,4 +7,5 @@ vdrr_add_gtest(NAME VesselDRRGeometryTests
     vdrrSectionIndexTest.cxx
     vdrrCompiledSceneTest.cxx
     vdrrExactlyOnceTest.cxx
+    vdrrQuadricSolidsTest.cxx
   LIBS VesselDRRGeometry)

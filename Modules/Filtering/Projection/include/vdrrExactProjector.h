@@ -2,6 +2,7 @@
 #define vdrrExactProjector_h
 
 #include "vdrrProjector.h"
+#include "vdrrProjectorParameters.h"
 
 #include "itkMacro.h"
 
@@ -52,6 +53,12 @@ namespace vdrr
  * chunks of bands, from the calling thread. All ray arithmetic is in double: at source distances of
  * about a metre float cannot resolve the 1e-6 relative accuracy the closed-form tests demand; float
  * serves only the culling boxes and footprints, rounded outward.
+ *
+ * Each of these ideas has its own file: the per-ray CSG and priority rule is RayIntegrator, on the
+ * interval algebra of vdrrRayInterval.h; the two candidate searches (DetectorTileCandidates over
+ * DetectorTiles, BvhCandidates over SectionBvh) share one interface (vdrrSectionCandidateSearch.h);
+ * the rays of a pixel come from SubPixelGrid and the split over threads from DetectorBandSchedule.
+ * This file only ties them together, per view and band.
  */
 class ExactProjector : public Projector
 {
@@ -62,6 +69,9 @@ public:
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
   itkNewMacro(Self) itkTypeMacro(ExactProjector, Projector);
+
+  /** ProjectorFactory's creator ("exact"): reads "supersampling" (unsigned), defaulting to 1. */
+  static Projector::Pointer Create(const ProjectorParameters & parameters);
 
   /** Rays per pixel along each detector axis (k×k rays per pixel); at least 1. */
   itkSetMacro(Supersampling, unsigned);
@@ -87,6 +97,13 @@ public:
   /** Largest number of sections in a BVH leaf (Bvh). */
   itkSetMacro(MaximumLeafSize, unsigned);
   itkGetConstMacro(MaximumLeafSize, unsigned);
+
+  /** The only projector that fills the label outputs. */
+  bool CanComputeLabels() const override { return true; }
+
+  /** Work items: the rays, pixels × views × k²; its buffers grow with the sections, not the
+   * request, and are not counted. */
+  ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const override;
 
   void Project(const CompiledScene & scene,
                const ProjectionGeometry & geometry,

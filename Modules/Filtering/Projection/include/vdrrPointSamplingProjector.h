@@ -2,6 +2,7 @@
 #define vdrrPointSamplingProjector_h
 
 #include "vdrrProjector.h"
+#include "vdrrProjectorParameters.h"
 
 #include "itkMacro.h"
 
@@ -35,6 +36,10 @@ public:
   using ConstPointer = itk::SmartPointer<const Self>;
   itkNewMacro(Self) itkTypeMacro(PointSamplingProjector, Projector);
 
+  /** ProjectorFactory's creator ("point"): reads "delta", "droplet_radius" (double) and "exclusion"
+   * (bool), each defaulting to this class's default. */
+  static Projector::Pointer Create(const ProjectorParameters & parameters);
+
   /** Lattice step δ in mm. */
   itkSetMacro(Delta, double);
   itkGetConstMacro(Delta, double);
@@ -57,6 +62,10 @@ public:
   /** Number of lattice points the section boxes of the scene hold: the membership tests this δ
    * would cost, computed without doing them (for refusing absurd requests up front). */
   std::uint64_t EstimateSamples(const CompiledScene & scene) const;
+
+  /** Work items: EstimateSamples(scene); the working memory is one batch of points (bounded by
+   * MaximumPointsPerBatch) and is not counted. */
+  ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const override;
 
   void Project(const CompiledScene & scene,
                const ProjectionGeometry & geometry,

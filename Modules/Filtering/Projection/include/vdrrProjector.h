@@ -28,8 +28,9 @@ struct ProjectorStatistics
 struct ProjectionTarget
 {
   float * lineIntegrals = nullptr; ///< views × rows × columns, column index fastest
-  /** Optional label outputs, views × rows × columns like lineIntegrals; only the ExactProjector
-   * fills them (the others throw std::invalid_argument when either is set). They describe the
+  /** Optional label outputs, views × rows × columns like lineIntegrals; only projectors whose
+   * CanComputeLabels() is true fill them (the others throw std::invalid_argument when either is
+   * set). They describe the
    * geometry along the pixel-centre ray (also with supersampling): the first point of the ray that
    * lies in the rendered scene after CSG and priority, whatever μ and muScale are there (a vessel
    * lumen the bolus has not reached yet still counts). The projector writes every pixel. */
@@ -38,6 +39,19 @@ struct ProjectionTarget
                                                ///< that gives that point its μ (first wins); −1 on a miss
   itk::MultiThreaderBase * threader = nullptr; ///< the filter's; work units = threader's
   std::function<void(double)> progress;        ///< fraction done in [0, 1]; called from the calling thread
+};
+
+/** What a render would cost a projector, computed from the scene and geometry without doing it,
+ * so that an application can refuse an absurd request before any work (vdrr-render's --max-samples
+ * and --max-memory). */
+struct ProjectorCost
+{
+  /** The projector's unit of work: lattice points tested (point sampling), rays traced (exact),
+   * voxels filled (voxel baseline). */
+  std::uint64_t workItems = 0;
+  /** The projector's own buffers that grow with the request, images excluded (the voxel volume);
+   * 0 where they are small next to the images. */
+  std::uint64_t workingBytes = 0;
 };
 
 /** \class Projector
@@ -62,13 +76,21 @@ public:
                        const ProjectionGeometry & geometry,
                        const ProjectionTarget & target) = 0;
 
+  /** Whether Project() fills ProjectionTarget::firstHitDepth and firstHitCylinder; a projector
+   * that cannot throws std::invalid_argument when asked (RefuseLabels), and callers ask this first. */
+  virtual bool CanComputeLabels() const { return false; }
+
+  /** The cost of Project(scene, geometry) with the current parameters (see ProjectorCost). */
+  virtual ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const = 0;
+
   const ProjectorStatistics & GetStatistics() const { return m_Statistics; }
 
 protected:
   Projector() = default;
   ~Projector() override = default;
 
-  /** For projectors that cannot produce the label outputs: throws std::invalid_argument if asked. */
+  /** For projectors that cannot produce the label outputs (CanComputeLabels() false): throws
+   * std::invalid_argument if asked. */
   static void RefuseLabels(const ProjectionTarget & target, const std::string & projector)
   {
     if (target.firstHitDepth || target.firstHitCylinder)

@@ -26,11 +26,11 @@ namespace vdrr
  *
  * All views must share one detector size and spacing, since they form one image.
  *
- * Labels (ComputeLabelsOn(), exact projector only): two more outputs on the same grid, output 1 the
- * depth of the first point of each pixel-centre ray inside the rendered scene (mm from the source,
- * 0 where the ray misses) and output 2 the index into CompiledScene::Cylinders() of the cylinder
- * that gives that point its μ (−1 where the ray misses); see ProjectionTarget. They exist only
- * while labels are on; output 0, the line integrals, is the same either way.
+ * Labels (ComputeLabelsOn(), projectors whose CanComputeLabels() is true): two more outputs on the same grid, output 1
+ * the depth of the first point of each pixel-centre ray inside the rendered scene (mm from the source, 0 where the ray
+ * misses) and output 2 the index into CompiledScene::Cylinders() of the cylinder that gives that point its μ (−1 where
+ * the ray misses); see ProjectionTarget. They exist only while labels are on; output 0, the line integrals, is the same
+ * either way.
  */
 class VesselProjectionImageFilter : public itk::ImageSource<itk::Image<float, 3>>
 {
@@ -55,7 +55,8 @@ public:
   itkGetModifiableObjectMacro(Projector, Projector);
 
   /** Also produce the first-hit depth (output 1) and cylinder label (output 2) images; off by
-   * default. Only the ExactProjector can: with another, Update() throws. */
+   * default. Only a projector whose CanComputeLabels() is true can: with another, Update() throws
+   * before any work. */
   void SetComputeLabels(bool on);
   itkGetConstMacro(ComputeLabels, bool);
   itkBooleanMacro(ComputeLabels);

@@ -2,6 +2,7 @@
 #define vdrrVoxelProjector_h
 
 #include "vdrrProjector.h"
+#include "vdrrProjectorParameters.h"
 #include "vdrrSceneVoxelizer.h"
 
 #include "itkMacro.h"
@@ -43,6 +44,10 @@ public:
   using ConstPointer = itk::SmartPointer<const Self>;
   itkNewMacro(Self) itkTypeMacro(VoxelProjector, Projector);
 
+  /** ProjectorFactory's creator ("voxel"): reads "voxel_size" (double) and "voxel_supersampling"
+   * (unsigned), each defaulting to this class's default. */
+  static Projector::Pointer Create(const ProjectorParameters & parameters);
+
   /** Voxel edge h in mm. */
   itkSetMacro(VoxelSize, double);
   itkGetConstMacro(VoxelSize, double);
@@ -55,6 +60,9 @@ public:
   /** Bytes the volume of this scene would take at this voxel size, without building it (for
    * refusing absurd requests up front). */
   std::uint64_t EstimateVolumeBytes(const CompiledScene & scene) const;
+
+  /** Work items: the voxels of the volume; working bytes: EstimateVolumeBytes(scene). */
+  ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const override;
 
   void Project(const CompiledScene & scene,
                const ProjectionGeometry & geometry,

@@ -147,6 +147,24 @@ PointSamplingProjector::EstimateSamples(const CompiledScene & scene) const
   return total > 1.8e19 ? std::uint64_t(-1) : static_cast<std::uint64_t>(total);
 }
 
+Projector::Pointer
+PointSamplingProjector::Create(const ProjectorParameters & parameters)
+{
+  auto projector = PointSamplingProjector::New();
+  projector->SetDelta(parameters.Get("delta", projector->GetDelta()));
+  projector->SetDropletRadius(parameters.Get("droplet_radius", projector->GetDropletRadius()));
+  projector->SetExclusion(parameters.Get("exclusion", projector->GetExclusion()));
+  return projector.GetPointer();
+}
+
+ProjectorCost
+PointSamplingProjector::EstimateCost(const CompiledScene & scene, const ProjectionGeometry &) const
+{
+  ProjectorCost cost;
+  cost.workItems = EstimateSamples(scene);
+  return cost;
+}
+
 void
 PointSamplingProjector::Project(const CompiledScene & scene,
                                 const ProjectionGeometry & geometry,

@@ -139,6 +139,10 @@ VesselProjectionImageFilter::GenerateData()
   {
     itkExceptionMacro(<< "no projector set");
   }
+  if (m_ComputeLabels && !m_Projector->CanComputeLabels())
+  {
+    itkExceptionMacro(<< "the " << m_Projector->GetNameOfClass() << " cannot compute first-hit labels");
+  }
   OutputImageType * output = this->GetOutput();
   output->SetBufferedRegion(output->GetRequestedRegion());
   output->Allocate();

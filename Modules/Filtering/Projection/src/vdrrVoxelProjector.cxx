@@ -91,6 +91,24 @@ VoxelProjector::EstimateVolumeBytes(const CompiledScene & scene) const
   return MakeVoxelGrid(scene, m_VoxelSize).NumberOfVoxels() * sizeof(VoxelImageType::PixelType);
 }
 
+Projector::Pointer
+VoxelProjector::Create(const ProjectorParameters & parameters)
+{
+  auto projector = VoxelProjector::New();
+  projector->SetVoxelSize(parameters.Get("voxel_size", projector->GetVoxelSize()));
+  projector->SetSupersampling(parameters.Get("voxel_supersampling", projector->GetSupersampling()));
+  return projector.GetPointer();
+}
+
+ProjectorCost
+VoxelProjector::EstimateCost(const CompiledScene & scene, const ProjectionGeometry &) const
+{
+  ProjectorCost cost;
+  cost.workingBytes = EstimateVolumeBytes(scene);
+  cost.workItems = cost.workingBytes / sizeof(VoxelImageType::PixelType);
+  return cost;
+}
+
 void
 VoxelProjector::Project(const CompiledScene & scene,
                         const ProjectionGeometry & geometry,

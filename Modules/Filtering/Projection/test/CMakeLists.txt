@@ -3,4 +3,5 @@ vdrr_add_gtest(NAME VesselDRRProjectorsTests
     vdrrVoxelProjectorTest.cxx
     vdrrExactProjectorTest.cxx
     vdrrBolusAndLabelsTest.cxx
+    vdrrProjectorFactoryTest.cxx
   LIBS VesselDRRProjectors)

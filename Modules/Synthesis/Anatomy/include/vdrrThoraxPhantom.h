@@ -2,8 +2,11 @@
 #define vdrrThoraxPhantom_h
 
 #include "vdrrEigen.h"
+#include "vdrrEllipsoid.h"
+#include "vdrrEllipticCylinder.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
+#include "vdrrProjector.h"
 #include "vdrrScene.h"
 
 #include "itkImage.h"
@@ -40,69 +43,6 @@ enum class ThoraxMaterial
 
 /** "soft_tissue" or "bone". */
 const char * MaterialId(ThoraxMaterial material);
-
-/** A ray parameter interval [enter, exit] (mm along a unit direction); empty when exit <= enter. */
-struct LineInterval
-{
-  double enter = 0;
-  double exit = 0;
-
-  bool IsEmpty() const { return !(exit > enter); }
-  double Length() const { return IsEmpty() ? 0.0 : exit - enter; }
-  /** The part inside [tMin, tMax]. */
-  LineInterval Clipped(double tMin, double tMax) const;
-};
-
-/** Length of (∪ include) \ (∪ exclude) for a few intervals on one line. */
-double LengthOfDifference(std::vector<LineInterval> include, std::vector<LineInterval> exclude);
-
-/** \class EllipsoidShape
- * \brief A solid ellipsoid: centre, three orthonormal axes (the columns of `axes`) and semi-axes. */
-class EllipsoidShape
-{
-public:
-  EllipsoidShape() = default;
-  EllipsoidShape(const Eigen::Vector3d & centre, const Eigen::Matrix3d & axes, const Eigen::Vector3d & semiAxes);
-
-  /** Where the line origin + t·direction (direction of unit length) is inside: the roots of a
-   * quadratic in t. */
-  LineInterval Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
-  bool Contains(const Eigen::Vector3d & point) const;
-
-  const Eigen::Vector3d & Centre() const { return m_Centre; }
-  const Eigen::Matrix3d & Axes() const { return m_Axes; }
-  const Eigen::Vector3d & SemiAxes() const { return m_SemiAxes; }
-
-private:
-  Eigen::Vector3d m_Centre = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d m_Axes = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d m_SemiAxes = Eigen::Vector3d::Ones();
-  /** Rows are axis_k / a_k: maps p − centre to the unit-sphere frame. */
-  Eigen::Matrix3d m_ToUnit = Eigen::Matrix3d::Identity();
-};
-
-/** \class EllipticCylinderShape
- * \brief A solid elliptic cylinder along the z axis, capped by the planes z = zMin and z = zMax. */
-class EllipticCylinderShape
-{
-public:
-  EllipticCylinderShape() = default;
-  EllipticCylinderShape(const Eigen::Vector2d & centreXY, const Eigen::Vector2d & semiAxes, double zMin, double zMax);
-
-  LineInterval Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const;
-  bool Contains(const Eigen::Vector3d & point) const;
-
-  const Eigen::Vector2d & CentreXY() const { return m_Centre; }
-  const Eigen::Vector2d & SemiAxes() const { return m_SemiAxes; }
-  double ZMin() const { return m_ZMin; }
-  double ZMax() const { return m_ZMax; }
-
-private:
-  Eigen::Vector2d m_Centre = Eigen::Vector2d::Zero();
-  Eigen::Vector2d m_SemiAxes = Eigen::Vector2d::Ones();
-  double m_ZMin = -1;
-  double m_ZMax = 1;
-};
 
 /** An isotropic Gaussian bump of density, δρ·exp(−|p − c|²/(2σ²)): a smooth low-frequency
  * variation of soft-tissue thickness. Its integral along a whole line at distance d from c is
@@ -206,14 +146,15 @@ class ThoraxRandom;
  * Soft tissue is made of analytic quadrics (the body's capped elliptic cylinder, the lungs, the
  * heart and the diaphragm domes as ellipsoids) whose chords along each ray are found in closed
  * form, plus Gaussian density bumps integrated in closed form. The skeleton is a vdrr::Scene of
- * generalised cylinders (BoneScene()) rendered with the ExactProjector, with μ = 0.1·ρ per mm so
+ * generalised cylinders (BoneScene()) rendered by a Projector (SetBoneProjector; by default the
+ * factory's "exact" one), with μ = 0.1·ρ per mm so
  * that the line integral Σ μ·L is the bone mass thickness in g/cm²; the soft tissue the bone
  * displaces is taken out of the soft-tissue image.
  *
  * Rays run from the view's source to each pixel centre (k×k sub-pixel rays with supersampling k,
- * as the ExactProjector samples them). Images are columns × rows × views with the layout, origin
- * and spacing of VesselProjectionImageFilter's output. Work is split by (view, row) and every pixel
- * is computed on its own, so the images do not depend on the number of work units.
+ * from the SubPixelGrid that the exact projector samples too). Images are columns × rows × views with the layout,
+ * origin and spacing of VesselProjectionImageFilter's output. Work is split by (view, row) and every pixel is computed
+ * on its own, so the images do not depend on the number of work units.
  */
 class ThoraxPhantom
 {
@@ -242,15 +183,20 @@ public:
   const Scene & BoneScene() const { return m_BoneScene; }
   const CompiledScene & CompiledBoneScene() const { return *m_CompiledBoneScene; }
 
-  const EllipticCylinderShape & Body() const { return m_Body; }
-  const EllipsoidShape & Heart() const { return m_Heart; }
+  const EllipticCylinder & Body() const { return m_Body; }
+  const Ellipsoid & Heart() const { return m_Heart; }
   /** Right lung, then left lung. */
-  const std::array<EllipsoidShape, 2> & Lungs() const { return m_Lungs; }
+  const std::array<Ellipsoid, 2> & Lungs() const { return m_Lungs; }
   /** Right dome, then left dome. */
-  const std::array<EllipsoidShape, 2> & DiaphragmDomes() const { return m_Domes; }
+  const std::array<Ellipsoid, 2> & DiaphragmDomes() const { return m_Domes; }
   const std::vector<DensityBump> & TextureBumps() const { return m_Bumps; }
   /** Centre of each vertebral body, T1 first. */
   const std::vector<Eigen::Vector3d> & VertebralCentres() const { return m_VertebralCentres; }
+
+  /** The projector of the skeleton (BoneScene()). None (the default): ProjectorFactory's "exact"
+   * with Project()'s supersampling. A projector set here keeps its own parameters. */
+  void SetBoneProjector(Projector::Pointer projector) { m_BoneProjector = std::move(projector); }
+  const Projector * GetBoneProjector() const { return m_BoneProjector.GetPointer(); }
 
   /** Work units for the analytic part and the bone projector; 0 (the default) leaves ITK's default. */
   void SetNumberOfWorkUnits(unsigned n) { m_NumberOfWorkUnits = n; }
@@ -260,15 +206,16 @@ private:
   void BuildSkeleton(ThoraxRandom & random);
 
   ThoraxOptions m_Options;
-  EllipticCylinderShape m_Body;
-  EllipsoidShape m_Heart;
-  std::array<EllipsoidShape, 2> m_Lungs;
-  std::array<EllipsoidShape, 2> m_Domes;
+  EllipticCylinder m_Body;
+  Ellipsoid m_Heart;
+  std::array<Ellipsoid, 2> m_Lungs;
+  std::array<Ellipsoid, 2> m_Domes;
   std::vector<DensityBump> m_Bumps;
   std::vector<Eigen::Vector3d> m_VertebralCentres;
   Scene m_BoneScene;
   std::shared_ptr<const CompiledScene> m_CompiledBoneScene;
   unsigned m_NumberOfWorkUnits = 0;
+  Projector::Pointer m_BoneProjector;
 };
 
 } // namespace vdrr

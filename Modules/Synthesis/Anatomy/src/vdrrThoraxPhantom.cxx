@@ -1,7 +1,9 @@
 #include "vdrrThoraxPhantom.h"
 
-#include "vdrrExactProjector.h"
 #include "vdrrInputError.h"
+#include "vdrrProjectorFactory.h"
+#include "vdrrRayInterval.h"
+#include "vdrrSubPixelGrid.h"
 #include "vdrrVesselProjectionImageFilter.h"
 
 #include "itkMultiThreaderBase.h"
@@ -29,156 +31,12 @@ MaterialId(ThoraxMaterial material)
   return "unknown";
 }
 
-LineInterval
-LineInterval::Clipped(double tMin, double tMax) const
-{
-  return LineInterval { std::max(enter, tMin), std::min(exit, tMax) };
-}
-
 namespace
 {
 
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr double Pi = 3.14159265358979323846;
 
-/** Sorted, merged, non-empty pieces. */
-std::vector<LineInterval>
-Merge(std::vector<LineInterval> pieces)
-{
-  pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const LineInterval & i) { return i.IsEmpty(); }),
-               pieces.end());
-  std::sort(
-    pieces.begin(), pieces.end(), [](const LineInterval & a, const LineInterval & b) { return a.enter < b.enter; });
-  std::vector<LineInterval> merged;
-  for (const LineInterval & p : pieces)
-  {
-    if (!merged.empty() && p.enter <= merged.back().exit)
-    {
-      merged.back().exit = std::max(merged.back().exit, p.exit);
-    }
-    else
-    {
-      merged.push_back(p);
-    }
-  }
-  return merged;
-}
-
-/** Roots of a t² + b t + c = 0 as an interval (the quadric's inside when a > 0), by the form that
- * does not cancel (Numerical Recipes' q = −(b + sgn(b)√Δ)/2). */
-LineInterval
-QuadraticInterval(double a, double b, double c)
-{
-  const double discriminant = b * b - 4 * a * c;
-  if (!(discriminant > 0) || !(a > 0))
-  {
-    return LineInterval { 0, 0 };
-  }
-  const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
-  double t1 = q / a;
-  double t2 = q != 0 ? c / q : -t1;
-  if (t1 > t2)
-  {
-    std::swap(t1, t2);
-  }
-  return LineInterval { t1, t2 };
-}
-
 } // namespace
-
-double
-LengthOfDifference(std::vector<LineInterval> include, std::vector<LineInterval> exclude)
-{
-  const std::vector<LineInterval> in = Merge(std::move(include));
-  const std::vector<LineInterval> out = Merge(std::move(exclude));
-  double length = 0;
-  for (const LineInterval & piece : in)
-  {
-    double kept = piece.Length();
-    for (const LineInterval & hole : out)
-    {
-      kept -= piece.Clipped(hole.enter, hole.exit).Length();
-    }
-    length += std::max(0.0, kept);
-  }
-  return length;
-}
-
-EllipsoidShape::EllipsoidShape(const Eigen::Vector3d & centre,
-                               const Eigen::Matrix3d & axes,
-                               const Eigen::Vector3d & semiAxes)
-  : m_Centre(centre)
-  , m_Axes(axes)
-  , m_SemiAxes(semiAxes)
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    m_ToUnit.row(k) = axes.col(k).transpose() / semiAxes[k];
-  }
-}
-
-LineInterval
-EllipsoidShape::Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const
-{
-  // In the frame where the ellipsoid is the unit sphere the line stays a line: |q0 + t·qd|² = 1.
-  const Eigen::Vector3d q0 = m_ToUnit * (origin - m_Centre);
-  const Eigen::Vector3d qd = m_ToUnit * direction;
-  return QuadraticInterval(qd.squaredNorm(), 2 * q0.dot(qd), q0.squaredNorm() - 1);
-}
-
-bool
-EllipsoidShape::Contains(const Eigen::Vector3d & point) const
-{
-  return (m_ToUnit * (point - m_Centre)).squaredNorm() <= 1;
-}
-
-EllipticCylinderShape::EllipticCylinderShape(const Eigen::Vector2d & centreXY,
-                                             const Eigen::Vector2d & semiAxes,
-                                             double zMin,
-                                             double zMax)
-  : m_Centre(centreXY)
-  , m_SemiAxes(semiAxes)
-  , m_ZMin(zMin)
-  , m_ZMax(zMax)
-{
-}
-
-LineInterval
-EllipticCylinderShape::Intersect(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction) const
-{
-  LineInterval side { -Infinity, Infinity };
-  const Eigen::Vector2d q0((origin.x() - m_Centre.x()) / m_SemiAxes.x(), (origin.y() - m_Centre.y()) / m_SemiAxes.y());
-  const Eigen::Vector2d qd(direction.x() / m_SemiAxes.x(), direction.y() / m_SemiAxes.y());
-  const double a = qd.squaredNorm();
-  if (a > 0)
-  {
-    side = QuadraticInterval(a, 2 * q0.dot(qd), q0.squaredNorm() - 1);
-  }
-  else if (q0.squaredNorm() > 1)
-  {
-    return LineInterval { 0, 0 }; // parallel to the axis, outside
-  }
-  LineInterval slab { -Infinity, Infinity };
-  if (direction.z() != 0)
-  {
-    const double t1 = (m_ZMin - origin.z()) / direction.z();
-    const double t2 = (m_ZMax - origin.z()) / direction.z();
-    slab = LineInterval { std::min(t1, t2), std::max(t1, t2) };
-  }
-  else if (origin.z() < m_ZMin || origin.z() > m_ZMax)
-  {
-    return LineInterval { 0, 0 };
-  }
-  return side.Clipped(slab.enter, slab.exit);
-}
-
-bool
-EllipticCylinderShape::Contains(const Eigen::Vector3d & point) const
-{
-  const double x = (point.x() - m_Centre.x()) / m_SemiAxes.x();
-  const double y = (point.y() - m_Centre.y()) / m_SemiAxes.y();
-  return x * x + y * y <= 1 && point.z() >= m_ZMin && point.z() <= m_ZMax;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Options
@@ -482,7 +340,7 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
   const Eigen::Vector3d bodyCentre = place(o.bodyCentre) + s * Eigen::Vector3d(random.Jitter(4), random.Jitter(4), 0);
   const Eigen::Vector2d bodySemi(s * o.bodySemiAxes.x() * random.Factor(0.03),
                                  s * o.bodySemiAxes.y() * random.Factor(0.03));
-  m_Body = EllipticCylinderShape(
+  m_Body = EllipticCylinder(
     bodyCentre.head<2>(), bodySemi, bodyCentre.z() - s * o.bodyHalfLength, bodyCentre.z() + s * o.bodyHalfLength);
 
   // Heart: given exactly.
@@ -493,7 +351,7 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
     const Eigen::Vector3d e3 = e1.cross(e2);
     Eigen::Matrix3d axes;
     axes << e1, e2, e3;
-    m_Heart = EllipsoidShape(h, axes, o.heartSemiAxes);
+    m_Heart = Ellipsoid(h, axes, o.heartSemiAxes);
   }
 
   // Lungs and diaphragm domes: index 0 is the right side (x < body centre), 1 the left.
@@ -509,7 +367,7 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
     {
       lungSemi[k] *= random.Factor(0.04);
     }
-    m_Lungs[side] = EllipsoidShape(lungCentre, Eigen::Matrix3d::Identity(), lungSemi);
+    m_Lungs[side] = Ellipsoid(lungCentre, Eigen::Matrix3d::Identity(), lungSemi);
 
     const double top = side == 0 ? o.rightDomeTopZ : o.leftDomeTopZ;
     Eigen::Vector3d domeSemi = s * o.domeSemiAxes;
@@ -520,7 +378,7 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
     const double domeTop = place(Eigen::Vector3d(0, 0, top)).z() + s * random.Jitter(6);
     const Eigen::Vector3d domeCentre(
       bodyCentre.x() + sign * s * o.domeLateralOffset, bodyCentre.y(), domeTop - domeSemi.z());
-    m_Domes[side] = EllipsoidShape(domeCentre, Eigen::Matrix3d::Identity(), domeSemi);
+    m_Domes[side] = Ellipsoid(domeCentre, Eigen::Matrix3d::Identity(), domeSemi);
   }
 
   BuildSkeleton(random);
@@ -716,13 +574,13 @@ ThoraxPhantom::SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen
     return 0;
   }
   const Eigen::Vector3d d = segment / length;
-  const LineInterval body = m_Body.Intersect(from, d).Clipped(0, length);
+  const RayInterval body = m_Body.Intersect(from, d).Clipped(0, length);
   double mass = 0; // g/cm³ · mm
   if (!body.IsEmpty())
   {
     // Lungs (inside the body) less the heart and what lies below the diaphragm.
-    const std::vector<LineInterval> lungs { m_Lungs[0].Intersect(from, d).Clipped(body.enter, body.exit),
-                                            m_Lungs[1].Intersect(from, d).Clipped(body.enter, body.exit) };
+    const std::vector<RayInterval> lungs { m_Lungs[0].Intersect(from, d).Clipped(body.lo, body.hi),
+                                           m_Lungs[1].Intersect(from, d).Clipped(body.lo, body.hi) };
     double lungLength = 0;
     if (!lungs[0].IsEmpty() || !lungs[1].IsEmpty())
     {
@@ -769,9 +627,10 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   }
   geometry.Validate();
 
-  // Bone through the exact projector; its output fixes the stack's layout.
-  auto projector = ExactProjector::New();
-  projector->SetSupersampling(supersampling);
+  // Bone through the projector (the exact one by default); its output fixes the stack's layout.
+  const Projector::Pointer projector =
+    m_BoneProjector ? m_BoneProjector
+                    : ProjectorFactory::Create("exact", ProjectorParameters().Set("supersampling", supersampling));
   auto filter = VesselProjectionImageFilter::New();
   filter->SetScene(m_CompiledBoneScene);
   filter->SetGeometry(geometry);
@@ -793,8 +652,7 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   const std::size_t columns = detector.size[0];
   const std::size_t rows = detector.size[1];
   const std::size_t views = geometry.NumberOfViews();
-  const double inverseK = 1.0 / supersampling;
-  const double averaging = inverseK * inverseK;
+  const SubPixelGrid rays(supersampling);
   // Bone displaces soft tissue volume for volume: a bone mass thickness t_b is a bone volume
   // fraction times ρ_cortical along the ray, and takes ρ_soft·t_b/ρ_cortical out of the soft tissue.
   const double displaced = m_Options.softTissueDensity / m_Options.corticalBoneDensity;
@@ -810,17 +668,10 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
     for (std::size_t i = 0; i < columns; ++i)
     {
       double sum = 0;
-      for (unsigned b = 0; b < supersampling; ++b)
-      {
-        const double jj = static_cast<double>(row) + (b + 0.5) * inverseK - 0.5;
-        for (unsigned a = 0; a < supersampling; ++a)
-        {
-          const double ii = static_cast<double>(i) + (a + 0.5) * inverseK - 0.5;
-          sum += SoftTissueMassThickness(source, view.PixelCentre(ii, jj));
-        }
-      }
+      rays.ForEachRay(
+        i, row, [&](double ii, double jj) { sum += SoftTissueMassThickness(source, view.PixelCentre(ii, jj)); });
       const std::size_t index = (v * rows + row) * columns + i;
-      const double value = sum * averaging - displaced * boneBuffer[index];
+      const double value = sum * rays.Weight() - displaced * boneBuffer[index];
       softBuffer[index] = static_cast<float>(std::max(0.0, value));
     }
   };

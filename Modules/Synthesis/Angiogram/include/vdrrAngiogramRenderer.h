@@ -5,6 +5,7 @@
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrPolychromatic.h"
 #include "vdrrProjectionGeometry.h"
+#include "vdrrProjector.h"
 #include "vdrrThoraxPhantom.h"
 
 #include "itkImage.h"
@@ -99,7 +100,11 @@ public:
     LabelStackType::Pointer labels;  ///< cylinder index of that point; −1 off vessels
   };
 
-  AngiogramRenderer(const AngiogramParameters & parameters, const ProjectionGeometry & geometry);
+  /** `projector` renders the vessels and the thorax's bones; none: ProjectorFactory's "exact" with
+   * parameters.supersampling. Render() runs it, so one renderer renders one frame at a time. */
+  AngiogramRenderer(const AngiogramParameters & parameters,
+                    const ProjectionGeometry & geometry,
+                    Projector::Pointer projector = nullptr);
 
   const AngiogramParameters & Parameters() const { return m_Parameters; }
   const ProjectionGeometry & Geometry() const { return m_Geometry; }
@@ -135,6 +140,7 @@ private:
   ProjectionGeometry m_Geometry;
   std::unique_ptr<PolychromaticModel> m_Physics;
   std::vector<StackType::Pointer> m_Anatomy;
+  Projector::Pointer m_Projector;
 };
 
 /** One view of a stack as a 2-D image with the stack's in-plane origin and spacing. */

@@ -1,6 +1,6 @@
 #include "vdrrAngiogramRenderer.h"
 
-#include "vdrrExactProjector.h"
+#include "vdrrProjectorFactory.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrXADisplay.h"
@@ -111,11 +111,19 @@ ExtractView(const itk::Image<TPixel, 3> * stack, unsigned view)
 template itk::Image<float, 2>::Pointer ExtractView<float>(const itk::Image<float, 3> *, unsigned);
 template itk::Image<std::int32_t, 2>::Pointer ExtractView<std::int32_t>(const itk::Image<std::int32_t, 3> *, unsigned);
 
-AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, const ProjectionGeometry & geometry)
+AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters,
+                                     const ProjectionGeometry & geometry,
+                                     Projector::Pointer projector)
   : m_Parameters(parameters)
   , m_Geometry(geometry)
+  , m_Projector(std::move(projector))
 {
   m_Parameters.Validate();
+  if (!m_Projector)
+  {
+    m_Projector =
+      ProjectorFactory::Create("exact", ProjectorParameters().Set("supersampling", m_Parameters.supersampling));
+  }
   m_Geometry.Validate();
   if (m_Geometry.NumberOfViews() == 0 || !m_Geometry.HasCommonDetector())
   {
@@ -134,6 +142,7 @@ AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, con
   {
     ThoraxPhantom phantom(m_Parameters.thorax);
     phantom.SetNumberOfWorkUnits(m_Parameters.workUnits);
+    phantom.SetBoneProjector(m_Projector);
     m_Anatomy = phantom.Project(m_Geometry, m_Parameters.supersampling);
   }
 }
@@ -141,13 +150,11 @@ AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, con
 AngiogramRenderer::Frame
 AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
 {
-  auto projector = ExactProjector::New();
-  projector->SetSupersampling(m_Parameters.supersampling);
   auto filter = VesselProjectionImageFilter::New();
   // The filter keeps a shared pointer; the caller keeps the scene alive for the call.
   filter->SetScene(std::shared_ptr<const CompiledScene>(&vessels, [](const CompiledScene *) {}));
   filter->SetGeometry(m_Geometry);
-  filter->SetProjector(projector);
+  filter->SetProjector(m_Projector);
   filter->SetComputeLabels(labels);
   if (m_Parameters.workUnits > 0)
   {
