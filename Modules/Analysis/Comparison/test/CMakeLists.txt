@@ -2,8 +2,11 @@ vdrr_add_gtest(NAME VesselDRRComparisonTests
   SOURCES vdrrVesselnessTest.cxx vdrrImageStatisticsTest.cxx vdrrRealismReportTest.cxx vdrrRealismScoreTest.cxx
   LIBS VesselDRRComparison)
 # Real angiograms live beside the project, never in it; the tests that read them skip without them.
+# The drawn test images are the module's own (test/Data), found from CMake rather than __FILE__
+# (which a compiler cache may make relative).
 target_compile_definitions(VesselDRRComparisonTests PRIVATE
-  VDRR_REFERENCE_ANGIOGRAM_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-angiograms")
+  VDRR_REFERENCE_ANGIOGRAM_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-angiograms"
+  VDRR_COMPARISON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data")
 
 if(VesselDRR_BUILD_APPLICATIONS)
   set(D ${CMAKE_CURRENT_SOURCE_DIR}/Data)
