@@ -4,8 +4,8 @@
 # (XADisplayImageFilter). Seeded and independent of the number of threads.
 vdrr_add_module(NAME VesselDRRDetector
   SOURCES
-    src/vdrrDetectorModel.cxx
-    src/vdrrXADisplay.cxx
+    src/vdrrDetectorImageFilter.cxx
+    src/vdrrXADisplayImageFilter.cxx
   PUBLIC_DEPENDS VesselDRRXRay ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

@@ -6,7 +6,7 @@ vdrr_add_module(NAME VesselDRRXRay
   SOURCES
     src/vdrrMaterials.cxx
     src/vdrrSpectrum.cxx
-    src/vdrrPolychromatic.cxx
+    src/vdrrPolychromaticModel.cxx
   PUBLIC_DEPENDS VesselDRRCommon)
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

@@ -1,3 +1,3 @@
 vdrr_add_gtest(NAME VesselDRRDetectorTests
-  SOURCES vdrrDetectorModelTest.cxx vdrrXADisplayTest.cxx
+  SOURCES vdrrDetectorImageFilterTest.cxx vdrrXADisplayImageFilterTest.cxx
   LIBS VesselDRRDetector)

@@ -1,3 +1,3 @@
 vdrr_add_gtest(NAME VesselDRRXRayTests
-  SOURCES vdrrMaterialsTest.cxx vdrrSpectrumTest.cxx vdrrPolychromaticTest.cxx
+  SOURCES vdrrMaterialsTest.cxx vdrrSpectrumTest.cxx vdrrPolychromaticModelTest.cxx
   LIBS VesselDRRXRay)

@@ -1,9 +1,9 @@
 #ifndef vdrrAngiogramRenderer_h
 #define vdrrAngiogramRenderer_h
 
-#include "vdrrDetectorModel.h"
+#include "vdrrDetectorImageFilter.h"
 #include "vdrrGeneralizedCylinder.h"
-#include "vdrrPolychromatic.h"
+#include "vdrrPolychromaticModel.h"
 #include "vdrrProjectionGeometry.h"
 #include "vdrrThoraxPhantom.h"
 

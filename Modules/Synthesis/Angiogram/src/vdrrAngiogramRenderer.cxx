@@ -3,7 +3,7 @@
 #include "vdrrExactProjector.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
-#include "vdrrXADisplay.h"
+#include "vdrrXADisplayImageFilter.h"
 
 #include "itkImageRegionConstIterator.h"
 

@@ -1,4 +1,4 @@
-#include "vdrrXADisplay.h"
+#include "vdrrXADisplayImageFilter.h"
 
 #include "vdrrInputError.h"
 

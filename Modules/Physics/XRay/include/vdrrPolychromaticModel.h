@@ -1,5 +1,5 @@
-#ifndef vdrrPolychromatic_h
-#define vdrrPolychromatic_h
+#ifndef vdrrPolychromaticModel_h
+#define vdrrPolychromaticModel_h
 
 #include "vdrrMaterials.h"
 #include "vdrrSpectrum.h"

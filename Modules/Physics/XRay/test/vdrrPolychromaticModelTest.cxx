@@ -1,4 +1,4 @@
-#include "vdrrPolychromatic.h"
+#include "vdrrPolychromaticModel.h"
 
 #include "vdrrInputError.h"
 

@@ -1,4 +1,4 @@
-#include "vdrrDetectorModel.h"
+#include "vdrrDetectorImageFilter.h"
 
 #include "vdrrInputError.h"
 

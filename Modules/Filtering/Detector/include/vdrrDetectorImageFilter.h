@@ -1,5 +1,5 @@
-#ifndef vdrrDetectorModel_h
-#define vdrrDetectorModel_h
+#ifndef vdrrDetectorImageFilter_h
+#define vdrrDetectorImageFilter_h
 
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"

@@ -1,5 +1,5 @@
-#ifndef vdrrXADisplay_h
-#define vdrrXADisplay_h
+#ifndef vdrrXADisplayImageFilter_h
+#define vdrrXADisplayImageFilter_h
 
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
