@@ -3,7 +3,7 @@
 add_library(VesselDRRApplicationCommon STATIC Common/vdrrApplication.cxx)
 target_include_directories(VesselDRRApplicationCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Common)
 target_link_libraries(VesselDRRApplicationCommon PUBLIC
-  VesselDRRProjectors VesselDRRSceneIO VesselDRRVesselIO VesselDRRProjectionIO CLI11::CLI11 ${ITK_LIBRARIES})
+  VesselDRRProjectors VesselDRRSceneIO VesselDRRVesselIO VesselDRRProjectionIO VesselDRRProgress CLI11::CLI11 ${ITK_LIBRARIES})
 target_compile_options(VesselDRRApplicationCommon PRIVATE -Wall -Wextra -Wpedantic)
 
 function(vdrr_add_application name source)

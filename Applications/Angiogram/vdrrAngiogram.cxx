@@ -3,6 +3,7 @@
 #include "vdrrAngiogramRun.h"
 #include "vdrrApplication.h"
 #include "vdrrInputError.h"
+#include "vdrrProgressBar.h"
 #include "vdrrViewsJson.h"
 
 #include <CLI/CLI.hpp>
@@ -12,7 +13,6 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 namespace
 {
@@ -91,21 +91,10 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
   vdrr::CompileScene(scene.scene, options.scene, geometryOptions);
 
   std::filesystem::create_directories(options.output);
-  const bool tty = isatty(2);
-  const auto summary = vdrr::RunAngiogram(settings,
-                                          scene.scene,
-                                          geometry,
-                                          options.output,
-                                          [&](double f)
-                                          {
-                                            if (tty)
-                                            {
-                                              std::fprintf(stderr, "\rrendering %3.0f%%", 100 * f);
-                                            }
-                                          });
-  if (tty)
+  vdrr::AngiogramRunSummary summary;
   {
-    std::fprintf(stderr, "\n");
+    vdrr::ProgressBar bar("rendering");
+    summary = vdrr::RunAngiogram(settings, scene.scene, geometry, options.output, [&](double f) { bar.Update(f); });
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "vdrr-angiogram: " << summary.frames << (summary.frames == 1 ? " frame" : " frames") << " × "

@@ -9,7 +9,6 @@
 #include "vdrrViewsJson.h"
 #include "vdrrVoxelProjector.h"
 
-#include "itkCommand.h"
 #include "itkExtractImageFilter.h"
 #include "itkImageFileWriter.h"
 #include "itkIntensityWindowingImageFilter.h"
@@ -18,7 +17,6 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 namespace vdrr
 {
@@ -95,52 +93,6 @@ ParseCommandLine(CLI::App & app, int argc, char ** argv)
     throw std::invalid_argument(std::string(e.what()) + " (see --help)");
   }
   return std::nullopt;
-}
-
-ProgressBar::ProgressBar(itk::ProcessObject * process, std::string label)
-  : m_Process(process)
-{
-  if (!isatty(fileno(stderr)))
-  {
-    return;
-  }
-  m_Active = true;
-  auto observer = itk::CStyleCommand::New();
-  struct Context
-  {
-    itk::ProcessObject * process;
-    std::string label;
-  };
-  auto * context = new Context { process, std::move(label) };
-  observer->SetClientData(context);
-  observer->SetClientDataDeleteCallback([](void * data) { delete static_cast<Context *>(data); });
-  observer->SetCallback(
-    [](itk::Object *, const itk::EventObject &, void * data)
-    {
-      const auto * c = static_cast<Context *>(data);
-      const double fraction = c->process->GetProgress();
-      constexpr int width = 40;
-      const int filled = static_cast<int>(fraction * width + 0.5);
-      std::fprintf(stderr,
-                   "\r%s [%.*s%*s] %3d%%",
-                   c->label.c_str(),
-                   filled,
-                   "########################################",
-                   width - filled,
-                   "",
-                   static_cast<int>(fraction * 100 + 0.5));
-      std::fflush(stderr);
-    });
-  m_Tag = process->AddObserver(itk::ProgressEvent(), observer);
-}
-
-ProgressBar::~ProgressBar()
-{
-  if (m_Active)
-  {
-    m_Process->RemoveObserver(m_Tag);
-    std::fprintf(stderr, "\n");
-  }
 }
 
 void

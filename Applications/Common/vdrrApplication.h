@@ -9,7 +9,6 @@
 #include <CLI/CLI.hpp>
 
 #include "itkImage.h"
-#include "itkProcessObject.h"
 
 #include <functional>
 #include <optional>
@@ -27,21 +26,6 @@ int RunApplication(const char * program, const std::function<int()> & body);
  * which CLI11 prints), nothing when it should go on; any other mistake throws a one-line error for
  * RunApplication, instead of CLI11's message followed by its "Run with --help" line. */
 std::optional<int> ParseCommandLine(CLI::App & app, int argc, char ** argv);
-
-/** A text progress bar on stderr for a process object, drawn only when stderr is a terminal. */
-class ProgressBar
-{
-public:
-  ProgressBar(itk::ProcessObject * process, std::string label);
-  ~ProgressBar();
-  ProgressBar(const ProgressBar &) = delete;
-  ProgressBar & operator=(const ProgressBar &) = delete;
-
-private:
-  itk::ProcessObject * m_Process;
-  unsigned long m_Tag = 0;
-  bool m_Active = false;
-};
 
 /** How imported trees (.tre, .swc, .csv carry no μ, SWC may carry no unit) are read. */
 struct ImportOptions

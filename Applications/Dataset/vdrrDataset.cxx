@@ -2,13 +2,14 @@
 // draws), resumable, with an index of every image.
 #include "vdrrDataset.h"
 #include "vdrrApplication.h"
+#include "vdrrProgressBar.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <unistd.h>
 
 int
 main(int argc, char ** argv)
@@ -36,43 +37,35 @@ main(int argc, char ** argv)
       vdrr::DatasetManifest manifest = vdrr::ReadDatasetManifest(manifestFile);
       manifest.imaging.imaging.workUnits = threads;
       const auto start = std::chrono::steady_clock::now();
-      const bool tty = isatty(fileno(stderr));
       std::size_t lastTree = 0;
-      const auto summary = vdrr::RunDataset(
-        manifest,
-        output,
-        [&](std::size_t done, std::size_t items, std::size_t images)
-        {
-          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          if (tty)
-          {
-            const int width = 30;
-            const int filled = static_cast<int>(width * done / std::max<std::size_t>(1, items));
-            std::fprintf(stderr,
-                         "\r[%s%s] %zu/%zu views, %zu images, %.0f s",
-                         std::string(filled, '#').c_str(),
-                         std::string(width - filled, ' ').c_str(),
-                         done,
-                         items,
-                         images,
-                         seconds);
-          }
-          else
-          {
-            // One line per tree in logs.
-            const std::size_t views = items / std::max(1u, manifest.trees);
-            const std::size_t tree = views ? done / views : 0;
-            if (tree != lastTree && done % views == 0)
-            {
-              std::fprintf(
-                stderr, "vdrr-dataset: %zu/%u trees, %zu images, %.0f s\n", tree, manifest.trees, images, seconds);
-              lastTree = tree;
-            }
-          }
-        });
-      if (tty)
+      vdrr::DatasetSummary summary;
       {
-        std::fprintf(stderr, "\n");
+        vdrr::ProgressBar bar("rendering");
+        summary = vdrr::RunDataset(
+          manifest,
+          output,
+          [&](std::size_t done, std::size_t items, std::size_t images)
+          {
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (bar.IsActive())
+            {
+              char detail[96];
+              std::snprintf(detail, sizeof(detail), "%zu/%zu views, %zu images, %.0f s", done, items, images, seconds);
+              bar.Update(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, items)), detail);
+            }
+            else
+            {
+              // One line per tree in logs.
+              const std::size_t views = items / std::max(1u, manifest.trees);
+              const std::size_t tree = views ? done / views : 0;
+              if (tree != lastTree && done % views == 0)
+              {
+                std::fprintf(
+                  stderr, "vdrr-dataset: %zu/%u trees, %zu images, %.0f s\n", tree, manifest.trees, images, seconds);
+                lastTree = tree;
+              }
+            }
+          });
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::cout << "vdrr-dataset: " << summary.images << " images (" << summary.rendered << " rendered, "

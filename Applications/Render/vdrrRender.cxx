@@ -3,6 +3,7 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrIntensity.h"
+#include "vdrrProgressBar.h"
 #include "vdrrRtkGeometryXml.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrViewsJson.h"

@@ -1,13 +1,15 @@
 # Physics/XRay: the X-ray physics behind a realistic angiogram: NIST mass attenuation coefficients
 # of the materials a cardiac angiogram sees (blood, iodine, soft tissue, bone, filters), a tungsten
 # tube spectrum (kVp, filtration, half-value layer), and the polychromatic combination of
-# per-material line integrals I/I0 = Σ_E w(E)·exp(−Σ_m (μ/ρ)_m(E)·t_m). No ITK: plain numbers.
+# per-material line integrals I/I0 = Σ_E w(E)·exp(−Σ_m (μ/ρ)_m(E)·t_m): on plain numbers
+# (PolychromaticModel) and as an ITK filter over N material images (PolychromaticTransmissionImageFilter).
 vdrr_add_module(NAME VesselDRRXRay
   SOURCES
     src/vdrrMaterials.cxx
     src/vdrrSpectrum.cxx
     src/vdrrPolychromaticModel.cxx
-  PUBLIC_DEPENDS VesselDRRCommon)
+    src/vdrrPolychromaticTransmissionImageFilter.cxx
+  PUBLIC_DEPENDS VesselDRRCommon ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

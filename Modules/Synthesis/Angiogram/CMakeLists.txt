@@ -8,6 +8,7 @@ vdrr_add_module(NAME VesselDRRAngiogram
     src/vdrrCardiacMotion.cxx
     src/vdrrCentrelineProjection.cxx
     src/vdrrAngiogramRenderer.cxx
+    src/vdrrAngiogramSequenceRenderer.cxx
     src/vdrrAngiogramOutputs.cxx
     src/vdrrAngiogramOptions.cxx
     src/vdrrAngiogramRun.cxx

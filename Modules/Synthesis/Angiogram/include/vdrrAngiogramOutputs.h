@@ -1,7 +1,7 @@
 #ifndef vdrrAngiogramOutputs_h
 #define vdrrAngiogramOutputs_h
 
-#include "vdrrAngiogramRenderer.h"
+#include "vdrrAngiogramSequenceRenderer.h"
 #include "vdrrAtomicFile.h"
 
 #include <filesystem>
@@ -26,14 +26,12 @@ struct AngiogramFileNames
   std::string Iodine() const;                   ///< float stack, g/cm², `iodine.mha`
 };
 
-/** Stage (write under temporary names, for StagedOutputs::Commit) one frame: the displayed images,
+/** Stage (write under temporary names, for StagedOutputs::Commit) one frame: its displayed images,
  * the iodine stack, and with labels the mask, label map, depth and projected centrelines per view. */
 void StageAngiogramFrame(StagedOutputs & outputs,
                          const std::filesystem::path & directory,
                          const AngiogramFileNames & names,
-                         const AngiogramRenderer::Frame & frame,
-                         const std::vector<AngiogramRenderer::DisplayedView> & images,
-                         const CompiledScene & vessels,
+                         const AngiogramSequenceFrame & frame,
                          const ProjectionGeometry & geometry);
 
 /** Stage one displayed frame (8- or 16-bit PNG, whichever it holds) as `file`. */
@@ -41,14 +39,26 @@ void StageDisplayedView(StagedOutputs & outputs,
                         const std::filesystem::path & file,
                         const AngiogramRenderer::DisplayedView & view);
 
-/** Stage one view's labels: mask, label map, depth and projected centrelines. */
+/** Stage one view's labels: mask, label map, depth and the projected centrelines with `view`'s
+ * projection matrix. */
 void StageAngiogramViewLabels(StagedOutputs & outputs,
                               const std::filesystem::path & directory,
                               const AngiogramFileNames & names,
-                              const AngiogramRenderer::Frame & frame,
-                              unsigned view,
-                              const CompiledScene & vessels,
-                              const ProjectionGeometry & geometry);
+                              unsigned viewIndex,
+                              const AngiogramViewLabels & labels,
+                              const ProjectionView & view);
+
+/** `frames.csv` of a run: per frame its time, contraction, the grams of iodine the first view sees
+ * (Σ mass thickness × pixel area) and every view's sum of mass thickness. */
+std::string AngiogramFramesCsv(const AngiogramSequence & sequence, const ProjectionGeometry & geometry);
+
+/** Write a rendered still frame or run into `directory`: AngiogramFileNames (a run's frames
+ * prefixed `frame-NNN-`), `views.json`, `settings.json` and, for a run, `frames.csv`. All files
+ * are staged and appear together; a failure leaves none. */
+void WriteAngiogramSequence(const std::filesystem::path & directory,
+                            const AngiogramSequence & sequence,
+                            const AngiogramSettings & settings,
+                            const ProjectionGeometry & geometry);
 
 /** Write a 2-D image with ITK (the file name's extension picks the format) to `file`. */
 template<typename TImage>

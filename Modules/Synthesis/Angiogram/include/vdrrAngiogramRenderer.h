@@ -5,13 +5,13 @@
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrPolychromaticModel.h"
 #include "vdrrProjectionGeometry.h"
+#include "vdrrSpectrum.h"
 #include "vdrrThoraxPhantom.h"
 
 #include "itkImage.h"
 
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <optional>
 
 namespace vdrr
@@ -77,9 +77,11 @@ struct AngiogramDisplaySettings
  * 2. The thorax phantom gives soft-tissue and bone mass thickness per view; they do not change
  *    between frames and are projected once, when the renderer is made.
  * 3. The physics combine the three over the spectrum: T = Σ_E w(E) exp(−Σ_m (μ/ρ)_m(E) t_m)
- *    (PolychromaticModel; iodine, ICRU soft tissue, ICRU cortical bone).
- * 4. The detector turns T into quanta (scatter, Poisson noise, blur; DetectorImageFilter) and the
- *    display into an 8-bit frame (log, window, gamma, edge enhancement; XADisplayImageFilter).
+ *    (PolychromaticTransmissionImageFilter, one input per material: iodine, ICRU soft tissue,
+ *    ICRU cortical bone).
+ * 4. Per view, the detector turns T into quanta (scatter, Poisson noise, blur; DetectorImageFilter)
+ *    and the display, fed by it, into an 8- or 16-bit frame (log, window, gamma, edge enhancement;
+ *    XADisplayImageFilter).
  * Labels come from the same exact-projector pass as the iodine: first-hit depth and cylinder.
  */
 class AngiogramRenderer
@@ -103,7 +105,8 @@ public:
 
   const AngiogramParameters & Parameters() const { return m_Parameters; }
   const ProjectionGeometry & Geometry() const { return m_Geometry; }
-  const PolychromaticModel & Physics() const { return *m_Physics; }
+  /** The beam: monochromatic at energyKeV, or the tungsten spectrum of kVp and filtration. */
+  const Spectrum & BeamSpectrum() const { return m_Spectrum; }
   /** Soft tissue and bone mass thickness (g/cm²); empty stacks of zeros without anatomy. */
   const std::vector<StackType::Pointer> & Anatomy() const { return m_Anatomy; }
 
@@ -133,7 +136,7 @@ public:
 private:
   AngiogramParameters m_Parameters;
   ProjectionGeometry m_Geometry;
-  std::unique_ptr<PolychromaticModel> m_Physics;
+  Spectrum m_Spectrum;
   std::vector<StackType::Pointer> m_Anatomy;
 };
 

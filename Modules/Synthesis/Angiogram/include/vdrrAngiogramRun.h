@@ -16,15 +16,11 @@ struct AngiogramRunSummary
 };
 
 /** Render a still frame (settings.sequence.frames == 0: the tree full at settings.concentration) or a
- * run of frames (the bolus along the tree, the heart moving if asked) of `vessels` from every view,
- * and write everything into `directory` (AngiogramFileNames; frames are prefixed `frame-NNN-`), with
- * `views.json`, `settings.json` and, for a run, `frames.csv` (time, contraction, iodine per frame).
- * All files are staged and appear together; a failure leaves none. μ in `vessels` is ignored: the
- * contrast sets it.
- *
- * In a run the exposure (photons per pixel, from the first frame) and the display window (from the
- * frame holding most iodine) are held for every frame of a view, as a C-arm holds them: contrast
- * arriving darkens the vessels instead of re-windowing the image. */
+ * run of frames (the bolus along the tree, the heart moving if asked) of `vessels` from every view
+ * (AngiogramSequenceRenderer, which also holds a run's exposure and window), and write everything
+ * into `directory` (WriteAngiogramSequence: AngiogramFileNames, frames prefixed `frame-NNN-`, with
+ * `views.json`, `settings.json` and, for a run, `frames.csv`). All files are staged and appear
+ * together; a failure leaves none. μ in `vessels` is ignored: the contrast sets it. */
 AngiogramRunSummary RunAngiogram(const AngiogramSettings & settings,
                                  const Scene & vessels,
                                  const ProjectionGeometry & geometry,

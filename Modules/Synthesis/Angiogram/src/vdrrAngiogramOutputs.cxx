@@ -1,10 +1,12 @@
 #include "vdrrAngiogramOutputs.h"
 
 #include "vdrrCentrelineProjection.h"
+#include "vdrrViewsJson.h"
 
 #include "itkImageFileWriter.h"
 
 #include <cstdio>
+#include <sstream>
 
 namespace vdrr
 {
@@ -96,24 +98,18 @@ void
 StageAngiogramFrame(StagedOutputs & outputs,
                     const std::filesystem::path & directory,
                     const AngiogramFileNames & names,
-                    const AngiogramRenderer::Frame & frame,
-                    const std::vector<AngiogramRenderer::DisplayedView> & images,
-                    const CompiledScene & vessels,
+                    const AngiogramSequenceFrame & frame,
                     const ProjectionGeometry & geometry)
 {
-  for (unsigned v = 0; v < images.size(); ++v)
+  for (unsigned v = 0; v < frame.images.size(); ++v)
   {
-    StageDisplayedView(outputs, directory / names.Image(v), images[v]);
+    StageDisplayedView(outputs, directory / names.Image(v), frame.images[v]);
   }
   outputs.Stage(directory / names.Iodine(),
-                [&](const std::string & path) { WriteImage(frame.iodine.GetPointer(), path); });
-  if (!frame.labels)
+                [&](const std::string & path) { WriteImage(frame.rendered.iodine.GetPointer(), path); });
+  for (unsigned v = 0; v < frame.labels.size(); ++v)
   {
-    return;
-  }
-  for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
-  {
-    StageAngiogramViewLabels(outputs, directory, names, frame, v, vessels, geometry);
+    StageAngiogramViewLabels(outputs, directory, names, v, frame.labels[v], geometry.View(v));
   }
 }
 
@@ -121,43 +117,70 @@ void
 StageAngiogramViewLabels(StagedOutputs & outputs,
                          const std::filesystem::path & directory,
                          const AngiogramFileNames & names,
-                         const AngiogramRenderer::Frame & frame,
                          unsigned v,
-                         const CompiledScene & vessels,
-                         const ProjectionGeometry & geometry)
+                         const AngiogramViewLabels & labels,
+                         const ProjectionView & view)
 {
-  using MaskType = itk::Image<unsigned char, 2>;
-  using LabelType = itk::Image<unsigned short, 2>;
+  outputs.Stage(directory / names.Mask(v),
+                [&](const std::string & path) { WriteImage(labels.mask.GetPointer(), path); });
+  outputs.Stage(directory / names.Labels(v),
+                [&](const std::string & path) { WriteImage(labels.labels.GetPointer(), path); });
+  outputs.Stage(directory / names.Depth(v),
+                [&](const std::string & path) { WriteImage(labels.depth.GetPointer(), path); });
+  outputs.StageText(directory / names.Centrelines(v), CentrelinesToJson(view, labels.centrelines).dump(1) + "\n");
+}
+
+std::string
+AngiogramFramesCsv(const AngiogramSequence & sequence, const ProjectionGeometry & geometry)
+{
+  std::ostringstream csv;
+  csv << "frame,time_s,contraction,iodine_g";
+  for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
   {
-    const auto cylinders = ExtractView<std::int32_t>(frame.labels.GetPointer(), v);
-    auto mask = MaskType::New();
-    auto labels = LabelType::New();
-    for (itk::ImageBase<2> * image :
-         { static_cast<itk::ImageBase<2> *>(mask), static_cast<itk::ImageBase<2> *>(labels) })
-    {
-      image->CopyInformation(cylinders);
-      image->SetRegions(cylinders->GetLargestPossibleRegion());
-    }
-    mask->Allocate();
-    labels->Allocate();
-    const std::size_t n = cylinders->GetLargestPossibleRegion().GetNumberOfPixels();
-    const std::int32_t * c = cylinders->GetBufferPointer();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      mask->GetBufferPointer()[i] = c[i] >= 0 ? 255 : 0;
-      // Cylinder index + 1; a 16-bit PNG holds 65534 cylinders, far more than any tree has.
-      labels->GetBufferPointer()[i] =
-        static_cast<unsigned short>(c[i] >= 0 ? std::min<std::int32_t>(c[i] + 1, 65535) : 0);
-    }
-    outputs.Stage(directory / names.Mask(v), [&](const std::string & path) { WriteImage(mask.GetPointer(), path); });
-    outputs.Stage(directory / names.Labels(v),
-                  [&](const std::string & path) { WriteImage(labels.GetPointer(), path); });
-    const auto depth = ExtractView<float>(frame.depth.GetPointer(), v);
-    outputs.Stage(directory / names.Depth(v), [&](const std::string & path) { WriteImage(depth.GetPointer(), path); });
-    const auto centrelines = ProjectCentrelines(vessels, geometry.View(v));
-    outputs.StageText(directory / names.Centrelines(v),
-                      CentrelinesToJson(geometry.View(v), centrelines).dump(1) + "\n");
+    csv << ",iodine_view" << v << "_g_per_cm2_sum";
   }
+  csv << '\n';
+  // g of iodine seen by the first view: Σ mass thickness × pixel area (cm²) at the detector.
+  const auto & detector = geometry.View(0).Detector();
+  for (std::size_t f = 0; f < sequence.frames.size(); ++f)
+  {
+    const AngiogramSequenceFrame & frame = sequence.frames[f];
+    csv << f << ',' << frame.time << ',' << frame.contraction << ','
+        << frame.iodineSum[0] * detector.spacing.x() * detector.spacing.y() / 100.0;
+    for (const double sum : frame.iodineSum)
+    {
+      csv << ',' << sum;
+    }
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+void
+WriteAngiogramSequence(const std::filesystem::path & directory,
+                       const AngiogramSequence & sequence,
+                       const AngiogramSettings & settings,
+                       const ProjectionGeometry & geometry)
+{
+  StagedOutputs outputs;
+  for (unsigned f = 0; f < sequence.frames.size(); ++f)
+  {
+    AngiogramFileNames names;
+    if (!sequence.still)
+    {
+      char prefix[32];
+      std::snprintf(prefix, sizeof(prefix), "frame-%03u-", f);
+      names.prefix = prefix;
+    }
+    StageAngiogramFrame(outputs, directory, names, sequence.frames[f], geometry);
+  }
+  if (!sequence.still)
+  {
+    outputs.StageText(directory / "frames.csv", AngiogramFramesCsv(sequence, geometry));
+  }
+  outputs.StageText(directory / "views.json", ViewsToJson(geometry).dump(2) + "\n");
+  outputs.StageText(directory / "settings.json", AngiogramSettingsToJson(settings).dump(2) + "\n");
+  outputs.Commit();
 }
 
 } // namespace vdrr

@@ -1,6 +1,7 @@
 #include "vdrrAngiogramRenderer.h"
 
 #include "vdrrExactProjector.h"
+#include "vdrrPolychromaticTransmissionImageFilter.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrXADisplayImageFilter.h"
@@ -114,6 +115,11 @@ template itk::Image<std::int32_t, 2>::Pointer ExtractView<std::int32_t>(const it
 AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, const ProjectionGeometry & geometry)
   : m_Parameters(parameters)
   , m_Geometry(geometry)
+  , m_Spectrum(m_Parameters.energyKeV > 0 ? Spectrum::Monochromatic(m_Parameters.energyKeV)
+                                          : Spectrum::Tungsten(m_Parameters.kVp,
+                                                               m_Parameters.filtrationAlMm,
+                                                               m_Parameters.filtrationCuMm,
+                                                               m_Parameters.spectrumBinKeV))
 {
   m_Parameters.Validate();
   m_Geometry.Validate();
@@ -121,15 +127,6 @@ AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters, con
   {
     throw std::invalid_argument("views: an angiogram needs at least one view, all with one detector size and spacing");
   }
-  const Spectrum spectrum =
-    m_Parameters.energyKeV > 0
-      ? Spectrum::Monochromatic(m_Parameters.energyKeV)
-      : Spectrum::Tungsten(
-          m_Parameters.kVp, m_Parameters.filtrationAlMm, m_Parameters.filtrationCuMm, m_Parameters.spectrumBinKeV);
-  m_Physics = std::make_unique<PolychromaticModel>(
-    spectrum,
-    std::vector<Material> { Material::Iodine, Material::SoftTissue, Material::CorticalBone },
-    m_Parameters.response);
   if (m_Parameters.anatomy)
   {
     ThoraxPhantom phantom(m_Parameters.thorax);
@@ -166,26 +163,41 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
     frame.labels->DisconnectPipeline();
   }
 
-  const std::size_t n = frame.iodine->GetLargestPossibleRegion().GetNumberOfPixels();
-  // Soft tissue: the phantom's plus the slab (as soft tissue, ρ = 1); bone: the phantom's.
-  std::vector<float> soft(n, static_cast<float>(0.1 * m_Parameters.waterSlabMm));
-  std::vector<float> bone(n, 0.0f);
+  // Soft tissue: the phantom's plus the slab (water, ρ = 1: 0.1 g/cm² per mm); bone: the phantom's.
+  const auto like = [&](float value)
+  {
+    auto image = StackType::New();
+    image->CopyInformation(frame.iodine);
+    image->SetRegions(frame.iodine->GetLargestPossibleRegion());
+    image->Allocate();
+    image->FillBuffer(value);
+    return image;
+  };
+  const StackType::Pointer soft = like(static_cast<float>(0.1 * m_Parameters.waterSlabMm));
+  const StackType::Pointer bone = m_Anatomy.empty() ? like(0.0f) : m_Anatomy[1];
   if (!m_Anatomy.empty())
   {
+    float * t = soft->GetBufferPointer();
     const float * s = m_Anatomy[0]->GetBufferPointer();
-    const float * b = m_Anatomy[1]->GetBufferPointer();
+    const std::size_t n = soft->GetLargestPossibleRegion().GetNumberOfPixels();
     for (std::size_t i = 0; i < n; ++i)
     {
-      soft[i] += s[i];
-      bone[i] = b[i];
+      t[i] += s[i];
     }
   }
-  frame.transmission = StackType::New();
-  frame.transmission->CopyInformation(frame.iodine);
-  frame.transmission->SetRegions(frame.iodine->GetLargestPossibleRegion());
-  frame.transmission->Allocate();
-  const float * materials[] = { frame.iodine->GetBufferPointer(), soft.data(), bone.data() };
-  m_Physics->Transmission(materials, n, frame.transmission->GetBufferPointer());
+  auto physics = PolychromaticTransmissionImageFilter<StackType>::New();
+  physics->SetSpectrum(m_Spectrum);
+  physics->SetDetectorResponse(m_Parameters.response);
+  physics->SetMaterialInput(0, frame.iodine, Material::Iodine);
+  physics->SetMaterialInput(1, soft, Material::SoftTissue);
+  physics->SetMaterialInput(2, bone, Material::CorticalBone);
+  if (m_Parameters.workUnits > 0)
+  {
+    physics->SetNumberOfWorkUnits(m_Parameters.workUnits);
+  }
+  physics->Update();
+  frame.transmission = physics->GetOutput();
+  frame.transmission->DisconnectPipeline();
   return frame;
 }
 

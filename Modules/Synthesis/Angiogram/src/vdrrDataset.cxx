@@ -1,6 +1,7 @@
 #include "vdrrDataset.h"
 
 #include "vdrrAngiogramOutputs.h"
+#include "vdrrAngiogramSequenceRenderer.h"
 #include "vdrrJsonObjectReader.h"
 #include "vdrrSceneJson.h"
 #include "vdrrVesselFormats.h"
@@ -377,13 +378,11 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     {
       scene = ReadVesselFile(Resolve(m.file, m.treeFiles[t]).string()).scene;
     }
-    SceneGeometryOptions geometryOptions;
-    geometryOptions.sectionLength = settings.imaging.sectionLength;
-    const AngiogramRenderer renderer(settings.imaging, geometry);
-    std::optional<CompiledScene> compiledTree;
+    const AngiogramSequenceRenderer pipeline(settings, geometry);
+    std::optional<CompiledScene> compiled;
     try
     {
-      compiledTree.emplace(FillWithContrast(scene, settings.concentration), geometryOptions);
+      compiled.emplace(pipeline.FilledVessels(scene));
     }
     catch (const std::invalid_argument & e)
     {
@@ -393,8 +392,7 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
                        "",
                        e.what());
     }
-    const CompiledScene & compiled = *compiledTree;
-    const auto frame = renderer.Render(compiled, settings.labels);
+    const AngiogramSequenceFrame frame = pipeline.RenderFrame(*compiled);
     for (const unsigned v : todo)
     {
       const std::filesystem::path dir = viewDir(v);
@@ -404,15 +402,15 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
         StageDisplayedView(
-          outputs, dir / (Numbered("image", n, 2) + ".png"), renderer.Display(frame, v, NoiseSeed(m, t, v, n)));
+          outputs, dir / (Numbered("image", n, 2) + ".png"), pipeline.Display(frame, v, NoiseSeed(m, t, v, n)));
       }
       AngiogramFileNames names;
       names.numberViews = false;
       if (settings.labels)
       {
-        StageAngiogramViewLabels(outputs, dir, names, frame, v, compiled, geometry);
+        StageAngiogramViewLabels(outputs, dir, names, v, frame.labels[v], geometry.View(v));
       }
-      const auto iodine = ExtractView<float>(frame.iodine.GetPointer(), v);
+      const auto iodine = ExtractView<float>(frame.rendered.iodine.GetPointer(), v);
       outputs.Stage(dir / "iodine.mha", [&](const std::string & path) { WriteImage(iodine.GetPointer(), path); });
       outputs.Commit();
       // The marker last: an item without it is redone whole on the next run.

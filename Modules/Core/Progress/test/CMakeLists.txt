@@ -1,0 +1,3 @@
+vdrr_add_gtest(NAME VesselDRRProgressTests
+  SOURCES vdrrProgressBarTest.cxx
+  LIBS VesselDRRProgress)

@@ -1,0 +1,106 @@
+#ifndef vdrrAngiogramSequenceRenderer_h
+#define vdrrAngiogramSequenceRenderer_h
+
+#include "vdrrAngiogramOptions.h"
+#include "vdrrAngiogramRenderer.h"
+#include "vdrrCentrelineProjection.h"
+
+#include "itkImage.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace vdrr
+{
+
+/** One view's labels, as a training set wants them: each image the detector's size, each pixel
+ * about the first vessel point its ray meets. */
+struct AngiogramViewLabels
+{
+  itk::Image<unsigned char, 2>::Pointer mask;    ///< 255 on vessels, 0 elsewhere
+  itk::Image<unsigned short, 2>::Pointer labels; ///< cylinder index + 1 (at most 65535); 0 off vessels
+  itk::Image<float, 2>::Pointer depth;           ///< mm from the source to that point; 0 off vessels
+  std::vector<ProjectedCentreline> centrelines;  ///< the scene's centrelines as the view sees them
+};
+
+/** One frame of an angiogram: the still frame, or frame f of a run. */
+struct AngiogramSequenceFrame
+{
+  double time = 0;        ///< s since the run's clock started (SequenceParameters::startTime + f / rate)
+  double contraction = 0; ///< cardiac contraction in [0, 1] at that time (0 without motion)
+  /** The iodine (g/cm²) and transmission stacks, columns × rows × views. The first-hit depth and
+   * cylinder stacks are released once split into `labels`. */
+  AngiogramRenderer::Frame rendered;
+  std::vector<double> iodineSum;                        ///< per view, Σ iodine mass thickness over pixels, g/cm²
+  std::vector<AngiogramRenderer::DisplayedView> images; ///< per view, as displayed
+  std::vector<AngiogramViewLabels> labels;              ///< per view; empty when labels are off
+};
+
+/** What a run gives: its frames and, per view, the exposure and window held through it. */
+struct AngiogramSequence
+{
+  bool still = true; ///< one still frame (SequenceParameters::frames == 0), not a run
+  std::vector<AngiogramSequenceFrame> frames;
+  /** Per view: photons per pixel (from the first frame) and display window (from the frame with
+   * the most iodine in that view) applied to every frame; for a still frame, those it was shown with. */
+  std::vector<AngiogramDisplaySettings> held;
+};
+
+/** \class AngiogramSequenceRenderer
+ * \brief The angiogram chain as one in-memory pipeline: a vessel scene in, displayed frames, labels
+ * and the held exposure and window out; no files (AngiogramOutputs writes them).
+ *
+ * Why a class of its own: the command line (RunAngiogram), the dataset runner and a scripting
+ * binding all need the same chain with the same seeds and the same held settings, and none of them
+ * should re-implement the timing of a run. It holds an AngiogramRenderer (the thorax is projected
+ * once, when it is made) and adds what happens between frames:
+ * - a still frame: the tree full of contrast at settings.concentration (FillWithContrast);
+ * - a run: frame f at t = startTime + f / frameRate, the bolus along the tree at t (ApplyBolus),
+ *   the heart contracted (DeformScene) when motion is on. The exposure of every frame of a view is
+ *   that of the first frame and its window that of the frame holding most iodine, as a C-arm holds
+ *   them: arriving contrast darkens the vessels instead of re-windowing the image.
+ * The noise of frame f, view v is drawn from settings.seed + 1000·f + v, so a run reproduces
+ * bit for bit from its settings.
+ */
+class AngiogramSequenceRenderer
+{
+public:
+  /** Progress of Render, a fraction in [0, 1]. */
+  using Progress = std::function<void(double)>;
+
+  /** Checks the settings (vdrr::InputError naming the field) and the views (one shared detector),
+   * and projects the anatomy. */
+  AngiogramSequenceRenderer(const AngiogramSettings & settings, const ProjectionGeometry & geometry);
+
+  const AngiogramSettings & Settings() const { return m_Settings; }
+  const ProjectionGeometry & Geometry() const { return m_Renderer.Geometry(); }
+
+  /** The still frame's scene: `vessels` full of contrast at settings.concentration, compiled at the
+   * settings' section length. Throws std::invalid_argument for a tree that cannot be built. */
+  CompiledScene FilledVessels(const Scene & vessels) const;
+
+  /** Render compiled vessels (μ in iodine g/cm² per mm) through every view: the physics, the
+   * per-view iodine sums and, when settings.labels, the labels. `images` is left empty: a frame is
+   * displayed (Display) once its exposure and window are known. */
+  AngiogramSequenceFrame RenderFrame(const CompiledScene & vessels, double time = 0, double contraction = 0) const;
+
+  /** One view of a frame through the detector and the display; `seed` draws its noise; `held`
+   * fixes the exposure and the window (default: exposure control and percentiles). */
+  AngiogramRenderer::DisplayedView Display(const AngiogramSequenceFrame & frame,
+                                           unsigned view,
+                                           std::uint32_t seed,
+                                           const AngiogramDisplaySettings & held = {}) const;
+
+  /** The still frame or the run the settings ask for, displayed, with labels. μ in `vessels` is
+   * ignored: the contrast sets it. */
+  AngiogramSequence Render(const Scene & vessels, const Progress & progress = {}) const;
+
+private:
+  AngiogramSettings m_Settings;
+  AngiogramRenderer m_Renderer;
+};
+
+} // namespace vdrr
+
+#endif
