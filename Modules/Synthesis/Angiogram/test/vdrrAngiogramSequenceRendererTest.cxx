@@ -1,0 +1,134 @@
+#include "vdrrAngiogramSequenceRenderer.h"
+
+#include "vdrrAngiogramTestViews.h"
+#include "vdrrInputError.h"
+#include "vdrrSceneJson.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace
+{
+
+vdrr::Scene
+Coronaries()
+{
+  return vdrr::ReadSceneFile(std::string(VDRR_DATA_DIR) + "/Scenes/lca.scene.json").scene;
+}
+
+vdrr::AngiogramSettings
+SmallRun(unsigned frames)
+{
+  vdrr::AngiogramSettings settings;
+  settings.imaging.anatomy = false;
+  settings.imaging.waterSlabMm = 150;
+  settings.sequence.frames = frames;
+  settings.sequence.frameRate = 2;
+  settings.sequence.motion = true;
+  return settings;
+}
+
+template<typename TImage>
+bool
+SamePixels(const TImage * a, const TImage * b)
+{
+  const std::size_t n = a->GetLargestPossibleRegion().GetNumberOfPixels();
+  return n == b->GetLargestPossibleRegion().GetNumberOfPixels() &&
+         std::equal(a->GetBufferPointer(), a->GetBufferPointer() + n, b->GetBufferPointer());
+}
+
+} // namespace
+
+TEST(AngiogramSequenceRenderer, ARunHoldsTheFirstFramesExposureAndTheFullestFramesWindow)
+{
+  const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
+  const vdrr::AngiogramSequenceRenderer pipeline(SmallRun(3), geometry);
+  const vdrr::AngiogramSequence sequence = pipeline.Render(Coronaries());
+  ASSERT_FALSE(sequence.still);
+  ASSERT_EQ(sequence.frames.size(), 3u);
+  ASSERT_EQ(sequence.held.size(), 2u);
+  for (unsigned v = 0; v < 2; ++v)
+  {
+    std::size_t fullest = 0;
+    for (std::size_t f = 0; f < sequence.frames.size(); ++f)
+    {
+      const auto & frame = sequence.frames[f];
+      EXPECT_DOUBLE_EQ(frame.time, f / 2.0);
+      ASSERT_EQ(frame.images.size(), 2u);
+      ASSERT_EQ(frame.labels.size(), 2u);
+      // Every frame is shown with the held settings.
+      EXPECT_EQ(frame.images[v].photonsPerPixel, sequence.held[v].photonsPerPixel);
+      ASSERT_TRUE(sequence.held[v].window);
+      if (frame.iodineSum[v] > sequence.frames[fullest].iodineSum[v])
+      {
+        fullest = f;
+      }
+    }
+    // The exposure is the first frame's, as the exposure control sets it.
+    const auto first = pipeline.Display(sequence.frames[0], v, pipeline.Settings().seed + v);
+    EXPECT_EQ(sequence.held[v].photonsPerPixel, first.photonsPerPixel);
+    // The window is the one the fullest frame gets from the percentiles at that exposure.
+    vdrr::AngiogramDisplaySettings exposure;
+    exposure.photonsPerPixel = sequence.held[v].photonsPerPixel;
+    const auto shown =
+      pipeline.Display(sequence.frames[fullest], v, pipeline.Settings().seed + 1000 * fullest + v, exposure);
+    EXPECT_EQ(*sequence.held[v].window, shown.window);
+  }
+  // The bolus arrives: iodine grows from the first frame.
+  EXPECT_GT(sequence.frames[2].iodineSum[0], sequence.frames[0].iodineSum[0]);
+}
+
+TEST(AngiogramSequenceRenderer, AStillFrameIsTheFilledTreeWithItsLabels)
+{
+  vdrr::AngiogramSettings settings = SmallRun(0);
+  const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
+  const vdrr::AngiogramSequenceRenderer pipeline(settings, geometry);
+  const auto scene = Coronaries();
+  const vdrr::AngiogramSequence sequence = pipeline.Render(scene);
+  ASSERT_TRUE(sequence.still);
+  ASSERT_EQ(sequence.frames.size(), 1u);
+  const auto & frame = sequence.frames[0];
+  // The building blocks give the same frame: fill, render, display view v with seed + v.
+  const auto again = pipeline.RenderFrame(pipeline.FilledVessels(scene));
+  EXPECT_TRUE(SamePixels(frame.rendered.iodine.GetPointer(), again.rendered.iodine.GetPointer()));
+  EXPECT_FALSE(frame.rendered.labels); // split into per-view labels
+  for (unsigned v = 0; v < 2; ++v)
+  {
+    const auto shown = pipeline.Display(again, v, settings.seed + v);
+    EXPECT_TRUE(SamePixels(frame.images[v].image.GetPointer(), shown.image.GetPointer()));
+    EXPECT_EQ(sequence.held[v].window, shown.window);
+    const auto & labels = frame.labels[v];
+    const std::size_t n = 48 * 48;
+    std::size_t vessel = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const bool onVessel = labels.mask->GetBufferPointer()[i] == 255;
+      vessel += onVessel ? 1 : 0;
+      EXPECT_EQ(onVessel, labels.labels->GetBufferPointer()[i] > 0) << i;
+      EXPECT_EQ(onVessel, labels.depth->GetBufferPointer()[i] > 0) << i;
+    }
+    EXPECT_GT(vessel, 20u);
+    EXPECT_FALSE(labels.centrelines.empty());
+  }
+}
+
+TEST(AngiogramSequenceRenderer, WithoutLabelsGivesNone)
+{
+  vdrr::AngiogramSettings settings = SmallRun(0);
+  settings.labels = false;
+  const vdrr::AngiogramSequenceRenderer pipeline(settings, vdrr::test::CoronaryViews(32, 4.0));
+  const auto sequence = pipeline.Render(Coronaries());
+  EXPECT_TRUE(sequence.frames[0].labels.empty());
+  EXPECT_EQ(sequence.frames[0].images.size(), 2u);
+}
+
+TEST(AngiogramSequenceRenderer, RefusesImpossibleSettingsBeforeAnyWork)
+{
+  vdrr::AngiogramSettings settings = SmallRun(2);
+  settings.sequence.frameRate = -1;
+  EXPECT_THROW(vdrr::AngiogramSequenceRenderer(settings, vdrr::test::CoronaryViews(32, 4.0)), vdrr::InputError);
+  settings = SmallRun(0);
+  settings.imaging.gamma = 0;
+  EXPECT_THROW(vdrr::AngiogramSequenceRenderer(settings, vdrr::test::CoronaryViews(32, 4.0)), vdrr::InputError);
+}
