@@ -1,5 +1,6 @@
 # Command-line applications. Each is a thin main over the libraries; Common holds what they share
-# (one-line error handling, progress bar, loading scenes and views, writing output sets).
+# (one-line error handling, loading scenes and views, writing output sets); the progress bar is
+# Modules/Core/Progress.
 add_library(VesselDRRApplicationCommon STATIC Common/vdrrApplication.cxx)
 target_include_directories(VesselDRRApplicationCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Common)
 target_link_libraries(VesselDRRApplicationCommon PUBLIC

@@ -1,6 +1,7 @@
 # Synthesis/Angiogram: the imaging chain from a vessel tree to displayed, labelled X-ray frames:
 # contrast (a bolus along the tree), cardiac motion, anatomy, polychromatic physics, detector,
-# display, and the label outputs (mask, label map, depth, projected centrelines).
+# display, and the label outputs (mask, label map, depth, projected centrelines). The chain runs in
+# memory (AngiogramSequenceRenderer: a still frame or a run); the writers (AngiogramOutputs) only write.
 vdrr_add_module(NAME VesselDRRAngiogram
   SOURCES
     src/vdrrVesselTree.cxx
