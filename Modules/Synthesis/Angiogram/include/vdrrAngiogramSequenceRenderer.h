@@ -70,8 +70,12 @@ public:
   using Progress = std::function<void(double)>;
 
   /** Checks the settings (vdrr::InputError naming the field) and the views (one shared detector),
-   * and projects the anatomy. */
-  AngiogramSequenceRenderer(const AngiogramSettings & settings, const ProjectionGeometry & geometry);
+   * and projects the anatomy. `projector` renders the vessels and the bones and must compute labels
+   * when the settings ask for them (default: the factory's "exact" at the settings' supersampling;
+   * see AngiogramRenderer). */
+  AngiogramSequenceRenderer(const AngiogramSettings & settings,
+                            const ProjectionGeometry & geometry,
+                            Projector::Pointer projector = nullptr);
 
   const AngiogramSettings & Settings() const { return m_Settings; }
   const ProjectionGeometry & Geometry() const { return m_Renderer.Geometry(); }

@@ -65,9 +65,10 @@ ViewLabels(const AngiogramRenderer::Frame & frame,
 } // namespace
 
 AngiogramSequenceRenderer::AngiogramSequenceRenderer(const AngiogramSettings & settings,
-                                                     const ProjectionGeometry & geometry)
+                                                     const ProjectionGeometry & geometry,
+                                                     Projector::Pointer projector)
   : m_Settings(ValidatedSequence(settings))
-  , m_Renderer(settings.imaging, geometry)
+  , m_Renderer(settings.imaging, geometry, std::move(projector))
 {
 }
 
