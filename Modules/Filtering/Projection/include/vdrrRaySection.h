@@ -13,7 +13,7 @@ namespace vdrr
 {
 
 /** \class RaySectionData
- * \brief A Section laid out for ray tests (METHOD.md §8): the end planes and the frame of the
+ * \brief A SectionSolid laid out for ray tests (METHOD.md §8): the end planes and the frame of the
  * chord axis with the ellipse's minor axis pre-divided by the axis ratio.
  *
  * The interior of a section is convex: the nappe r(w) >= 0 of an elliptic cone about the chord axis
@@ -31,7 +31,7 @@ struct RaySectionData
   bool apexInSlab = true; ///< the cone's apex may meet the slab, so that the nappe r >= 0 must be imposed
 
   RaySectionData() = default;
-  explicit RaySectionData(const Section & s);
+  explicit RaySectionData(const SectionSolid & s);
 };
 
 /** The part of a ray test that depends only on the ray's origin: shared by all rays of one view. */
@@ -232,9 +232,9 @@ private:
 };
 
 /** METHOD.md §8: the interval [tIn, tOut] ⊂ [tMin, tMax] where the ray origin + t·unitDirection is
- * inside the section's solid (the same solid as Section::Contains). Returns false when the ray
+ * inside the section's solid (the same solid as SectionSolid::Contains). Returns false when the ray
  * misses it (or only touches it). */
-bool IntersectRaySection(const Section & section,
+bool IntersectRaySection(const SectionSolid & section,
                          const Eigen::Vector3d & origin,
                          const Eigen::Vector3d & unitDirection,
                          double tMin,

@@ -5,7 +5,7 @@
 namespace vdrr
 {
 
-RaySectionData::RaySectionData(const Section & s)
+RaySectionData::RaySectionData(const SectionSolid & s)
   : p1(s.p1)
   , n1(s.n1)
   , p2(s.p2)
@@ -188,7 +188,7 @@ IntersectRaySection(const RaySectionData & s,
 }
 
 bool
-IntersectRaySection(const Section & section,
+IntersectRaySection(const SectionSolid & section,
                     const Eigen::Vector3d & origin,
                     const Eigen::Vector3d & unitDirection,
                     double tMin,

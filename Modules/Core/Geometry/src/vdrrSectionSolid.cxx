@@ -1,4 +1,4 @@
-#include "vdrrSection.h"
+#include "vdrrSectionSolid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,14 +37,14 @@ DiscHalfExtent(const Eigen::Vector3d & n, double s)
 } // namespace
 
 double
-Section::AxisOffsetBound() const
+SectionSolid::AxisOffsetBound() const
 {
   const double slope = (r2 - r1) / chord;
   return std::max(FaceExtent(r1, std::abs(n1.dot(axis)), slope), FaceExtent(r2, std::abs(n2.dot(axis)), slope));
 }
 
 Eigen::AlignedBox3d
-Section::Bounds() const
+SectionSolid::Bounds() const
 {
   const double slope = (r2 - r1) / chord;
   const double s1 = FaceExtent(r1, std::abs(n1.dot(axis)), slope);
