@@ -40,6 +40,7 @@ include(CMake/VesselDRRModule.cmake)
 include(CMake/VesselDRRSanitizers.cmake)
 
 add_subdirectory(Modules/Core/Common)
+add_subdirectory(Modules/Core/Json)
 add_subdirectory(Modules/Core/Geometry)
 add_subdirectory(Modules/Core/Projection)
 add_subdirectory(Modules/IO/Projection)

@@ -1,8 +1,10 @@
 // vdrr-angiogram: a realistic synthetic X-ray angiogram of a vessel tree, with its labels: a still
 // frame with the tree full of contrast, or a run of frames as the bolus fills and washes out.
 #include "vdrrAngiogramRun.h"
+#include "vdrrAngiogramSettingsOptions.h"
 #include "vdrrApplication.h"
 #include "vdrrInputError.h"
+#include "vdrrJsonParser.h"
 #include "vdrrViewsJson.h"
 
 #include <CLI/CLI.hpp>
@@ -25,9 +27,6 @@ struct Options
   std::string output;
   std::string settingsFile;
   vdrr::AngiogramSettings settings;
-  bool noAnatomy = false;
-  bool noNoise = false;
-  bool noLabels = false;
   unsigned threads = 0;
 };
 
@@ -51,19 +50,9 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
       }
     }
   }
-  if (options.noAnatomy)
-    settings.imaging.anatomy = false;
-  if (options.noNoise)
-    settings.imaging.noise = false;
-  if (options.noLabels)
-    settings.labels = false;
   settings.imaging.workUnits = options.threads;
-  if (!(settings.concentration >= 0 && settings.concentration <= 1000))
-  {
-    std::ostringstream s;
-    s << "--concentration: expected a concentration in [0, 1000] mg iodine/ml, got " << settings.concentration;
-    throw std::invalid_argument(s.str());
-  }
+  // Each option's own range is checked as it is parsed; these are the rules between them.
+  vdrr::CheckAngiogramSettingsOptions(settings);
   try
   {
     settings.imaging.Validate();
@@ -126,9 +115,6 @@ main(int argc, char ** argv)
     [&]()
     {
       Options options;
-      vdrr::AngiogramParameters & p = options.settings.imaging;
-      vdrr::SequenceParameters & q = options.settings.sequence;
-      std::vector<double> displayRange { p.displayMinimum, p.displayMaximum };
       CLI::App app { "Render realistic synthetic X-ray angiograms of a vessel tree with their labels: iodine contrast, "
                      "thorax anatomy, a tungsten spectrum, detector noise and blur, clinical display. Writes "
                      "view-NNN.png, -mask.png, -labels.png, -depth.mha, -centrelines.json, iodine.mha, views.json and "
@@ -144,63 +130,12 @@ main(int argc, char ** argv)
                     options.settingsFile,
                     "Imaging settings JSON (as a dataset manifest's \"imaging\" block) instead of the options below")
         ->check(CLI::ExistingFile);
-      const std::size_t firstImaging = app.get_options().size();
-      app
-        .add_option("--concentration", options.settings.concentration, "Iodine in the vessels of a still frame, mg/ml")
-        ->capture_default_str();
-      app.add_option("--kvp", p.kVp, "Tube voltage, kV")->capture_default_str();
-      app.add_option("--al", p.filtrationAlMm, "Total aluminium filtration, mm")->capture_default_str();
-      app.add_option("--cu", p.filtrationCuMm, "Copper filtration, mm")->capture_default_str();
-      app.add_option("--kev", p.energyKeV, "A single energy instead of the spectrum, keV (0: spectrum)")
-        ->capture_default_str();
-      app.add_flag("--no-anatomy", options.noAnatomy, "Leave out the thorax (spine, ribs, lungs, heart, diaphragm)");
-      app.add_option("--anatomy-seed", p.thorax.seed, "Seed of the anatomy's variation")->capture_default_str();
-      app.add_option("--water-slab", p.waterSlabMm, "A uniform water slab, mm (added to the anatomy)")
-        ->capture_default_str();
-      app.add_option("--quanta", p.detectorQuanta, "Quanta per pixel at the median pixel (exposure control)")
-        ->capture_default_str();
-      app.add_option("--scatter", p.detector.scatterFraction, "Scatter fraction S/(S+P)")->capture_default_str();
-      app.add_option("--blur", p.detector.blurSigmaMm, "Detector blur sigma, mm")->capture_default_str();
-      app.add_option("--electronic-noise", p.detector.electronicNoise, "Read-out noise rms, quanta")
-        ->capture_default_str();
-      app.add_flag("--no-noise", options.noNoise, "Expected values: no quantum or electronic noise");
-      app.add_option("--seed", options.settings.seed, "Seed of the noise")->capture_default_str();
-      app.add_option("--gamma", p.gamma, "Display gamma")->capture_default_str();
-      app.add_option("--display-range", displayRange, "Grey levels (fractions of full scale) of black and white")
-        ->expected(2)
-        ->capture_default_str();
-      app.add_option("--bits", p.displayBits, "Displayed frames as 8- or 16-bit PNG")->capture_default_str();
-      app.add_option("--edge-enhancement", p.edgeEnhancement, "Unsharp-mask strength (0: off)")->capture_default_str();
-      app.add_option("--edge-sigma", p.edgeEnhancementSigmaMm, "Unsharp-mask sigma, mm")->capture_default_str();
-      app.add_option("--black-percentile", p.blackPercentile, "Percentile shown black")->capture_default_str();
-      app.add_option("--white-percentile", p.whitePercentile, "Percentile shown white")->capture_default_str();
-      app.add_option("--supersampling", p.supersampling, "k × k rays per pixel for the vessels")->capture_default_str();
-      app.add_flag("--no-labels", options.noLabels, "Write the images only");
-      app.add_option("--frames", q.frames, "Frames of a run with a contrast bolus (0: one still frame)")
-        ->capture_default_str();
-      app.add_option("--frame-rate", q.frameRate, "Frames per second")->capture_default_str();
-      app.add_option("--start-time", q.startTime, "Time of the first frame, s")->capture_default_str();
-      app.add_option("--bolus-peak", q.bolus.peakConcentration, "Bolus: iodine when full, mg/ml")
-        ->capture_default_str();
-      app.add_option("--bolus-arrival", q.bolus.arrivalTime, "Bolus: arrival at the ostium, s")->capture_default_str();
-      app.add_option("--bolus-duration", q.bolus.injectionDuration, "Bolus: injection length, s")
-        ->capture_default_str();
-      app.add_option("--bolus-velocity", q.bolus.velocity, "Bolus: front speed, mm/s")->capture_default_str();
-      app.add_option("--bolus-washout", q.bolus.washoutTime, "Bolus: washout time constant, s")->capture_default_str();
-      app.add_flag("--motion", q.motion, "Move the tree with the heart beat between frames");
-      app.add_option("--heart-rate", q.cardiac.heartRate, "Heart rate, beats per minute")->capture_default_str();
-      std::vector<const CLI::Option *> imagingOptions;
-      for (std::size_t i = firstImaging; i < app.get_options().size(); ++i)
-      {
-        imagingOptions.push_back(app.get_options()[i]);
-      }
+      const std::vector<const CLI::Option *> imagingOptions = vdrr::AddAngiogramSettingsOptions(app, options.settings);
       app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
       if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
       {
         return *status;
       }
-      p.displayMinimum = displayRange[0];
-      p.displayMaximum = displayRange[1];
       return Run(options, imagingOptions);
     });
 }

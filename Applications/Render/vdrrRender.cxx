@@ -3,6 +3,7 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrIntensity.h"
+#include "vdrrJsonWriter.h"
 #include "vdrrRtkGeometryXml.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrViewsJson.h"
@@ -155,7 +156,7 @@ Render(const Options & options)
                   [&](const std::string & path)
                   { vdrr::WriteViewPng(intensity, v, displayLow, static_cast<float>(options.i0), path); });
   }
-  outputs.StageText(out / "views.json", vdrr::ViewsToJson(geometry).dump(2) + "\n");
+  outputs.StageText(out / "views.json", vdrr::JsonText(vdrr::ViewsToJson(geometry)));
   bool rtkWritten = true;
   try
   {

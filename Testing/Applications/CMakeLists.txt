@@ -121,8 +121,12 @@ vdrr_add_failure_test(AngiogramConcentration "--concentration: expected a concen
   $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --concentration -5 -o ${OUT}/failure-AngiogramConcentration)
 vdrr_add_failure_test(AngiogramSettingsAndOptions "--kvp: give either --settings or the imaging options, not both"
   $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --settings ${T}/angiogram.settings.json --kvp 90 -o ${OUT}/failure-AngiogramSettingsAndOptions)
-vdrr_add_failure_test(AngiogramBadQuanta "options: detector.quanta: expected quanta per pixel in \\[0, 1e9\\], got -1"
+vdrr_add_failure_test(AngiogramBadQuanta "--quanta: expected quanta per pixel at the median pixel in \\[0, 1e9\\], got -1"
   $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --quanta -1 -o ${OUT}/failure-AngiogramBadQuanta)
+# The command line checks each option against the range its settings.json is read with (issue 9:
+# --scatter 0.97 ran, and then its own settings.json was refused).
+vdrr_add_failure_test(AngiogramScatter "--scatter: expected a fraction in \\[0, 0.95\\], got 0.97"
+  $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --scatter 0.97 -o ${OUT}/failure-AngiogramScatter)
 
 # A dataset, then the same command again: everything is kept, nothing rendered twice.
 add_test(NAME Dataset.Small
@@ -189,5 +193,18 @@ add_test(NAME Angiogram.EightBitDepth
 set_tests_properties(Angiogram.SixteenBit PROPERTIES LABELS app FIXTURES_SETUP angiogram-16)
 set_tests_properties(Angiogram.SixteenBitDepth PROPERTIES LABELS app FIXTURES_REQUIRED angiogram-16)
 set_tests_properties(Angiogram.EightBitDepth PROPERTIES LABELS app)
-vdrr_add_failure_test(AngiogramBits "options: display.bits: expected 8 or 16, got 12"
+vdrr_add_failure_test(AngiogramBits "--bits: expected 8 or 16, got 12"
   $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --bits 12 -o ${OUT}/failure-AngiogramBits)
+
+# Every imaging setting at the edges of its range: the command line and its own settings.json
+# agree (runs reproduced bit for bit from settings.json and views.json), and a value just outside
+# is refused in one line by both. One ctest test per setting.
+add_executable(vdrrSettingsEdgesTest vdrrSettingsEdgesTest.cxx)
+target_link_libraries(vdrrSettingsEdgesTest PRIVATE VesselDRRAngiogram GTest::gtest GTest::gtest_main)
+target_compile_options(vdrrSettingsEdgesTest PRIVATE -Wall -Wextra)
+target_compile_definitions(vdrrSettingsEdgesTest PRIVATE
+  VDRR_ANGIOGRAM="$<TARGET_FILE:vdrr-angiogram>"
+  VDRR_LCA_SCENE="${S}/lca.scene.json"
+  VDRR_TEST_OUTPUT_DIR="${OUT}")
+add_dependencies(vdrrSettingsEdgesTest vdrr-angiogram)
+gtest_discover_tests(vdrrSettingsEdgesTest DISCOVERY_TIMEOUT 60 TEST_PREFIX "Settings." PROPERTIES LABELS app)

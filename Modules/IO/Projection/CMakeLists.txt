@@ -2,7 +2,7 @@
 # geometry XML (RTKThreeDCircularGeometry version 3), parsed with expat (the XML parser ITK uses).
 vdrr_add_module(NAME VesselDRRProjectionIO
   SOURCES src/vdrrViewsJson.cxx src/vdrrRtkGeometryXml.cxx
-  PUBLIC_DEPENDS VesselDRRProjection nlohmann_json::nlohmann_json
+  PUBLIC_DEPENDS VesselDRRProjection VesselDRRJson
   PRIVATE_DEPENDS EXPAT::EXPAT ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

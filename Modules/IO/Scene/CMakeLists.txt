@@ -2,7 +2,7 @@
 # expressions and optional views, with errors that name the file, the JSON path and the value.
 vdrr_add_module(NAME VesselDRRSceneIO
   SOURCES src/vdrrSceneJson.cxx
-  PUBLIC_DEPENDS VesselDRRGeometry VesselDRRProjectionIO nlohmann_json::nlohmann_json)
+  PUBLIC_DEPENDS VesselDRRGeometry VesselDRRProjectionIO VesselDRRJson)
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

@@ -10,9 +10,10 @@ vdrr_add_module(NAME VesselDRRAngiogram
     src/vdrrAngiogramRenderer.cxx
     src/vdrrAngiogramOutputs.cxx
     src/vdrrAngiogramOptions.cxx
+    src/vdrrAngiogramSettingsKeys.cxx
     src/vdrrAngiogramRun.cxx
     src/vdrrDataset.cxx
-  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRSceneIO VesselDRRVesselIO VesselDRRTreeGenerator VesselDRRAnatomy VesselDRRXRay VesselDRRDetector nlohmann_json::nlohmann_json
+  PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRSceneIO VesselDRRVesselIO VesselDRRTreeGenerator VesselDRRAnatomy VesselDRRXRay VesselDRRDetector VesselDRRJson
     ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

@@ -9,17 +9,6 @@
 namespace vdrr
 {
 
-/** Parse the text of a JSON file more strictly than nlohmann does: a key given twice in one object
- * is an error naming the object's JSON path (nlohmann would keep the last), and so is a number
- * beyond the range of a double such as 1e400 (naming the member or element). Syntax errors read
- * `file: invalid JSON: parse error at line L, column C: ...`. Throws vdrr::InputError. Shared by
- * the views and scene readers. */
-nlohmann::json ParseJsonText(const std::string & text, const std::string & file);
-
-/** A JSON file read and parsed by ParseJsonText; a directory, a file that cannot be opened or read
- * is an InputError naming it. Shared by every JSON reader (views, scenes, manifests, settings). */
-nlohmann::json ReadJsonFile(const std::string & file);
-
 /** Parse a views document (FORMATS.md `*.views.json`, or the `views` block of a scene file).
  * \param document  the JSON object holding `detector` and `views`
  * \param file      file name for error messages
@@ -36,11 +25,13 @@ ProjectionGeometry ParseViewsJson(const nlohmann::json & document,
 /** Read a `*.views.json` file; its top-level `format` is required. */
 ProjectionGeometry ReadViewsFile(const std::string & file);
 
-/** The views document for a geometry: C-arm and RTK views keep their angles, others are explicit. */
-nlohmann::json ViewsToJson(const ProjectionGeometry & geometry);
+/** The views document for a geometry: C-arm and RTK views keep their angles, others are explicit.
+ * Its keys are in the order of FORMATS.md (`format`, `detector`, `views`; each view's `name` first),
+ * wherever it is written: a views file, a scene's `views` block, an application's `views.json`. */
+nlohmann::ordered_json ViewsToJson(const ProjectionGeometry & geometry);
 
-/** Write a `*.views.json` file atomically (temporary name, then rename), keys in the order of
- * FORMATS.md, numbers in the shortest form that reads back exactly. Throws std::invalid_argument for a
+/** Write a `*.views.json` file with vdrr::WriteJsonFile (atomically, numbers in the shortest form
+ * that reads back exactly). Throws std::invalid_argument for a
  * geometry without views. */
 void WriteViewsFile(const ProjectionGeometry & geometry, const std::string & file);
 

@@ -1,8 +1,9 @@
 #include "vdrrSceneJson.h"
 
-#include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrJsonParser.h"
+#include "vdrrJsonWriter.h"
 #include "vdrrViewsJson.h"
 
 #include <algorithm>
@@ -637,42 +638,6 @@ CylinderJson(const CylinderSpec & spec)
   return result;
 }
 
-/** The views document in the writer's key order: ViewsToJson's objects come sorted by key, so
- * `format` and each view's `name` are moved to the front, where a reader looks for them. */
-ordered_json
-NamesFirst(const json & value)
-{
-  if (value.is_array())
-  {
-    ordered_json result = ordered_json::array();
-    for (const auto & element : value)
-    {
-      result.push_back(NamesFirst(element));
-    }
-    return result;
-  }
-  if (!value.is_object())
-  {
-    return ordered_json(value);
-  }
-  ordered_json result = ordered_json::object();
-  for (const char * key : { "format", "name" })
-  {
-    if (value.contains(key))
-    {
-      result[key] = NamesFirst(value[key]);
-    }
-  }
-  for (const auto & item : value.items())
-  {
-    if (!result.contains(item.key()))
-    {
-      result[item.key()] = NamesFirst(item.value());
-    }
-  }
-  return result;
-}
-
 ordered_json
 SceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & views)
 {
@@ -703,59 +668,9 @@ SceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & vie
   document["objects"] = std::move(objects);
   if (views)
   {
-    document["views"] = NamesFirst(ViewsToJson(*views));
+    document["views"] = ViewsToJson(*views);
   }
   return document;
-}
-
-/** Pretty-print with arrays of scalars on one line ([x, y, z], [s, r]), the way people write
- * scene files, and everything else indented. Numbers are nlohmann's shortest exact form. */
-void
-Print(const ordered_json & value, int indent, std::string & out)
-{
-  const auto pad = [&](int n) { out.append(static_cast<std::size_t>(n), ' '); };
-  if (value.is_object() && !value.empty())
-  {
-    out += "{\n";
-    std::size_t i = 0;
-    for (const auto & item : value.items())
-    {
-      pad(indent + 2);
-      out += JsonQuoted(item.key()) + ": ";
-      Print(item.value(), indent + 2, out);
-      out += ++i < value.size() ? ",\n" : "\n";
-    }
-    pad(indent);
-    out += "}";
-  }
-  else if (value.is_array() && !value.empty())
-  {
-    const bool flat =
-      std::none_of(value.begin(), value.end(), [](const ordered_json & e) { return e.is_structured(); });
-    out += flat ? "[" : "[\n";
-    for (std::size_t i = 0; i < value.size(); ++i)
-    {
-      if (!flat)
-      {
-        pad(indent + 2);
-      }
-      Print(value[i], indent + 2, out);
-      if (i + 1 < value.size())
-      {
-        out += flat ? ", " : ",\n";
-      }
-    }
-    if (!flat)
-    {
-      out += "\n";
-      pad(indent);
-    }
-    out += "]";
-  }
-  else
-  {
-    out += value.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
-  }
 }
 
 } // namespace
@@ -815,10 +730,7 @@ WriteSceneFile(const Scene & scene, const std::string & file, const std::optiona
   {
     throw std::invalid_argument(std::string("not writing an unreadable scene: ") + e.what());
   }
-  std::string text;
-  Print(document, 0, text);
-  text += "\n";
-  WriteTextFileAtomically(file, text);
+  WriteJsonFile(document, file);
 }
 
 } // namespace vdrr

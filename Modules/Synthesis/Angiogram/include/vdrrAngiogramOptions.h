@@ -36,15 +36,17 @@ struct AngiogramSettings
 };
 
 /** Read the settings from JSON (the manifest's "imaging" block and `vdrr-angiogram --settings`):
- * keys as in the manifest documentation; unknown keys are errors naming the nearest known one;
- * values are checked (vdrr::InputError naming `file`, the JSON path and the value). */
+ * the keys and limits of AngiogramSettingsKeys(), the same the command line checks; unknown keys
+ * are errors naming the nearest known one; values are checked (vdrr::InputError naming `file`, the
+ * JSON path and the value). */
 AngiogramSettings ParseAngiogramSettings(const nlohmann::json & document,
                                          const std::string & file,
                                          const std::string & path,
                                          AngiogramSettings defaults = {});
 
-/** The settings as JSON (every key), for the index files and for reproducing a run. */
-nlohmann::json AngiogramSettingsToJson(const AngiogramSettings & settings);
+/** The settings as JSON (every key, in the order of AngiogramSettingsKeys()), for the index files
+ * and for reproducing a run: ParseAngiogramSettings gives back the very same settings. */
+nlohmann::ordered_json AngiogramSettingsToJson(const AngiogramSettings & settings);
 
 } // namespace vdrr
 

@@ -2,6 +2,8 @@
 
 #include "vdrrAngiogramOutputs.h"
 #include "vdrrJsonObjectReader.h"
+#include "vdrrJsonParser.h"
+#include "vdrrJsonWriter.h"
 #include "vdrrSceneJson.h"
 #include "vdrrVesselFormats.h"
 #include "vdrrViewsJson.h"
@@ -18,8 +20,6 @@ namespace vdrr
 
 namespace
 {
-
-using detail::ObjectReader;
 
 std::string
 Numbered(const char * stem, std::size_t n, int width = 3)
@@ -105,21 +105,31 @@ ReadDatasetManifest(const std::string & file)
   const nlohmann::json document = ReadJsonFile(file);
   DatasetManifest m;
   m.file = file;
-  ObjectReader r(document, file, "");
+  const ValueRange drawsRange = ValueRange::Closed(1, 1000).Integers();
+  // Noise seeds are seed + 10^6·tree + 1000·view + draw in 32 bits: distinct up to 4294 trees.
+  const ValueRange treesRange = ValueRange::Closed(1, 4000).Integers();
+  const ValueRange viewsRange = ValueRange::Closed(1, 1000).Integers();
+  const ValueRange seedRange = ValueRange::Closed(0, 1.8e19).Integers();
+  const ValueRange primaryRange = ValueRange::Closed(-180, 180);
+  const ValueRange secondaryRange = ValueRange::Closed(-90, 90);
+  const ValueRange distanceRange = ValueRange::Closed(1, 1e5);
+  const ValueRange pixelsRange = ValueRange::Closed(1, 16384);
+  const ValueRange spacingRange = ValueRange::Closed(1e-3, 100);
+  JsonObjectReader r(document, file, "");
   std::string format = "vesseldrr-dataset/1";
   r.String("format", format);
   if (format != "vesseldrr-dataset/1")
   {
     throw InputError(file, "format", "expected \"vesseldrr-dataset/1\", got " + JsonQuoted(format));
   }
-  r.Count("noise_draws", m.noiseDraws, 1, 1000, "a number of noise draws in [1, 1000]");
+  r.Count("noise_draws", m.noiseDraws, drawsRange, drawsRange.Describe("a number of noise draws"));
   r.Boolean("anatomy_per_tree", m.anatomyPerTree);
   if (!r.Has("trees"))
   {
     throw InputError(file, "trees", "missing: give {\"preset\", \"count\", \"first_seed\"} or {\"files\": [...]}");
   }
   r.Object("trees",
-           [&](ObjectReader & t)
+           [&](JsonObjectReader & t)
            {
              std::string preset = ToString(m.preset);
              t.String("preset", preset);
@@ -131,9 +141,8 @@ ReadDatasetManifest(const std::string & file)
              {
                throw InputError(file, "trees.preset", e.what());
              }
-             // Noise seeds are seed + 10^6·tree + 1000·view + draw in 32 bits: distinct up to 4294 trees.
-             t.Count("count", m.trees, 1, 4000, "a number of trees in [1, 4000]");
-             t.Count("first_seed", m.firstSeed, 0, 1.8e19, "a non-negative integer seed");
+             t.Count("count", m.trees, treesRange, treesRange.Describe("a number of trees"));
+             t.Count("first_seed", m.firstSeed, seedRange, seedRange.Describe("a seed"));
              t.Strings("files", m.treeFiles);
              if (t.Has("files") && (t.Has("preset") || t.Has("count") || t.Has("first_seed")))
              {
@@ -162,7 +171,7 @@ ReadDatasetManifest(const std::string & file)
   }
   r.Object(
     "views",
-    [&](ObjectReader & v)
+    [&](JsonObjectReader & v)
     {
       v.String("file", m.viewsFile);
       if (v.Has("random"))
@@ -170,22 +179,22 @@ ReadDatasetManifest(const std::string & file)
         RandomViews random;
         v.Object(
           "random",
-          [&](ObjectReader & x)
+          [&](JsonObjectReader & x)
           {
-            x.Count("count", random.count, 1, 1000, "a number of views in [1, 1000]");
-            x.Count("seed", random.seed, 0, 1.8e19, "a non-negative integer seed");
-            x.Pair("primary_deg", random.primaryDeg, -180, 180, "[min, max] degrees within [-180, 180]");
-            x.Pair("secondary_deg", random.secondaryDeg, -90, 90, "[min, max] degrees within [-90, 90]");
-            x.Pair("sid", random.sid, 1, 1e5, "[min, max] mm");
-            x.Pair("sod", random.sod, 1, 1e5, "[min, max] mm");
+            x.Count("count", random.count, viewsRange, viewsRange.Describe("a number of views"));
+            x.Count("seed", random.seed, seedRange, seedRange.Describe("a seed"));
+            x.Pair("primary_deg", random.primaryDeg, primaryRange, "[min, max] degrees within [-180, 180]");
+            x.Pair("secondary_deg", random.secondaryDeg, secondaryRange, "[min, max] degrees within [-90, 90]");
+            x.Pair("sid", random.sid, distanceRange, "[min, max] mm");
+            x.Pair("sod", random.sod, distanceRange, "[min, max] mm");
             x.Object(
               "detector",
-              [&](ObjectReader & d)
+              [&](JsonObjectReader & d)
               {
                 std::array<double, 2> size { { double(random.detector.size[0]), double(random.detector.size[1]) } };
                 std::array<double, 2> spacing { { random.detector.spacing.x(), random.detector.spacing.y() } };
-                d.Two("size", size, 1, 16384, "[columns, rows], each in [1, 16384]");
-                d.Two("spacing", spacing, 1e-3, 100, "[u, v] mm, each in [0.001, 100]");
+                d.Two("size", size, pixelsRange, "[columns, rows], each in [1, 16384]");
+                d.Two("spacing", spacing, spacingRange, "[u, v] mm, each in [0.001, 100]");
                 if (size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
                 {
                   throw InputError(file, "views.random.detector.size", "expected whole numbers of pixels");
@@ -425,27 +434,27 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
   }
   StagedOutputs finals;
   finals.StageText(directory / "index.csv", index.str());
-  finals.StageText(directory / "views.json", ViewsToJson(geometry).dump(2) + "\n");
-  nlohmann::json run;
+  finals.StageText(directory / "views.json", JsonText(ViewsToJson(geometry)));
+  nlohmann::ordered_json run;
   run["format"] = "vesseldrr-dataset/1";
   run["trees"] =
     m.treeFiles.empty()
-      ? nlohmann::json { { "preset", ToString(m.preset) }, { "count", m.trees }, { "first_seed", m.firstSeed } }
-      : nlohmann::json { { "files",
-                           [&]
-                           {
-                             std::vector<std::string> files;
-                             for (const auto & f : m.treeFiles)
-                             {
-                               files.push_back(std::filesystem::absolute(Resolve(m.file, f)).string());
-                             }
-                             return files;
-                           }() } };
+      ? nlohmann::ordered_json { { "preset", ToString(m.preset) }, { "count", m.trees }, { "first_seed", m.firstSeed } }
+      : nlohmann::ordered_json { { "files",
+                                   [&]
+                                   {
+                                     std::vector<std::string> files;
+                                     for (const auto & f : m.treeFiles)
+                                     {
+                                       files.push_back(std::filesystem::absolute(Resolve(m.file, f)).string());
+                                     }
+                                     return files;
+                                   }() } };
   run["views"] = { { "file", "views.json" } };
   run["noise_draws"] = m.noiseDraws;
   run["anatomy_per_tree"] = m.anatomyPerTree;
   run["imaging"] = AngiogramSettingsToJson(m.imaging);
-  finals.StageText(directory / "manifest.json", run.dump(2) + "\n");
+  finals.StageText(directory / "manifest.json", JsonText(run));
   finals.Commit();
   return summary;
 }

@@ -3,22 +3,34 @@
 
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrValueRange.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-namespace vdrr::detail
+namespace vdrr
 {
 
-/** Reads one JSON object's members into fields, refusing unknown keys and bad values. */
-class ObjectReader
+/** \class JsonObjectReader
+ * \brief Reads one JSON object's members into fields, refusing bad values and, at Finish(), the
+ * keys no call asked for (naming the nearest known one).
+ *
+ * Every error is a one-line InputError naming the file, the member's JSON path and the value:
+ * `settings.json: detector.scatter_fraction: expected a fraction in [0, 0.95], got 0.97`. A member
+ * that is absent leaves its field as it was (the defaults). Limits are vdrr::ValueRange, described
+ * with the quantity's noun and unit, so that a range and its message are written once.
+ */
+class JsonObjectReader
 {
 public:
-  ObjectReader(const nlohmann::json & object, std::string file, std::string path)
+  JsonObjectReader(const nlohmann::json & object, std::string file, std::string path)
     : m_Object(object)
     , m_File(std::move(file))
     , m_Path(std::move(path))
@@ -29,7 +41,8 @@ public:
     }
   }
 
-  void Number(const char * key, double & field, double lo, double hi, const char * what)
+  /** A number in `range`; `expected` says what it is ("a fraction in [0, 0.95]"). */
+  void Number(const char * key, double & field, const ValueRange & range, const std::string & expected)
   {
     m_Known.push_back(key);
     const auto it = m_Object.find(key);
@@ -37,29 +50,32 @@ public:
     {
       return;
     }
-    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < lo || it->get<double>() > hi)
+    if (!it->is_number() || !range.Contains(it->get<double>()))
     {
-      throw InputError(
-        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
     }
     field = it->get<double>();
   }
 
+  /** A whole number (written without a fraction) in `range`, into an unsigned field. */
   template<typename TUnsigned>
-  void Count(const char * key, TUnsigned & field, double lo, double hi, const char * what)
+  void Count(const char * key, TUnsigned & field, const ValueRange & range, const std::string & expected)
   {
+    static_assert(std::is_unsigned_v<TUnsigned>, "counts and seeds are unsigned");
     m_Known.push_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
       return;
     }
-    if (!it->is_number_integer() || it->get<double>() < lo || it->get<double>() > hi)
+    if (!it->is_number_integer() || !range.Contains(it->get<double>()) ||
+        (it->is_number_unsigned() ? it->get<std::uint64_t>() > std::numeric_limits<TUnsigned>::max()
+                                  : it->get<std::int64_t>() < 0))
     {
-      throw InputError(
-        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
     }
-    field = static_cast<TUnsigned>(it->get<std::int64_t>());
+    field = static_cast<TUnsigned>(it->is_number_unsigned() ? it->get<std::uint64_t>()
+                                                            : static_cast<std::uint64_t>(it->get<std::int64_t>()));
   }
 
   void Boolean(const char * key, bool & field)
@@ -77,7 +93,8 @@ public:
     field = it->get<bool>();
   }
 
-  void Object(const char * key, const std::function<void(ObjectReader &)> & read)
+  /** The members of the object `key`, read by `read` and then finished. */
+  void Object(const char * key, const std::function<void(JsonObjectReader &)> & read)
   {
     m_Known.push_back(key);
     const auto it = m_Object.find(key);
@@ -85,7 +102,7 @@ public:
     {
       return;
     }
-    ObjectReader inner(*it, m_File, JsonMember(m_Path, key));
+    JsonObjectReader inner(*it, m_File, JsonMember(m_Path, key));
     read(inner);
     inner.Finish();
   }
@@ -130,8 +147,8 @@ public:
     }
   }
 
-  /** Two numbers [a, b] with lo <= a <= b <= hi. */
-  void Pair(const char * key, std::array<double, 2> & field, double lo, double hi, const char * what)
+  /** Two numbers [a, b], a <= b, both in `range`. */
+  void Pair(const char * key, std::array<double, 2> & field, const ValueRange & range, const std::string & expected)
   {
     m_Known.push_back(key);
     const auto it = m_Object.find(key);
@@ -140,13 +157,11 @@ public:
       return;
     }
     const bool ok = it->is_array() && it->size() == 2 && (*it)[0].is_number() && (*it)[1].is_number() &&
-                    std::isfinite((*it)[0].get<double>()) && std::isfinite((*it)[1].get<double>()) &&
-                    (*it)[0].get<double>() >= lo && (*it)[0].get<double>() <= (*it)[1].get<double>() &&
-                    (*it)[1].get<double>() <= hi;
+                    range.Contains((*it)[0].get<double>()) && range.Contains((*it)[1].get<double>()) &&
+                    (*it)[0].get<double>() <= (*it)[1].get<double>();
     if (!ok)
     {
-      throw InputError(
-        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
     }
     field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
   }
@@ -154,8 +169,8 @@ public:
   /** Accept `key`, read by someone else. */
   void Known(const char * key) { m_Known.push_back(key); }
 
-  /** Two numbers, each in [lo, hi]. */
-  void Two(const char * key, std::array<double, 2> & field, double lo, double hi, const char * what)
+  /** Two numbers, each in `range`. */
+  void Two(const char * key, std::array<double, 2> & field, const ValueRange & range, const std::string & expected)
   {
     m_Known.push_back(key);
     const auto it = m_Object.find(key);
@@ -163,12 +178,10 @@ public:
     {
       return;
     }
-    const auto ok = [&](const nlohmann::json & v)
-    { return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= lo && v.get<double>() <= hi; };
+    const auto ok = [&](const nlohmann::json & v) { return v.is_number() && range.Contains(v.get<double>()); };
     if (!it->is_array() || it->size() != 2 || !ok((*it)[0]) || !ok((*it)[1]))
     {
-      throw InputError(
-        m_File, JsonMember(m_Path, key), std::string("expected ") + what + ", got " + ShownJsonValue(&*it));
+      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
     }
     field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
   }
@@ -197,6 +210,6 @@ private:
   std::vector<std::string> m_Known;
 };
 
-} // namespace vdrr::detail
+} // namespace vdrr
 
-#endif
+#endif // vdrrJsonObjectReader_h

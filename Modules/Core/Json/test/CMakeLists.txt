@@ -1,0 +1,3 @@
+vdrr_add_gtest(NAME vdrrJsonTest
+  SOURCES vdrrJsonTest.cxx
+  LIBS VesselDRRJson)

@@ -1,0 +1,185 @@
+#include "vdrrAngiogramSettingsKeys.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace vdrr
+{
+
+namespace
+{
+
+using Settings = AngiogramSettings;
+
+/** Far beyond any time a run can mean, but still a number the bolus and the heart can compute with. */
+constexpr double Huge = 1e300;
+
+std::vector<AngiogramSettingsKey>
+MakeKeys()
+{
+  const ValueRange fraction = ValueRange::Closed(0, 0.95);
+  // clang-format off
+  return {
+    { "concentration_mg_per_ml", "--concentration", "Iodine in the vessels of a still frame, mg/ml",
+      "a concentration", "mg iodine/ml", ValueRange::Closed(0, 1000),
+      +[](Settings & s) -> double & { return s.concentration; } },
+    { "labels", "--no-labels", "Write the images only", "", "", ValueRange::Finite(),
+      +[](Settings & s) -> bool & { return s.labels; }, false },
+    { "seed", "--seed", "Seed of the noise", "a seed", "", ValueRange::Closed(0, 4294967295.0).Integers(),
+      +[](Settings & s) -> unsigned & { return s.seed; } },
+    { "supersampling", "--supersampling", "k × k rays per pixel for the vessels", "a number of rays per pixel side", "",
+      ValueRange::Closed(1, 8).Integers(), +[](Settings & s) -> unsigned & { return s.imaging.supersampling; } },
+    { "section_length_mm", "--section-length", "Length of the sections the vessels are cut into, mm",
+      "a length", "mm", ValueRange::Closed(1e-3, 100),
+      +[](Settings & s) -> double & { return s.imaging.sectionLength; } },
+
+    { "beam.kvp", "--kvp", "Tube voltage, kV", "a tube voltage", "kV", ValueRange::LeftOpen(20, 150),
+      +[](Settings & s) -> double & { return s.imaging.kVp; } },
+    { "beam.filtration_al_mm", "--al", "Total aluminium filtration, mm", "a thickness", "mm",
+      ValueRange::Closed(0, 100), +[](Settings & s) -> double & { return s.imaging.filtrationAlMm; } },
+    { "beam.filtration_cu_mm", "--cu", "Copper filtration, mm", "a thickness", "mm", ValueRange::Closed(0, 10),
+      +[](Settings & s) -> double & { return s.imaging.filtrationCuMm; } },
+    { "beam.bin_kev", "--bin-kev", "Width of the spectrum's energy bins, keV", "a bin width", "keV",
+      ValueRange::Closed(1e-3, 10), +[](Settings & s) -> double & { return s.imaging.spectrumBinKeV; } },
+    { "beam.energy_kev", "--kev", "A single energy instead of the spectrum, keV (0: spectrum)", "a single energy",
+      "keV", ValueRange::Closed(10, 150).OrZero("the spectrum"),
+      +[](Settings & s) -> double & { return s.imaging.energyKeV; } },
+
+    { "anatomy.enabled", "--no-anatomy", "Leave out the thorax (spine, ribs, lungs, heart, diaphragm)", "", "",
+      ValueRange::Finite(), +[](Settings & s) -> bool & { return s.imaging.anatomy; }, false },
+    { "anatomy.seed", "--anatomy-seed", "Seed of the anatomy's variation", "a seed", "",
+      ValueRange::Closed(0, 1.8e19).Integers(), +[](Settings & s) -> std::uint64_t & { return s.imaging.thorax.seed; } },
+    { "anatomy.scale", "--anatomy-scale", "Patient size, relative to the mean patient", "a patient size scale", "",
+      ValueRange::Closed(0.5, 2), +[](Settings & s) -> double & { return s.imaging.thorax.scale; } },
+    { "anatomy.variation", "--anatomy-variation", "Scale of the anatomy's random variation (0: the mean anatomy)",
+      "a variation", "", ValueRange::Closed(0, 5), +[](Settings & s) -> double & { return s.imaging.thorax.variation; } },
+    { "anatomy.water_slab_mm", "--water-slab", "A uniform water slab, mm (added to the anatomy)", "a thickness", "mm",
+      ValueRange::Closed(0, 1000), +[](Settings & s) -> double & { return s.imaging.waterSlabMm; } },
+
+    { "detector.quanta", "--quanta", "Quanta per pixel at the median pixel (exposure control)",
+      "quanta per pixel at the median pixel", "", ValueRange::Closed(0, 1e9),
+      +[](Settings & s) -> double & { return s.imaging.detectorQuanta; } },
+    { "detector.noise", "--no-noise", "Expected values: no quantum or electronic noise", "", "", ValueRange::Finite(),
+      +[](Settings & s) -> bool & { return s.imaging.noise; }, false },
+    { "detector.scatter_fraction", "--scatter", "Scatter fraction S/(S+P)", "a fraction", "", fraction,
+      +[](Settings & s) -> double & { return s.imaging.detector.scatterFraction; } },
+    { "detector.scatter_sigma_mm", "--scatter-sigma", "Width of the scatter's Gaussian, mm", "a width", "mm",
+      ValueRange::Closed(1e-3, 1000), +[](Settings & s) -> double & { return s.imaging.detector.scatterSigmaMm; } },
+    { "detector.blur_mm", "--blur", "Detector blur sigma, mm", "a sigma", "mm", ValueRange::Closed(0, 10),
+      +[](Settings & s) -> double & { return s.imaging.detector.blurSigmaMm; } },
+    { "detector.electronic_noise", "--electronic-noise", "Read-out noise rms, quanta", "an rms", "quanta",
+      ValueRange::Closed(0, 1e6), +[](Settings & s) -> double & { return s.imaging.detector.electronicNoise; } },
+
+    { "display.black_percentile", "--black-percentile", "Percentile shown black", "a percentile", "",
+      ValueRange::RightOpen(0, 100), +[](Settings & s) -> double & { return s.imaging.blackPercentile; } },
+    { "display.white_percentile", "--white-percentile", "Percentile shown white", "a percentile", "",
+      ValueRange::LeftOpen(0, 100), +[](Settings & s) -> double & { return s.imaging.whitePercentile; } },
+    { "display.gamma", "--gamma", "Display gamma", "a gamma", "", ValueRange::Closed(1e-3, 10),
+      +[](Settings & s) -> double & { return s.imaging.gamma; } },
+    { "display.output_minimum", "--display-min", "Grey level (fraction of full scale) of black", "a grey level", "",
+      ValueRange::RightOpen(0, 1), +[](Settings & s) -> double & { return s.imaging.displayMinimum; } },
+    { "display.output_maximum", "--display-max", "Grey level (fraction of full scale) of white", "a grey level", "",
+      ValueRange::LeftOpen(0, 1), +[](Settings & s) -> double & { return s.imaging.displayMaximum; } },
+    { "display.bits", "--bits", "Displayed frames as 8- or 16-bit PNG", "a depth", "bits",
+      ValueRange::Closed(8, 16).Integers(), +[](Settings & s) -> unsigned & { return s.imaging.displayBits; } },
+    { "display.edge_enhancement", "--edge-enhancement", "Unsharp-mask strength (0: off)", "a strength", "",
+      ValueRange::Closed(0, 10), +[](Settings & s) -> double & { return s.imaging.edgeEnhancement; } },
+    { "display.edge_sigma_mm", "--edge-sigma", "Unsharp-mask sigma, mm", "a sigma", "mm", ValueRange::Closed(1e-3, 100),
+      +[](Settings & s) -> double & { return s.imaging.edgeEnhancementSigmaMm; } },
+
+    { "sequence.frames", "--frames", "Frames of a run with a contrast bolus (0: one still frame)",
+      "a number of frames", "", ValueRange::Closed(0, 10000).Integers(),
+      +[](Settings & s) -> unsigned & { return s.sequence.frames; } },
+    { "sequence.frame_rate", "--frame-rate", "Frames per second", "a rate", "frames per second",
+      ValueRange::Closed(1e-3, 1000), +[](Settings & s) -> double & { return s.sequence.frameRate; } },
+    { "sequence.start_time", "--start-time", "Time of the first frame, s", "a time", "s",
+      ValueRange::Closed(-Huge, Huge), +[](Settings & s) -> double & { return s.sequence.startTime; } },
+    { "sequence.bolus.peak_concentration_mg_per_ml", "--bolus-peak", "Bolus: iodine when full, mg/ml",
+      "a concentration", "mg iodine/ml", ValueRange::Closed(1e-3, 1000),
+      +[](Settings & s) -> double & { return s.sequence.bolus.peakConcentration; } },
+    { "sequence.bolus.arrival_time", "--bolus-arrival", "Bolus: arrival at the ostium, s", "a time", "s",
+      ValueRange::Closed(-Huge, Huge), +[](Settings & s) -> double & { return s.sequence.bolus.arrivalTime; } },
+    { "sequence.bolus.injection_duration", "--bolus-duration", "Bolus: injection length, s", "a duration", "s",
+      ValueRange::Closed(0, 1e4), +[](Settings & s) -> double & { return s.sequence.bolus.injectionDuration; } },
+    { "sequence.bolus.velocity_mm_per_s", "--bolus-velocity", "Bolus: front speed, mm/s", "a speed", "mm/s",
+      ValueRange::Closed(1e-3, 1e5), +[](Settings & s) -> double & { return s.sequence.bolus.velocity; } },
+    { "sequence.bolus.rise_time", "--bolus-rise", "Bolus: logistic width of the front at the ostium, s", "a time",
+      "s", ValueRange::Closed(1e-4, 1e3), +[](Settings & s) -> double & { return s.sequence.bolus.riseTime; } },
+    { "sequence.bolus.dispersion_s_per_mm", "--bolus-dispersion", "Bolus: widening of the front downstream, s/mm",
+      "a dispersion", "s/mm", ValueRange::Closed(0, 1),
+      +[](Settings & s) -> double & { return s.sequence.bolus.dispersion; } },
+    { "sequence.bolus.washout_time", "--bolus-washout", "Bolus: washout time constant, s", "a time", "s",
+      ValueRange::Closed(1e-4, 1e4), +[](Settings & s) -> double & { return s.sequence.bolus.washoutTime; } },
+    { "sequence.motion.enabled", "--motion", "Move the tree with the heart beat between frames", "", "",
+      ValueRange::Finite(), +[](Settings & s) -> bool & { return s.sequence.motion; }, true },
+    { "sequence.motion.heart_rate_bpm", "--heart-rate", "Heart rate, beats per minute", "a rate", "beats per minute",
+      ValueRange::Closed(1, 300), +[](Settings & s) -> double & { return s.sequence.cardiac.heartRate; } },
+    { "sequence.motion.systole_fraction", "--systole-fraction", "Fraction of the beat from end diastole to end systole",
+      "a fraction", "", ValueRange::Closed(0.05, 0.95),
+      +[](Settings & s) -> double & { return s.sequence.cardiac.systoleFraction; } },
+    { "sequence.motion.longitudinal_shortening", "--longitudinal-shortening",
+      "Shortening of the heart's long axis at end systole", "a fraction", "", ValueRange::Closed(0, 0.49),
+      +[](Settings & s) -> double & { return s.sequence.cardiac.longitudinalShortening; } },
+    { "sequence.motion.radial_contraction", "--radial-contraction", "Radial contraction of the heart at end systole",
+      "a fraction", "", ValueRange::Closed(0, 0.49),
+      +[](Settings & s) -> double & { return s.sequence.cardiac.radialContraction; } },
+    { "sequence.motion.twist_deg", "--twist", "Twist of the apex relative to the base at end systole, degrees",
+      "an angle", "degrees", ValueRange::Closed(-45, 45),
+      +[](Settings & s) -> double & { return s.sequence.cardiac.twistDeg; } },
+  };
+  // clang-format on
+}
+
+std::string
+Shown(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+} // namespace
+
+const std::vector<AngiogramSettingsKey> &
+AngiogramSettingsKeys()
+{
+  static const std::vector<AngiogramSettingsKey> keys = MakeKeys();
+  return keys;
+}
+
+const AngiogramSettingsKey &
+FindAngiogramSetting(const std::string & key)
+{
+  for (const AngiogramSettingsKey & row : AngiogramSettingsKeys())
+  {
+    if (key == row.key)
+    {
+      return row;
+    }
+  }
+  throw std::out_of_range("no imaging setting " + key);
+}
+
+void
+CheckAngiogramSettingsTogether(const AngiogramSettings & s)
+{
+  const AngiogramParameters & p = s.imaging;
+  if (!(p.whitePercentile > p.blackPercentile))
+  {
+    throw InputError("",
+                     "display.white_percentile",
+                     "expected a percentile above the black one and at most 100, got " + Shown(p.whitePercentile));
+  }
+  if (!(p.displayMaximum > p.displayMinimum))
+  {
+    throw InputError("",
+                     "display.output_maximum",
+                     "expected a grey level above output_minimum and at most 1, got " + Shown(p.displayMaximum));
+  }
+  if (p.displayBits != 8 && p.displayBits != 16)
+  {
+    throw InputError("", "display.bits", "expected 8 or 16, got " + Shown(p.displayBits));
+  }
+}
+
+} // namespace vdrr
