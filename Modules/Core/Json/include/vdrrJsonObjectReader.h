@@ -3,6 +3,7 @@
 
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrJsonValueReader.h"
 #include "vdrrValueRange.h"
 
 #include <algorithm>
@@ -20,24 +21,26 @@ namespace vdrr
 
 /** \class JsonObjectReader
  * \brief Reads one JSON object's members into fields, refusing bad values and, at Finish(), the
- * keys no call asked for (naming the nearest known one).
+ * keys no call asked for (at the object's path, naming the nearest known key, as
+ * JsonValueReader::Object does).
  *
  * Every error is a one-line InputError naming the file, the member's JSON path and the value:
  * `settings.json: detector.scatter_fraction: expected a fraction in [0, 0.95], got 0.97`. A member
  * that is absent leaves its field as it was (the defaults). Limits are vdrr::ValueRange, described
- * with the quantity's noun and unit, so that a range and its message are written once.
+ * with the quantity's noun and unit, so that a range and its message are written once; the words
+ * of every message are JsonValueReader's.
  */
 class JsonObjectReader
 {
 public:
   JsonObjectReader(const nlohmann::json & object, std::string file, std::string path)
     : m_Object(object)
-    , m_File(std::move(file))
+    , m_Values(std::move(file))
     , m_Path(std::move(path))
   {
     if (!m_Object.is_object())
     {
-      throw InputError(m_File, m_Path, "expected an object, got " + ShownJsonValue(&m_Object));
+      m_Values.Fail(m_Path, "an object", &m_Object);
     }
   }
 
@@ -52,7 +55,7 @@ public:
     }
     if (!it->is_number() || !range.Contains(it->get<double>()))
     {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
+      m_Values.Fail(JsonMember(m_Path, key), expected, &*it);
     }
     field = it->get<double>();
   }
@@ -72,7 +75,7 @@ public:
         (it->is_number_unsigned() ? it->get<std::uint64_t>() > std::numeric_limits<TUnsigned>::max()
                                   : it->get<std::int64_t>() < 0))
     {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
+      m_Values.Fail(JsonMember(m_Path, key), expected, &*it);
     }
     field = static_cast<TUnsigned>(it->is_number_unsigned() ? it->get<std::uint64_t>()
                                                             : static_cast<std::uint64_t>(it->get<std::int64_t>()));
@@ -86,11 +89,7 @@ public:
     {
       return;
     }
-    if (!it->is_boolean())
-    {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected true or false, got " + ShownJsonValue(&*it));
-    }
-    field = it->get<bool>();
+    field = m_Values.Boolean(&*it, JsonMember(m_Path, key));
   }
 
   /** The members of the object `key`, read by `read` and then finished. */
@@ -102,7 +101,7 @@ public:
     {
       return;
     }
-    JsonObjectReader inner(*it, m_File, JsonMember(m_Path, key));
+    JsonObjectReader inner(*it, m_Values.File(), JsonMember(m_Path, key));
     read(inner);
     inner.Finish();
   }
@@ -115,11 +114,7 @@ public:
     {
       return;
     }
-    if (!it->is_string())
-    {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected a string, got " + ShownJsonValue(&*it));
-    }
-    field = it->get<std::string>();
+    field = m_Values.String(&*it, JsonMember(m_Path, key), false);
   }
 
   void Strings(const char * key, std::vector<std::string> & field)
@@ -132,18 +127,12 @@ public:
     }
     if (!it->is_array() || it->empty())
     {
-      throw InputError(
-        m_File, JsonMember(m_Path, key), "expected a non-empty array of strings, got " + ShownJsonValue(&*it));
+      m_Values.Fail(JsonMember(m_Path, key), "a non-empty array of strings", &*it);
     }
     field.clear();
     for (std::size_t i = 0; i < it->size(); ++i)
     {
-      if (!(*it)[i].is_string())
-      {
-        throw InputError(
-          m_File, JsonElement(JsonMember(m_Path, key), i), "expected a string, got " + ShownJsonValue(&(*it)[i]));
-      }
-      field.push_back((*it)[i].get<std::string>());
+      field.push_back(m_Values.String(&(*it)[i], JsonElement(JsonMember(m_Path, key), i), false));
     }
   }
 
@@ -161,7 +150,7 @@ public:
                     (*it)[0].get<double>() <= (*it)[1].get<double>();
     if (!ok)
     {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
+      m_Values.Fail(JsonMember(m_Path, key), expected, &*it);
     }
     field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
   }
@@ -181,14 +170,14 @@ public:
     const auto ok = [&](const nlohmann::json & v) { return v.is_number() && range.Contains(v.get<double>()); };
     if (!it->is_array() || it->size() != 2 || !ok((*it)[0]) || !ok((*it)[1]))
     {
-      throw InputError(m_File, JsonMember(m_Path, key), "expected " + expected + ", got " + ShownJsonValue(&*it));
+      m_Values.Fail(JsonMember(m_Path, key), expected, &*it);
     }
     field = { { (*it)[0].get<double>(), (*it)[1].get<double>() } };
   }
 
   bool Has(const char * key) const { return m_Object.contains(key); }
   const std::string & Path() const { return m_Path; }
-  const std::string & File() const { return m_File; }
+  const std::string & File() const { return m_Values.File(); }
 
   /** Refuse keys no call above asked for. */
   void Finish() const
@@ -197,15 +186,14 @@ public:
     {
       if (std::find(m_Known.begin(), m_Known.end(), key) == m_Known.end())
       {
-        throw InputError(
-          m_File, JsonMember(m_Path, key), "unknown key" + NearestSuggestion(key, m_Known, "known keys"));
+        m_Values.Fail(m_Path, "unknown key " + JsonQuoted(key) + NearestSuggestion(key, m_Known, "known keys"));
       }
     }
   }
 
 private:
   const nlohmann::json & m_Object;
-  std::string m_File;
+  JsonValueReader m_Values;
   std::string m_Path;
   std::vector<std::string> m_Known;
 };

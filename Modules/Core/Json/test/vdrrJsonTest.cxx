@@ -101,7 +101,7 @@ TEST(JsonObjectReader, ReadsMembersAndRefusesWhatIsWrongInOneLine)
   EXPECT_EQ(ReadMessage(R"({"cuont": 1})",
                         [&](vdrr::JsonObjectReader & r)
                         { r.Count("count", count, ValueRange::Closed(0, 9).Integers(), "a digit"); }),
-            "f.json: cuont: unknown key (did you mean \"count\"?)");
+            "f.json: unknown key \"cuont\" (did you mean \"count\"?)");
 }
 
 TEST(JsonWriter, KeepsTheKeyOrderAndReadsBackExactly)

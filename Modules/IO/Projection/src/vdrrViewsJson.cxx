@@ -3,6 +3,7 @@
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrJsonParser.h"
+#include "vdrrJsonValueReader.h"
 #include "vdrrJsonWriter.h"
 
 #include <algorithm>
@@ -28,123 +29,28 @@ using nlohmann::ordered_json;
 
 constexpr const char * viewsFormat = "vesseldrr-views/1";
 
-/** Checks JSON values against the views format, each failure an InputError naming the file, the
- * JSON path and the value. */
-class ViewsReader
+/** Reads the views format's parts, each failure an InputError naming the file, the JSON path and
+ * the value (JsonValueReader's typed reads and words). */
+class ViewsReader : public JsonValueReader
 {
 public:
-  explicit ViewsReader(std::string file)
-    : m_File(std::move(file))
-  {
-  }
-
-  [[noreturn]] void Fail(const std::string & path, const std::string & problem) const
-  {
-    throw InputError(m_File, path, problem);
-  }
-
-  const json & Object(const json & value, const std::string & path) const
-  {
-    if (!value.is_object())
-    {
-      Fail(path, "expected an object, got " + ShownJsonValue(&value));
-    }
-    return value;
-  }
-
-  /** Rejects keys outside `known`, suggesting the nearest known one. */
-  void KnownKeys(const json & object, const std::string & path, std::initializer_list<const char *> known) const
-  {
-    const std::vector<std::string> knownKeys(known.begin(), known.end());
-    for (const auto & item : object.items())
-    {
-      if (std::find(knownKeys.begin(), knownKeys.end(), item.key()) == knownKeys.end())
-      {
-        Fail(path, "unknown key " + JsonQuoted(item.key()) + NearestSuggestion(item.key(), knownKeys, "known keys"));
-      }
-    }
-  }
-
-  const json & Required(const json & object, const std::string & path, const char * key) const
-  {
-    const auto it = object.find(key);
-    if (it == object.end())
-    {
-      Fail(JsonMember(path, key), "missing");
-    }
-    return *it;
-  }
-
-  static const json * Optional(const json & object, const char * key)
-  {
-    const auto it = object.find(key);
-    return it == object.end() ? nullptr : &*it;
-  }
-
-  double Number(const json & value, const std::string & path) const
-  {
-    if (!value.is_number())
-    {
-      Fail(path, "expected a number, got " + ShownJsonValue(&value));
-    }
-    const double number = value.get<double>();
-    if (!std::isfinite(number))
-    {
-      Fail(path, "expected a finite number, got " + ShownJsonValue(&value));
-    }
-    return number;
-  }
-
-  double PositiveNumber(const json & value, const std::string & path) const
-  {
-    const double number = Number(value, path);
-    if (!(number > 0))
-    {
-      Fail(path, "expected a positive number, got " + ShownJsonValue(&value));
-    }
-    return number;
-  }
+  using JsonValueReader::Fail;
+  using JsonValueReader::JsonValueReader;
 
   unsigned PositiveInteger(const json & value, const std::string & path) const
   {
-    const double number = value.is_number() ? value.get<double>() : 0.0;
-    if (!value.is_number() || !(number >= 1) || number != std::floor(number) || number > 1e9)
+    // A pixel count: whole, positive, and not absurd.
+    const ValueRange count = ValueRange::LeftOpen(0, 1e9).Integers();
+    if (!value.is_number() || !count.Contains(value.get<double>()))
     {
-      Fail(path, "expected a positive integer, got " + ShownJsonValue(&value));
+      Fail(path, "a positive integer", &value);
     }
-    return static_cast<unsigned>(number);
-  }
-
-  std::vector<double> Numbers(const json & value, const std::string & path, std::size_t count) const
-  {
-    if (!value.is_array() || value.size() != count)
-    {
-      Fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + ShownJsonValue(&value));
-    }
-    std::vector<double> numbers;
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      numbers.push_back(Number(value[i], JsonElement(path, i)));
-    }
-    return numbers;
-  }
-
-  Eigen::Vector3d Vector3(const json & value, const std::string & path) const
-  {
-    const std::vector<double> n = Numbers(value, path, 3);
-    return { n[0], n[1], n[2] };
-  }
-
-  Eigen::Vector2d Vector2(const json & value, const std::string & path) const
-  {
-    const std::vector<double> n = Numbers(value, path, 2);
-    return { n[0], n[1] };
+    return static_cast<unsigned>(value.get<double>());
   }
 
   DetectorSpec Detector(const json & value, const std::string & path) const
   {
-    Object(value, path);
-    KnownKeys(value, path, { "size", "spacing" });
+    Object(&value, path, "an object", { "size", "spacing" });
     DetectorSpec detector;
     const std::string sizePath = JsonMember(path, "size");
     const json & size = Required(value, path, "size");
@@ -155,14 +61,9 @@ public:
     detector.size = { { PositiveInteger(size[0], JsonElement(sizePath, 0)),
                         PositiveInteger(size[1], JsonElement(sizePath, 1)) } };
     const std::string spacingPath = JsonMember(path, "spacing");
-    detector.spacing = Vector2(Required(value, path, "spacing"), spacingPath);
-    for (int i = 0; i < 2; ++i)
-    {
-      if (!(detector.spacing[i] > 0))
-      {
-        Fail(JsonElement(spacingPath, i), "expected a positive number, got " + ShownJsonValue(&value["spacing"][i]));
-      }
-    }
+    const json & spacing = Array(&Required(value, path, "spacing"), spacingPath, 2, 2, "an array of 2 numbers");
+    detector.spacing = { Number(&spacing[0], JsonElement(spacingPath, 0), ValueRange::Above(0)),
+                         Number(&spacing[1], JsonElement(spacingPath, 1), ValueRange::Above(0)) };
     return detector;
   }
 
@@ -171,15 +72,14 @@ public:
                           const std::string & path,
                           const DetectorSpec & detector) const
   {
-    Object(value, path);
-    KnownKeys(value, path, { "primary_deg", "secondary_deg", "sid", "sod" });
+    Object(&value, path, "an object", { "primary_deg", "secondary_deg", "sid", "sod" });
     CArmAngles angles;
-    const json * primary = Optional(value, "primary_deg");
-    const json * secondary = Optional(value, "secondary_deg");
-    angles.primaryDeg = primary ? Number(*primary, JsonMember(path, "primary_deg")) : 0.0;
-    angles.secondaryDeg = secondary ? Number(*secondary, JsonMember(path, "secondary_deg")) : 0.0;
-    angles.sid = PositiveNumber(Required(value, path, "sid"), JsonMember(path, "sid"));
-    angles.sod = PositiveNumber(Required(value, path, "sod"), JsonMember(path, "sod"));
+    const json * primary = Get(value, "primary_deg");
+    const json * secondary = Get(value, "secondary_deg");
+    angles.primaryDeg = primary ? Number(primary, JsonMember(path, "primary_deg"), ValueRange::Finite()) : 0.0;
+    angles.secondaryDeg = secondary ? Number(secondary, JsonMember(path, "secondary_deg"), ValueRange::Finite()) : 0.0;
+    angles.sid = Number(&Required(value, path, "sid"), JsonMember(path, "sid"), ValueRange::Above(0));
+    angles.sod = Number(&Required(value, path, "sod"), JsonMember(path, "sod"), ValueRange::Above(0));
     // The isocentre must lie between the source and the detector.
     if (!(angles.sod < angles.sid))
     {
@@ -195,25 +95,26 @@ public:
                          const std::string & path,
                          const DetectorSpec & detector) const
   {
-    Object(value, path);
-    KnownKeys(
-      value, path, { "sid", "sdd", "gantry_deg", "out_of_plane_deg", "in_plane_deg", "proj_offset", "source_offset" });
+    Object(&value,
+           path,
+           "an object",
+           { "sid", "sdd", "gantry_deg", "out_of_plane_deg", "in_plane_deg", "proj_offset", "source_offset" });
     RtkParameters p;
     // RTK's sid is the source's coordinate along the rotated z axis: any sign makes a view.
-    p.sid = Number(Required(value, path, "sid"), JsonMember(path, "sid"));
-    p.sdd = PositiveNumber(Required(value, path, "sdd"), JsonMember(path, "sdd"));
+    p.sid = Number(&Required(value, path, "sid"), JsonMember(path, "sid"), ValueRange::Finite());
+    p.sdd = Number(&Required(value, path, "sdd"), JsonMember(path, "sdd"), ValueRange::Above(0));
     const auto angle = [&](const char * key)
     {
-      const json * v = Optional(value, key);
-      return v ? Number(*v, JsonMember(path, key)) : 0.0;
+      const json * v = Get(value, key);
+      return v ? Number(v, JsonMember(path, key), ValueRange::Finite()) : 0.0;
     };
     p.gantryDeg = angle("gantry_deg");
     p.outOfPlaneDeg = angle("out_of_plane_deg");
     p.inPlaneDeg = angle("in_plane_deg");
     const auto offset = [&](const char * key)
     {
-      const json * v = Optional(value, key);
-      return v ? Vector2(*v, JsonMember(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
+      const json * v = Get(value, key);
+      return v ? Vector2(v, JsonMember(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
     };
     p.projOffset = offset("proj_offset");
     p.sourceOffset = offset("source_offset");
@@ -225,13 +126,15 @@ public:
                       const std::string & path,
                       const std::optional<DetectorSpec> & common) const
   {
-    Object(value, path);
-    KnownKeys(value, path, { "name", "detector", "carm", "rtk", "source", "detector_origin", "u_axis", "v_axis" });
+    Object(&value,
+           path,
+           "an object",
+           { "name", "detector", "carm", "rtk", "source", "detector_origin", "u_axis", "v_axis" });
 
     char defaultName[32];
     std::snprintf(defaultName, sizeof defaultName, "view-%03zu", index);
     std::string name = defaultName;
-    if (const json * n = Optional(value, "name"))
+    if (const json * n = Get(value, "name"))
     {
       if (!n->is_string() || n->get<std::string>().empty())
       {
@@ -241,7 +144,7 @@ public:
     }
 
     DetectorSpec detector;
-    if (const json * d = Optional(value, "detector"))
+    if (const json * d = Get(value, "detector"))
     {
       detector = Detector(*d, JsonMember(path, "detector"));
     }
@@ -267,11 +170,11 @@ public:
     }
 
     ProjectionView view;
-    if (const json * carm = Optional(value, "carm"))
+    if (const json * carm = Get(value, "carm"))
     {
       view = CArmView(std::move(name), *carm, JsonMember(path, "carm"), detector);
     }
-    else if (const json * rtk = Optional(value, "rtk"))
+    else if (const json * rtk = Get(value, "rtk"))
     {
       view = RtkView(std::move(name), *rtk, JsonMember(path, "rtk"), detector);
     }
@@ -280,13 +183,13 @@ public:
       Eigen::Vector3d vectors[4];
       for (int i = 0; i < 4; ++i)
       {
-        const json * v = Optional(value, explicitKeys[i]);
+        const json * v = Get(value, explicitKeys[i]);
         if (!v)
         {
           Fail(JsonMember(path, explicitKeys[i]),
                "missing: an explicit view needs \"source\", \"detector_origin\", \"u_axis\" and \"v_axis\"");
         }
-        vectors[i] = Vector3(*v, JsonMember(path, explicitKeys[i]));
+        vectors[i] = Vector3(v, JsonMember(path, explicitKeys[i]));
       }
       view = ProjectionView::FromExplicit(std::move(name), vectors[0], vectors[1], vectors[2], vectors[3], detector);
     }
@@ -377,9 +280,12 @@ ProjectionGeometry
 ParseViewsJson(const nlohmann::json & document, const std::string & file, const std::string & jsonPath)
 {
   const ViewsReader reader(file);
-  reader.Object(document, jsonPath);
+  if (!document.is_object())
+  {
+    reader.Fail(jsonPath, "an object", &document);
+  }
   // The format before the keys: a scene file given as views is best said so.
-  if (const json * format = ViewsReader::Optional(document, "format"))
+  if (const json * format = ViewsReader::Get(document, "format"))
   {
     if (!format->is_string() || format->get<std::string>() != viewsFormat)
     {
@@ -387,9 +293,9 @@ ParseViewsJson(const nlohmann::json & document, const std::string & file, const 
                   std::string("expected \"") + viewsFormat + "\", got " + ShownJsonValue(format));
     }
   }
-  reader.KnownKeys(document, jsonPath, { "format", "detector", "views" });
+  reader.Object(&document, jsonPath, "an object", { "format", "detector", "views" });
   std::optional<DetectorSpec> common;
-  if (const json * detector = ViewsReader::Optional(document, "detector"))
+  if (const json * detector = ViewsReader::Get(document, "detector"))
   {
     common = reader.Detector(*detector, JsonMember(jsonPath, "detector"));
   }

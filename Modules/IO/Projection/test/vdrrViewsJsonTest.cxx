@@ -231,7 +231,7 @@ TEST_F(ViewsJson, ErrorsNameTheFileThePathAndTheValue)
       "expected a positive number, got -3" },
     { [](json & d) { d["views"][0]["carm"]["sid"] = "1200"; },
       "views[0].carm.sid: ",
-      "expected a number, got \"1200\"" },
+      "expected a positive number, got \"1200\"" },
     { [](json & d) { d["views"][0]["carm"]["sod"] = 1300; }, "views[0].carm.sod: ", "got 1300" },
     { [](json & d) { d["views"][0]["carm"].erase("sod"); }, "views[0].carm.sod: ", "missing" },
     { [](json & d) { d["views"][0]["rtk"] = d["views"][1]["rtk"]; }, "views[0]: ", "exactly one of" },
@@ -249,7 +249,9 @@ TEST_F(ViewsJson, ErrorsNameTheFileThePathAndTheValue)
      },
       "views[2].u_axis: ",
       "expected an array of 3 numbers" },
-    { [](json & d) { d["views"][2]["u_axis"][1] = "x"; }, "views[2].u_axis[1]: ", "expected a number, got \"x\"" },
+    { [](json & d) { d["views"][2]["u_axis"][1] = "x"; },
+      "views[2].u_axis[1]: ",
+      "expected a finite number, got \"x\"" },
     { [](json & d) {
        d["views"][2]["u_axis"] = { 2, 0, 0 };
      },

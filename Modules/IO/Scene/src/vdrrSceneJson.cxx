@@ -3,6 +3,7 @@
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrJsonParser.h"
+#include "vdrrJsonValueReader.h"
 #include "vdrrJsonWriter.h"
 #include "vdrrViewsJson.h"
 
@@ -34,189 +35,20 @@ const std::vector<std::pair<CsgExpression::Op, std::string>> OperatorNames = {
   { CsgExpression::Op::Difference, "difference" },
 };
 
-// ---------------------------------------------------------------------------------------------
-// The reader's two generic helpers: the keys of an object, and typed values with path-aware errors.
+constexpr std::size_t Unbounded = JsonValueReader::Unbounded;
 
-enum class NumberRule
-{
-  Finite,
-  Positive,
-  NonNegative,
-  UnitClosed,   ///< [0, 1]
-  UnitHalfOpen, ///< (0, 1]
-};
-
-const char *
-Expectation(NumberRule rule)
-{
-  switch (rule)
-  {
-    case NumberRule::Finite:
-      return "a finite number";
-    case NumberRule::Positive:
-      return "a positive number";
-    case NumberRule::NonNegative:
-      return "a non-negative number";
-    case NumberRule::UnitClosed:
-      return "a number in [0, 1]";
-    case NumberRule::UnitHalfOpen:
-      return "a number in (0, 1]";
-  }
-  return "a number";
-}
-
-bool
-Satisfies(double x, NumberRule rule)
-{
-  if (!std::isfinite(x))
-  {
-    return false;
-  }
-  switch (rule)
-  {
-    case NumberRule::Finite:
-      return true;
-    case NumberRule::Positive:
-      return x > 0;
-    case NumberRule::NonNegative:
-      return x >= 0;
-    case NumberRule::UnitClosed:
-      return x >= 0 && x <= 1;
-    case NumberRule::UnitHalfOpen:
-      return x > 0 && x <= 1;
-  }
-  return false;
-}
-
-/** Reads values out of one document, every error naming the file, the JSON path and the value. */
-class DocumentReader
-{
-public:
-  explicit DocumentReader(std::string file)
-    : m_File(std::move(file))
-  {
-  }
-
-  const std::string & File() const { return m_File; }
-
-  [[noreturn]] void Fail(const std::string & path, const std::string & expected, const json * value) const
-  {
-    if (value == nullptr)
-    {
-      throw InputError(m_File, path, "missing: expected " + expected);
-    }
-    throw InputError(m_File, path, "expected " + expected + ", got " + ShownJsonValue(value));
-  }
-
-  /** `value` must be an object whose keys are all among `known`; returns it. */
-  const json & Object(const json * value,
-                      const std::string & path,
-                      const std::string & expected,
-                      std::initializer_list<const char *> known) const
-  {
-    if (value == nullptr || !value->is_object())
-    {
-      Fail(path, expected, value);
-    }
-    const std::vector<std::string> knownKeys(known.begin(), known.end());
-    for (const auto & item : value->items())
-    {
-      if (std::find(knownKeys.begin(), knownKeys.end(), item.key()) == knownKeys.end())
-      {
-        throw InputError(m_File,
-                         path,
-                         "unknown key " + JsonQuoted(item.key()) +
-                           NearestSuggestion(item.key(), knownKeys, "known keys"));
-      }
-    }
-    return *value;
-  }
-
-  /** The member `key` of an object, or nullptr when absent. */
-  static const json * Get(const json & object, const char * key)
-  {
-    const auto it = object.find(key);
-    return it == object.end() ? nullptr : &*it;
-  }
-
-  double Number(const json * value, const std::string & path, NumberRule rule) const
-  {
-    if (value == nullptr || !value->is_number() || !Satisfies(value->get<double>(), rule))
-    {
-      Fail(path, Expectation(rule), value);
-    }
-    return value->get<double>();
-  }
-
-  std::string String(const json * value, const std::string & path) const
-  {
-    if (value == nullptr || !value->is_string() || value->get_ref<const std::string &>().empty())
-    {
-      Fail(path, "a non-empty string", value);
-    }
-    return value->get<std::string>();
-  }
-
-  /** A string that must be one of `choices`; returns its index. */
-  std::size_t Choice(const json * value, const std::string & path, const std::vector<std::string> & choices) const
-  {
-    std::string expected = "one of ";
-    for (std::size_t i = 0; i < choices.size(); ++i)
-    {
-      expected += (i == 0 ? "" : ", ") + JsonQuoted(choices[i]);
-    }
-    if (value == nullptr || !value->is_string())
-    {
-      Fail(path, expected, value);
-    }
-    const auto & text = value->get_ref<const std::string &>();
-    const auto it = std::find(choices.begin(), choices.end(), text);
-    if (it == choices.end())
-    {
-      throw InputError(m_File,
-                       path,
-                       "expected " + expected + ", got " + ShownJsonValue(value) +
-                         NearestSuggestion(text, choices, "choices"));
-    }
-    return static_cast<std::size_t>(it - choices.begin());
-  }
-
-  /** An array with between `minimum` and `maximum` elements. */
-  const json & Array(const json * value,
-                     const std::string & path,
-                     std::size_t minimum,
-                     std::size_t maximum,
-                     const std::string & expected) const
-  {
-    if (value == nullptr || !value->is_array() || value->size() < minimum || value->size() > maximum)
-    {
-      Fail(path, expected, value);
-    }
-    return *value;
-  }
-
-  Eigen::Vector3d Vector3(const json * value, const std::string & path) const
-  {
-    const json & a = Array(value, path, 3, 3, "an array of 3 numbers");
-    Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i)
-    {
-      v[i] = Number(&a[i], JsonElement(path, i), NumberRule::Finite);
-    }
-    return v;
-  }
-
-private:
-  std::string m_File;
-};
-
-constexpr std::size_t Unbounded = static_cast<std::size_t>(-1);
+/** The scene's number rules, in the words its messages use ("a positive number"). */
+const ValueRange Finite = ValueRange::Finite();
+const ValueRange Positive = ValueRange::Above(0);
+const ValueRange NonNegative = ValueRange::AtLeast(0);
+const ValueRange UnitClosed = ValueRange::Closed(0, 1);
+const ValueRange UnitHalfOpen = ValueRange::LeftOpen(0, 1);
 
 // ---------------------------------------------------------------------------------------------
 // The scene's parts.
 
 TrajectorySpec
-ParseTrajectory(const DocumentReader & r, const json * value, const std::string & path)
+ParseTrajectory(const JsonValueReader & r, const json * value, const std::string & path)
 {
   const std::string expected = "a trajectory {\"type\": \"hermite\"|\"centreline\", ...}";
   if (value == nullptr || !value->is_object())
@@ -225,24 +57,24 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
   }
   TrajectorySpec spec;
   const auto type =
-    r.Choice(DocumentReader::Get(*value, "type"), JsonMember(path, "type"), { "hermite", "centreline" });
+    r.Choice(JsonValueReader::Get(*value, "type"), JsonMember(path, "type"), { "hermite", "centreline" });
   if (type == 0)
   {
     const json & t = r.Object(value, path, expected, { "type", "p0", "p1", "t0", "t1" });
     spec.type = TrajectorySpec::Type::Hermite;
-    spec.p0 = r.Vector3(DocumentReader::Get(t, "p0"), JsonMember(path, "p0"));
-    spec.p1 = r.Vector3(DocumentReader::Get(t, "p1"), JsonMember(path, "p1"));
-    spec.t0 = r.Vector3(DocumentReader::Get(t, "t0"), JsonMember(path, "t0"));
-    spec.t1 = r.Vector3(DocumentReader::Get(t, "t1"), JsonMember(path, "t1"));
+    spec.p0 = r.Vector3(JsonValueReader::Get(t, "p0"), JsonMember(path, "p0"));
+    spec.p1 = r.Vector3(JsonValueReader::Get(t, "p1"), JsonMember(path, "p1"));
+    spec.t0 = r.Vector3(JsonValueReader::Get(t, "t0"), JsonMember(path, "t0"));
+    spec.t1 = r.Vector3(JsonValueReader::Get(t, "t1"), JsonMember(path, "t1"));
     if (spec.p1 == spec.p0)
     {
-      r.Fail(JsonMember(path, "p1"), "an end point distinct from p0", DocumentReader::Get(t, "p1"));
+      r.Fail(JsonMember(path, "p1"), "an end point distinct from p0", JsonValueReader::Get(t, "p1"));
     }
     for (const auto & tangent : { std::make_pair("t0", &spec.t0), std::make_pair("t1", &spec.t1) })
     {
       if (tangent.second->isZero(0))
       {
-        r.Fail(JsonMember(path, tangent.first), "a nonzero tangent", DocumentReader::Get(t, tangent.first));
+        r.Fail(JsonMember(path, tangent.first), "a nonzero tangent", JsonValueReader::Get(t, tangent.first));
       }
     }
     return spec;
@@ -252,7 +84,7 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
   spec.type = TrajectorySpec::Type::Centreline;
   const std::string pointsPath = JsonMember(path, "points");
   const json & points =
-    r.Array(DocumentReader::Get(t, "points"), pointsPath, 2, Unbounded, "an array of at least 2 points");
+    r.Array(JsonValueReader::Get(t, "points"), pointsPath, 2, Unbounded, "an array of at least 2 points");
   std::size_t components = 0;
   for (std::size_t k = 0; k < points.size(); ++k)
   {
@@ -269,7 +101,7 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
     Eigen::Vector3d x;
     for (std::size_t i = 0; i < 3; ++i)
     {
-      x[i] = r.Number(&p[i], JsonElement(pointPath, i), NumberRule::Finite);
+      x[i] = r.Number(&p[i], JsonElement(pointPath, i), Finite);
     }
     if (k > 0 && x == spec.points.back())
     {
@@ -278,42 +110,42 @@ ParseTrajectory(const DocumentReader & r, const json * value, const std::string 
     spec.points.push_back(x);
     if (components == 4)
     {
-      spec.pointRadii.push_back(r.Number(&p[3], JsonElement(pointPath, 3), NumberRule::Positive));
+      spec.pointRadii.push_back(r.Number(&p[3], JsonElement(pointPath, 3), Positive));
     }
   }
   return spec;
 }
 
 RadiusProfile
-ParseRadius(const DocumentReader & r, const json * value, const std::string & path)
+ParseRadius(const JsonValueReader & r, const json * value, const std::string & path)
 {
   const std::string expected = "a positive number or {\"along\": \"distance\"|\"parameter\", \"knots\": [[s, r], ...]}";
   if (value != nullptr && value->is_number())
   {
-    return RadiusProfile(r.Number(value, path, NumberRule::Positive));
+    return RadiusProfile(r.Number(value, path, Positive));
   }
   const json & radius = r.Object(value, path, expected, { "along", "knots" });
   ProfileParameter along = ProfileParameter::Distance;
-  if (const json * a = DocumentReader::Get(radius, "along"))
+  if (const json * a = JsonValueReader::Get(radius, "along"))
   {
     along = r.Choice(a, JsonMember(path, "along"), { "distance", "parameter" }) == 0 ? ProfileParameter::Distance
                                                                                      : ProfileParameter::Parameter;
   }
   const std::string knotsPath = JsonMember(path, "knots");
   const json & knots =
-    r.Array(DocumentReader::Get(radius, "knots"), knotsPath, 1, Unbounded, "a non-empty array of knots [s, r]");
+    r.Array(JsonValueReader::Get(radius, "knots"), knotsPath, 1, Unbounded, "a non-empty array of knots [s, r]");
   std::vector<std::pair<double, double>> pairs;
   for (std::size_t k = 0; k < knots.size(); ++k)
   {
     const std::string knotPath = JsonElement(knotsPath, k);
     const json & knot = r.Array(&knots[k], knotPath, 2, 2, "a knot [s, r]");
-    const double s = r.Number(&knot[0], JsonElement(knotPath, 0), NumberRule::UnitClosed);
+    const double s = r.Number(&knot[0], JsonElement(knotPath, 0), UnitClosed);
     if (!pairs.empty() && !(s > pairs.back().first))
     {
       r.Fail(
         JsonElement(knotPath, 0), "s greater than the previous knot's " + ShownJsonValue(&knots[k - 1][0]), &knot[0]);
     }
-    pairs.emplace_back(s, r.Number(&knot[1], JsonElement(knotPath, 1), NumberRule::Positive));
+    pairs.emplace_back(s, r.Number(&knot[1], JsonElement(knotPath, 1), Positive));
   }
   try
   {
@@ -326,7 +158,7 @@ ParseRadius(const DocumentReader & r, const json * value, const std::string & pa
 }
 
 CrossSectionSpec
-ParseSection(const DocumentReader & r, const json * value, const std::string & path)
+ParseSection(const JsonValueReader & r, const json * value, const std::string & path)
 {
   const json & section =
     r.Object(value,
@@ -335,12 +167,12 @@ ParseSection(const DocumentReader & r, const json * value, const std::string & p
              { "shape", "ratio", "angle_deg" });
   CrossSectionSpec spec;
   const auto shape =
-    r.Choice(DocumentReader::Get(section, "shape"), JsonMember(path, "shape"), { "circle", "ellipse" });
+    r.Choice(JsonValueReader::Get(section, "shape"), JsonMember(path, "shape"), { "circle", "ellipse" });
   if (shape == 0)
   {
     for (const char * key : { "ratio", "angle_deg" })
     {
-      if (const json * extra = DocumentReader::Get(section, key))
+      if (const json * extra = JsonValueReader::Get(section, key))
       {
         r.Fail(JsonMember(path, key), "no " + std::string(key) + " for a circle (only an ellipse has one)", extra);
       }
@@ -348,16 +180,16 @@ ParseSection(const DocumentReader & r, const json * value, const std::string & p
     return spec;
   }
   spec.shape = CrossSectionSpec::Shape::Ellipse;
-  spec.ratio = r.Number(DocumentReader::Get(section, "ratio"), JsonMember(path, "ratio"), NumberRule::UnitHalfOpen);
-  if (const json * angle = DocumentReader::Get(section, "angle_deg"))
+  spec.ratio = r.Number(JsonValueReader::Get(section, "ratio"), JsonMember(path, "ratio"), UnitHalfOpen);
+  if (const json * angle = JsonValueReader::Get(section, "angle_deg"))
   {
-    spec.angleDeg = r.Number(angle, JsonMember(path, "angle_deg"), NumberRule::Finite);
+    spec.angleDeg = r.Number(angle, JsonMember(path, "angle_deg"), Finite);
   }
   return spec;
 }
 
 CsgExpression
-ParseExpression(const DocumentReader & r,
+ParseExpression(const JsonValueReader & r,
                 const json * value,
                 const std::string & path,
                 const std::vector<std::string> & names)
@@ -383,11 +215,11 @@ ParseExpression(const DocumentReader & r,
     operatorNames.push_back(entry.second);
   }
   const auto op =
-    OperatorNames[r.Choice(DocumentReader::Get(expression, "op"), JsonMember(path, "op"), operatorNames)].first;
+    OperatorNames[r.Choice(JsonValueReader::Get(expression, "op"), JsonMember(path, "op"), operatorNames)].first;
   const bool difference = op == CsgExpression::Op::Difference;
   const std::string argsPath = JsonMember(path, "args");
   const json & args =
-    r.Array(DocumentReader::Get(expression, "args"),
+    r.Array(JsonValueReader::Get(expression, "args"),
             argsPath,
             difference ? 2 : 1,
             Unbounded,
@@ -401,7 +233,7 @@ ParseExpression(const DocumentReader & r,
 }
 
 CylinderSpec
-ParseCylinder(const DocumentReader & r,
+ParseCylinder(const JsonValueReader & r,
               const json * value,
               const std::string & path,
               std::size_t index,
@@ -410,18 +242,18 @@ ParseCylinder(const DocumentReader & r,
 {
   const json & c = r.Object(value, path, "a cylinder object", { "name", "mu", "trajectory", "radius", "section" });
   CylinderSpec spec;
-  const json * name = DocumentReader::Get(c, "name");
+  const json * name = JsonValueReader::Get(c, "name");
   spec.name = name != nullptr ? r.String(name, JsonMember(path, "name")) : "cylinder-" + std::to_string(index);
-  if (const json * mu = DocumentReader::Get(c, "mu"))
+  if (const json * mu = JsonValueReader::Get(c, "mu"))
   {
-    spec.mu = r.Number(mu, JsonMember(path, "mu"), NumberRule::NonNegative);
+    spec.mu = r.Number(mu, JsonMember(path, "mu"), NonNegative);
   }
   else if (!objectHasMu)
   {
     r.Fail(JsonMember(path, "mu"), "a non-negative number here or at " + JsonMember(objectPath, "mu"), nullptr);
   }
-  spec.trajectory = ParseTrajectory(r, DocumentReader::Get(c, "trajectory"), JsonMember(path, "trajectory"));
-  if (const json * radius = DocumentReader::Get(c, "radius"))
+  spec.trajectory = ParseTrajectory(r, JsonValueReader::Get(c, "trajectory"), JsonMember(path, "trajectory"));
+  if (const json * radius = JsonValueReader::Get(c, "radius"))
   {
     spec.radius = ParseRadius(r, radius, JsonMember(path, "radius"));
   }
@@ -434,7 +266,7 @@ ParseCylinder(const DocumentReader & r,
   {
     r.Fail(JsonMember(path, "radius"), "a radius (required unless the centreline points are [x, y, z, r])", nullptr);
   }
-  if (const json * section = DocumentReader::Get(c, "section"))
+  if (const json * section = JsonValueReader::Get(c, "section"))
   {
     spec.section = ParseSection(r, section, JsonMember(path, "section"));
   }
@@ -442,20 +274,20 @@ ParseCylinder(const DocumentReader & r,
 }
 
 SceneObject
-ParseObject(const DocumentReader & r, const json * value, const std::string & path, std::size_t index)
+ParseObject(const JsonValueReader & r, const json * value, const std::string & path, std::size_t index)
 {
   const json & o =
     r.Object(value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "cylinders", "expression" });
   SceneObject object;
-  const json * name = DocumentReader::Get(o, "name");
+  const json * name = JsonValueReader::Get(o, "name");
   object.name = name != nullptr ? r.String(name, JsonMember(path, "name")) : "object-" + std::to_string(index);
-  if (const json * mu = DocumentReader::Get(o, "mu"))
+  if (const json * mu = JsonValueReader::Get(o, "mu"))
   {
-    object.mu = r.Number(mu, JsonMember(path, "mu"), NumberRule::NonNegative);
+    object.mu = r.Number(mu, JsonMember(path, "mu"), NonNegative);
   }
   const std::string cylindersPath = JsonMember(path, "cylinders");
   const json & cylinders =
-    r.Array(DocumentReader::Get(o, "cylinders"), cylindersPath, 1, Unbounded, "a non-empty array of cylinders");
+    r.Array(JsonValueReader::Get(o, "cylinders"), cylindersPath, 1, Unbounded, "a non-empty array of cylinders");
   std::vector<std::string> names;
   for (std::size_t j = 0; j < cylinders.size(); ++j)
   {
@@ -473,7 +305,7 @@ ParseObject(const DocumentReader & r, const json * value, const std::string & pa
     names.push_back(cylinder.name);
     object.cylinders.push_back(std::move(cylinder));
   }
-  if (const json * expression = DocumentReader::Get(o, "expression"))
+  if (const json * expression = JsonValueReader::Get(o, "expression"))
   {
     object.expression = ParseExpression(r, expression, JsonMember(path, "expression"), names);
   }
@@ -481,10 +313,10 @@ ParseObject(const DocumentReader & r, const json * value, const std::string & pa
 }
 
 std::optional<ProjectionGeometry>
-ParseViews(const DocumentReader & r, const json & document)
+ParseViews(const JsonValueReader & r, const json & document)
 {
-  const json * views = DocumentReader::Get(document, "views");
-  const json * detector = DocumentReader::Get(document, "detector");
+  const json * views = JsonValueReader::Get(document, "views");
+  const json * detector = JsonValueReader::Get(document, "detector");
   if (views == nullptr)
   {
     if (detector != nullptr)
@@ -678,26 +510,26 @@ SceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & vie
 SceneFile
 ParseSceneJson(const nlohmann::json & document, const std::string & file)
 {
-  const DocumentReader r(file);
+  const JsonValueReader r(file);
   if (!document.is_object())
   {
     r.Fail("", "a scene document (a JSON object)", &document);
   }
   // The format first: a views file or another version given by mistake is best said so.
-  const json * format = DocumentReader::Get(document, "format");
+  const json * format = JsonValueReader::Get(document, "format");
   if (format == nullptr || !format->is_string() || format->get_ref<const std::string &>() != SceneFormat)
   {
     r.Fail("format", JsonQuoted(SceneFormat), format);
   }
   r.Object(&document, "", "a scene document", { "format", "units", "objects", "views", "detector" });
-  if (const json * units = DocumentReader::Get(document, "units"))
+  if (const json * units = JsonValueReader::Get(document, "units"))
   {
     r.Choice(units, "units", { "mm" });
   }
 
   SceneFile result;
   const json & objects =
-    r.Array(DocumentReader::Get(document, "objects"), "objects", 1, Unbounded, "a non-empty array of objects");
+    r.Array(JsonValueReader::Get(document, "objects"), "objects", 1, Unbounded, "a non-empty array of objects");
   for (std::size_t i = 0; i < objects.size(); ++i)
   {
     result.scene.objects.push_back(ParseObject(r, &objects[i], JsonElement("objects", i), i));
