@@ -49,6 +49,12 @@ const std::vector<AngiogramSettingsKey> & AngiogramSettingsKeys();
 /** The row of `key` (a JSON path such as `display.gamma`); throws std::out_of_range for none. */
 const AngiogramSettingsKey & FindAngiogramSetting(const std::string & key);
 
+/** Check one value against its row (`sequence.bolus.velocity_mm_per_s`): the Validate() of the
+ * parameter structs the settings fill (sequence, bolus, cardiac motion) use the table's limits and
+ * words, so that a struct set in code and a settings file are held to the same ranges. Throws
+ * InputError("", key, "expected <row's range>, got <value>"). */
+void RequireAngiogramSetting(const char * key, double value);
+
 /** The rules between settings, which no single row can say (the white percentile above the black
  * one, the white grey level above the black one, a single energy of 0 or at least 10 keV, ...):
  * throws InputError("", key, problem) naming the later key; readers re-home it with In(). */

@@ -28,7 +28,8 @@ struct CardiacMotionParameters
   double radialContraction = 0.12;
   double twistDeg = 10; ///< apex relative to base at end systole
 
-  /** Throws std::invalid_argument naming the field when a value is impossible. */
+  /** Throws vdrr::InputError naming the settings key (`sequence.bolus.velocity_mm_per_s`, ...) when
+   * a value is outside the range AngiogramSettingsKeys() gives it. */
   void Validate() const;
 };
 

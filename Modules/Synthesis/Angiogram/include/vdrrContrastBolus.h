@@ -26,7 +26,8 @@ struct BolusParameters
   double dispersion = 0.002;      ///< s per mm: widening of the front downstream
   double washoutTime = 0.6;       ///< s, time constant of the washout
 
-  /** Throws std::invalid_argument naming the field when a value is impossible. */
+  /** Throws vdrr::InputError naming the settings key (`sequence.bolus.velocity_mm_per_s`, ...) when
+   * a value is outside the range AngiogramSettingsKeys() gives it. */
   void Validate() const;
 };
 

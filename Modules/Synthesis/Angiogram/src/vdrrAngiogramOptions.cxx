@@ -12,25 +12,12 @@
 namespace vdrr
 {
 
-namespace
-{
-
-/** A value against its row of the settings table: the limits and words the settings file has. */
-void
-RequireSetting(const char * key, double value)
-{
-  const AngiogramSettingsKey & row = FindAngiogramSetting(key);
-  RequireInRange(row.key, value, row.range, row.noun, row.unit);
-}
-
-} // namespace
-
 void
 SequenceParameters::Validate() const
 {
-  RequireSetting("sequence.frames", frames);
-  RequireSetting("sequence.frame_rate", frameRate);
-  RequireSetting("sequence.start_time", startTime);
+  RequireAngiogramSetting("sequence.frames", frames);
+  RequireAngiogramSetting("sequence.frame_rate", frameRate);
+  RequireAngiogramSetting("sequence.start_time", startTime);
   bolus.Validate();
   cardiac.Validate();
 }

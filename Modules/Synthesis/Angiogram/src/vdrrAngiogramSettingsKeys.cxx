@@ -161,6 +161,13 @@ FindAngiogramSetting(const std::string & key)
 }
 
 void
+RequireAngiogramSetting(const char * key, double value)
+{
+  const AngiogramSettingsKey & row = FindAngiogramSetting(key);
+  RequireInRange(row.key, value, row.range, row.noun, row.unit);
+}
+
+void
 CheckAngiogramSettingsTogether(const AngiogramSettings & s)
 {
   const AngiogramParameters & p = s.imaging;

@@ -1,5 +1,6 @@
 #include "vdrrCardiacMotion.h"
 
+#include "vdrrAngiogramSettingsKeys.h"
 #include "vdrrInputError.h"
 #include <algorithm>
 
@@ -20,24 +21,11 @@ constexpr double Pi = 3.14159265358979323846;
 void
 CardiacMotionParameters::Validate() const
 {
-  RequireParameter(std::isfinite(heartRate) && heartRate > 0 && heartRate <= 300,
-                   "motion.heart_rate",
-                   "a rate in (0, 300] beats per minute",
-                   heartRate);
-  RequireParameter(std::isfinite(systoleFraction) && systoleFraction > 0 && systoleFraction < 1,
-                   "motion.systole_fraction",
-                   "a fraction in (0, 1)",
-                   systoleFraction);
-  RequireParameter(std::isfinite(longitudinalShortening) && longitudinalShortening >= 0 && longitudinalShortening < 0.5,
-                   "motion.longitudinal_shortening",
-                   "a fraction in [0, 0.5)",
-                   longitudinalShortening);
-  RequireParameter(std::isfinite(radialContraction) && radialContraction >= 0 && radialContraction < 0.5,
-                   "motion.radial_contraction",
-                   "a fraction in [0, 0.5)",
-                   radialContraction);
-  RequireParameter(
-    std::isfinite(twistDeg) && std::abs(twistDeg) <= 45, "motion.twist_deg", "an angle within ±45°", twistDeg);
+  RequireAngiogramSetting("sequence.motion.heart_rate_bpm", heartRate);
+  RequireAngiogramSetting("sequence.motion.systole_fraction", systoleFraction);
+  RequireAngiogramSetting("sequence.motion.longitudinal_shortening", longitudinalShortening);
+  RequireAngiogramSetting("sequence.motion.radial_contraction", radialContraction);
+  RequireAngiogramSetting("sequence.motion.twist_deg", twistDeg);
 }
 
 double

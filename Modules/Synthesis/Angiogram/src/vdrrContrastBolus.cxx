@@ -1,5 +1,6 @@
 #include "vdrrContrastBolus.h"
 
+#include "vdrrAngiogramSettingsKeys.h"
 #include "vdrrInputError.h"
 
 #include <cmath>
@@ -20,20 +21,13 @@ constexpr double MassThicknessPerMm = 1e-4;
 void
 BolusParameters::Validate() const
 {
-  const auto finite = [](double v) { return std::isfinite(v); };
-  RequireParameter(finite(peakConcentration) && peakConcentration > 0 && peakConcentration <= 1000,
-                   "bolus.peak_concentration",
-                   "a concentration in (0, 1000] mg/ml",
-                   peakConcentration);
-  RequireParameter(finite(arrivalTime), "bolus.arrival_time", "a finite time in s", arrivalTime);
-  RequireParameter(finite(injectionDuration) && injectionDuration >= 0,
-                   "bolus.injection_duration",
-                   "a duration >= 0 s",
-                   injectionDuration);
-  RequireParameter(finite(velocity) && velocity > 0, "bolus.velocity", "a positive speed in mm/s", velocity);
-  RequireParameter(finite(riseTime) && riseTime > 0, "bolus.rise_time", "a positive time in s", riseTime);
-  RequireParameter(finite(dispersion) && dispersion >= 0, "bolus.dispersion", "a value >= 0 s/mm", dispersion);
-  RequireParameter(finite(washoutTime) && washoutTime > 0, "bolus.washout_time", "a positive time in s", washoutTime);
+  RequireAngiogramSetting("sequence.bolus.peak_concentration_mg_per_ml", peakConcentration);
+  RequireAngiogramSetting("sequence.bolus.arrival_time", arrivalTime);
+  RequireAngiogramSetting("sequence.bolus.injection_duration", injectionDuration);
+  RequireAngiogramSetting("sequence.bolus.velocity_mm_per_s", velocity);
+  RequireAngiogramSetting("sequence.bolus.rise_time", riseTime);
+  RequireAngiogramSetting("sequence.bolus.dispersion_s_per_mm", dispersion);
+  RequireAngiogramSetting("sequence.bolus.washout_time", washoutTime);
 }
 
 double
