@@ -97,6 +97,23 @@ ParseCommandLine(CLI::App & app, int argc, char ** argv)
   return std::nullopt;
 }
 
+void
+RequireOption(const char * option,
+              double value,
+              const ValueRange & range,
+              const std::string & noun,
+              const std::string & unit)
+{
+  try
+  {
+    RequireInRange(option, value, range, noun, unit);
+  }
+  catch (const InputError & e)
+  {
+    throw std::invalid_argument(e.Field() + ": " + e.Problem());
+  }
+}
+
 ProgressBar::ProgressBar(itk::ProcessObject * process, std::string label)
   : m_Process(process)
 {
@@ -162,12 +179,7 @@ LoadScene(const std::string & file, const ImportOptions & import)
   VesselReadOptions read;
   if (import.mu)
   {
-    if (!(*import.mu >= 0) || !std::isfinite(*import.mu))
-    {
-      std::ostringstream s;
-      s << "--mu: expected a finite number >= 0 (mm^-1), got " << *import.mu;
-      throw std::invalid_argument(s.str());
-    }
+    RequireOption("--mu", *import.mu, ValueRange::AtLeast(0), "a number", "mm^-1");
     if (format == VesselFormat::SceneJson)
     {
       throw std::invalid_argument("--mu: a scene file has its own mu; the option is for .tre, .swc and .csv input");
@@ -319,20 +331,6 @@ CompileScene(const Scene & scene, const std::string & file, const SceneGeometryO
   }
 }
 
-namespace
-{
-void
-RequirePositive(const char * option, double value)
-{
-  if (!(value > 0) || !std::isfinite(value))
-  {
-    std::ostringstream s;
-    s << option << ": expected a positive number, got " << value;
-    throw std::invalid_argument(s.str());
-  }
-}
-} // namespace
-
 void
 AddProjectorOptions(CLI::App & app, ProjectorOptions & options)
 {
@@ -359,13 +357,8 @@ MakeProjector(const ProjectorOptions & options)
 {
   if (options.method == "point")
   {
-    RequirePositive("--delta", options.delta);
-    if (options.dropletRadius < 0 || !std::isfinite(options.dropletRadius))
-    {
-      std::ostringstream s;
-      s << "--droplet-radius: expected a positive number (or 0 for sqrt(3)*delta), got " << options.dropletRadius;
-      throw std::invalid_argument(s.str());
-    }
+    RequireOption("--delta", options.delta, ValueRange::Above(0), "a number");
+    RequireOption("--droplet-radius", options.dropletRadius, ValueRange::Above(0).OrZero("sqrt(3)*delta"), "a number");
     auto projector = PointSamplingProjector::New();
     projector->SetDelta(options.delta);
     projector->SetDropletRadius(options.dropletRadius);
@@ -374,23 +367,21 @@ MakeProjector(const ProjectorOptions & options)
   }
   if (options.method == "exact")
   {
-    if (options.supersampling < 1 || options.supersampling > 64)
-    {
-      throw std::invalid_argument("--supersampling: expected 1 to 64 rays per pixel side, got " +
-                                  std::to_string(options.supersampling));
-    }
+    RequireOption("--supersampling",
+                  options.supersampling,
+                  ValueRange::Closed(1, 64).Integers(),
+                  "a number of rays per pixel side");
     auto projector = ExactProjector::New();
     projector->SetSupersampling(options.supersampling);
     return projector.GetPointer();
   }
   if (options.method == "voxel")
   {
-    RequirePositive("--voxel-size", options.voxelSize);
-    if (options.voxelSupersampling < 1 || options.voxelSupersampling > 16)
-    {
-      throw std::invalid_argument("--voxel-supersampling: expected 1 to 16, got " +
-                                  std::to_string(options.voxelSupersampling));
-    }
+    RequireOption("--voxel-size", options.voxelSize, ValueRange::Above(0), "a number");
+    RequireOption("--voxel-supersampling",
+                  options.voxelSupersampling,
+                  ValueRange::Closed(1, 16).Integers(),
+                  "a number of sub-samples per voxel side");
     auto projector = VoxelProjector::New();
     projector->SetVoxelSize(options.voxelSize);
     projector->SetSupersampling(options.voxelSupersampling);

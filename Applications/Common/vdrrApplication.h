@@ -5,6 +5,7 @@
 #include "vdrrProjectionGeometry.h"
 #include "vdrrProjector.h"
 #include "vdrrSceneJson.h"
+#include "vdrrValueRange.h"
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +28,14 @@ int RunApplication(const char * program, const std::function<int()> & body);
  * which CLI11 prints), nothing when it should go on; any other mistake throws a one-line error for
  * RunApplication, instead of CLI11's message followed by its "Run with --help" line. */
 std::optional<int> ParseCommandLine(CLI::App & app, int argc, char ** argv);
+
+/** Check an option's value with the one range check (vdrr::RequireInRange): unless `range`
+ * contains it, throws std::invalid_argument `--delta: expected a positive number, got -1`. */
+void RequireOption(const char * option,
+                   double value,
+                   const ValueRange & range,
+                   const std::string & noun,
+                   const std::string & unit = "");
 
 /** A text progress bar on stderr for a process object, drawn only when stderr is a terminal. */
 class ProgressBar
