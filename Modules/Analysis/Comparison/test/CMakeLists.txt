@@ -2,8 +2,10 @@ vdrr_add_gtest(NAME VesselDRRComparisonTests
   SOURCES vdrrVesselnessTest.cxx vdrrImageStatisticsTest.cxx vdrrRealismReportTest.cxx
   LIBS VesselDRRComparison)
 # Real angiograms live beside the project, never in it; the tests that read them skip without them.
+# The drawn test data by absolute path: __FILE__ is relative where ccache or the generator makes it so.
 target_compile_definitions(VesselDRRComparisonTests PRIVATE
-  VDRR_REFERENCE_ANGIOGRAM_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-angiograms")
+  VDRR_REFERENCE_ANGIOGRAM_DIR="${PROJECT_SOURCE_DIR}/../shared/reference-angiograms"
+  VDRR_COMPARISON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data")
 
 if(VesselDRR_BUILD_APPLICATIONS)
   set(D ${CMAKE_CURRENT_SOURCE_DIR}/Data)

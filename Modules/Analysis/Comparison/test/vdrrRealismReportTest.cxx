@@ -139,7 +139,7 @@ TEST(ComparisonPanel, HasTheImagesAndTheirVesselnessSideBySide)
 // VDRR_REGENERATE_TEST_DATA=1 rewrites them.
 TEST(DrawnTestData, FilesMatchTheirRecipes)
 {
-  const std::filesystem::path data = std::filesystem::path(__FILE__).parent_path() / "Data";
+  const std::filesystem::path data = VDRR_COMPARISON_TEST_DATA_DIR;
   const cv::Mat a = Drawn(21, 7);
   const cv::Mat b = Drawn(22, 5, 0.3, 3);
   const cv::Mat floating(8, 8, CV_32F, cv::Scalar(0.5));
