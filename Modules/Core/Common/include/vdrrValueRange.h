@@ -4,6 +4,7 @@
 #include "vdrrInputError.h"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -99,11 +100,17 @@ public:
     return noun + (m_MinimumIncluded ? " >= " : " > ") + Number(m_Minimum) + inUnit;
   }
 
-  /** A limit as people write it: 1e+09 reads 1e9. */
+  /** A limit as people write it: 1e+09 reads 1e9, 4294967295 in full. */
   static std::string Number(double value)
   {
     std::ostringstream s;
-    s << value;
+    const double exponent = value > 0 ? std::round(std::log10(value)) : 0;
+    if (exponent >= 5 && value == std::pow(10.0, exponent))
+    {
+      s << "1e" << exponent; // 1e9, not 1000000000
+      return s.str();
+    }
+    s << std::setprecision(15) << value; // 4294967295 in full, 0.95 without noise
     std::string text = s.str();
     const auto e = text.find("e+");
     if (e != std::string::npos)

@@ -11,8 +11,10 @@
 namespace vdrr
 {
 
-/** The pieces of a JSON reader's error messages that the views and scene readers share, so that a
- * views block inside a scene file is reported in the same words as the rest of the file. */
+/** The pieces of every reader's one-line error messages (JSON paths, quoted values, "did you
+ * mean"), so that every format, and a views block inside a scene file, is reported in the same
+ * words. JsonValueReader composes its messages from them; the tree readers of IO/VesselFormats use
+ * them for their own fields. */
 
 /** `path.key`, or `key` at the document's top level (empty path). */
 inline std::string

@@ -7,14 +7,7 @@
 #include "vdrrJsonWriter.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <initializer_list>
-#include <memory>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 

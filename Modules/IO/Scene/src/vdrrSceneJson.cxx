@@ -8,11 +8,6 @@
 #include "vdrrViewsJson.h"
 
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <initializer_list>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
