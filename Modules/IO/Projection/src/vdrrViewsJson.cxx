@@ -1,18 +1,13 @@
 #include "vdrrViewsJson.h"
 
-#include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrJsonParser.h"
+#include "vdrrJsonValueReader.h"
+#include "vdrrJsonWriter.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <initializer_list>
-#include <memory>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -23,126 +18,32 @@ namespace
 {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 constexpr const char * viewsFormat = "vesseldrr-views/1";
 
-/** Checks JSON values against the views format, each failure an InputError naming the file, the
- * JSON path and the value. */
-class ViewsReader
+/** Reads the views format's parts, each failure an InputError naming the file, the JSON path and
+ * the value (JsonValueReader's typed reads and words). */
+class ViewsReader : public JsonValueReader
 {
 public:
-  explicit ViewsReader(std::string file)
-    : m_File(std::move(file))
-  {
-  }
-
-  [[noreturn]] void Fail(const std::string & path, const std::string & problem) const
-  {
-    throw InputError(m_File, path, problem);
-  }
-
-  const json & Object(const json & value, const std::string & path) const
-  {
-    if (!value.is_object())
-    {
-      Fail(path, "expected an object, got " + ShownJsonValue(&value));
-    }
-    return value;
-  }
-
-  /** Rejects keys outside `known`, suggesting the nearest known one. */
-  void KnownKeys(const json & object, const std::string & path, std::initializer_list<const char *> known) const
-  {
-    const std::vector<std::string> knownKeys(known.begin(), known.end());
-    for (const auto & item : object.items())
-    {
-      if (std::find(knownKeys.begin(), knownKeys.end(), item.key()) == knownKeys.end())
-      {
-        Fail(path, "unknown key " + JsonQuoted(item.key()) + NearestSuggestion(item.key(), knownKeys, "known keys"));
-      }
-    }
-  }
-
-  const json & Required(const json & object, const std::string & path, const char * key) const
-  {
-    const auto it = object.find(key);
-    if (it == object.end())
-    {
-      Fail(JsonMember(path, key), "missing");
-    }
-    return *it;
-  }
-
-  static const json * Optional(const json & object, const char * key)
-  {
-    const auto it = object.find(key);
-    return it == object.end() ? nullptr : &*it;
-  }
-
-  double Number(const json & value, const std::string & path) const
-  {
-    if (!value.is_number())
-    {
-      Fail(path, "expected a number, got " + ShownJsonValue(&value));
-    }
-    const double number = value.get<double>();
-    if (!std::isfinite(number))
-    {
-      Fail(path, "expected a finite number, got " + ShownJsonValue(&value));
-    }
-    return number;
-  }
-
-  double PositiveNumber(const json & value, const std::string & path) const
-  {
-    const double number = Number(value, path);
-    if (!(number > 0))
-    {
-      Fail(path, "expected a positive number, got " + ShownJsonValue(&value));
-    }
-    return number;
-  }
+  using JsonValueReader::Fail;
+  using JsonValueReader::JsonValueReader;
 
   unsigned PositiveInteger(const json & value, const std::string & path) const
   {
-    const double number = value.is_number() ? value.get<double>() : 0.0;
-    if (!value.is_number() || !(number >= 1) || number != std::floor(number) || number > 1e9)
+    // A pixel count: whole, positive, and not absurd.
+    const ValueRange count = ValueRange::LeftOpen(0, 1e9).Integers();
+    if (!value.is_number() || !count.Contains(value.get<double>()))
     {
-      Fail(path, "expected a positive integer, got " + ShownJsonValue(&value));
+      Fail(path, "a positive integer", &value);
     }
-    return static_cast<unsigned>(number);
-  }
-
-  std::vector<double> Numbers(const json & value, const std::string & path, std::size_t count) const
-  {
-    if (!value.is_array() || value.size() != count)
-    {
-      Fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + ShownJsonValue(&value));
-    }
-    std::vector<double> numbers;
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      numbers.push_back(Number(value[i], JsonElement(path, i)));
-    }
-    return numbers;
-  }
-
-  Eigen::Vector3d Vector3(const json & value, const std::string & path) const
-  {
-    const std::vector<double> n = Numbers(value, path, 3);
-    return { n[0], n[1], n[2] };
-  }
-
-  Eigen::Vector2d Vector2(const json & value, const std::string & path) const
-  {
-    const std::vector<double> n = Numbers(value, path, 2);
-    return { n[0], n[1] };
+    return static_cast<unsigned>(value.get<double>());
   }
 
   DetectorSpec Detector(const json & value, const std::string & path) const
   {
-    Object(value, path);
-    KnownKeys(value, path, { "size", "spacing" });
+    Object(&value, path, "an object", { "size", "spacing" });
     DetectorSpec detector;
     const std::string sizePath = JsonMember(path, "size");
     const json & size = Required(value, path, "size");
@@ -153,14 +54,9 @@ public:
     detector.size = { { PositiveInteger(size[0], JsonElement(sizePath, 0)),
                         PositiveInteger(size[1], JsonElement(sizePath, 1)) } };
     const std::string spacingPath = JsonMember(path, "spacing");
-    detector.spacing = Vector2(Required(value, path, "spacing"), spacingPath);
-    for (int i = 0; i < 2; ++i)
-    {
-      if (!(detector.spacing[i] > 0))
-      {
-        Fail(JsonElement(spacingPath, i), "expected a positive number, got " + ShownJsonValue(&value["spacing"][i]));
-      }
-    }
+    const json & spacing = Array(&Required(value, path, "spacing"), spacingPath, 2, 2, "an array of 2 numbers");
+    detector.spacing = { Number(&spacing[0], JsonElement(spacingPath, 0), ValueRange::Above(0)),
+                         Number(&spacing[1], JsonElement(spacingPath, 1), ValueRange::Above(0)) };
     return detector;
   }
 
@@ -169,15 +65,14 @@ public:
                           const std::string & path,
                           const DetectorSpec & detector) const
   {
-    Object(value, path);
-    KnownKeys(value, path, { "primary_deg", "secondary_deg", "sid", "sod" });
+    Object(&value, path, "an object", { "primary_deg", "secondary_deg", "sid", "sod" });
     CArmAngles angles;
-    const json * primary = Optional(value, "primary_deg");
-    const json * secondary = Optional(value, "secondary_deg");
-    angles.primaryDeg = primary ? Number(*primary, JsonMember(path, "primary_deg")) : 0.0;
-    angles.secondaryDeg = secondary ? Number(*secondary, JsonMember(path, "secondary_deg")) : 0.0;
-    angles.sid = PositiveNumber(Required(value, path, "sid"), JsonMember(path, "sid"));
-    angles.sod = PositiveNumber(Required(value, path, "sod"), JsonMember(path, "sod"));
+    const json * primary = Get(value, "primary_deg");
+    const json * secondary = Get(value, "secondary_deg");
+    angles.primaryDeg = primary ? Number(primary, JsonMember(path, "primary_deg"), ValueRange::Finite()) : 0.0;
+    angles.secondaryDeg = secondary ? Number(secondary, JsonMember(path, "secondary_deg"), ValueRange::Finite()) : 0.0;
+    angles.sid = Number(&Required(value, path, "sid"), JsonMember(path, "sid"), ValueRange::Above(0));
+    angles.sod = Number(&Required(value, path, "sod"), JsonMember(path, "sod"), ValueRange::Above(0));
     // The isocentre must lie between the source and the detector.
     if (!(angles.sod < angles.sid))
     {
@@ -193,25 +88,26 @@ public:
                          const std::string & path,
                          const DetectorSpec & detector) const
   {
-    Object(value, path);
-    KnownKeys(
-      value, path, { "sid", "sdd", "gantry_deg", "out_of_plane_deg", "in_plane_deg", "proj_offset", "source_offset" });
+    Object(&value,
+           path,
+           "an object",
+           { "sid", "sdd", "gantry_deg", "out_of_plane_deg", "in_plane_deg", "proj_offset", "source_offset" });
     RtkParameters p;
     // RTK's sid is the source's coordinate along the rotated z axis: any sign makes a view.
-    p.sid = Number(Required(value, path, "sid"), JsonMember(path, "sid"));
-    p.sdd = PositiveNumber(Required(value, path, "sdd"), JsonMember(path, "sdd"));
+    p.sid = Number(&Required(value, path, "sid"), JsonMember(path, "sid"), ValueRange::Finite());
+    p.sdd = Number(&Required(value, path, "sdd"), JsonMember(path, "sdd"), ValueRange::Above(0));
     const auto angle = [&](const char * key)
     {
-      const json * v = Optional(value, key);
-      return v ? Number(*v, JsonMember(path, key)) : 0.0;
+      const json * v = Get(value, key);
+      return v ? Number(v, JsonMember(path, key), ValueRange::Finite()) : 0.0;
     };
     p.gantryDeg = angle("gantry_deg");
     p.outOfPlaneDeg = angle("out_of_plane_deg");
     p.inPlaneDeg = angle("in_plane_deg");
     const auto offset = [&](const char * key)
     {
-      const json * v = Optional(value, key);
-      return v ? Vector2(*v, JsonMember(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
+      const json * v = Get(value, key);
+      return v ? Vector2(v, JsonMember(path, key)) : Eigen::Vector2d(Eigen::Vector2d::Zero());
     };
     p.projOffset = offset("proj_offset");
     p.sourceOffset = offset("source_offset");
@@ -223,13 +119,15 @@ public:
                       const std::string & path,
                       const std::optional<DetectorSpec> & common) const
   {
-    Object(value, path);
-    KnownKeys(value, path, { "name", "detector", "carm", "rtk", "source", "detector_origin", "u_axis", "v_axis" });
+    Object(&value,
+           path,
+           "an object",
+           { "name", "detector", "carm", "rtk", "source", "detector_origin", "u_axis", "v_axis" });
 
     char defaultName[32];
     std::snprintf(defaultName, sizeof defaultName, "view-%03zu", index);
     std::string name = defaultName;
-    if (const json * n = Optional(value, "name"))
+    if (const json * n = Get(value, "name"))
     {
       if (!n->is_string() || n->get<std::string>().empty())
       {
@@ -239,7 +137,7 @@ public:
     }
 
     DetectorSpec detector;
-    if (const json * d = Optional(value, "detector"))
+    if (const json * d = Get(value, "detector"))
     {
       detector = Detector(*d, JsonMember(path, "detector"));
     }
@@ -265,11 +163,11 @@ public:
     }
 
     ProjectionView view;
-    if (const json * carm = Optional(value, "carm"))
+    if (const json * carm = Get(value, "carm"))
     {
       view = CArmView(std::move(name), *carm, JsonMember(path, "carm"), detector);
     }
-    else if (const json * rtk = Optional(value, "rtk"))
+    else if (const json * rtk = Get(value, "rtk"))
     {
       view = RtkView(std::move(name), *rtk, JsonMember(path, "rtk"), detector);
     }
@@ -278,13 +176,13 @@ public:
       Eigen::Vector3d vectors[4];
       for (int i = 0; i < 4; ++i)
       {
-        const json * v = Optional(value, explicitKeys[i]);
+        const json * v = Get(value, explicitKeys[i]);
         if (!v)
         {
           Fail(JsonMember(path, explicitKeys[i]),
                "missing: an explicit view needs \"source\", \"detector_origin\", \"u_axis\" and \"v_axis\"");
         }
-        vectors[i] = Vector3(*v, JsonMember(path, explicitKeys[i]));
+        vectors[i] = Vector3(v, JsonMember(path, explicitKeys[i]));
       }
       view = ProjectionView::FromExplicit(std::move(name), vectors[0], vectors[1], vectors[2], vectors[3], detector);
     }
@@ -303,39 +201,36 @@ private:
   std::string m_File;
 };
 
-template<typename Json>
-Json
+ordered_json
 DetectorToJson(const DetectorSpec & detector)
 {
-  return Json { { "size", { detector.size[0], detector.size[1] } },
-                { "spacing", { detector.spacing[0], detector.spacing[1] } } };
+  return ordered_json { { "size", { detector.size[0], detector.size[1] } },
+                        { "spacing", { detector.spacing[0], detector.spacing[1] } } };
 }
 
-template<typename Json>
-Json
+ordered_json
 VectorToJson(const Eigen::Vector3d & v)
 {
-  return Json::array({ v[0], v[1], v[2] });
+  return ordered_json::array({ v[0], v[1], v[2] });
 }
 
-/** The views document, in either of nlohmann's object types: files keep the keys in this order. */
-template<typename Json>
-Json
+/** The views document, its keys in the order of FORMATS.md. */
+ordered_json
 ViewsDocument(const ProjectionGeometry & geometry)
 {
   const bool common = geometry.NumberOfViews() > 0 && geometry.HasCommonDetector();
-  Json document { { "format", viewsFormat } };
+  ordered_json document { { "format", viewsFormat } };
   if (common)
   {
-    document["detector"] = DetectorToJson<Json>(geometry.View(0).Detector());
+    document["detector"] = DetectorToJson(geometry.View(0).Detector());
   }
-  Json views = Json::array();
+  ordered_json views = ordered_json::array();
   for (const ProjectionView & view : geometry.Views())
   {
-    Json v { { "name", view.Name() } };
+    ordered_json v { { "name", view.Name() } };
     if (!common)
     {
-      v["detector"] = DetectorToJson<Json>(view.Detector());
+      v["detector"] = DetectorToJson(view.Detector());
     }
     switch (view.GetSpecification())
     {
@@ -360,10 +255,10 @@ ViewsDocument(const ProjectionGeometry & geometry)
         break;
       }
       case ProjectionView::Specification::Explicit:
-        v["source"] = VectorToJson<Json>(view.Source());
-        v["detector_origin"] = VectorToJson<Json>(view.DetectorOrigin());
-        v["u_axis"] = VectorToJson<Json>(view.UAxis());
-        v["v_axis"] = VectorToJson<Json>(view.VAxis());
+        v["source"] = VectorToJson(view.Source());
+        v["detector_origin"] = VectorToJson(view.DetectorOrigin());
+        v["u_axis"] = VectorToJson(view.UAxis());
+        v["v_axis"] = VectorToJson(view.VAxis());
         break;
     }
     views.push_back(std::move(v));
@@ -372,137 +267,18 @@ ViewsDocument(const ProjectionGeometry & geometry)
   return document;
 }
 
-/** The parser's callback for ParseJsonText: follows the JSON path through the parser's events,
- * refusing a key given twice. Copies share one state (nlohmann copies the callback), so that the
- * path of the value being read is still known when the parser itself throws. */
-class StrictJsonCallback
-{
-public:
-  explicit StrictJsonCallback(std::string file)
-    : m_File(std::move(file))
-    , m_Frames(std::make_shared<std::vector<Frame>>())
-  {
-  }
-
-  bool operator()(int, json::parse_event_t event, json & parsed)
-  {
-    std::vector<Frame> & frames = *m_Frames;
-    switch (event)
-    {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        Enter();
-        frames.emplace_back();
-        frames.back().isArray = event == json::parse_event_t::array_start;
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        frames.pop_back();
-        break;
-      case json::parse_event_t::key:
-      {
-        Frame & frame = frames.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second)
-        {
-          throw InputError(m_File, ContainerPath(), "key " + JsonQuoted(frame.key) + " given twice");
-        }
-        break;
-      }
-      case json::parse_event_t::value:
-        Enter();
-        break;
-    }
-    return true;
-  }
-
-  /** JSON path of the value the parser is reading now: the current key's, or the next element's. */
-  std::string PendingPath() const
-  {
-    if (m_Frames->empty())
-    {
-      return "";
-    }
-    const Frame & inner = m_Frames->back();
-    return inner.isArray ? JsonElement(ContainerPath(), inner.next) : JsonMember(ContainerPath(), inner.key);
-  }
-
-private:
-  struct Frame
-  {
-    bool isArray = false;
-    std::size_t next = 0; ///< for arrays: the number of elements begun
-    std::string key;      ///< for objects: the current key
-    std::set<std::string> keys;
-  };
-
-  /** A value starts: in an array it takes the next index. */
-  void Enter()
-  {
-    if (!m_Frames->empty() && m_Frames->back().isArray)
-    {
-      ++m_Frames->back().next;
-    }
-  }
-
-  /** JSON path of the innermost open container. */
-  std::string ContainerPath() const
-  {
-    const std::vector<Frame> & frames = *m_Frames;
-    std::string path;
-    for (std::size_t i = 0; i + 1 < frames.size(); ++i)
-    {
-      path = frames[i].isArray ? JsonElement(path, frames[i].next - 1) : JsonMember(path, frames[i].key);
-    }
-    return path;
-  }
-
-  std::string m_File;
-  std::shared_ptr<std::vector<Frame>> m_Frames;
-};
-
-/** nlohmann's message without its "[json.exception.parse_error.101] " prefix. */
-std::string
-WithoutExceptionId(const std::string & message)
-{
-  const auto bracket = message.find("] ");
-  return message.rfind("[json.exception", 0) == 0 && bracket != std::string::npos ? message.substr(bracket + 2)
-                                                                                  : message;
-}
-
 } // namespace
-
-nlohmann::json
-ParseJsonText(const std::string & text, const std::string & file)
-{
-  const StrictJsonCallback callback(file);
-  try
-  {
-    return json::parse(text, callback);
-  }
-  catch (const json::parse_error & e)
-  {
-    throw InputError(file, "", "invalid JSON: " + WithoutExceptionId(e.what()));
-  }
-  catch (const json::out_of_range & e)
-  {
-    // The one out_of_range the parser throws: a number that overflows a double (406).
-    const std::string message = WithoutExceptionId(e.what());
-    const auto quote = message.find('\'');
-    const std::string number =
-      quote == std::string::npos ? std::string() : message.substr(quote + 1, message.rfind('\'') - quote - 1);
-    throw InputError(
-      file, callback.PendingPath(), "expected a finite number, got " + number + " (beyond the range of a double)");
-  }
-}
 
 ProjectionGeometry
 ParseViewsJson(const nlohmann::json & document, const std::string & file, const std::string & jsonPath)
 {
   const ViewsReader reader(file);
-  reader.Object(document, jsonPath);
+  if (!document.is_object())
+  {
+    reader.Fail(jsonPath, "an object", &document);
+  }
   // The format before the keys: a scene file given as views is best said so.
-  if (const json * format = ViewsReader::Optional(document, "format"))
+  if (const json * format = ViewsReader::Get(document, "format"))
   {
     if (!format->is_string() || format->get<std::string>() != viewsFormat)
     {
@@ -510,9 +286,9 @@ ParseViewsJson(const nlohmann::json & document, const std::string & file, const 
                   std::string("expected \"") + viewsFormat + "\", got " + ShownJsonValue(format));
     }
   }
-  reader.KnownKeys(document, jsonPath, { "format", "detector", "views" });
+  reader.Object(&document, jsonPath, "an object", { "format", "detector", "views" });
   std::optional<DetectorSpec> common;
-  if (const json * detector = ViewsReader::Optional(document, "detector"))
+  if (const json * detector = ViewsReader::Get(document, "detector"))
   {
     common = reader.Detector(*detector, JsonMember(jsonPath, "detector"));
   }
@@ -531,28 +307,6 @@ ParseViewsJson(const nlohmann::json & document, const std::string & file, const 
   return geometry;
 }
 
-nlohmann::json
-ReadJsonFile(const std::string & file)
-{
-  std::error_code ignored;
-  if (std::filesystem::is_directory(file, ignored))
-  {
-    throw InputError(file, "", "is a directory, expected a JSON file");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open for reading");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-  {
-    throw InputError(file, "", "read failed");
-  }
-  return ParseJsonText(text.str(), file);
-}
-
 ProjectionGeometry
 ReadViewsFile(const std::string & file)
 {
@@ -564,10 +318,10 @@ ReadViewsFile(const std::string & file)
   return ParseViewsJson(document, file);
 }
 
-nlohmann::json
+nlohmann::ordered_json
 ViewsToJson(const ProjectionGeometry & geometry)
 {
-  return ViewsDocument<json>(geometry);
+  return ViewsDocument(geometry);
 }
 
 void
@@ -577,8 +331,7 @@ WriteViewsFile(const ProjectionGeometry & geometry, const std::string & file)
   {
     throw std::invalid_argument(file + ": a views file needs at least one view");
   }
-  // nlohmann::json prints the shortest decimal that reads back to the same double: round trips are exact.
-  WriteTextFileAtomically(file, ViewsDocument<nlohmann::ordered_json>(geometry).dump(2) + "\n");
+  WriteJsonFile(ViewsToJson(geometry), file);
 }
 
 } // namespace vdrr
