@@ -166,11 +166,8 @@ AddViewOptions(CLI::App & app, ViewOptions & options)
     ->capture_default_str();
 }
 
-namespace
-{
-
 ProjectionGeometry
-ReadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName)
+LoadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName)
 {
   if (!options.views.empty() && !options.rtkGeometry.empty())
   {
@@ -209,31 +206,6 @@ ReadGeometry(const ViewOptions & options, const SceneFile & scene, const std::st
     return *scene.views;
   }
   throw InputError(sceneFileName, "views", "the scene has no views: give --views or --rtk-geometry");
-}
-
-} // namespace
-
-ProjectionGeometry
-LoadGeometry(const ViewOptions & options, const SceneFile & scene, const std::string & sceneFileName)
-{
-  ProjectionGeometry geometry = ReadGeometry(options, scene, sceneFileName);
-  if (!geometry.HasCommonDetector())
-  {
-    unsigned differing = 1;
-    while (geometry.View(differing).Detector().size == geometry.View(0).Detector().size &&
-           geometry.View(differing).Detector().spacing == geometry.View(0).Detector().spacing)
-    {
-      ++differing;
-    }
-    // A views file names the view; the scene's own views may sit at either of two paths.
-    const bool ownFile = !options.views.empty();
-    throw InputError(ownFile ? options.views : sceneFileName,
-                     ownFile ? "views[" + std::to_string(differing) + "].detector" : std::string("views"),
-                     "view " + std::to_string(differing) +
-                       "'s detector differs from views[0]'s: all views must share one detector size and "
-                       "spacing to form one projection stack");
-  }
-  return geometry;
 }
 
 namespace

@@ -65,8 +65,9 @@ struct ViewOptions
 /** Add `--views`, `--rtk-geometry`, `--detector-size` and `--detector-spacing` to a command line. */
 void AddViewOptions(CLI::App & app, ViewOptions & options);
 
-/** The views the options name, or the scene's own (`sceneFileName` for messages). All views must
- * share one detector, since they form one projection stack: one-line errors name the file and view. */
+/** The views the options name, or the scene's own (`sceneFileName` for messages). The readers
+ * refuse views whose detectors differ (one projection stack, one detector: ProjectionGeometry) with
+ * a one-line error naming the file and the view. */
 ProjectionGeometry LoadGeometry(const ViewOptions & options,
                                 const SceneFile & scene,
                                 const std::string & sceneFileName);

@@ -153,23 +153,28 @@ private:
 };
 
 /** \class ProjectionGeometry
- * \brief Any number of views, shared by every projector (the RTK idea: geometry as data). */
+ * \brief Any number of views, shared by every projector (the RTK idea: geometry as data), on one
+ * detector.
+ *
+ * The views form one projection stack (a 3-D image whose third index is the view), so they share
+ * one detector size and spacing; the type holds that rule, so that no projector, filter or reader
+ * has to check it again: AddView refuses a view whose detector differs from the first view's. */
 class ProjectionGeometry
 {
 public:
   ProjectionGeometry() = default;
-  explicit ProjectionGeometry(std::vector<ProjectionView> views)
-    : m_Views(std::move(views))
-  {
-  }
+  /** The views in order; throws std::invalid_argument as AddView does. */
+  explicit ProjectionGeometry(std::vector<ProjectionView> views);
 
-  void AddView(ProjectionView view) { m_Views.push_back(std::move(view)); }
+  /** Adds a view. Throws std::invalid_argument ("view 2's detector differs from views[0]'s: ...")
+   * when its detector size or spacing differs from the first view's. */
+  void AddView(ProjectionView view);
   std::size_t NumberOfViews() const { return m_Views.size(); }
   const ProjectionView & View(std::size_t i) const { return m_Views.at(i); }
   const std::vector<ProjectionView> & Views() const { return m_Views; }
 
-  /** True when all views share one detector size and spacing (needed for one projection stack). */
-  bool HasCommonDetector() const;
+  /** The detector every view shares. Throws std::logic_error when there is no view. */
+  const DetectorSpec & Detector() const;
 
   /** ProjectionView::Validate() for every view; the message names the view as `views[3] ("LAO30")`. */
   void Validate() const;

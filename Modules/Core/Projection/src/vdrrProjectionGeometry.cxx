@@ -352,19 +352,40 @@ ProjectionView::Validate() const
   }
 }
 
-bool
-ProjectionGeometry::HasCommonDetector() const
+ProjectionGeometry::ProjectionGeometry(std::vector<ProjectionView> views)
 {
-  for (const ProjectionView & view : m_Views)
+  m_Views.reserve(views.size());
+  for (ProjectionView & view : views)
+  {
+    AddView(std::move(view));
+  }
+}
+
+void
+ProjectionGeometry::AddView(ProjectionView view)
+{
+  if (!m_Views.empty())
   {
     const DetectorSpec & a = view.Detector();
     const DetectorSpec & b = m_Views.front().Detector();
     if (a.size != b.size || a.spacing != b.spacing)
     {
-      return false;
+      throw std::invalid_argument("view " + std::to_string(m_Views.size()) +
+                                  "'s detector differs from views[0]'s: all views must share one detector size and "
+                                  "spacing to form one projection stack");
     }
   }
-  return true;
+  m_Views.push_back(std::move(view));
+}
+
+const DetectorSpec &
+ProjectionGeometry::Detector() const
+{
+  if (m_Views.empty())
+  {
+    throw std::logic_error("ProjectionGeometry::Detector: the geometry has no view");
+  }
+  return m_Views.front().Detector();
 }
 
 void

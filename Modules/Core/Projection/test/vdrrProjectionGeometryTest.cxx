@@ -556,16 +556,28 @@ TEST(Validate, GeometryNamesTheViewByIndex)
   }
 }
 
-TEST(ProjectionGeometry, CommonDetector)
+TEST(ProjectionGeometry, OneDetectorForEveryView)
 {
   ProjectionGeometry geometry;
-  EXPECT_TRUE(geometry.HasCommonDetector());
+  EXPECT_THROW(geometry.Detector(), std::logic_error);
   geometry.AddView(CArm(0, 0, Detector(10, 20, 0.5, 0.5)));
   geometry.AddView(CArm(30, 0, Detector(10, 20, 0.5, 0.5)));
-  EXPECT_TRUE(geometry.HasCommonDetector());
   EXPECT_EQ(geometry.NumberOfViews(), 2u);
-  geometry.AddView(CArm(60, 0, Detector(10, 20, 0.5, 0.6)));
-  EXPECT_FALSE(geometry.HasCommonDetector());
+  EXPECT_EQ(geometry.Detector().size, (std::array<unsigned, 2> { { 10, 20 } }));
+  try
+  {
+    geometry.AddView(CArm(60, 0, Detector(10, 20, 0.5, 0.6)));
+    FAIL() << "no exception";
+  }
+  catch (const std::invalid_argument & e)
+  {
+    EXPECT_STREQ(e.what(),
+                 "view 2's detector differs from views[0]'s: all views must share one detector size and spacing to "
+                 "form one projection stack");
+  }
+  EXPECT_EQ(geometry.NumberOfViews(), 2u);
+  EXPECT_THROW(ProjectionGeometry({ CArm(0, 0, Detector(10, 20, 0.5, 0.5)), CArm(0, 0, Detector(11, 20, 0.5, 0.5)) }),
+               std::invalid_argument);
 }
 
 } // namespace

@@ -24,7 +24,7 @@ namespace vdrr
  * are rendered in one pass, with the filter's number of work units, and the result does not depend
  * on that number. Progress is reported through ITK's progress events.
  *
- * All views must share one detector size and spacing, since they form one image.
+ * All views share one detector size and spacing (ProjectionGeometry holds that rule), since they form one image.
  *
  * Labels (ComputeLabelsOn(), projectors whose CanComputeLabels() is true): two more outputs on the same grid, output 1
  * the depth of the first point of each pixel-centre ray inside the rendered scene (mm from the source, 0 where the ray

@@ -167,10 +167,6 @@ ExactProjector::Project(const CompiledScene & scene,
   {
     throw std::invalid_argument("the detector tile size must be at least 1 pixel");
   }
-  if (!geometry.HasCommonDetector())
-  {
-    throw std::invalid_argument("all views of one projection stack must share one detector size and spacing");
-  }
   m_Statistics = ProjectorStatistics {};
   const std::vector<Section> & sections = scene.Sections();
   m_Statistics.sections = sections.size();

@@ -32,10 +32,6 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
   , m_Rho2(rho * rho)
   , m_Weight(weight)
 {
-  if (!geometry.HasCommonDetector())
-  {
-    throw std::invalid_argument("all views of one projection stack must share one detector size and spacing");
-  }
   for (const ProjectionView & view : geometry.Views())
   {
     ViewData d;

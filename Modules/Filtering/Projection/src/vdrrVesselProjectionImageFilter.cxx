@@ -75,11 +75,7 @@ VesselProjectionImageFilter::GenerateOutputInformation()
   {
     itkExceptionMacro(<< "the projection geometry has no views");
   }
-  if (!m_Geometry.HasCommonDetector())
-  {
-    itkExceptionMacro(<< "all views of one projection stack must share one detector size and spacing");
-  }
-  const DetectorSpec & detector = m_Geometry.View(0).Detector();
+  const DetectorSpec & detector = m_Geometry.Detector();
   OutputImageType * output = this->GetOutput();
   OutputImageType::RegionType region;
   OutputImageType::SizeType size;

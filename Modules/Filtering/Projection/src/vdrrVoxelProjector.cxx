@@ -119,10 +119,6 @@ VoxelProjector::Project(const CompiledScene & scene,
   m_VoxelizationStatistics = VoxelizationStatistics {};
   m_VoxelizationSeconds = m_ProjectionSeconds = 0;
   m_RaySamples = m_VolumeBytes = 0;
-  if (!geometry.HasCommonDetector())
-  {
-    throw std::invalid_argument("all views of one projection stack must share one detector size and spacing");
-  }
   const VoxelGrid grid = MakeVoxelGrid(scene, m_VoxelSize); // validates the voxel size
   if (m_Supersampling < 1 || m_Supersampling > 16)
   {

@@ -119,16 +119,15 @@ TEST(VesselProjectionImageFilter, IntensityIsI0TimesExpNegative)
   EXPECT_THROW(ComputeIntensity(filter->GetOutput(), -1), std::invalid_argument);
 }
 
-TEST(VesselProjectionImageFilter, RefusesMismatchedDetectors)
+TEST(VesselProjectionImageFilter, MismatchedDetectorsNeverReachIt)
 {
+  // One stack, one detector: the geometry itself refuses views whose detectors differ, so no
+  // filter or projector is ever handed such a stack.
   DetectorSpec small;
   small.size = { 16, 16 };
   DetectorSpec large;
   large.size = { 32, 32 };
-  auto filter = VesselProjectionImageFilter::New();
-  filter->SetScene(Branching());
-  filter->SetGeometry(ProjectionGeometry(
-    { ProjectionView::FromCArm("a", CArmAngles {}, small), ProjectionView::FromCArm("b", CArmAngles {}, large) }));
-  filter->SetProjector(PointSamplingProjector::New());
-  EXPECT_THROW(filter->Update(), itk::ExceptionObject);
+  EXPECT_THROW(ProjectionGeometry({ ProjectionView::FromCArm("a", CArmAngles {}, small),
+                                    ProjectionView::FromCArm("b", CArmAngles {}, large) }),
+               std::invalid_argument);
 }

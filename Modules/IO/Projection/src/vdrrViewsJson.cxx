@@ -218,20 +218,15 @@ VectorToJson(const Eigen::Vector3d & v)
 ordered_json
 ViewsDocument(const ProjectionGeometry & geometry)
 {
-  const bool common = geometry.NumberOfViews() > 0 && geometry.HasCommonDetector();
   ordered_json document { { "format", viewsFormat } };
-  if (common)
+  if (geometry.NumberOfViews() > 0)
   {
-    document["detector"] = DetectorToJson(geometry.View(0).Detector());
+    document["detector"] = DetectorToJson(geometry.Detector());
   }
   ordered_json views = ordered_json::array();
   for (const ProjectionView & view : geometry.Views())
   {
     ordered_json v { { "name", view.Name() } };
-    if (!common)
-    {
-      v["detector"] = DetectorToJson(view.Detector());
-    }
     switch (view.GetSpecification())
     {
       case ProjectionView::Specification::CArm:
@@ -302,7 +297,15 @@ ParseViewsJson(const nlohmann::json & document, const std::string & file, const 
   ProjectionGeometry geometry;
   for (std::size_t i = 0; i < views.size(); ++i)
   {
-    geometry.AddView(reader.View(views[i], i, JsonElement(viewsPath, i), common));
+    ProjectionView view = reader.View(views[i], i, JsonElement(viewsPath, i), common);
+    try
+    {
+      geometry.AddView(std::move(view));
+    }
+    catch (const std::invalid_argument & e)
+    {
+      reader.Fail(JsonMember(JsonElement(viewsPath, i), "detector"), e.what());
+    }
   }
   return geometry;
 }

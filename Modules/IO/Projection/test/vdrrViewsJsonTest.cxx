@@ -113,7 +113,7 @@ TEST_F(ViewsJson, ReadsTheFormatsExample)
   const std::string file = WriteText("example.views.json", formatsExample);
   const ProjectionGeometry geometry = vdrr::ReadViewsFile(file);
   ASSERT_EQ(geometry.NumberOfViews(), 3u);
-  EXPECT_TRUE(geometry.HasCommonDetector());
+  EXPECT_EQ(geometry.Detector().size, geometry.View(0).Detector().size);
 
   const ProjectionView & carm = geometry.View(0);
   EXPECT_EQ(carm.Name(), "LAO30_CRA20");
@@ -147,7 +147,7 @@ TEST_F(ViewsJson, FillsDefaultsAndPerViewDetectors)
     "detector": { "size": [64, 48], "spacing": [0.5, 0.25] },
     "views": [
       { "carm": { "sid": 1000, "sod": 700 } },
-      { "detector": { "size": [10, 20], "spacing": [1, 2] }, "rtk": { "sid": 500, "sdd": 900 } }
+      { "detector": { "size": [64, 48], "spacing": [0.5, 0.25] }, "rtk": { "sid": 500, "sdd": 900 } }
     ]
   })");
   const ProjectionGeometry geometry = vdrr::ParseViewsJson(document, "inline.json");
@@ -163,9 +163,22 @@ TEST_F(ViewsJson, FillsDefaultsAndPerViewDetectors)
   EXPECT_EQ(p.inPlaneDeg, 0);
   EXPECT_EQ(p.projOffset, Eigen::Vector2d::Zero());
   EXPECT_EQ(p.sourceOffset, Eigen::Vector2d::Zero());
-  EXPECT_EQ(geometry.View(1).Detector().size, (std::array<unsigned, 2> { { 10, 20 } }));
-  EXPECT_EQ(geometry.View(1).Detector().spacing, Eigen::Vector2d(1, 2));
-  EXPECT_FALSE(geometry.HasCommonDetector());
+  EXPECT_EQ(geometry.View(1).Detector().size, (std::array<unsigned, 2> { { 64, 48 } }));
+  EXPECT_EQ(geometry.View(1).Detector().spacing, Eigen::Vector2d(0.5, 0.25));
+  // A view's own detector must be the stack's: one that differs is refused, naming the view.
+  json different = document;
+  different["views"][1]["detector"]["spacing"] = { 1, 2 };
+  try
+  {
+    vdrr::ParseViewsJson(different, "inline.json");
+    FAIL() << "no exception";
+  }
+  catch (const vdrr::InputError & e)
+  {
+    EXPECT_EQ(std::string(e.what()),
+              "inline.json: views[1].detector: view 1's detector differs from views[0]'s: all views must share one "
+              "detector size and spacing to form one projection stack");
+  }
 }
 
 TEST_F(ViewsJson, RoundTripsWithACommonDetector)
@@ -189,21 +202,6 @@ TEST_F(ViewsJson, RoundTripsWithACommonDetector)
   EXPECT_EQ(back.View(1).CArm()->primaryDeg, -37.123456789012345);
   EXPECT_EQ(back.View(2).Rtk()->inPlaneDeg, 1.0 / 3.0);
   EXPECT_EQ(back.View(3).DetectorOrigin(), geometry.View(3).DetectorOrigin());
-}
-
-TEST_F(ViewsJson, RoundTripsWithPerViewDetectors)
-{
-  ProjectionGeometry geometry = MixedGeometry(Detector(100, 50, 0.5, 0.5));
-  geometry.AddView(ProjectionView::FromCArm("small", CArmAngles { 5, 5, 1000, 600 }, Detector(33, 17, 0.125, 1.0 / 3)));
-  const std::string file = Path("detectors.views.json");
-  vdrr::WriteViewsFile(geometry, file);
-  const json written = json::parse(ReadText(file));
-  EXPECT_FALSE(written.contains("detector"));
-  for (const json & view : written["views"])
-  {
-    EXPECT_TRUE(view.contains("detector"));
-  }
-  ExpectSameViews(vdrr::ReadViewsFile(file), geometry, 1e-12);
   // ViewsToJson is the same document.
   ExpectSameViews(vdrr::ParseViewsJson(vdrr::ViewsToJson(geometry), "memory"), geometry, 1e-12);
 }

@@ -168,7 +168,7 @@ public:
   std::vector<std::string> Materials() const;
 
   /** Mass-thickness images (g/cm²), one per material in Materials() order. All views must share one
-   * detector (ProjectionGeometry::HasCommonDetector); supersampling >= 1. Throws
+   * detector (as every ProjectionGeometry's views do); supersampling >= 1. Throws
    * std::invalid_argument otherwise. */
   std::vector<ImageType::Pointer> Project(const ProjectionGeometry & geometry, unsigned supersampling = 1) const;
 

@@ -597,11 +597,6 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   {
     throw std::invalid_argument("ThoraxPhantom::Project: the projection geometry has no views");
   }
-  if (!geometry.HasCommonDetector())
-  {
-    throw std::invalid_argument(
-      "ThoraxPhantom::Project: all views of one projection stack must share one detector size and spacing");
-  }
   geometry.Validate();
 
   // Bone through the projector (the exact one by default); its output fixes the stack's layout.

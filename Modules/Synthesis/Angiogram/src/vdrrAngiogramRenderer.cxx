@@ -1,7 +1,7 @@
 #include "vdrrAngiogramRenderer.h"
 
-#include "vdrrProjectorFactory.h"
 #include "vdrrPolychromaticTransmissionImageFilter.h"
+#include "vdrrProjectorFactory.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrXADisplayImageFilter.h"
@@ -131,9 +131,9 @@ AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters,
       ProjectorFactory::Create("exact", ProjectorParameters().Set("supersampling", m_Parameters.supersampling));
   }
   m_Geometry.Validate();
-  if (m_Geometry.NumberOfViews() == 0 || !m_Geometry.HasCommonDetector())
+  if (m_Geometry.NumberOfViews() == 0)
   {
-    throw std::invalid_argument("views: an angiogram needs at least one view, all with one detector size and spacing");
+    throw std::invalid_argument("views: an angiogram needs at least one view");
   }
   if (m_Parameters.anatomy)
   {

@@ -227,11 +227,7 @@ ReadDatasetManifest(const std::string & file)
   {
     throw InputError(file, "views", "expected at most 1000 views, got " + std::to_string(views.NumberOfViews()));
   }
-  if (!views.HasCommonDetector())
-  {
-    throw InputError(file, "views.file", "all views must share one detector size and spacing");
-  }
-  const auto & detector = views.View(0).Detector();
+  const auto & detector = views.Detector();
   const double pixels = double(detector.size[0]) * detector.size[1] * views.NumberOfViews() * m.trees * m.noiseDraws;
   if (pixels > 1e11)
   {
