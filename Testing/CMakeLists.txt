@@ -59,6 +59,7 @@ set_tests_properties(Regression.lca-small.one-thread PROPERTIES LABELS regressio
 
 add_subdirectory(Applications)
 add_subdirectory(Accuracy)
+add_subdirectory(Materials)
 add_subdirectory(Property)
 add_subdirectory(BadInput)
 add_subdirectory(Formats)

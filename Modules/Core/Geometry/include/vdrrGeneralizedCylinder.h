@@ -115,6 +115,7 @@ public:
     std::vector<int> cylinders; ///< indices into Cylinders(), in file order
     CompiledExpression expression;
     bool pureUnion = true; ///< expression is the union of all its cylinders
+    int material = -1;     ///< index into Materials(), −1 for an object without a material
   };
 
   CompiledScene(const Scene & scene, const SceneGeometryOptions & options);
@@ -125,6 +126,11 @@ public:
   const std::vector<Section> & Sections() const { return m_Sections; }
   /** Object index of each cylinder. */
   const std::vector<int> & CylinderObject() const { return m_CylinderObject; }
+  /** The names of the materials the objects name, each once, in order of first appearance: the
+   * order of the per-material line-integral stacks (ProjectionTarget::materialLineIntegrals). */
+  const std::vector<std::string> & Materials() const { return m_Materials; }
+  /** Material index (into Materials()) of each cylinder, its object's; −1 where it has none. */
+  const std::vector<int> & CylinderMaterial() const { return m_CylinderMaterial; }
   /** Sections of cylinder c are Sections()[CylinderSections(c).first, .second). */
   std::pair<int, int> CylinderSections(int c) const { return m_CylinderSectionRange[c]; }
   const SceneGeometryOptions & Options() const { return m_Options; }
@@ -136,6 +142,8 @@ private:
   std::vector<Object> m_Objects;
   std::vector<Section> m_Sections;
   std::vector<int> m_CylinderObject;
+  std::vector<std::string> m_Materials;
+  std::vector<int> m_CylinderMaterial;
   std::vector<std::pair<int, int>> m_CylinderSectionRange;
   Eigen::AlignedBox3d m_Bounds;
 };

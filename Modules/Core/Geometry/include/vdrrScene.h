@@ -86,6 +86,12 @@ struct SceneObject
   std::vector<CylinderSpec> cylinders;
   /** Absent means the union of all the object's cylinders. */
   std::optional<CsgExpression> expression;
+  /** What the object is made of, by name (vdrrMaterialName.h: [a-z0-9_]+), for projectors that
+   * emit one line-integral stack per material and the physics that looks the name up
+   * (MaterialLibrary). Absent means no material: the object counts in the total line integral
+   * only, as every object did before materials existed. A material does not change μ: with μ set to
+   * a density (g/cm³ · 0.1 per mm) the material's stack is its mass thickness in g/cm². */
+  std::optional<std::string> material;
 };
 
 /** An ordered list of objects; order is priority (METHOD.md §6). */

@@ -1,6 +1,8 @@
 #include "vdrrGeneralizedCylinder.h"
 
 #include "vdrrEigen.h"
+#include "vdrrMaterialName.h"
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -253,6 +255,20 @@ CompiledScene::CompiledScene(const Scene & scene, const SceneGeometryOptions & o
     const SceneObject & object = scene.objects[o];
     Object compiled;
     compiled.name = object.name;
+    if (object.material)
+    {
+      if (!IsMaterialName(*object.material))
+      {
+        throw std::invalid_argument("object '" + object.name + "' names the material '" + *object.material +
+                                    "'; expected " + MaterialNameRule);
+      }
+      const auto known = std::find(m_Materials.begin(), m_Materials.end(), *object.material);
+      compiled.material = static_cast<int>(known - m_Materials.begin());
+      if (known == m_Materials.end())
+      {
+        m_Materials.push_back(*object.material);
+      }
+    }
     std::map<std::string, int> index;
     for (const CylinderSpec & spec : object.cylinders)
     {
@@ -265,6 +281,7 @@ CompiledScene::CompiledScene(const Scene & scene, const SceneGeometryOptions & o
       compiled.cylinders.push_back(static_cast<int>(m_Cylinders.size()));
       m_Cylinders.emplace_back(spec, *mu, options.sectionLength);
       m_CylinderObject.push_back(static_cast<int>(o));
+      m_CylinderMaterial.push_back(compiled.material);
     }
     if (object.expression)
     {

@@ -8,6 +8,8 @@
 
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -85,6 +87,37 @@ TEST(CompiledScene, MuResolution)
   // A cylinder with no μ in an object with none: rejected.
   own.objects[0].cylinders.push_back(Straight("B", { 0, 0, 0 }, { 1, 0, 0 }, 1));
   EXPECT_THROW(vdrr::CompiledScene(own, {}), std::invalid_argument);
+}
+
+TEST(CompiledScene, MaterialsAreListedInFirstAppearanceOrder)
+{
+  vdrr::Scene scene = TwoObjects();
+  EXPECT_TRUE(vdrr::CompiledScene(scene, {}).Materials().empty());
+  EXPECT_EQ(vdrr::CompiledScene(scene, {}).CylinderMaterial(), std::vector<int>(5, -1));
+
+  // Objects: copper, none, iodine, copper. Each name once, in the order objects first name it.
+  scene.objects[0].material = "copper";
+  scene.objects.push_back(Object("plain", 0.2, { Straight("E", { 0, 9, 0 }, { 4, 9, 0 }, 1) }));
+  scene.objects.push_back(Object("contrast", 0.3, { Straight("F", { 0, 12, 0 }, { 4, 12, 0 }, 1) }));
+  scene.objects.back().material = "iodine";
+  scene.objects.push_back(Object("wire", 0.4, { Straight("G", { 0, 15, 0 }, { 4, 15, 0 }, 1) }));
+  scene.objects.back().material = "copper";
+  const vdrr::CompiledScene compiled(scene, {});
+  EXPECT_EQ(compiled.Materials(), (std::vector<std::string> { "copper", "iodine" }));
+  EXPECT_EQ(compiled.CylinderMaterial(), (std::vector<int> { 0, 0, 0, -1, -1, -1, 1, 0 }));
+  ASSERT_EQ(compiled.Objects().size(), 5u);
+  EXPECT_EQ(compiled.Objects()[0].material, 0);
+  EXPECT_EQ(compiled.Objects()[1].material, -1);
+  EXPECT_EQ(compiled.Objects()[2].material, -1);
+  EXPECT_EQ(compiled.Objects()[3].material, 1);
+  EXPECT_EQ(compiled.Objects()[4].material, 0);
+
+  // A name outside [a-z0-9_]+ is refused, as the scene reader refuses it.
+  for (const char * bad : { "", "Copper", "soft tissue", "iodine-350" })
+  {
+    scene.objects[0].material = bad;
+    EXPECT_THROW(vdrr::CompiledScene(scene, {}), std::invalid_argument) << bad;
+  }
 }
 
 TEST(CompiledScene, ExpressionsResolveNamesWithinTheirObject)

@@ -101,6 +101,10 @@ public:
   /** The only projector that fills the label outputs. */
   bool CanComputeLabels() const override { return true; }
 
+  /** Fills the per-material stacks: each interval a ray's integrator claims belongs to one
+   * cylinder, whose material's stack it is added to as well (RayIntegrator::SumByMaterial). */
+  bool CanComputeMaterialStacks() const override { return true; }
+
   /** Work items: the rays, pixels × views × k²; its buffers grow with the sections, not the
    * request, and are not counted. */
   ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const override;

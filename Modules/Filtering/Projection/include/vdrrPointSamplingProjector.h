@@ -67,6 +67,11 @@ public:
    * MaximumPointsPerBatch) and is not counted. */
   ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const override;
 
+  /** Fills the per-material stacks: every droplet of a section is claimed by that section, whose
+   * cylinder's material's stack receives the same splat too (the no-material render does not
+   * change). */
+  bool CanComputeMaterialStacks() const override { return true; }
+
   void Project(const CompiledScene & scene,
                const ProjectionGeometry & geometry,
                const ProjectionTarget & target) override;

@@ -11,6 +11,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vdrr
 {
@@ -34,9 +35,17 @@ struct ProjectionTarget
    * geometry along the pixel-centre ray (also with supersampling): the first point of the ray that
    * lies in the rendered scene after CSG and priority, whatever μ and muScale are there (a vessel
    * lumen the bolus has not reached yet still counts). The projector writes every pixel. */
-  float * firstHitDepth = nullptr;             ///< mm from the source to that point; 0 where the ray misses
-  std::int32_t * firstHitCylinder = nullptr;   ///< index into CompiledScene::Cylinders() of the cylinder
-                                               ///< that gives that point its μ (first wins); −1 on a miss
+  float * firstHitDepth = nullptr;           ///< mm from the source to that point; 0 where the ray misses
+  std::int32_t * firstHitCylinder = nullptr; ///< index into CompiledScene::Cylinders() of the cylinder
+                                             ///< that gives that point its μ (first wins); −1 on a miss
+  /** Optional per-material outputs: empty, or one buffer per CompiledScene::Materials() entry in
+   * that order, each laid out like lineIntegrals (already sized and zeroed). Buffer m receives the
+   * share of lineIntegrals that material m's objects give, Σ over them of μ·muScale·L by the same
+   * CSG and first-wins rule, so that with μ set to a density it is that material's mass thickness;
+   * objects without a material count in lineIntegrals only. Only projectors whose
+   * CanComputeMaterialStacks() is true fill them (the others throw std::invalid_argument when they
+   * are given); lineIntegrals is the same either way. */
+  std::vector<float *> materialLineIntegrals;
   itk::MultiThreaderBase * threader = nullptr; ///< the filter's; work units = threader's
   std::function<void(double)> progress;        ///< fraction done in [0, 1]; called from the calling thread
 };
@@ -80,6 +89,11 @@ public:
    * that cannot throws std::invalid_argument when asked (RefuseLabels), and callers ask this first. */
   virtual bool CanComputeLabels() const { return false; }
 
+  /** Whether Project() fills ProjectionTarget::materialLineIntegrals; a projector that cannot
+   * throws std::invalid_argument when given them (RefuseMaterialStacks), and callers ask this
+   * first. */
+  virtual bool CanComputeMaterialStacks() const { return false; }
+
   /** The cost of Project(scene, geometry) with the current parameters (see ProjectorCost). */
   virtual ProjectorCost EstimateCost(const CompiledScene & scene, const ProjectionGeometry & geometry) const = 0;
 
@@ -97,6 +111,30 @@ protected:
     {
       throw std::invalid_argument("the " + projector +
                                   " cannot compute first-hit labels; only the exact projector can");
+    }
+  }
+
+  /** For projectors that cannot produce per-material stacks (CanComputeMaterialStacks() false):
+   * throws std::invalid_argument, saying why, if given them. */
+  static void RefuseMaterialStacks(const ProjectionTarget & target,
+                                   const std::string & projector,
+                                   const std::string & why)
+  {
+    if (!target.materialLineIntegrals.empty())
+    {
+      throw std::invalid_argument("the " + projector + " cannot compute per-material line integrals: " + why);
+    }
+  }
+
+  /** For projectors that can: throws std::invalid_argument unless the target has one buffer per
+   * scene material (or none). */
+  static void CheckMaterialStacks(const ProjectionTarget & target, const CompiledScene & scene)
+  {
+    if (!target.materialLineIntegrals.empty() && target.materialLineIntegrals.size() != scene.Materials().size())
+    {
+      throw std::invalid_argument("expected one line-integral buffer per material of the scene (" +
+                                  std::to_string(scene.Materials().size()) + "), got " +
+                                  std::to_string(target.materialLineIntegrals.size()));
     }
   }
 

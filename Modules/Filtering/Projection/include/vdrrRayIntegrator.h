@@ -38,6 +38,10 @@ struct FirstHitLabel
  * claimed section by section. A scene of plain unions with one μ (a coronary tree) takes a fast
  * path: μ times the length of the union.
  *
+ * Each claim belongs to one cylinder, and so to its object's material (CompiledScene::Materials()):
+ * SumByMaterial() also adds every claim to its material's sum, so the per-material line integrals
+ * come from the same rule as the total, with no second pass.
+ *
  * Where the hits come from is not its business: a candidate search (vdrrSectionCandidateSearch.h)
  * writes them into Scratch::hits in any order. It keeps no state between rays; each task owns a
  * Scratch, so rays are traced in parallel and each gives the same number whatever the order. */
@@ -83,8 +87,13 @@ public:
     {
       return m_Mu.front() * UnionLength(s.hits.data(), s.hits.data() + n);
     }
-    return Combine(s, n);
+    return Combine(s, n, nullptr);
   }
+
+  /** Sum(s, n), with each material's share of it added to materialSums[m] (one entry per
+   * CompiledScene::Materials() entry; claims of cylinders without a material are added to none).
+   * The returned total is Sum()'s, to the last bit. */
+  double SumByMaterial(Scratch & s, std::size_t n, double * materialSums) const;
 
   /** The first point of the first n intervals of s.hits (any order) in the rendered scene, and the
    * cylinder that gives it its μ by first-wins. Geometry only: μ and muScale play no part. The
@@ -136,15 +145,27 @@ private:
   static void ResetGroups(Scratch & s);
   double ClaimSections(const Group & group, Scratch & s) const;
   double ClaimAvailable(const Group & group, Scratch & s) const;
-  double Combine(Scratch & s, std::size_t hits) const;
+  /** Σ μ·L after CSG and priority; with materialSums, each cylinder's claim is added to its
+   * material's entry too. */
+  double Combine(Scratch & s, std::size_t hits, double * materialSums) const;
+  /** A cylinder's claim to its material's sum, where there are sums and it has a material. */
+  void AddToMaterial(double * materialSums, int cylinder, double claim) const
+  {
+    if (materialSums != nullptr && m_Material[cylinder] >= 0)
+    {
+      materialSums[m_Material[cylinder]] += claim;
+    }
+  }
   void Evaluate(const CompiledExpression & e, unsigned depth, RayIntervalList & out, Scratch & s) const;
 
   const CompiledScene & m_Scene;
   std::vector<double> m_Mu;    ///< per cylinder: μ, times its muScale unless that varies
   std::vector<char> m_Varying; ///< per cylinder: its sections differ in muScale
   std::vector<char> m_Rendered;
+  const std::vector<int> & m_Material; ///< per cylinder: index into the scene's materials, −1 for none
   bool m_AllPureUnion = true;
   bool m_UniformMu = false;
+  bool m_UniformMaterial = true; ///< every cylinder has the same material (or every one none)
   unsigned m_ExpressionDepth = 0;
 };
 

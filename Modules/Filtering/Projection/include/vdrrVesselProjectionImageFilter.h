@@ -31,6 +31,13 @@ namespace vdrr
  * misses) and output 2 the index into CompiledScene::Cylinders() of the cylinder that gives that point its μ (−1 where
  * the ray misses); see ProjectionTarget. They exist only while labels are on; output 0, the line integrals, is the same
  * either way.
+ *
+ * Material stacks (ComputeMaterialStacksOn(), projectors whose CanComputeMaterialStacks() is true): one more float
+ * output on the same grid per material of the scene, in CompiledScene::Materials() order, each the share of output 0
+ * that the objects of that material give (Σ μ·muScale·L over them; a mass thickness in g/cm² where μ is a density ·
+ * 0.1, ready for PolychromaticTransmissionImageFilter). They follow the labels: material m is output 3 + m with labels
+ * on and 1 + m with them off (GetMaterialStackOutput(m) finds it). Output 0 is the same either way; objects without a
+ * material count in it alone.
  */
 class VesselProjectionImageFilter : public itk::ImageSource<itk::Image<float, 3>>
 {
@@ -65,7 +72,21 @@ public:
   DepthImageType * GetFirstHitDepthOutput();
   LabelImageType * GetFirstHitCylinderOutput();
 
-  /** Output 0 is the line-integral stack; 1 and 2 the labels (their image types). */
+  /** Also produce one line-integral stack per material of the scene (see the class comment); off
+   * by default. Only a projector whose CanComputeMaterialStacks() is true can: with another,
+   * Update() throws before any work. */
+  void SetComputeMaterialStacks(bool on);
+  itkGetConstMacro(ComputeMaterialStacks, bool);
+  itkBooleanMacro(ComputeMaterialStacks);
+
+  /** How many material stacks the filter makes: the scene's materials while they are on, else 0. */
+  unsigned GetNumberOfMaterialStackOutputs() const;
+  /** The stack of material m (CompiledScene::Materials()[m]); nullptr while material stacks are
+   * off or for m beyond the scene's materials. */
+  OutputImageType * GetMaterialStackOutput(unsigned m);
+
+  /** Output 0 is the line-integral stack; 1 and 2 the labels (their image types) while labels are
+   * on; the material stacks (float) after them. */
   using Superclass::MakeOutput;
   itk::ProcessObject::DataObjectPointer MakeOutput(itk::ProcessObject::DataObjectPointerArraySizeType idx) override;
 
@@ -80,10 +101,16 @@ protected:
   void PrintSelf(std::ostream & os, itk::Indent indent) const override;
 
 private:
+  /** Index of the first material stack: after the labels when they are on. */
+  unsigned FirstMaterialStackOutput() const { return m_ComputeLabels ? 3 : 1; }
+  /** Makes outputs 1 .. N − 1 anew for the current labels and material stacks. */
+  void ConfigureOutputs();
+
   std::shared_ptr<const CompiledScene> m_Scene;
   ProjectionGeometry m_Geometry;
   Projector::Pointer m_Projector;
   bool m_ComputeLabels = false;
+  bool m_ComputeMaterialStacks = false;
 };
 
 } // namespace vdrr

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 namespace vdrr
 {
@@ -29,6 +30,7 @@ struct ViewRays
   float * depthImage;           ///< null without labels
   std::int32_t * cylinderImage; ///< null without labels
   bool labels;
+  std::vector<float *> materialImages; ///< one per scene material; empty without material stacks
 };
 
 /** What one band task did, for the statistics. */
@@ -53,8 +55,10 @@ TraceBand(TCandidates & candidates,
   BandResult result;
   const unsigned rowBegin = static_cast<unsigned>(band) * tileSize;
   const unsigned rowEnd = std::min(view.rows, rowBegin + tileSize);
-  // One ray through the continuous pixel index (ii, jj). Work::value: 1 the line integral, 2 the
-  // first-hit label, 3 both.
+  // The pixel's per-material sums over its rays (with material stacks).
+  std::vector<double> materialSums(view.materialImages.size(), 0.0);
+  // One ray through the continuous pixel index (ii, jj). Work::value: bit 1 the line integral, bit
+  // 2 the first-hit label, bit 4 the line integral with its shares added to materialSums.
   const auto traceRay = [&](double ii, double jj, auto work, FirstHitLabel * label) -> double
   {
     constexpr int mode = decltype(work)::value;
@@ -68,7 +72,11 @@ TraceBand(TCandidates & candidates,
     d *= 1 / length;
     const std::size_t n = candidates.Gather(ii, jj, d, length, scratch);
     double p = 0;
-    if constexpr ((mode & 1) != 0)
+    if constexpr ((mode & 4) != 0)
+    {
+      p = integrator.SumByMaterial(scratch, n, materialSums.data());
+    }
+    else if constexpr ((mode & 1) != 0)
     {
       p = integrator.Sum(scratch, n);
     }
@@ -79,49 +87,72 @@ TraceBand(TCandidates & candidates,
     return p;
   };
   const bool centreRayLabels = view.labels && rays.RaysPerSide() == 1;
-  for (unsigned columnBegin = 0; columnBegin < view.columns; columnBegin += tileSize)
+  // Every pixel of the band; with material stacks (decided once, not per ray) the sums go through
+  // SumByMaterial.
+  const auto tracePixels = [&](auto materials)
   {
-    if (!candidates.BeginTile(columnBegin, rowBegin, scratch))
+    constexpr bool withMaterials = decltype(materials)::value;
+    constexpr int sum = withMaterials ? 4 : 1;
+    for (unsigned columnBegin = 0; columnBegin < view.columns; columnBegin += tileSize)
     {
-      continue; // nothing projects here: the pixels keep their zeros
-    }
-    const unsigned columnEnd = std::min(view.columns, columnBegin + tileSize);
-    for (unsigned row = rowBegin; row < rowEnd; ++row)
-    {
-      for (unsigned i = columnBegin; i < columnEnd; ++i)
+      if (!candidates.BeginTile(columnBegin, rowBegin, scratch))
       {
-        // With k = 1 the one ray is the pixel-centre ray (ii = i, jj = row exactly) and gives the
-        // label too; otherwise the label comes from an extra ray through the pixel centre.
-        FirstHitLabel label;
-        double sum = 0;
-        rays.ForEachRay(i,
-                        row,
-                        [&](double ii, double jj)
-                        {
-                          const double p = centreRayLabels
-                                             ? traceRay(ii, jj, std::integral_constant<int, 3> {}, &label)
-                                             : traceRay(ii, jj, std::integral_constant<int, 1> {}, nullptr);
-                          if (p > 0)
-                          {
-                            ++result.hits;
-                          }
-                          sum += p;
-                        });
-        const std::size_t pixel = static_cast<std::size_t>(row) * view.columns + i;
-        view.image[pixel] = static_cast<float>(sum * rays.Weight());
-        if (view.labels)
+        continue; // nothing projects here: the pixels keep their zeros
+      }
+      const unsigned columnEnd = std::min(view.columns, columnBegin + tileSize);
+      for (unsigned row = rowBegin; row < rowEnd; ++row)
+      {
+        for (unsigned i = columnBegin; i < columnEnd; ++i)
         {
-          if (!centreRayLabels)
+          // With k = 1 the one ray is the pixel-centre ray (ii = i, jj = row exactly) and gives the
+          // label too; otherwise the label comes from an extra ray through the pixel centre.
+          FirstHitLabel label;
+          double total = 0;
+          rays.ForEachRay(i,
+                          row,
+                          [&](double ii, double jj)
+                          {
+                            const double p = centreRayLabels
+                                               ? traceRay(ii, jj, std::integral_constant<int, sum | 2> {}, &label)
+                                               : traceRay(ii, jj, std::integral_constant<int, sum> {}, nullptr);
+                            if (p > 0)
+                            {
+                              ++result.hits;
+                            }
+                            total += p;
+                          });
+          const std::size_t pixel = static_cast<std::size_t>(row) * view.columns + i;
+          view.image[pixel] = static_cast<float>(total * rays.Weight());
+          if constexpr (withMaterials)
           {
-            traceRay(static_cast<double>(i), static_cast<double>(row), std::integral_constant<int, 2> {}, &label);
+            for (std::size_t m = 0; m < materialSums.size(); ++m)
+            {
+              view.materialImages[m][pixel] = static_cast<float>(materialSums[m] * rays.Weight());
+              materialSums[m] = 0;
+            }
           }
-          if (view.depthImage)
-            view.depthImage[pixel] = static_cast<float>(label.depth);
-          if (view.cylinderImage)
-            view.cylinderImage[pixel] = label.cylinder;
+          if (view.labels)
+          {
+            if (!centreRayLabels)
+            {
+              traceRay(static_cast<double>(i), static_cast<double>(row), std::integral_constant<int, 2> {}, &label);
+            }
+            if (view.depthImage)
+              view.depthImage[pixel] = static_cast<float>(label.depth);
+            if (view.cylinderImage)
+              view.cylinderImage[pixel] = label.cylinder;
+          }
         }
       }
     }
+  };
+  if (view.materialImages.empty())
+  {
+    tracePixels(std::false_type {});
+  }
+  else
+  {
+    tracePixels(std::true_type {});
   }
   result.scratchBytes = scratch.Bytes() + candidates.Bytes();
   return result;
@@ -171,6 +202,7 @@ ExactProjector::Project(const CompiledScene & scene,
   {
     throw std::invalid_argument("all views of one projection stack must share one detector size and spacing");
   }
+  CheckMaterialStacks(target, scene);
   m_Statistics = ProjectorStatistics {};
   const std::vector<Section> & sections = scene.Sections();
   m_Statistics.sections = sections.size();
@@ -228,6 +260,10 @@ ExactProjector::Project(const CompiledScene & scene,
     viewRays.depthImage = target.firstHitDepth ? target.firstHitDepth + v * pixelsPerView : nullptr;
     viewRays.cylinderImage = target.firstHitCylinder ? target.firstHitCylinder + v * pixelsPerView : nullptr;
     viewRays.labels = labels;
+    for (float * stack : target.materialLineIntegrals)
+    {
+      viewRays.materialImages.push_back(stack + v * pixelsPerView);
+    }
     for (std::size_t i = 0; i < sections.size(); ++i)
     {
       origins[i] = MakeRaySectionOrigin(data[i], viewRays.source);

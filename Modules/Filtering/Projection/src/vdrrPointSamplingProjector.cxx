@@ -171,6 +171,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
                                 const ProjectionTarget & target)
 {
   RefuseLabels(target, "point-sampling projector");
+  CheckMaterialStacks(target, scene);
   if (!(m_Delta > 0) || !std::isfinite(m_Delta))
   {
     throw std::invalid_argument("delta must be a positive number");
@@ -303,6 +304,12 @@ PointSamplingProjector::Project(const CompiledScene & scene,
                for (std::size_t b = 0; b < batch; ++b)
                {
                  const std::vector<Droplet> & droplets = accepted[b];
+                 // The section's droplets are all its own (it claimed them), so all of its material.
+                 const int material = target.materialLineIntegrals.empty()
+                                        ? -1
+                                        : scene.CylinderMaterial()[sections[order[next + b]].cylinder];
+                 float * materialImage =
+                   material >= 0 ? target.materialLineIntegrals[material] + v * splatter.PixelsPerView() : nullptr;
                  for (std::size_t first = 0; first < droplets.size(); first += Splatter::BlockSize)
                  {
                    const std::size_t count = std::min(Splatter::BlockSize, droplets.size() - first);
@@ -315,6 +322,10 @@ PointSamplingProjector::Project(const CompiledScene & scene,
                      mus[k] = d.mu;
                    }
                    splatter.SplatBlock(v, xs, ys, zs, mus, count, image, rowBegin, rowEnd);
+                   if (materialImage != nullptr)
+                   {
+                     splatter.SplatBlock(v, xs, ys, zs, mus, count, materialImage, rowBegin, rowEnd);
+                   }
                  }
                }
              });

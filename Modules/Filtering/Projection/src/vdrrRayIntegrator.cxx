@@ -48,6 +48,7 @@ RayIntegrator::Scratch::Bytes() const
 
 RayIntegrator::RayIntegrator(const CompiledScene & scene)
   : m_Scene(scene)
+  , m_Material(scene.CylinderMaterial())
 {
   const auto & cylinders = scene.Cylinders();
   const auto & sections = scene.Sections();
@@ -79,6 +80,32 @@ RayIntegrator::RayIntegrator(const CompiledScene & scene)
   // The muScale of every section is folded into m_Mu, so "one μ" includes one scale.
   m_UniformMu = m_AllPureUnion && !m_Mu.empty() && !anyVarying &&
                 std::all_of(m_Mu.begin(), m_Mu.end(), [&](double mu) { return mu == m_Mu.front(); });
+  m_UniformMaterial = std::all_of(m_Material.begin(), m_Material.end(), [&](int m) { return m == m_Material.front(); });
+}
+
+double
+RayIntegrator::SumByMaterial(Scratch & s, std::size_t n, double * materialSums) const
+{
+  if (n == 0)
+  {
+    return 0;
+  }
+  if (m_UniformMu)
+  {
+    const double p = Sum(s, n);
+    if (m_UniformMaterial)
+    {
+      AddToMaterial(materialSums, 0, p);
+    }
+    else
+    {
+      // One μ, several materials: the total stays the union's length (Sum's), the shares need the
+      // priority rule.
+      Combine(s, n, materialSums);
+    }
+    return p;
+  }
+  return Combine(s, n, materialSums);
 }
 
 void
@@ -253,7 +280,7 @@ RayIntegrator::ClaimAvailable(const Group & group, Scratch & s) const
 }
 
 double
-RayIntegrator::Combine(Scratch & s, std::size_t hits) const
+RayIntegrator::Combine(Scratch & s, std::size_t hits, double * materialSums) const
 {
   BuildGroups(s, hits);
 
@@ -277,12 +304,17 @@ RayIntegrator::Combine(Scratch & s, std::size_t hits) const
         const Group & group = s.groups[g];
         if (m_Varying[group.cylinder])
         {
-          p += ClaimSections(group, s);
+          const double claim = ClaimSections(group, s);
+          p += claim;
+          AddToMaterial(materialSums, group.cylinder, claim);
           continue;
         }
         const RayInterval * c = s.pool.data() + group.begin;
         const std::size_t n = group.end - group.begin;
-        p += m_Mu[group.cylinder] * (IntervalsLength(c, n) - OverlapLength(c, n, s.covered.data(), s.covered.size()));
+        const double claim =
+          m_Mu[group.cylinder] * (IntervalsLength(c, n) - OverlapLength(c, n, s.covered.data(), s.covered.size()));
+        p += claim;
+        AddToMaterial(materialSums, group.cylinder, claim);
         if (!(last && g + 1 == end))
         {
           UniteIntervals(s.covered.data(), s.covered.size(), c, n, s.next);
@@ -304,12 +336,16 @@ RayIntegrator::Combine(Scratch & s, std::size_t hits) const
         }
         if (m_Varying[group.cylinder])
         {
-          p += ClaimAvailable(group, s);
+          const double claim = ClaimAvailable(group, s);
+          p += claim;
+          AddToMaterial(materialSums, group.cylinder, claim);
           continue;
         }
         const RayInterval * c = s.pool.data() + group.begin;
         const std::size_t n = group.end - group.begin;
-        p += m_Mu[group.cylinder] * OverlapLength(s.available.data(), s.available.size(), c, n);
+        const double claim = m_Mu[group.cylinder] * OverlapLength(s.available.data(), s.available.size(), c, n);
+        p += claim;
+        AddToMaterial(materialSums, group.cylinder, claim);
         SubtractIntervals(s.available.data(), s.available.size(), c, n, s.next);
         s.available.swap(s.next);
       }

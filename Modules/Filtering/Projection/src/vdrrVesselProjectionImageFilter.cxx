@@ -18,28 +18,58 @@ VesselProjectionImageFilter::SetComputeLabels(bool on)
     return;
   }
   m_ComputeLabels = on;
-  if (on)
-  {
-    this->SetNumberOfRequiredOutputs(3);
-    this->SetNthOutput(1, this->MakeOutput(1));
-    this->SetNthOutput(2, this->MakeOutput(2));
-  }
-  else
-  {
-    this->SetNumberOfRequiredOutputs(1);
-    this->SetNumberOfIndexedOutputs(1);
-  }
+  this->ConfigureOutputs();
   this->Modified();
+}
+
+void
+VesselProjectionImageFilter::SetComputeMaterialStacks(bool on)
+{
+  if (on == m_ComputeMaterialStacks)
+  {
+    return;
+  }
+  m_ComputeMaterialStacks = on;
+  this->ConfigureOutputs();
+  this->Modified();
+}
+
+void
+VesselProjectionImageFilter::ConfigureOutputs()
+{
+  // Outputs 1 and 2 change role (and type) as the labels come and go, so all but output 0 are
+  // made anew.
+  const unsigned outputs = this->FirstMaterialStackOutput() + this->GetNumberOfMaterialStackOutputs();
+  this->SetNumberOfIndexedOutputs(1);
+  this->SetNumberOfRequiredOutputs(outputs);
+  for (unsigned idx = 1; idx < outputs; ++idx)
+  {
+    this->SetNthOutput(idx, this->MakeOutput(idx));
+  }
 }
 
 itk::ProcessObject::DataObjectPointer
 VesselProjectionImageFilter::MakeOutput(itk::ProcessObject::DataObjectPointerArraySizeType idx)
 {
-  if (idx == 2)
+  if (idx == 2 && m_ComputeLabels)
   {
     return LabelImageType::New().GetPointer();
   }
-  return Superclass::MakeOutput(idx); // 0 and 1: float images
+  return Superclass::MakeOutput(idx); // the line integrals, the depth and the material stacks: float images
+}
+
+unsigned
+VesselProjectionImageFilter::GetNumberOfMaterialStackOutputs() const
+{
+  return m_ComputeMaterialStacks && m_Scene ? static_cast<unsigned>(m_Scene->Materials().size()) : 0;
+}
+
+VesselProjectionImageFilter::OutputImageType *
+VesselProjectionImageFilter::GetMaterialStackOutput(unsigned m)
+{
+  return m < this->GetNumberOfMaterialStackOutputs()
+           ? dynamic_cast<OutputImageType *>(this->ProcessObject::GetOutput(this->FirstMaterialStackOutput() + m))
+           : nullptr;
 }
 
 VesselProjectionImageFilter::DepthImageType *
@@ -57,7 +87,12 @@ VesselProjectionImageFilter::GetFirstHitCylinderOutput()
 void
 VesselProjectionImageFilter::SetScene(std::shared_ptr<const CompiledScene> scene)
 {
+  const unsigned stacks = this->GetNumberOfMaterialStackOutputs();
   m_Scene = std::move(scene);
+  if (this->GetNumberOfMaterialStackOutputs() != stacks)
+  {
+    this->ConfigureOutputs();
+  }
   this->Modified();
 }
 
@@ -143,6 +178,10 @@ VesselProjectionImageFilter::GenerateData()
   {
     itkExceptionMacro(<< "the " << m_Projector->GetNameOfClass() << " cannot compute first-hit labels");
   }
+  if (m_ComputeMaterialStacks && !m_Projector->CanComputeMaterialStacks())
+  {
+    itkExceptionMacro(<< "the " << m_Projector->GetNameOfClass() << " cannot compute per-material line integrals");
+  }
   OutputImageType * output = this->GetOutput();
   output->SetBufferedRegion(output->GetRequestedRegion());
   output->Allocate();
@@ -165,6 +204,14 @@ VesselProjectionImageFilter::GenerateData()
     cylinder->Allocate();
     target.firstHitDepth = depth->GetBufferPointer();
     target.firstHitCylinder = cylinder->GetBufferPointer();
+  }
+  for (unsigned m = 0; m < this->GetNumberOfMaterialStackOutputs(); ++m)
+  {
+    OutputImageType * stack = this->GetMaterialStackOutput(m);
+    stack->SetBufferedRegion(stack->GetLargestPossibleRegion());
+    stack->Allocate();
+    stack->FillBuffer(0.0f);
+    target.materialLineIntegrals.push_back(stack->GetBufferPointer());
   }
   target.progress = [this](double fraction) { this->UpdateProgress(static_cast<float>(fraction)); };
   this->UpdateProgress(0.0f);
@@ -204,6 +251,8 @@ VesselProjectionImageFilter::PrintSelf(std::ostream & os, itk::Indent indent) co
        << view.DetectorOrigin().transpose() << '\n';
   }
   os << indent << "ComputeLabels: " << (m_ComputeLabels ? "On" : "Off") << '\n';
+  os << indent << "ComputeMaterialStacks: " << (m_ComputeMaterialStacks ? "On" : "Off") << " ("
+     << this->GetNumberOfMaterialStackOutputs() << " stacks)\n";
   os << indent << "Projector: ";
   if (m_Projector)
   {

@@ -115,6 +115,8 @@ VoxelProjector::Project(const CompiledScene & scene,
                         const ProjectionTarget & target)
 {
   RefuseLabels(target, "voxel projector");
+  RefuseMaterialStacks(
+    target, "voxel projector", "its volume holds one μ per voxel, mixed by partial volume, not which material gave it");
   m_Statistics = ProjectorStatistics {};
   m_VoxelizationStatistics = VoxelizationStatistics {};
   m_VoxelizationSeconds = m_ProjectionSeconds = 0;

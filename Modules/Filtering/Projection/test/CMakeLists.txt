@@ -4,4 +4,5 @@ vdrr_add_gtest(NAME VesselDRRProjectorsTests
     vdrrExactProjectorTest.cxx
     vdrrBolusAndLabelsTest.cxx
     vdrrProjectorFactoryTest.cxx
+    vdrrMaterialStacksTest.cxx
   LIBS VesselDRRProjectors)

@@ -3,6 +3,7 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrMaterialName.h"
 #include "vdrrViewsJson.h"
 
 #include <algorithm>
@@ -443,14 +444,22 @@ ParseCylinder(const DocumentReader & r,
 SceneObject
 ParseObject(const DocumentReader & r, const json * value, const std::string & path, std::size_t index)
 {
-  const json & o =
-    r.Object(value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "cylinders", "expression" });
+  const json & o = r.Object(
+    value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "material", "cylinders", "expression" });
   SceneObject object;
   const json * name = DocumentReader::Get(o, "name");
   object.name = name != nullptr ? r.String(name, JsonMember(path, "name")) : "object-" + std::to_string(index);
   if (const json * mu = DocumentReader::Get(o, "mu"))
   {
     object.mu = r.Number(mu, JsonMember(path, "mu"), NumberRule::NonNegative);
+  }
+  if (const json * material = DocumentReader::Get(o, "material"))
+  {
+    if (!material->is_string() || !IsMaterialName(material->get_ref<const std::string &>()))
+    {
+      r.Fail(JsonMember(path, "material"), std::string("a material name, ") + MaterialNameRule, material);
+    }
+    object.material = material->get<std::string>();
   }
   const std::string cylindersPath = JsonMember(path, "cylinders");
   const json & cylinders =
@@ -687,6 +696,10 @@ SceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & vie
     if (object.mu)
     {
       o["mu"] = *object.mu;
+    }
+    if (object.material)
+    {
+      o["material"] = *object.material;
     }
     ordered_json cylinders = ordered_json::array();
     for (const auto & cylinder : object.cylinders)

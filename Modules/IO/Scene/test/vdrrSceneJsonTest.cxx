@@ -89,6 +89,7 @@ ExpectSameScene(const Scene & a, const Scene & b)
     SCOPED_TRACE("object " + x.name);
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.mu, y.mu);
+    EXPECT_EQ(x.material, y.material);
     ASSERT_EQ(x.cylinders.size(), y.cylinders.size());
     for (std::size_t j = 0; j < x.cylinders.size(); ++j)
     {
@@ -261,6 +262,7 @@ RichScene()
   stenosis.section.ratio = 1.0;
 
   lca.cylinders = { lm, lad, lcx, stenosis };
+  lca.material = "iodinated_blood_2";
   lca.expression = CsgExpression::Make(
     CsgExpression::Op::Difference,
     { CsgExpression::Make(CsgExpression::Op::Union,
@@ -321,9 +323,11 @@ TEST(SceneJson, WriterLeavesDefaultsOut)
   // stenosis: a constant radius is a bare number; an ellipse of ratio 1 with no angle.
   EXPECT_EQ(cylinders[3]["radius"], 0.6);
   EXPECT_FALSE(cylinders[3]["section"].contains("angle_deg"));
-  // The catheter has no expression and no object mu.
+  // The LCA names its material; the catheter has no expression, no object mu and no material.
+  EXPECT_EQ(document["objects"][0]["material"], "iodinated_blood_2");
   EXPECT_FALSE(document["objects"][1].contains("expression"));
   EXPECT_FALSE(document["objects"][1].contains("mu"));
+  EXPECT_FALSE(document["objects"][1].contains("material"));
   EXPECT_EQ(document["objects"][1]["cylinders"][0]["radius"], 4.0);
 }
 
@@ -346,6 +350,8 @@ TEST_F(SceneFileTest, RoundTripThroughFile)
   EXPECT_LT(text.find("\"format\""), text.find("\"objects\""));
   EXPECT_LT(text.find("\"LM\""), text.find("\"LAD\""));
   EXPECT_LT(text.find("\"LAD\""), text.find("\"LCX\""));
+  EXPECT_LT(text.find("\"mu\": 0.30000000000000004"), text.find("\"material\": \"iodinated_blood_2\""));
+  EXPECT_LT(text.find("\"material\": \"iodinated_blood_2\""), text.find("\"cylinders\""));
   EXPECT_NE(text.find("[0.1, -0.2, 1e-07]"), std::string::npos) << text;
 }
 
@@ -613,6 +619,15 @@ TEST(SceneJson, ValidBaseDocumentParses)
   EXPECT_EQ(parsed.scene.NumberOfCylinders(), 4u);
 }
 
+TEST(SceneJson, ObjectMaterialIsOptional)
+{
+  json document = json::parse(ValidScene);
+  document["objects"][1]["material"] = "soft_tissue_2";
+  const auto parsed = vdrr::ParseSceneJson(document, "good.scene.json");
+  EXPECT_FALSE(parsed.scene.objects[0].material.has_value());
+  EXPECT_EQ(parsed.scene.objects[1].material, "soft_tissue_2");
+}
+
 TEST_P(SceneValidation, NamesFileJsonPathAndValue)
 {
   const BadDocument & bad = GetParam();
@@ -689,6 +704,22 @@ INSTANTIATE_TEST_SUITE_P(
                   [](json & d) { d["objects"][0]["name"] = ""; },
                   "objects[0].name",
                   "expected a non-empty string, got \"\"" },
+    BadDocument { "ObjectMaterialUpperCase",
+                  [](json & d) { d["objects"][0]["material"] = "Iodine"; },
+                  "objects[0].material",
+                  "expected a material name, a non-empty string of a-z, 0-9 and _, got \"Iodine\"" },
+    BadDocument { "ObjectMaterialEmpty",
+                  [](json & d) { d["objects"][1]["material"] = ""; },
+                  "objects[1].material",
+                  "expected a material name, a non-empty string of a-z, 0-9 and _, got \"\"" },
+    BadDocument { "ObjectMaterialNotAString",
+                  [](json & d) { d["objects"][0]["material"] = 53; },
+                  "objects[0].material",
+                  "expected a material name, a non-empty string of a-z, 0-9 and _, got 53" },
+    BadDocument { "ObjectMaterialOnACylinder",
+                  [](json & d) { Cyl(d, 0, 0)["material"] = "iodine"; },
+                  Lm,
+                  "unknown key \"material\"" },
     BadDocument { "ObjectMuNegative",
                   [](json & d) { d["objects"][0]["mu"] = -0.1; },
                   "objects[0].mu",

@@ -5,6 +5,7 @@
 #include "vdrrSpectrum.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace vdrr
@@ -28,19 +29,27 @@ enum class DetectorResponse
  *   T = Σ_E w(E)·exp(−Σ_m (μ/ρ)_m(E)·t_m) / Σ_E w(E),
  * w(E) = E·Φ(E) (energy integrating) or Φ(E) (photon counting), Φ the spectrum's fluence weights.
  * For a monochromatic spectrum T = exp(−Σ_m (μ/ρ)_m t_m) to round-off. The μ/ρ matrix is
- * computed once, at construction.
+ * computed once, at construction, from the MaterialLibrary, so any material registered there (not
+ * only the NIST built-ins) can be combined.
  */
 class PolychromaticModel
 {
 public:
-  /** Throws vdrr::InputError for an empty material list. */
+  /** Materials by MaterialLibrary name. Throws vdrr::InputError for an empty material list, an
+   * unknown name, or a spectrum energy outside a material's table. */
   PolychromaticModel(const Spectrum & spectrum,
-                     std::vector<Material> materials,
+                     std::vector<std::string> materials,
+                     DetectorResponse response = DetectorResponse::EnergyIntegrating);
+
+  /** The NIST built-ins, by their ToString() names. */
+  PolychromaticModel(const Spectrum & spectrum,
+                     const std::vector<Material> & materials,
                      DetectorResponse response = DetectorResponse::EnergyIntegrating);
 
   std::size_t NumberOfMaterials() const { return m_Materials.size(); }
   std::size_t NumberOfEnergies() const { return m_Weights.size(); }
-  const std::vector<Material> & Materials() const { return m_Materials; }
+  /** The materials' MaterialLibrary names, in the order of the mass thicknesses. */
+  const std::vector<std::string> & Materials() const { return m_Materials; }
   const std::vector<double> & EnergiesKeV() const { return m_Energies; }
   /** The detected weights w(E), normalised to sum 1. */
   const std::vector<double> & DetectedWeights() const { return m_Weights; }
@@ -64,7 +73,7 @@ public:
 private:
   void Combine(const float * const * massThickness, std::size_t count, float * out, bool logarithm) const;
 
-  std::vector<Material> m_Materials;
+  std::vector<std::string> m_Materials;
   std::vector<double> m_Energies;
   std::vector<double> m_Weights;
   std::vector<double> m_MassAttenuation; // [energy][material]

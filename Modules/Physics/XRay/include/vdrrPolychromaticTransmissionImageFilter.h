@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -19,8 +20,10 @@ namespace vdrr
  * spectrum, as a pipeline stage.
  *
  * Input m is the mass thickness t_m (g/cm²) of one material along every ray, tagged with that
- * material (SetMaterialInput), whose NIST attenuation table (μ/ρ)_m(E) the filter looks up; any
- * number of materials, one image each, all of one size, spacing and origin. The output is
+ * material's name (SetMaterialInput), whose attenuation table (μ/ρ)_m(E) the filter looks up in the
+ * MaterialLibrary (the NIST built-ins or any registered one); any number of materials, one image
+ * each, all of one size, spacing and origin. A scene's material stacks go in as they come out of
+ * VesselProjectionImageFilter: stack m with the name CompiledScene::Materials()[m]. The output is
  *   T = Σ_E w(E)·exp(−Σ_m (μ/ρ)_m(E)·t_m) / Σ_E w(E)
  * (PolychromaticModel: w(E) = E·Φ(E) energy integrating or Φ(E) photon counting). This is the
  * seam between the projectors, which give mass thickness per material, and the detector
@@ -49,10 +52,14 @@ public:
   void SetDetectorResponse(DetectorResponse response);
   DetectorResponse GetDetectorResponse() const { return m_Response; }
 
-  /** Input `index`: the mass thickness (g/cm²) of `material` along each ray. Inputs 0 .. N − 1 must
-   * all be given. */
+  /** Input `index`: the mass thickness (g/cm²) of the material called `material` in the
+   * MaterialLibrary along each ray. Inputs 0 .. N − 1 must all be given; the names are looked up
+   * when the filter runs, which throws vdrr::InputError for an unknown one. */
+  void SetMaterialInput(unsigned index, const ImageType * massThickness, const std::string & material);
+  /** The same for a NIST built-in, by its ToString() name. */
   void SetMaterialInput(unsigned index, const ImageType * massThickness, Material material);
-  Material GetMaterial(unsigned index) const { return m_Materials.at(index); }
+  /** The name of input `index`'s material. */
+  const std::string & GetMaterial(unsigned index) const { return m_Materials.at(index); }
   unsigned GetNumberOfMaterials() const { return static_cast<unsigned>(m_Materials.size()); }
 
 protected:
@@ -68,7 +75,7 @@ protected:
 private:
   std::optional<Spectrum> m_Spectrum;
   DetectorResponse m_Response = DetectorResponse::EnergyIntegrating;
-  std::vector<Material> m_Materials;
+  std::vector<std::string> m_Materials;
   std::unique_ptr<PolychromaticModel> m_Model; ///< made from the above for one update
 };
 

@@ -1,6 +1,7 @@
 #include "vdrrPolychromaticModel.h"
 
 #include "vdrrInputError.h"
+#include "vdrrMaterialLibrary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +10,29 @@
 namespace vdrr
 {
 
+namespace
+{
+std::vector<std::string>
+Names(const std::vector<Material> & materials)
+{
+  std::vector<std::string> names;
+  for (const Material material : materials)
+  {
+    names.emplace_back(ToString(material));
+  }
+  return names;
+}
+} // namespace
+
 PolychromaticModel::PolychromaticModel(const Spectrum & spectrum,
-                                       std::vector<Material> materials,
+                                       const std::vector<Material> & materials,
+                                       DetectorResponse response)
+  : PolychromaticModel(spectrum, Names(materials), response)
+{
+}
+
+PolychromaticModel::PolychromaticModel(const Spectrum & spectrum,
+                                       std::vector<std::string> materials,
                                        DetectorResponse response)
   : m_Materials(std::move(materials))
   , m_Energies(spectrum.EnergiesKeV())
@@ -36,7 +58,7 @@ PolychromaticModel::PolychromaticModel(const Spectrum & spectrum,
   {
     for (std::size_t m = 0; m < m_Materials.size(); ++m)
     {
-      m_MassAttenuation[e * m_Materials.size() + m] = vdrr::MassAttenuation(m_Materials[m], m_Energies[e]);
+      m_MassAttenuation[e * m_Materials.size() + m] = MaterialLibrary::MassAttenuation(m_Materials[m], m_Energies[e]);
     }
   }
 }

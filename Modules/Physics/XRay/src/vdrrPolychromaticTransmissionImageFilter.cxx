@@ -39,15 +39,24 @@ template<typename TImage>
 void
 PolychromaticTransmissionImageFilter<TImage>::SetMaterialInput(unsigned index,
                                                                const ImageType * massThickness,
-                                                               Material material)
+                                                               const std::string & material)
 {
   if (index >= m_Materials.size())
   {
-    m_Materials.resize(index + 1, Material::Air);
+    m_Materials.resize(index + 1);
   }
   m_Materials[index] = material;
   this->SetNthInput(index, const_cast<ImageType *>(massThickness));
   this->Modified();
+}
+
+template<typename TImage>
+void
+PolychromaticTransmissionImageFilter<TImage>::SetMaterialInput(unsigned index,
+                                                               const ImageType * massThickness,
+                                                               Material material)
+{
+  this->SetMaterialInput(index, massThickness, std::string(ToString(material)));
 }
 
 template<typename TImage>
@@ -65,8 +74,10 @@ PolychromaticTransmissionImageFilter<TImage>::BeforeThreadedGenerateData()
     const std::string field = "physics.materials[" + std::to_string(m) + "]";
     if (input == nullptr)
     {
-      throw InputError(
-        "", field, std::string("expected a mass-thickness image of ") + ToString(m_Materials[m]) + ", got none");
+      throw InputError("",
+                       field,
+                       "expected a mass-thickness image" +
+                         (m_Materials[m].empty() ? std::string() : " of " + m_Materials[m]) + ", got none");
     }
     if (input->GetLargestPossibleRegion().GetSize() != size ||
         input->GetBufferedRegion() != input->GetLargestPossibleRegion())
@@ -125,9 +136,9 @@ PolychromaticTransmissionImageFilter<TImage>::PrintSelf(std::ostream & os, itk::
   os << indent << "DetectorResponse: "
      << (m_Response == DetectorResponse::EnergyIntegrating ? "energy integrating" : "photon counting") << '\n'
      << indent << "Materials:";
-  for (const Material material : m_Materials)
+  for (const std::string & material : m_Materials)
   {
-    os << ' ' << ToString(material);
+    os << ' ' << material;
   }
   os << '\n';
 }

@@ -129,7 +129,9 @@ TEST(Polychromatic, IodineContrastFallsWithKVp)
 
 TEST(Polychromatic, NeedsAMaterial)
 {
-  EXPECT_THROW(vdrr::PolychromaticModel(vdrr::Spectrum::Monochromatic(60), {}), vdrr::InputError);
+  EXPECT_THROW(vdrr::PolychromaticModel(vdrr::Spectrum::Monochromatic(60), std::vector<Material> {}), vdrr::InputError);
+  EXPECT_THROW(vdrr::PolychromaticModel(vdrr::Spectrum::Monochromatic(60), std::vector<std::string> {}),
+               vdrr::InputError);
 }
 
 } // namespace

@@ -60,7 +60,7 @@ TEST(PolychromaticTransmissionImageFilter, EqualsTheModelBitForBitOnAnyNumberOfT
     filter->SetNumberOfWorkUnits(workUnits);
     filter->Update();
     ASSERT_EQ(filter->GetNumberOfMaterials(), materials.size());
-    EXPECT_EQ(filter->GetMaterial(3), Material::Aluminium);
+    EXPECT_EQ(filter->GetMaterial(3), "aluminium");
     const float * t = filter->GetOutput()->GetBufferPointer();
     for (std::size_t i = 0; i < n; ++i)
     {

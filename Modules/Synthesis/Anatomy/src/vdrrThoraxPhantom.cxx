@@ -395,9 +395,9 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
   // μ per mm whose line integral over mm is the bone mass thickness in g/cm² (0.1 cm per mm).
   const auto mu = [&](double density) { return 0.1 * o.corticalBoneDensity * fraction(density); };
 
-  SceneObject trabecular { "trabecular_bone", mu(o.trabecularBoneDensity), {}, std::nullopt };
-  SceneObject posterior { "posterior_elements", mu(o.posteriorElementDensity), {}, std::nullopt };
-  SceneObject cortical { "cortical_bone", mu(o.corticalBoneDensity), {}, std::nullopt };
+  SceneObject trabecular { "trabecular_bone", mu(o.trabecularBoneDensity), {}, std::nullopt, std::nullopt };
+  SceneObject posterior { "posterior_elements", mu(o.posteriorElementDensity), {}, std::nullopt, std::nullopt };
+  SceneObject cortical { "cortical_bone", mu(o.corticalBoneDensity), {}, std::nullopt, std::nullopt };
 
   const unsigned n = o.vertebrae;
   // The spine lies on the body's midline.
