@@ -30,6 +30,10 @@ namespace vdrr
  * It integrates along the whole line through the volume, not just between source and pixel, so
  * Project() refuses views whose source or detector plane cuts the volume's box.
  *
+ * It makes neither labels nor per-material stacks (CanComputeMaterialStacks() is false): its volume
+ * keeps one μ per voxel, mixed by partial volume, not which material gave it, and one volume per
+ * material would multiply its memory by the number of materials.
+ *
  * Each detector pixel is computed independently, by the filter's threads, and the voxelisation
  * likewise: the result does not depend on the number of threads. Memory is the volume itself,
  * 4 bytes per voxel, which grows like (extent/h)³: that is the point of the comparison.
