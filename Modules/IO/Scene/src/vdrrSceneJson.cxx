@@ -5,6 +5,7 @@
 #include "vdrrJsonParser.h"
 #include "vdrrJsonValueReader.h"
 #include "vdrrJsonWriter.h"
+#include "vdrrMaterialName.h"
 #include "vdrrViewsJson.h"
 
 #include <algorithm>
@@ -271,14 +272,22 @@ ParseCylinder(const JsonValueReader & r,
 SceneObject
 ParseObject(const JsonValueReader & r, const json * value, const std::string & path, std::size_t index)
 {
-  const json & o =
-    r.Object(value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "cylinders", "expression" });
+  const json & o = r.Object(
+    value, path, "an object {\"cylinders\": [...], ...}", { "name", "mu", "material", "cylinders", "expression" });
   SceneObject object;
   const json * name = JsonValueReader::Get(o, "name");
   object.name = name != nullptr ? r.String(name, JsonMember(path, "name")) : "object-" + std::to_string(index);
   if (const json * mu = JsonValueReader::Get(o, "mu"))
   {
     object.mu = r.Number(mu, JsonMember(path, "mu"), NonNegative);
+  }
+  if (const json * material = JsonValueReader::Get(o, "material"))
+  {
+    if (!material->is_string() || !IsMaterialName(material->get_ref<const std::string &>()))
+    {
+      r.Fail(JsonMember(path, "material"), std::string("a material name, ") + MaterialNameRule, material);
+    }
+    object.material = material->get<std::string>();
   }
   const std::string cylindersPath = JsonMember(path, "cylinders");
   const json & cylinders =
@@ -479,6 +488,10 @@ SceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & vie
     if (object.mu)
     {
       o["mu"] = *object.mu;
+    }
+    if (object.material)
+    {
+      o["material"] = *object.material;
     }
     ordered_json cylinders = ordered_json::array();
     for (const auto & cylinder : object.cylinders)
