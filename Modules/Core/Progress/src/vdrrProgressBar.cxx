@@ -3,6 +3,7 @@
 #include "itkCommand.h"
 
 #include <algorithm>
+#include <cmath>
 #include <unistd.h>
 #include <utility>
 
@@ -52,7 +53,7 @@ ProgressBar::Update(double fraction, const std::string & detail)
   }
   fraction = std::clamp(fraction, 0.0, 1.0);
   constexpr int width = 40;
-  const int filled = static_cast<int>(fraction * width + 0.5);
+  const int filled = static_cast<int>(std::lround(fraction * width));
   std::fprintf(m_Stream,
                "\r%s [%.*s%*s] %3d%%%s%s",
                m_Label.c_str(),
@@ -60,7 +61,7 @@ ProgressBar::Update(double fraction, const std::string & detail)
                "########################################",
                width - filled,
                "",
-               static_cast<int>(fraction * 100 + 0.5),
+               static_cast<int>(std::lround(fraction * 100)),
                detail.empty() ? "" : " ",
                detail.c_str());
   std::fflush(m_Stream);

@@ -206,7 +206,7 @@ SectionBvh::SectionBvh(const std::vector<Eigen::AlignedBox3d> & boxes, unsigned 
     {
       throw std::invalid_argument("BVH box " + std::to_string(i) + " is empty or not finite");
     }
-    build.centroids.push_back(boxes[i].center());
+    build.centroids.emplace_back(boxes[i].center());
     build.items.push_back(static_cast<int>(i));
   }
   m_Nodes.reserve(2 * boxes.size());

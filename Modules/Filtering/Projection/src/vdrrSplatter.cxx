@@ -66,8 +66,8 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
     const double cosTilted = std::max(1e-3, std::cos(std::min(phi + alpha, 0.5 * M_PI)));
     d.footprintFactor = 1 / (std::cos(alpha) * cosTilted * cosTilted);
     d.inverseRayLength2.resize(static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows));
-    m_Views.push_back(std::move(d));
     m_PixelsPerView = static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows);
+    m_Views.push_back(std::move(d));
   }
   // 1/|P − S|² for every pixel centre P of every view, one task per (view, band of 64 rows).
   constexpr int bandRows = 64;

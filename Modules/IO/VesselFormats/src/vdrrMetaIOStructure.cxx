@@ -241,7 +241,7 @@ private:
     else if (key == "TransformMatrix")
     {
       const int n = Dimensions(field);
-      Numbers(field, value, static_cast<std::size_t>(n * n));
+      Numbers(field, value, static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
     }
     else if (key == "Offset" || key == "CenterOfRotation" || key == "ElementSpacing")
     {
