@@ -66,7 +66,7 @@ CheckAngiogramSettingsOptions(const AngiogramSettings & settings)
 {
   try
   {
-    CheckAngiogramSettingsTogether(settings);
+    CheckAngiogramSettingsTogether(settings.imaging);
   }
   catch (const InputError & e)
   {

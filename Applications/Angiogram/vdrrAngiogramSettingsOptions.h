@@ -18,7 +18,7 @@ namespace vdrr
 std::vector<const CLI::Option *> AddAngiogramSettingsOptions(CLI::App & app, AngiogramSettings & settings);
 
 /** CheckAngiogramSettingsTogether, the message naming the option instead of the key
- * (`--white-percentile: expected a percentile above the black one ...`). Throws
+ * (`--white-percentile: expected a percentile in (50, 100], got 40`). Throws
  * std::invalid_argument. */
 void CheckAngiogramSettingsOptions(const AngiogramSettings & settings);
 

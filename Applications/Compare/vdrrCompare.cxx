@@ -114,11 +114,7 @@ CompareWithReferences(const Options & options, const vdrr::StatisticsOptions & s
   {
     throw std::invalid_argument("--reference-dir: expected one or more synthetic images after it");
   }
-  if (options.panelReferences < 0)
-  {
-    throw std::invalid_argument("--panel-references: expected a number >= 0, got " +
-                                std::to_string(options.panelReferences));
-  }
+  vdrr::RequireOption("--panel-references", options.panelReferences, vdrr::ValueRange::AtLeast(0), "a number");
   std::vector<vdrr::NamedImage> synthetics;
   for (const auto & file : options.images)
   {

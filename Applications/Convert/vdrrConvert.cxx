@@ -5,9 +5,7 @@
 #include "vdrrVesselFormats.h"
 
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <iostream>
-#include <sstream>
 
 namespace
 {
@@ -26,12 +24,7 @@ Convert(const Options & options)
   // Refuse unknown endings before reading anything.
   vdrr::VesselFormatOf(options.input);
   vdrr::VesselFormatOf(options.output);
-  if (!(options.sectionLength > 0) || !std::isfinite(options.sectionLength))
-  {
-    std::ostringstream s;
-    s << "--section-length: expected a positive number, got " << options.sectionLength;
-    throw std::invalid_argument(s.str());
-  }
+  vdrr::RequireOption("--section-length", options.sectionLength, vdrr::ValueRange::Above(0), "a number");
   const vdrr::SceneFile scene = vdrr::LoadScene(options.input, options.import);
   vdrr::SceneGeometryOptions geometry;
   geometry.sectionLength = options.sectionLength;

@@ -8,11 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 namespace
 {
@@ -56,12 +54,12 @@ Generate(Options options)
 {
   options.tree.preset = vdrr::ParseTreePreset(options.preset);
   options.tree.seed = ParseSeed(options.seed);
-  if (!(options.tree.mu > 0) || !std::isfinite(options.tree.mu))
-  {
-    std::ostringstream message;
-    message << "--mu: expected a positive number, got " << options.tree.mu;
-    throw std::invalid_argument(message.str());
-  }
+  using Ranges = vdrr::TreeGeneratorRanges;
+  vdrr::RequireOption("--murray-exponent", options.tree.murrayExponent, Ranges::MurrayExponent(), "a number");
+  vdrr::RequireOption("--tortuosity", options.tree.tortuosity, Ranges::Tortuosity(), "a number", "mm^-1");
+  vdrr::RequireOption("--min-radius", options.tree.minimumRadius, Ranges::MinimumRadius(), "a number", "mm");
+  vdrr::RequireOption("--max-depth", options.tree.maximumDepth, Ranges::MaximumDepth(), "a number");
+  vdrr::RequireOption("--mu", options.tree.mu, Ranges::Mu(), "a number");
   CheckDirectory("--output", options.output);
   if (!options.topology.empty())
   {
@@ -99,17 +97,11 @@ main(int argc, char ** argv)
       app.add_option("-o,--output", options.output, "output *.scene.json")->required();
       app.add_option("--topology", options.topology, "also write the per-segment table (JSON)");
       app.add_option("--murray-exponent", options.tree.murrayExponent, "gamma of r0^g = r1^g + r2^g")
-        ->capture_default_str()
-        ->check(CLI::Range(2.0, 4.0));
-      app.add_option("--tortuosity", options.tree.tortuosity, "curvature noise amplitude, 1/mm")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 0.2));
+        ->capture_default_str();
+      app.add_option("--tortuosity", options.tree.tortuosity, "curvature noise amplitude, 1/mm")->capture_default_str();
       app.add_option("--min-radius", options.tree.minimumRadius, "no side branch thinner than this, mm")
-        ->capture_default_str()
-        ->check(CLI::Range(0.2, 1.5));
-      app.add_option("--max-depth", options.tree.maximumDepth, "highest side-branch order")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 8));
+        ->capture_default_str();
+      app.add_option("--max-depth", options.tree.maximumDepth, "highest side-branch order")->capture_default_str();
       app.add_option("--mu", options.tree.mu, "attenuation of the tree, 1/mm")->capture_default_str();
       if (const auto status = vdrr::ParseCommandLine(app, argc, argv))
       {

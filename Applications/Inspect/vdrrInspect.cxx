@@ -29,18 +29,8 @@ PrintProfileRow(const std::string & object, const vdrr::GeneralizedCylinder & cy
 int
 Inspect(const Options & options)
 {
-  if (!(options.sectionLength > 0) || !std::isfinite(options.sectionLength))
-  {
-    std::ostringstream s;
-    s << "--section-length: expected a positive number, got " << options.sectionLength;
-    throw std::invalid_argument(s.str());
-  }
-  if (options.profileStep < 0 || !std::isfinite(options.profileStep))
-  {
-    std::ostringstream s;
-    s << "--profile: expected a positive step, got " << options.profileStep;
-    throw std::invalid_argument(s.str());
-  }
+  vdrr::RequireOption("--section-length", options.sectionLength, vdrr::ValueRange::Above(0), "a number");
+  vdrr::RequireOption("--profile", options.profileStep, vdrr::ValueRange::AtLeast(0), "a step", "mm");
   const vdrr::SceneFile file = vdrr::LoadScene(options.scene, options.import);
   vdrr::SceneGeometryOptions geometry;
   geometry.sectionLength = options.sectionLength;

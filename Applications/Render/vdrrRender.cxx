@@ -38,17 +38,6 @@ struct Options
   double maxMemory = 8.0e9;
 };
 
-void
-RequirePositive(const std::string & option, double value)
-{
-  if (!(value > 0) || !std::isfinite(value))
-  {
-    std::ostringstream s;
-    s << option << ": expected a positive number, got " << value;
-    throw std::invalid_argument(s.str());
-  }
-}
-
 /** The intensity shown black in the PNGs: that of the 99th percentile of the line integral over the
  * pixels that see a vessel, so that the vessels have the contrast of a displayed angiogram instead
  * of the faint grey a window down to the single densest crossing would give them. */
@@ -77,8 +66,8 @@ DisplayWindowLow(const vdrr::ProjectionStackType * lineIntegrals, double i0)
 int
 Render(const Options & options)
 {
-  RequirePositive("--section-length", options.sectionLength);
-  RequirePositive("--i0", options.i0);
+  vdrr::RequireOption("--section-length", options.sectionLength, vdrr::ValueRange::Above(0), "a number");
+  vdrr::RequireOption("--i0", options.i0, vdrr::ValueRange::Above(0), "a number");
   vdrr::Projector::Pointer projector = vdrr::MakeProjector(options.projector);
   const auto start = std::chrono::steady_clock::now();
   const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene, options.import);

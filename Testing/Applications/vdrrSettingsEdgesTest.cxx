@@ -305,7 +305,7 @@ TEST_P(SettingsEdges, ValuesInsideReproduceTheRunFromItsSettings)
     }
     try
     {
-      vdrr::CheckAngiogramSettingsTogether(settings);
+      vdrr::CheckAngiogramSettingsTogether(settings.imaging);
     }
     catch (const vdrr::InputError & e)
     {

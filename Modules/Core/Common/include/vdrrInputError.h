@@ -53,19 +53,6 @@ private:
   std::string m_Problem;
 };
 
-/** Check a parameter that no file has named yet (a struct's Validate()): unless `ok`, throws
- * InputError("", field, "expected <expected>, got <value>"); readers re-home it with In(). */
-inline void
-RequireParameter(bool ok, const std::string & field, const char * expected, double value)
-{
-  if (!ok)
-  {
-    std::ostringstream problem;
-    problem << "expected " << expected << ", got " << value;
-    throw InputError("", field, problem.str());
-  }
-}
-
 } // namespace vdrr
 
 #endif

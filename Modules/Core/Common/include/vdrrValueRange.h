@@ -170,6 +170,22 @@ RequireInRange(const std::string & field,
   }
 }
 
+/** RequireInRange for each component of a vector (an Eigen vector, a std::array): a point's
+ * coordinates finite, each semi-axis positive. The field of component i is `field[i]`. */
+template<typename TVector>
+void
+RequireEachInRange(const std::string & field,
+                   const TVector & value,
+                   const ValueRange & range,
+                   const std::string & noun,
+                   const std::string & unit = "")
+{
+  for (int i = 0; i < static_cast<int>(value.size()); ++i)
+  {
+    RequireInRange(field + "[" + std::to_string(i) + "]", value[i], range, noun, unit);
+  }
+}
+
 } // namespace vdrr
 
 #endif

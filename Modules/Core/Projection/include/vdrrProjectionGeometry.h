@@ -78,7 +78,8 @@ public:
   /** A C-arm view (FORMATS.md "C-arm angles"): the PA frame (source on +y, u = +x, v = −z) turned by
    * R = Rz(primary)·Rx(−secondary), i.e. the primary about the patient's z axis, then the secondary
    * about the rotated u axis. The pixel grid is centred on the detector centre. Throws
-   * std::invalid_argument naming the parameter unless 0 < sod < sid and the angles are finite. */
+   * vdrr::InputError naming the parameter (RequireInRange) unless 0 < sod < sid and the angles are
+   * finite. */
   static ProjectionView FromCArm(std::string name, const CArmAngles & angles, const DetectorSpec & detector);
   /** A view from RTK's parameters, as rtk::ThreeDCircularProjectionGeometry::AddProjection defines
    * them: in the rotated frame, whose axes in world coordinates are the columns of
@@ -86,8 +87,8 @@ public:
    * plane at z = sid − sdd with u along the frame's x and v along its y. RTK's detector coordinates
    * have their origin at (projOffset, sid − sdd); RTK leaves the pixel grid to the projection stack,
    * and here it is centred on that origin, as RTK's own tools centre their stacks. Throws
-   * std::invalid_argument unless every parameter is finite and sdd > 0 (RTK's parallel geometry,
-   * sdd = 0, has no point source). */
+   * vdrr::InputError naming the parameter (RequireInRange) unless every parameter is finite and
+   * sdd > 0 (RTK's parallel geometry, sdd = 0, has no point source). */
   static ProjectionView FromRtk(std::string name, const RtkParameters & parameters, const DetectorSpec & detector);
 
   const std::string & Name() const { return m_Name; }

@@ -1,6 +1,7 @@
 #include "vdrrProjectionGeometry.h"
 
 #include "vdrrEigen.h"
+#include "vdrrValueRange.h"
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -95,15 +96,6 @@ Format(double value)
   return s.str();
 }
 
-void
-RequireFinite(double value, const char * name)
-{
-  if (!std::isfinite(value))
-  {
-    throw std::invalid_argument(std::string(name) + ": expected a finite number, got " + Format(value));
-  }
-}
-
 } // namespace
 
 ProjectionView
@@ -148,19 +140,11 @@ ProjectionView::FromExplicit(std::string name,
 ProjectionView
 ProjectionView::FromCArm(std::string name, const CArmAngles & angles, const DetectorSpec & detector)
 {
-  RequireFinite(angles.primaryDeg, "primary_deg");
-  RequireFinite(angles.secondaryDeg, "secondary_deg");
-  RequireFinite(angles.sid, "sid");
-  RequireFinite(angles.sod, "sod");
-  if (!(angles.sod > 0))
-  {
-    throw std::invalid_argument("sod: expected a positive number, got " + Format(angles.sod));
-  }
+  RequireInRange("primary_deg", angles.primaryDeg, ValueRange::Finite(), "an angle", "degrees");
+  RequireInRange("secondary_deg", angles.secondaryDeg, ValueRange::Finite(), "an angle", "degrees");
+  RequireInRange("sod", angles.sod, ValueRange::Above(0), "a distance", "mm");
   // The isocentre must lie between the source and the detector.
-  if (!(angles.sid > angles.sod))
-  {
-    throw std::invalid_argument("sid: expected more than sod (" + Format(angles.sod) + "), got " + Format(angles.sid));
-  }
+  RequireInRange("sid", angles.sid, ValueRange::Above(angles.sod), "a distance", "mm");
 
   using Eigen::AngleAxisd;
   using Eigen::Vector3d;
@@ -186,19 +170,14 @@ ProjectionView
 ProjectionView::FromRtk(std::string name, const RtkParameters & parameters, const DetectorSpec & detector)
 {
   const RtkParameters & p = parameters;
-  RequireFinite(p.sid, "sid");
-  RequireFinite(p.sdd, "sdd");
-  RequireFinite(p.gantryDeg, "gantry_deg");
-  RequireFinite(p.outOfPlaneDeg, "out_of_plane_deg");
-  RequireFinite(p.inPlaneDeg, "in_plane_deg");
-  RequireFinite(p.projOffset[0], "proj_offset[0]");
-  RequireFinite(p.projOffset[1], "proj_offset[1]");
-  RequireFinite(p.sourceOffset[0], "source_offset[0]");
-  RequireFinite(p.sourceOffset[1], "source_offset[1]");
-  if (!(p.sdd > 0))
-  {
-    throw std::invalid_argument("sdd: expected a positive number, got " + Format(p.sdd));
-  }
+  const ValueRange finite = ValueRange::Finite();
+  RequireInRange("sid", p.sid, finite, "a distance", "mm");
+  RequireInRange("sdd", p.sdd, ValueRange::Above(0), "a distance", "mm");
+  RequireInRange("gantry_deg", p.gantryDeg, finite, "an angle", "degrees");
+  RequireInRange("out_of_plane_deg", p.outOfPlaneDeg, finite, "an angle", "degrees");
+  RequireInRange("in_plane_deg", p.inPlaneDeg, finite, "an angle", "degrees");
+  RequireEachInRange("proj_offset", p.projOffset, finite, "an offset", "mm");
+  RequireEachInRange("source_offset", p.sourceOffset, finite, "an offset", "mm");
 
   using Eigen::Vector3d;
   ProjectionView view = FromRotatedFrame(std::move(name),

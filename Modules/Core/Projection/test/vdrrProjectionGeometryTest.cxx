@@ -1,6 +1,7 @@
 #include "vdrrProjectionGeometry.h"
 
 #include "vdrrEigen.h"
+#include "vdrrInputError.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -221,18 +222,17 @@ TEST(CArmConvention, DetectorOriginIsTheCentreOfPixelZero)
 TEST(CArmConvention, RejectsImpossibleDistances)
 {
   const DetectorSpec detector;
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 800, 800 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 800, 1000 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 1200, 0 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, -100, -300 }, detector), std::invalid_argument);
-  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { std::nan(""), 0, 1200, 800 }, detector),
-               std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 800, 800 }, detector), vdrr::InputError);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 800, 1000 }, detector), vdrr::InputError);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, 1200, 0 }, detector), vdrr::InputError);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { 0, 0, -100, -300 }, detector), vdrr::InputError);
+  EXPECT_THROW(ProjectionView::FromCArm("a", CArmAngles { std::nan(""), 0, 1200, 800 }, detector), vdrr::InputError);
   try
   {
     ProjectionView::FromCArm("a", CArmAngles { 0, 0, 700, 800 }, detector);
     FAIL() << "no exception";
   }
-  catch (const std::invalid_argument & e)
+  catch (const vdrr::InputError & e)
   {
     EXPECT_NE(std::string(e.what()).find("sid"), std::string::npos) << e.what();
   }
@@ -312,12 +312,12 @@ TEST(RtkConvention, RejectsParallelAndNonFiniteParameters)
   const DetectorSpec detector;
   RtkParameters p;
   p.sdd = 0;
-  EXPECT_THROW(ProjectionView::FromRtk("p", p, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromRtk("p", p, detector), vdrr::InputError);
   p.sdd = -10;
-  EXPECT_THROW(ProjectionView::FromRtk("p", p, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromRtk("p", p, detector), vdrr::InputError);
   p.sdd = 1000;
   p.projOffset[1] = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(ProjectionView::FromRtk("p", p, detector), std::invalid_argument);
+  EXPECT_THROW(ProjectionView::FromRtk("p", p, detector), vdrr::InputError);
 }
 
 TEST(RtkProjectionMatrix, AtGantryZero)

@@ -4,10 +4,29 @@
 #include "itkImage.h"
 #include "itkImageToImageFilter.h"
 
+#include "vdrrValueRange.h"
+
 #include <vector>
 
 namespace vdrr
 {
+
+/** \struct XADisplayRanges
+ * \brief The display's window limits, declared once: the filter checks its parameters against them
+ * and the imaging settings' table (`display.*`) takes the same ranges, so that the two cannot
+ * differ. A white end lies above its black end: its range starts at the black one.
+ */
+struct XADisplayRanges
+{
+  /** [0, 100) */
+  static ValueRange BlackPercentile() { return ValueRange::RightOpen(0, 100); }
+  /** (black, 100] */
+  static ValueRange WhitePercentile(double black) { return ValueRange::LeftOpen(black, 100); }
+  /** [0, 1), a fraction of the output's full scale */
+  static ValueRange OutputMinimum() { return ValueRange::RightOpen(0, 1); }
+  /** (minimum, 1] */
+  static ValueRange OutputMaximum(double minimum) { return ValueRange::LeftOpen(minimum, 1); }
+};
 
 /** \class XADisplayImageFilter
  * \brief The clinical XA display of detected quanta: log, edge enhancement, window/level, gamma,

@@ -1,6 +1,6 @@
 #include "vdrrDetectorImageFilter.h"
 
-#include "vdrrInputError.h"
+#include "vdrrValueRange.h"
 
 #include "itkDiscreteGaussianImageFilter.h"
 #include "itkImageRegionConstIterator.h"
@@ -188,24 +188,11 @@ CounterBasedPoisson(double mean, std::uint64_t key)
 void
 ValidateDetectorParameters(const DetectorParameters & p)
 {
-  RequireParameter(p.photonsPerPixel >= 0 && std::isfinite(p.photonsPerPixel),
-                   "detector.photonsPerPixel",
-                   "a number of quanta >= 0",
-                   p.photonsPerPixel);
-  RequireParameter(p.scatterFraction >= 0 && p.scatterFraction < 1,
-                   "detector.scatterFraction",
-                   "a fraction in [0, 1)",
-                   p.scatterFraction);
-  RequireParameter(p.scatterSigmaMm > 0 && std::isfinite(p.scatterSigmaMm),
-                   "detector.scatterSigmaMm",
-                   "a sigma > 0 mm",
-                   p.scatterSigmaMm);
-  RequireParameter(
-    p.blurSigmaMm >= 0 && std::isfinite(p.blurSigmaMm), "detector.blurSigmaMm", "a sigma >= 0 mm", p.blurSigmaMm);
-  RequireParameter(p.electronicNoise >= 0 && std::isfinite(p.electronicNoise),
-                   "detector.electronicNoise",
-                   "an rms >= 0 quanta",
-                   p.electronicNoise);
+  RequireInRange("detector.photonsPerPixel", p.photonsPerPixel, ValueRange::AtLeast(0), "a number of quanta");
+  RequireInRange("detector.scatterFraction", p.scatterFraction, ValueRange::RightOpen(0, 1), "a fraction");
+  RequireInRange("detector.scatterSigmaMm", p.scatterSigmaMm, ValueRange::Above(0), "a sigma", "mm");
+  RequireInRange("detector.blurSigmaMm", p.blurSigmaMm, ValueRange::AtLeast(0), "a sigma", "mm");
+  RequireInRange("detector.electronicNoise", p.electronicNoise, ValueRange::AtLeast(0), "an rms", "quanta");
 }
 
 DetectorImageFilter::DetectorImageFilter()

@@ -1,7 +1,5 @@
 #include "vdrrXADisplayImageFilter.h"
 
-#include "vdrrInputError.h"
-
 #include "itkImageRegionConstIterator.h"
 #include "itkImageRegionIterator.h"
 #include "itkProgressReporter.h"
@@ -18,8 +16,11 @@ namespace vdrr
 double
 Percentile(std::vector<double> & values, double p)
 {
-  RequireParameter(!values.empty(), "display", "a non-empty image", 0);
-  RequireParameter(p >= 0 && p <= 100, "display.percentile", "a percentile in [0, 100]", p);
+  if (values.empty())
+  {
+    throw InputError("", "display", "expected a non-empty image, got 0 pixels");
+  }
+  RequireInRange("display.percentile", p, ValueRange::Closed(0, 100), "a percentile");
   const double rank = p / 100.0 * static_cast<double>(values.size() - 1);
   const auto lower = static_cast<std::size_t>(std::floor(rank));
   const double fraction = rank - static_cast<double>(lower);
@@ -56,29 +57,19 @@ template<typename TOutputImage>
 void
 XADisplayImageFilter<TOutputImage>::GenerateData()
 {
-  RequireParameter(m_BlackPercentile >= 0 && m_BlackPercentile < m_WhitePercentile && m_WhitePercentile <= 100,
-                   "display.blackPercentile",
-                   "0 <= black percentile < white percentile <= 100",
-                   m_BlackPercentile);
-  RequireParameter(m_Gamma > 0 && std::isfinite(m_Gamma), "display.gamma", "a gamma > 0", m_Gamma);
-  RequireParameter(m_OutputMinimum >= 0 && m_OutputMinimum < m_OutputMaximum && m_OutputMaximum <= 1,
-                   "display.outputMinimum",
-                   "0 <= output minimum < output maximum <= 1",
-                   m_OutputMinimum);
-  RequireParameter(m_EdgeEnhancement >= 0 && std::isfinite(m_EdgeEnhancement),
-                   "display.edgeEnhancement",
-                   "a strength >= 0",
-                   m_EdgeEnhancement);
-  RequireParameter(m_EdgeEnhancementSigmaMm > 0 && std::isfinite(m_EdgeEnhancementSigmaMm),
-                   "display.edgeEnhancementSigmaMm",
-                   "a sigma > 0 mm",
-                   m_EdgeEnhancementSigmaMm);
+  RequireInRange("display.blackPercentile", m_BlackPercentile, XADisplayRanges::BlackPercentile(), "a percentile");
+  RequireInRange(
+    "display.whitePercentile", m_WhitePercentile, XADisplayRanges::WhitePercentile(m_BlackPercentile), "a percentile");
+  RequireInRange("display.gamma", m_Gamma, ValueRange::Above(0), "a gamma");
+  RequireInRange("display.outputMinimum", m_OutputMinimum, XADisplayRanges::OutputMinimum(), "a grey level");
+  RequireInRange(
+    "display.outputMaximum", m_OutputMaximum, XADisplayRanges::OutputMaximum(m_OutputMinimum), "a grey level");
+  RequireInRange("display.edgeEnhancement", m_EdgeEnhancement, ValueRange::AtLeast(0), "a strength");
+  RequireInRange("display.edgeEnhancementSigmaMm", m_EdgeEnhancementSigmaMm, ValueRange::Above(0), "a sigma", "mm");
   if (m_UseFixedWindow)
   {
-    RequireParameter(m_BlackLevel > 0 && m_WhiteLevel > m_BlackLevel,
-                     "display.blackLevel",
-                     "0 < black level < white level",
-                     m_BlackLevel);
+    RequireInRange("display.blackLevel", m_BlackLevel, ValueRange::Above(0), "a black level");
+    RequireInRange("display.whiteLevel", m_WhiteLevel, ValueRange::Above(m_BlackLevel), "a white level");
   }
 
   const InputImageType * input = this->GetInput();
@@ -90,7 +81,10 @@ XADisplayImageFilter<TOutputImage>::GenerateData()
   for (itk::ImageRegionConstIterator<InputImageType> it(input, region); !it.IsAtEnd(); ++it)
   {
     const double n = it.Get();
-    RequireParameter(!std::isnan(n), "display.input", "a number at every pixel", n);
+    if (std::isnan(n))
+    {
+      throw InputError("", "display.input", "expected a number at every pixel, got nan");
+    }
     if (n > 0)
     {
       floor = std::min(floor, n);

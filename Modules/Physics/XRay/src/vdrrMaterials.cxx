@@ -1,6 +1,6 @@
 #include "vdrrMaterials.h"
 
-#include "vdrrInputError.h"
+#include "vdrrValueRange.h"
 
 #include <algorithm>
 #include <cctype>
@@ -56,13 +56,12 @@ MakeTable(const double (&energies)[N], const double (&values)[N])
 void
 CheckEnergy(double energyKeV)
 {
-  if (!(energyKeV >= MinimumTabulatedEnergyKeV && energyKeV <= MaximumTabulatedEnergyKeV))
-  {
-    std::ostringstream problem;
-    problem << "expected a photon energy in [" << MinimumTabulatedEnergyKeV << ", " << MaximumTabulatedEnergyKeV
-            << "] keV (the NIST table's range), got " << energyKeV;
-    throw InputError("", "energy_keV", problem.str());
-  }
+  // The NIST table's range.
+  RequireInRange("energy_keV",
+                 energyKeV,
+                 ValueRange::Closed(MinimumTabulatedEnergyKeV, MaximumTabulatedEnergyKeV),
+                 "a photon energy",
+                 "keV");
 }
 
 std::string
@@ -228,12 +227,7 @@ NominalDensity(Material material)
 double
 LinearAttenuation(Material material, double energyKeV, double densityGPerCm3)
 {
-  if (!(densityGPerCm3 >= 0) || !std::isfinite(densityGPerCm3))
-  {
-    std::ostringstream problem;
-    problem << "expected a density >= 0 g/cm^3, got " << densityGPerCm3;
-    throw InputError("", "density", problem.str());
-  }
+  RequireInRange("density", densityGPerCm3, ValueRange::AtLeast(0), "a density", "g/cm^3");
   // cm²/g · g/cm³ = cm⁻¹; /10 → mm⁻¹.
   return MassAttenuation(material, energyKeV) * densityGPerCm3 / 10.0;
 }
@@ -241,12 +235,7 @@ LinearAttenuation(Material material, double energyKeV, double densityGPerCm3)
 double
 IodinatedBloodMu(double iodineMgPerMl, double energyKeV)
 {
-  if (!(iodineMgPerMl >= 0) || !std::isfinite(iodineMgPerMl))
-  {
-    std::ostringstream problem;
-    problem << "expected an iodine concentration >= 0 mgI/ml, got " << iodineMgPerMl;
-    throw InputError("", "iodine_mg_per_ml", problem.str());
-  }
+  RequireInRange("iodine_mg_per_ml", iodineMgPerMl, ValueRange::AtLeast(0), "an iodine concentration", "mgI/ml");
   const double iodineGPerMl = iodineMgPerMl / 1000.0;
   const double muPerCm = iodineGPerMl * MassAttenuation(Material::Iodine, energyKeV) +
                          NominalDensity(Material::Blood) * MassAttenuation(Material::Blood, energyKeV);

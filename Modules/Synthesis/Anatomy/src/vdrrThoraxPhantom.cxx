@@ -1,10 +1,10 @@
 #include "vdrrThoraxPhantom.h"
 
-#include "vdrrInputError.h"
 #include "vdrrPortableRandom.h"
 #include "vdrrProjectorFactory.h"
 #include "vdrrRayInterval.h"
 #include "vdrrSubPixelGrid.h"
+#include "vdrrValueRange.h"
 #include "vdrrVesselProjectionImageFilter.h"
 
 #include "itkMultiThreaderBase.h"
@@ -52,74 +52,19 @@ Number(double value)
   return s.str();
 }
 
-void
-RequireFinite(const std::string & field, double value)
-{
-  if (!std::isfinite(value))
-  {
-    throw InputError("", field, "expected a finite number, got " + Number(value));
-  }
-}
-
-void
-RequirePositive(const std::string & field, double value)
-{
-  if (!std::isfinite(value) || !(value > 0))
-  {
-    throw InputError("", field, "expected a positive number, got " + Number(value));
-  }
-}
-
-void
-RequireNonNegative(const std::string & field, double value)
-{
-  if (!std::isfinite(value) || value < 0)
-  {
-    throw InputError("", field, "expected a non-negative number, got " + Number(value));
-  }
-}
-
-template<int N>
-void
-RequirePositive(const std::string & field, const Eigen::Matrix<double, N, 1> & value)
-{
-  for (int i = 0; i < N; ++i)
-  {
-    RequirePositive(field + "[" + std::to_string(i) + "]", value[i]);
-  }
-}
-
-template<int N>
-void
-RequireFinite(const std::string & field, const Eigen::Matrix<double, N, 1> & value)
-{
-  for (int i = 0; i < N; ++i)
-  {
-    RequireFinite(field + "[" + std::to_string(i) + "]", value[i]);
-  }
-}
-
-void
-RequireMixture(const std::string & field, double value, double soft, double cortical)
-{
-  if (!std::isfinite(value) || value < soft || value > cortical)
-  {
-    throw InputError("",
-                     field,
-                     "expected a density between soft_tissue_density (" + Number(soft) +
-                       ") and cortical_bone_density (" + Number(cortical) + "), got " + Number(value));
-  }
-}
-
 } // namespace
 
 void
 ThoraxOptions::Validate() const
 {
-  RequirePositive("thorax.scale", scale);
-  RequireNonNegative("thorax.variation", variation);
-  RequirePositive("thorax.soft_tissue_density", softTissueDensity);
-  RequireNonNegative("thorax.lung_density", lungDensity);
+  const ValueRange positive = ValueRange::Above(0);
+  const ValueRange nonNegative = ValueRange::AtLeast(0);
+  const ValueRange finite = ValueRange::Finite();
+  const char * number = "a number";
+  RequireInRange("thorax.scale", scale, positive, number);
+  RequireInRange("thorax.variation", variation, nonNegative, number);
+  RequireInRange("thorax.soft_tissue_density", softTissueDensity, positive, number);
+  RequireInRange("thorax.lung_density", lungDensity, nonNegative, number);
   if (lungDensity > softTissueDensity)
   {
     throw InputError("",
@@ -127,7 +72,7 @@ ThoraxOptions::Validate() const
                      "expected at most soft_tissue_density (" + Number(softTissueDensity) + "), got " +
                        Number(lungDensity));
   }
-  RequirePositive("thorax.cortical_bone_density", corticalBoneDensity);
+  RequireInRange("thorax.cortical_bone_density", corticalBoneDensity, positive, number);
   if (!(corticalBoneDensity > softTissueDensity))
   {
     throw InputError("",
@@ -135,36 +80,30 @@ ThoraxOptions::Validate() const
                      "expected more than soft_tissue_density (" + Number(softTissueDensity) + "), got " +
                        Number(corticalBoneDensity));
   }
-  RequireMixture("thorax.trabecular_bone_density", trabecularBoneDensity, softTissueDensity, corticalBoneDensity);
-  RequireMixture("thorax.posterior_element_density", posteriorElementDensity, softTissueDensity, corticalBoneDensity);
+  const ValueRange mixture = ValueRange::Closed(softTissueDensity, corticalBoneDensity);
+  const char * mixtureNoun = "a density between soft_tissue_density and cortical_bone_density";
+  RequireInRange("thorax.trabecular_bone_density", trabecularBoneDensity, mixture, mixtureNoun);
+  RequireInRange("thorax.posterior_element_density", posteriorElementDensity, mixture, mixtureNoun);
 
-  RequireFinite("thorax.body_centre", bodyCentre);
-  RequirePositive("thorax.body_semi_axes", bodySemiAxes);
-  RequirePositive("thorax.body_half_length", bodyHalfLength);
+  RequireEachInRange("thorax.body_centre", bodyCentre, finite, number);
+  RequireEachInRange("thorax.body_semi_axes", bodySemiAxes, positive, number);
+  RequireInRange("thorax.body_half_length", bodyHalfLength, positive, number);
   heart.Validate("thorax.heart");
-  RequireNonNegative("thorax.lung_lateral_offset", lungLateralOffset);
-  RequireFinite("thorax.lung_posterior_offset", lungPosteriorOffset);
-  RequireFinite("thorax.lung_centre_z", lungCentreZ);
-  RequirePositive("thorax.lung_semi_axes", lungSemiAxes);
-  RequireFinite("thorax.right_dome_top_z", rightDomeTopZ);
-  RequireFinite("thorax.left_dome_top_z", leftDomeTopZ);
-  RequireNonNegative("thorax.dome_lateral_offset", domeLateralOffset);
-  RequirePositive("thorax.dome_semi_axes", domeSemiAxes);
+  RequireInRange("thorax.lung_lateral_offset", lungLateralOffset, nonNegative, number);
+  RequireInRange("thorax.lung_posterior_offset", lungPosteriorOffset, finite, number);
+  RequireInRange("thorax.lung_centre_z", lungCentreZ, finite, number);
+  RequireEachInRange("thorax.lung_semi_axes", lungSemiAxes, positive, number);
+  RequireInRange("thorax.right_dome_top_z", rightDomeTopZ, finite, number);
+  RequireInRange("thorax.left_dome_top_z", leftDomeTopZ, finite, number);
+  RequireInRange("thorax.dome_lateral_offset", domeLateralOffset, nonNegative, number);
+  RequireEachInRange("thorax.dome_semi_axes", domeSemiAxes, positive, number);
 
-  if (vertebrae < 1 || vertebrae > 24)
-  {
-    throw InputError("", "thorax.vertebrae", "expected 1 to 24 vertebrae, got " + std::to_string(vertebrae));
-  }
-  RequirePositive("thorax.vertebral_radius", vertebralRadius);
-  RequirePositive("thorax.vertebral_depth_ratio", vertebralDepthRatio);
-  if (vertebralDepthRatio > 1)
-  {
-    throw InputError(
-      "", "thorax.vertebral_depth_ratio", "expected a ratio in (0, 1], got " + Number(vertebralDepthRatio));
-  }
-  RequirePositive("thorax.vertebral_height", vertebralHeight);
-  RequireNonNegative("thorax.intervertebral_gap", intervertebralGap);
-  RequirePositive("thorax.cortical_shell", corticalShell);
+  RequireInRange("thorax.vertebrae", vertebrae, ValueRange::Closed(1, 24).Integers(), "a number of vertebrae");
+  RequireInRange("thorax.vertebral_radius", vertebralRadius, positive, number);
+  RequireInRange("thorax.vertebral_depth_ratio", vertebralDepthRatio, ValueRange::LeftOpen(0, 1), "a ratio");
+  RequireInRange("thorax.vertebral_height", vertebralHeight, positive, number);
+  RequireInRange("thorax.intervertebral_gap", intervertebralGap, nonNegative, number);
+  RequireInRange("thorax.cortical_shell", corticalShell, positive, number);
   // T1, the smallest body, is 0.85 of the mid-spine size; its core must keep a positive size.
   const double smallestBody = 0.8 * std::min(vertebralRadius * vertebralDepthRatio, 0.5 * vertebralHeight);
   if (!(corticalShell < smallestBody))
@@ -174,22 +113,15 @@ ThoraxOptions::Validate() const
                      "expected less than " + Number(smallestBody) + " mm (the smallest vertebral body), got " +
                        Number(corticalShell));
   }
-  RequireFinite("thorax.spine_y", spineY);
-  RequireFinite("thorax.spine_top_z", spineTopZ);
-  RequireNonNegative("thorax.kyphosis", kyphosis);
-  if (ribPairs > vertebrae)
-  {
-    throw InputError("",
-                     "thorax.rib_pairs",
-                     "expected at most one pair per vertebra (" + std::to_string(vertebrae) + "), got " +
-                       std::to_string(ribPairs));
-  }
-  RequirePositive("thorax.rib_radius", ribRadius);
-  RequirePositive("thorax.rib_ratio", ribRatio);
-  if (ribRatio > 1)
-  {
-    throw InputError("", "thorax.rib_ratio", "expected a ratio in (0, 1], got " + Number(ribRatio));
-  }
+  RequireInRange("thorax.spine_y", spineY, finite, number);
+  RequireInRange("thorax.spine_top_z", spineTopZ, finite, number);
+  RequireInRange("thorax.kyphosis", kyphosis, nonNegative, number);
+  RequireInRange("thorax.rib_pairs",
+                 ribPairs,
+                 ValueRange::Closed(0, vertebrae).Integers(),
+                 "a number of rib pairs (at most one per vertebra)");
+  RequireInRange("thorax.rib_radius", ribRadius, positive, number);
+  RequireInRange("thorax.rib_ratio", ribRatio, ValueRange::LeftOpen(0, 1), "a ratio");
   if (!(0.9 * ribRadius * ribRatio > corticalShell))
   {
     throw InputError("",
@@ -197,15 +129,13 @@ ThoraxOptions::Validate() const
                      "expected less than the ribs' half-thickness " + Number(0.9 * ribRadius * ribRatio) + " mm, got " +
                        Number(corticalShell));
   }
-  RequireNonNegative("thorax.rib_inset", ribInset);
-  if (!(ribInset < 0.5 * std::min(bodySemiAxes.x(), bodySemiAxes.y())))
-  {
-    throw InputError(
-      "", "thorax.rib_inset", "expected less than half the smaller body semi-axis, got " + Number(ribInset));
-  }
-  RequireNonNegative("thorax.rib_slope", ribSlope);
-  RequireNonNegative("thorax.texture_density", textureDensity);
-  RequirePositive("thorax.texture_sigma", textureSigma);
+  RequireInRange("thorax.rib_inset",
+                 ribInset,
+                 ValueRange::RightOpen(0, 0.5 * std::min(bodySemiAxes.x(), bodySemiAxes.y())),
+                 "an inset (less than half the smaller body semi-axis)");
+  RequireInRange("thorax.rib_slope", ribSlope, nonNegative, number);
+  RequireInRange("thorax.texture_density", textureDensity, nonNegative, number);
+  RequireEachInRange("thorax.texture_sigma", textureSigma, positive, number);
   if (textureSigma[0] > textureSigma[1])
   {
     throw InputError("",
@@ -213,7 +143,7 @@ ThoraxOptions::Validate() const
                      "expected [smallest, largest], got [" + Number(textureSigma[0]) + ", " + Number(textureSigma[1]) +
                        "]");
   }
-  RequirePositive("thorax.bone_section_length", boneSectionLength);
+  RequireInRange("thorax.bone_section_length", boneSectionLength, positive, number);
 }
 
 // ---------------------------------------------------------------------------------------------

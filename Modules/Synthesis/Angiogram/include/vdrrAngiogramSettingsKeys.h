@@ -55,10 +55,11 @@ const AngiogramSettingsKey & FindAngiogramSetting(const std::string & key);
  * InputError("", key, "expected <row's range>, got <value>"). */
 void RequireAngiogramSetting(const char * key, double value);
 
-/** The rules between settings, which no single row can say (the white percentile above the black
- * one, the white grey level above the black one, a single energy of 0 or at least 10 keV, ...):
- * throws InputError("", key, problem) naming the later key; readers re-home it with In(). */
-void CheckAngiogramSettingsTogether(const AngiogramSettings & settings);
+/** The rules between imaging settings, which no single row can say: the white percentile above the
+ * black one and the white grey level above the black one (ranges whose lower end is the partner,
+ * XADisplayRanges), a depth of 8 or 16 bits. Throws InputError("", key, problem) naming the later
+ * key; readers re-home it with In(). AngiogramParameters::Validate() checks them too. */
+void CheckAngiogramSettingsTogether(const AngiogramParameters & imaging);
 
 } // namespace vdrr
 

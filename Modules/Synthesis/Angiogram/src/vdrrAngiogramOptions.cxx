@@ -101,8 +101,7 @@ ParseAngiogramSettings(const nlohmann::json & document,
   r.Finish();
   try
   {
-    CheckAngiogramSettingsTogether(s);
-    s.imaging.Validate();
+    s.imaging.Validate(); // with CheckAngiogramSettingsTogether
     s.sequence.Validate();
   }
   catch (const InputError & e)

@@ -1,14 +1,14 @@
 #include "vdrrAngiogramRenderer.h"
 
-#include "vdrrProjectorFactory.h"
+#include "vdrrAngiogramSettingsKeys.h"
 #include "vdrrPolychromaticTransmissionImageFilter.h"
+#include "vdrrProjectorFactory.h"
 #include "vdrrSpectrum.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrXADisplayImageFilter.h"
 
 #include "itkImageRegionConstIterator.h"
 
-#include "vdrrInputError.h"
 #include <algorithm>
 
 #include <cmath>
@@ -19,59 +19,35 @@
 namespace vdrr
 {
 
-namespace
-{
-
-bool
-Finite(double v)
-{
-  return std::isfinite(v);
-}
-
-} // namespace
-
 void
 AngiogramParameters::Validate() const
 {
-  RequireParameter(
-    Finite(energyKeV) && energyKeV >= 0, "beam.energy_kev", "0 (a spectrum) or an energy in [10, 150] keV", energyKeV);
-  RequireParameter(Finite(detectorQuanta) && detectorQuanta >= 0 && detectorQuanta <= 1e9,
-                   "detector.quanta",
-                   "quanta per pixel in [0, 1e9]",
-                   detectorQuanta);
-  RequireParameter(Finite(waterSlabMm) && waterSlabMm >= 0 && waterSlabMm <= 1000,
-                   "anatomy.water_slab_mm",
-                   "a thickness in [0, 1000] mm",
-                   waterSlabMm);
-  RequireParameter(Finite(blackPercentile) && blackPercentile >= 0 && blackPercentile < 100,
-                   "display.black_percentile",
-                   "a percentile in [0, 100)",
-                   blackPercentile);
-  RequireParameter(Finite(whitePercentile) && whitePercentile > blackPercentile && whitePercentile <= 100,
-                   "display.white_percentile",
-                   "a percentile above the black one and at most 100",
-                   whitePercentile);
-  RequireParameter(Finite(gamma) && gamma > 0 && gamma <= 10, "display.gamma", "a value in (0, 10]", gamma);
-  RequireParameter(Finite(displayMinimum) && displayMinimum >= 0 && displayMinimum < 1,
-                   "display.output_minimum",
-                   "a grey level in [0, 1)",
-                   displayMinimum);
-  RequireParameter(Finite(displayMaximum) && displayMaximum > displayMinimum && displayMaximum <= 1,
-                   "display.output_maximum",
-                   "a grey level above output_minimum and at most 1",
-                   displayMaximum);
-  RequireParameter(Finite(edgeEnhancement) && edgeEnhancement >= 0 && edgeEnhancement <= 10,
-                   "display.edge_enhancement",
-                   "a strength in [0, 10]",
-                   edgeEnhancement);
-  RequireParameter(Finite(edgeEnhancementSigmaMm) && edgeEnhancementSigmaMm > 0,
-                   "display.edge_sigma_mm",
-                   "a positive size in mm",
-                   edgeEnhancementSigmaMm);
-  RequireParameter(displayBits == 8 || displayBits == 16, "display.bits", "8 or 16", displayBits);
-  RequireParameter(supersampling >= 1 && supersampling <= 8, "supersampling", "an integer in [1, 8]", supersampling);
-  RequireParameter(
-    Finite(sectionLength) && sectionLength > 0, "section_length_mm", "a positive length in mm", sectionLength);
+  // Every field here is an imaging setting: checked against its row of the settings table, so that
+  // parameters set in code meet the limits, and the words, of a settings file and the command line.
+  RequireAngiogramSetting("supersampling", supersampling);
+  RequireAngiogramSetting("section_length_mm", sectionLength);
+  RequireAngiogramSetting("beam.kvp", kVp);
+  RequireAngiogramSetting("beam.filtration_al_mm", filtrationAlMm);
+  RequireAngiogramSetting("beam.filtration_cu_mm", filtrationCuMm);
+  RequireAngiogramSetting("beam.bin_kev", spectrumBinKeV);
+  RequireAngiogramSetting("beam.energy_kev", energyKeV);
+  RequireAngiogramSetting("anatomy.scale", thorax.scale);
+  RequireAngiogramSetting("anatomy.variation", thorax.variation);
+  RequireAngiogramSetting("anatomy.water_slab_mm", waterSlabMm);
+  RequireAngiogramSetting("detector.quanta", detectorQuanta);
+  RequireAngiogramSetting("detector.scatter_fraction", detector.scatterFraction);
+  RequireAngiogramSetting("detector.scatter_sigma_mm", detector.scatterSigmaMm);
+  RequireAngiogramSetting("detector.blur_mm", detector.blurSigmaMm);
+  RequireAngiogramSetting("detector.electronic_noise", detector.electronicNoise);
+  RequireAngiogramSetting("display.black_percentile", blackPercentile);
+  RequireAngiogramSetting("display.white_percentile", whitePercentile);
+  RequireAngiogramSetting("display.gamma", gamma);
+  RequireAngiogramSetting("display.output_minimum", displayMinimum);
+  RequireAngiogramSetting("display.output_maximum", displayMaximum);
+  RequireAngiogramSetting("display.bits", displayBits);
+  RequireAngiogramSetting("display.edge_enhancement", edgeEnhancement);
+  RequireAngiogramSetting("display.edge_sigma_mm", edgeEnhancementSigmaMm);
+  CheckAngiogramSettingsTogether(*this);
   ValidateDetectorParameters(detector);
   if (anatomy)
   {

@@ -1,5 +1,7 @@
 #include "vdrrAngiogramSettingsKeys.h"
 
+#include "vdrrXADisplayImageFilter.h"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -71,15 +73,15 @@ MakeKeys()
       ValueRange::Closed(0, 1e6), +[](Settings & s) -> double & { return s.imaging.detector.electronicNoise; } },
 
     { "display.black_percentile", "--black-percentile", "Percentile shown black", "a percentile", "",
-      ValueRange::RightOpen(0, 100), +[](Settings & s) -> double & { return s.imaging.blackPercentile; } },
+      XADisplayRanges::BlackPercentile(), +[](Settings & s) -> double & { return s.imaging.blackPercentile; } },
     { "display.white_percentile", "--white-percentile", "Percentile shown white", "a percentile", "",
-      ValueRange::LeftOpen(0, 100), +[](Settings & s) -> double & { return s.imaging.whitePercentile; } },
+      XADisplayRanges::WhitePercentile(0), +[](Settings & s) -> double & { return s.imaging.whitePercentile; } },
     { "display.gamma", "--gamma", "Display gamma", "a gamma", "", ValueRange::Closed(1e-3, 10),
       +[](Settings & s) -> double & { return s.imaging.gamma; } },
     { "display.output_minimum", "--display-min", "Grey level (fraction of full scale) of black", "a grey level", "",
-      ValueRange::RightOpen(0, 1), +[](Settings & s) -> double & { return s.imaging.displayMinimum; } },
+      XADisplayRanges::OutputMinimum(), +[](Settings & s) -> double & { return s.imaging.displayMinimum; } },
     { "display.output_maximum", "--display-max", "Grey level (fraction of full scale) of white", "a grey level", "",
-      ValueRange::LeftOpen(0, 1), +[](Settings & s) -> double & { return s.imaging.displayMaximum; } },
+      XADisplayRanges::OutputMaximum(0), +[](Settings & s) -> double & { return s.imaging.displayMaximum; } },
     { "display.bits", "--bits", "Displayed frames as 8- or 16-bit PNG", "a depth", "bits",
       ValueRange::Closed(8, 16).Integers(), +[](Settings & s) -> unsigned & { return s.imaging.displayBits; } },
     { "display.edge_enhancement", "--edge-enhancement", "Unsharp-mask strength (0: off)", "a strength", "",
@@ -168,21 +170,17 @@ RequireAngiogramSetting(const char * key, double value)
 }
 
 void
-CheckAngiogramSettingsTogether(const AngiogramSettings & s)
+CheckAngiogramSettingsTogether(const AngiogramParameters & p)
 {
-  const AngiogramParameters & p = s.imaging;
-  if (!(p.whitePercentile > p.blackPercentile))
-  {
-    throw InputError("",
-                     "display.white_percentile",
-                     "expected a percentile above the black one and at most 100, got " + Shown(p.whitePercentile));
-  }
-  if (!(p.displayMaximum > p.displayMinimum))
-  {
-    throw InputError("",
-                     "display.output_maximum",
-                     "expected a grey level above output_minimum and at most 1, got " + Shown(p.displayMaximum));
-  }
+  // The display filter's own ranges, the partner's value as the lower end.
+  RequireInRange("display.white_percentile",
+                 p.whitePercentile,
+                 XADisplayRanges::WhitePercentile(p.blackPercentile),
+                 FindAngiogramSetting("display.white_percentile").noun);
+  RequireInRange("display.output_maximum",
+                 p.displayMaximum,
+                 XADisplayRanges::OutputMaximum(p.displayMinimum),
+                 FindAngiogramSetting("display.output_maximum").noun);
   if (p.displayBits != 8 && p.displayBits != 16)
   {
     throw InputError("", "display.bits", "expected 8 or 16, got " + Shown(p.displayBits));

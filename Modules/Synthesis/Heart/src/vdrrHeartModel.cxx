@@ -1,6 +1,6 @@
 #include "vdrrHeartModel.h"
 
-#include "vdrrInputError.h"
+#include "vdrrValueRange.h"
 
 #include <cmath>
 #include <sstream>
@@ -50,15 +50,7 @@ HeartModel::Validate(const std::string & field) const
                      field + ".long_axis",
                      "expected a non-zero direction not along the antero-posterior axis, got " + Vector(longAxis));
   }
-  for (int i = 0; i < 3; ++i)
-  {
-    if (!(std::isfinite(semiAxes[i]) && semiAxes[i] > 0))
-    {
-      std::ostringstream problem;
-      problem << "expected a positive length in mm, got " << semiAxes[i];
-      throw InputError("", field + ".semi_axes[" + std::to_string(i) + "]", problem.str());
-    }
-  }
+  RequireEachInRange(field + ".semi_axes", semiAxes, ValueRange::Above(0), "a length", "mm");
 }
 
 } // namespace vdrr

@@ -3,6 +3,7 @@
 
 #include "vdrrHeartModel.h"
 #include "vdrrScene.h"
+#include "vdrrValueRange.h"
 
 #include "vdrrEigen.h"
 #include <cstdint>
@@ -26,6 +27,20 @@ enum class TreePreset
 /** "lca" | "rca" | "random"; anything else throws std::invalid_argument naming the value. */
 TreePreset ParseTreePreset(const std::string & text);
 const char * ToString(TreePreset preset);
+
+/** \struct TreeGeneratorRanges
+ * \brief The limits of TreeGeneratorOptions, declared once: GenerateTree checks the options against
+ * them and vdrr-generate's command line takes the same, so that the two cannot differ.
+ */
+struct TreeGeneratorRanges
+{
+  static ValueRange MurrayExponent() { return ValueRange::Closed(2, 4); }
+  static ValueRange Tortuosity() { return ValueRange::Closed(0, 0.2); }
+  static ValueRange MinimumRadius() { return ValueRange::Closed(0.2, 1.5); }
+  static ValueRange MaximumDepth() { return ValueRange::Closed(0, 8).Integers(); }
+  static ValueRange SurfaceOffset() { return ValueRange::Closed(0, 5); }
+  static ValueRange Mu() { return ValueRange::Above(0); }
+};
 
 struct TreeGeneratorOptions
 {
@@ -132,7 +147,7 @@ double JunctionNeighbourhood(double parentEndRadius);
  * - Vessel lengths (all pieces): LAD 85–150, LCX 40–95, RCA to the crux 80–150, PDA 20–80;
  *   every segment 1–150 long. Radii never increase along a segment.
  *
- * Throws std::invalid_argument for options out of range. */
+ * Throws vdrr::InputError naming the option for options out of TreeGeneratorRanges. */
 GeneratedTree GenerateTree(const TreeGeneratorOptions & options);
 
 /** The per-segment table as JSON ("vesseldrr-tree-topology/1"): preset, seed, Murray exponent and

@@ -1126,17 +1126,6 @@ Grower::Assemble() const
   return tree;
 }
 
-void
-CheckRange(const char * name, double value, double low, double high)
-{
-  if (!(value >= low && value <= high))
-  {
-    std::ostringstream s;
-    s << name << ": expected a number in [" << low << ", " << high << "], got " << value;
-    throw std::invalid_argument(s.str());
-  }
-}
-
 } // namespace
 
 TreePreset
@@ -1204,18 +1193,14 @@ CentrelineArcLengths(const TrajectorySpec & spec)
 GeneratedTree
 GenerateTree(const TreeGeneratorOptions & options)
 {
-  CheckRange("murray exponent", options.murrayExponent, 2, 4);
-  CheckRange("tortuosity", options.tortuosity, 0, 0.2);
-  CheckRange("minimum radius", options.minimumRadius, 0.2, 1.5);
-  CheckRange("maximum depth", options.maximumDepth, 0, 8);
-  CheckRange("surface offset", options.surfaceOffset, 0, 5);
+  using Ranges = TreeGeneratorRanges;
+  RequireInRange("murray exponent", options.murrayExponent, Ranges::MurrayExponent(), "a number");
+  RequireInRange("tortuosity", options.tortuosity, Ranges::Tortuosity(), "a number");
+  RequireInRange("minimum radius", options.minimumRadius, Ranges::MinimumRadius(), "a number");
+  RequireInRange("maximum depth", options.maximumDepth, Ranges::MaximumDepth(), "a number");
+  RequireInRange("surface offset", options.surfaceOffset, Ranges::SurfaceOffset(), "a number");
   options.heart.Validate("heart");
-  if (!(options.mu > 0) || !std::isfinite(options.mu))
-  {
-    std::ostringstream s;
-    s << "mu: expected a positive number, got " << options.mu;
-    throw std::invalid_argument(s.str());
-  }
+  RequireInRange("mu", options.mu, Ranges::Mu(), "a number");
   Grower grower(options);
   switch (options.preset)
   {

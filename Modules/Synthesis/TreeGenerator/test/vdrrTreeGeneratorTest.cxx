@@ -534,7 +534,7 @@ TEST(TreeGenerator, RefusesBadOptions)
   {
     auto options = Options(TreePreset::Lca, 1);
     change(options);
-    EXPECT_THROW(vdrr::GenerateTree(options), std::invalid_argument);
+    EXPECT_THROW(vdrr::GenerateTree(options), vdrr::InputError);
   };
   bad([](auto & o) { o.murrayExponent = 1; });
   bad([](auto & o) { o.murrayExponent = std::nan(""); });
