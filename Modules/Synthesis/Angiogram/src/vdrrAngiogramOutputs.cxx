@@ -1,6 +1,7 @@
 #include "vdrrAngiogramOutputs.h"
 
 #include "vdrrCentrelineProjection.h"
+#include "vdrrJsonWriter.h"
 #include "vdrrViewsJson.h"
 
 #include "itkImageFileWriter.h"
@@ -178,8 +179,8 @@ WriteAngiogramSequence(const std::filesystem::path & directory,
   {
     outputs.StageText(directory / "frames.csv", AngiogramFramesCsv(sequence, geometry));
   }
-  outputs.StageText(directory / "views.json", ViewsToJson(geometry).dump(2) + "\n");
-  outputs.StageText(directory / "settings.json", AngiogramSettingsToJson(settings).dump(2) + "\n");
+  outputs.StageText(directory / "views.json", JsonText(ViewsToJson(geometry)));
+  outputs.StageText(directory / "settings.json", JsonText(AngiogramSettingsToJson(settings)));
   outputs.Commit();
 }
 
