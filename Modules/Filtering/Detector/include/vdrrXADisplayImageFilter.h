@@ -39,8 +39,10 @@ struct XADisplayRanges
  *     sigma σ in mm (XA systems sharpen vessel edges this way).
  *  3. Window: black and white levels either from percentiles of L' over the image (defaults: black
  *     at the 0.5th, white at the 99.5th percentile, linear interpolation between order statistics)
- *     or fixed (SetUseFixedWindow, levels in the input's units); v = (L' − black)/(white − black)
- *     clamped to [0, 1] (a flat image, white == black, gives v = 0.5).
+ *     or fixed (SetUseFixedWindow, levels in the input's units, 0 < black <= white); v = (L' −
+ *     black)/(white − black) clamped to [0, 1]. A flat image's percentiles give white == black and
+ *     v = 0.5; a fixed window may be such a window, so that a window taken from a flat frame (a run
+ *     holds the window of one frame) shows the others the same way.
  *  4. Gamma: v^γ (γ < 1 brightens the dark end); 5. rounding to 0..max of the output pixel type.
  * Deterministic: no randomness, and the result does not depend on the number of threads.
  */

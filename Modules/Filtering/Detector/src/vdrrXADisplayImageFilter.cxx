@@ -69,7 +69,7 @@ XADisplayImageFilter<TOutputImage>::GenerateData()
   if (m_UseFixedWindow)
   {
     RequireInRange("display.blackLevel", m_BlackLevel, ValueRange::Above(0), "a black level");
-    RequireInRange("display.whiteLevel", m_WhiteLevel, ValueRange::Above(m_BlackLevel), "a white level");
+    RequireInRange("display.whiteLevel", m_WhiteLevel, ValueRange::AtLeast(m_BlackLevel), "a white level");
   }
 
   const InputImageType * input = this->GetInput();

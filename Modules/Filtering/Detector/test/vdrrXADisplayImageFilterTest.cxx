@@ -189,4 +189,44 @@ TEST(XADisplayImageFilter, DeterministicAndValidated)
   EXPECT_THROW(filter->Update(), vdrr::InputError);
 }
 
+TEST(XADisplayImageFilter, AFixedWindowOfOneLevelShowsAFlatFrameAsItsPercentilesDo)
+{
+  // A frame without a quantum (blank: no contrast, no exposure) has one level, so its percentile
+  // window is [1, 1] and it shows mid grey. A run holds such a window for its other frames: the
+  // fixed window takes it and shows them the same way, instead of refusing it.
+  const auto blank = MakeImage(8, 4, [](int, int) { return 0.0f; });
+  auto percentiles = vdrr::XADisplay8ImageFilter::New();
+  percentiles->SetInput(blank);
+  percentiles->Update();
+  ASSERT_EQ(percentiles->GetAppliedBlackLevel(), percentiles->GetAppliedWhiteLevel());
+  const auto held = [&](vdrr::XADisplay8ImageFilter * f)
+  {
+    f->UseFixedWindowOn();
+    f->SetBlackLevel(percentiles->GetAppliedBlackLevel());
+    f->SetWhiteLevel(percentiles->GetAppliedWhiteLevel());
+  };
+  const auto shown = Display<vdrr::XADisplay8ImageFilter>(blank, held);
+  const auto lit = Display<vdrr::XADisplay8ImageFilter>(MakeImage(8, 4, [](int x, int) { return 5.0f * x; }), held);
+  for (int x = 0; x < 8; ++x)
+  {
+    EXPECT_EQ(At(shown.GetPointer(), x, 1), At(percentiles->GetOutput(), x, 1));
+    EXPECT_EQ(At(lit.GetPointer(), x, 1), At(percentiles->GetOutput(), x, 1));
+  }
+  // A white level below the black one is still refused, in one line naming the field and the value.
+  auto reversed = vdrr::XADisplay8ImageFilter::New();
+  reversed->SetInput(blank);
+  reversed->UseFixedWindowOn();
+  reversed->SetBlackLevel(100);
+  reversed->SetWhiteLevel(50);
+  try
+  {
+    reversed->Update();
+    FAIL() << "no exception";
+  }
+  catch (const vdrr::InputError & e)
+  {
+    EXPECT_STREQ(e.what(), "<input>: display.whiteLevel: expected a white level >= 100, got 50");
+  }
+}
+
 } // namespace

@@ -79,6 +79,31 @@ TEST(AngiogramSequenceRenderer, ARunHoldsTheFirstFramesExposureAndTheFullestFram
   EXPECT_GT(sequence.frames[2].iodineSum[0], sequence.frames[0].iodineSum[0]);
 }
 
+TEST(AngiogramSequenceRenderer, ARunOfBlankFramesRendersAsABlankStillFrameDoes)
+{
+  // Hardly a quantum per pixel: every frame is blank, so the window held from the fullest frame is
+  // one level. The run renders (every frame the flat grey a blank still frame shows) instead of
+  // refusing the window it took itself.
+  vdrr::AngiogramSettings settings = SmallRun(2);
+  settings.imaging.detectorQuanta = 1e-9;
+  const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
+  const vdrr::AngiogramSequenceRenderer pipeline(settings, geometry);
+  const vdrr::AngiogramSequence sequence = pipeline.Render(Coronaries());
+  ASSERT_EQ(sequence.frames.size(), 2u);
+  settings.sequence.frames = 0;
+  const vdrr::AngiogramSequence still = vdrr::AngiogramSequenceRenderer(settings, geometry).Render(Coronaries());
+  const auto * flat = still.frames[0].images[0].image.GetPointer();
+  for (unsigned v = 0; v < 2; ++v)
+  {
+    ASSERT_TRUE(sequence.held[v].window);
+    EXPECT_EQ((*sequence.held[v].window)[0], (*sequence.held[v].window)[1]);
+    for (const auto & frame : sequence.frames)
+    {
+      EXPECT_TRUE(SamePixels(frame.images[v].image.GetPointer(), flat));
+    }
+  }
+}
+
 TEST(AngiogramSequenceRenderer, AStillFrameIsTheFilledTreeWithItsLabels)
 {
   vdrr::AngiogramSettings settings = SmallRun(0);
