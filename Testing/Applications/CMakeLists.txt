@@ -117,6 +117,15 @@ add_test(NAME Angiogram.RunWithBolusAndMotion
     "-DEXPECT_STDOUT=^vdrr-angiogram: 3 frames × 2 views"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
 set_tests_properties(Angiogram.RunWithBolusAndMotion PROPERTIES LABELS app)
+# A run whose frames receive no quanta (10 keV through the default anatomy) renders: the window it
+# holds from its fullest, blank frame is one level, shown mid grey as a blank still frame is.
+add_test(NAME Angiogram.RunOfBlankFrames
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/angiogram-blank-run
+    "-DCOMMAND=$<TARGET_FILE:vdrr-angiogram>;${S}/lca.scene.json;--views;${V}/lca-small.views.json;--frames;2;--kev;10;--no-labels;-o;${OUT}/angiogram-blank-run"
+    "-DEXPECT_FILES=frame-000-view-000.png;frame-001-view-001.png;frames.csv;views.json;settings.json"
+    "-DEXPECT_STDOUT=^vdrr-angiogram: 2 frames × 2 views, 128x128, 10[.0-9]* keV"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Angiogram.RunOfBlankFrames PROPERTIES LABELS app)
 vdrr_add_failure_test(AngiogramConcentration "--concentration: expected a concentration in \\[0, 1000\\] mg iodine/ml, got -5"
   $<TARGET_FILE:vdrr-angiogram> ${S}/lca.scene.json --views ${V}/lca-small.views.json --concentration -5 -o ${OUT}/failure-AngiogramConcentration)
 vdrr_add_failure_test(AngiogramSettingsAndOptions "--kvp: give either --settings or the imaging options, not both"
