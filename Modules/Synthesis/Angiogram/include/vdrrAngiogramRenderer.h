@@ -56,7 +56,10 @@ struct AngiogramParameters
   double sectionLength = 0.5;
   unsigned workUnits = 0; ///< 0: ITK's default
 
-  /** Throws std::invalid_argument naming the field when a value is impossible. */
+  /** Throws vdrr::InputError naming the settings key and the value (`detector.quanta`) unless every
+   * field is in its row of the settings table (AngiogramSettingsKeys(), the limits settings.json and
+   * the command line meet) and the rules between them hold (CheckAngiogramSettingsTogether); then
+   * checks the detector's and, with anatomy, the thorax's own parameters. */
   void Validate() const;
 };
 
