@@ -256,7 +256,10 @@ CompileScene(const Scene & scene, const std::string & file, const SceneGeometryO
 void
 AddProjectorOptions(CLI::App & app, ProjectorOptions & options)
 {
-  app.add_option("--method", options.method, "Projector: point (METHOD.md 5-7), exact (8) or voxel (baseline)")
+  app
+    .add_option("--method",
+                options.method,
+                "Projector: point (point sampling, Documentation/Method.md 5-7), exact (8) or voxel (baseline)")
     ->capture_default_str();
   app.add_option("--delta", options.delta, "point: lattice step delta in mm")->capture_default_str();
   app.add_option("--droplet-radius", options.dropletRadius, "point: droplet radius rho in mm (0: sqrt(3)*delta)")

@@ -14,8 +14,9 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   {
     return 0;
   }
-  // What the reader accepts, the writer must write in a form the reader accepts again, unchanged.
-  const nlohmann::json written = vdrr::AngiogramSettingsToJson(manifest.imaging);
+  // What the reader accepts, the writer must write in a form the reader accepts again, unchanged
+  // (keys in the same order too).
+  const nlohmann::ordered_json written = vdrr::AngiogramSettingsToJson(manifest.imaging);
   vdrr::AngiogramSettings again;
   if (!vdrr::fuzz::AcceptOrReject("ParseAngiogramSettings(AngiogramSettingsToJson(settings))",
                                   [&] { again = vdrr::ParseAngiogramSettings(written, "round-trip", "imaging"); }))
