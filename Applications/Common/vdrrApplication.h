@@ -20,7 +20,7 @@ namespace vdrr
 {
 
 /** Run an application body; any exception becomes one line `<program>: error: <what>` on stderr
- * and exit status 1 (CONVENTIONS.md: errors are caught once, at main). */
+ * and exit status 1 (errors are caught once, at main). */
 int RunApplication(const char * program, const std::function<int()> & body);
 
 /** Parse a command line. Returns an exit status when the program should stop at once (--help,

@@ -16,7 +16,7 @@ ellipsoidal heart (semi-axes 60 mm along the long axis, 45 mm across); septal
 perforators dive into the septum. Every daughter's first point is one of its
 parent's centreline points, so the daughter starts inside the parent and the
 junction is an overlapping union: each junction exercises the exactly-once rule
-of METHOD.md section 6.
+of Documentation/Method.md section 6.
 
 Radii follow Murray's law at every branch point: the parent's radius just
 downstream is (r_up^3 - r_daughter^3)^(1/3); between branch points r^3 falls
@@ -144,7 +144,7 @@ def surface_coordinates(point):
 
 
 def hermite_basis(u):
-    """Cubic Hermite basis h00, h10, h01, h11 (METHOD.md section 1)."""
+    """Cubic Hermite basis h00, h10, h01, h11 (Documentation/Method.md section 1)."""
     return (2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2)
 
 

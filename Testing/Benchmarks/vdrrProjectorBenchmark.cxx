@@ -3,7 +3,7 @@
 //   vdrrProjectorBenchmark --benchmark_counters_tabular=true
 //
 // PointSampling/<detector>/<views>/<delta µm>: the seed method rendering 1 or 8 views of the
-// rotational sweep at 512² (0.4 mm pixels) or 1024² (0.2 mm pixels). METHOD.md §7 claims multi-view
+// rotational sweep at 512² (0.4 mm pixels) or 1024² (0.2 mm pixels). Documentation/Method.md §7 claims multi-view
 // is nearly free: compare the 1-view and 8-view rows of one detector size. Counters: samples tested
 // and accepted per second, and the projector's working memory (MB) besides the images.
 #include "vdrrPointSamplingProjector.h"

@@ -62,7 +62,7 @@ LineBoxLength(const Eigen::Vector3d & origin, const Eigen::Vector3d & direction,
 
 /** An upper bound on a pixel's exact line integral. A point contributes to a ray only where it lies
  * in some section of the scene, with the μ of that section's cylinder, and every section lies in its
- * box (METHOD.md §5, tested in the geometry module), so the integral along a ray is at most Σ over
+ * box (Documentation/Method.md §5, tested in the geometry module), so the integral along a ray is at most Σ over
  * sections of μ × (length of the ray in the section's box), and at most max μ × (length of the ray
  * in the scene's box). A supersampled pixel is the mean of its rays, so at most their largest bound. */
 class UpperBound

@@ -1,6 +1,6 @@
 # Core/Geometry: generalised cylinders (trajectories, arc-length slicing, radius profiles,
 # rotation-minimising frames, sections and their bounds), scenes of CSG objects, and the spatial
-# index over sections (METHOD.md §1–6); the quadric solids (Ellipsoid, EllipticCylinder) of anatomy and
+# index over sections (Documentation/Method.md §1–6); the quadric solids (Ellipsoid, EllipticCylinder) of anatomy and
 # the one ray-interval algebra (vdrrRayInterval.h) that every solid and projector shares. Pure maths
 # on Eigen; no ITK.
 vdrr_add_module(NAME VesselDRRGeometry

@@ -1,5 +1,5 @@
 # Core/Projection: the projection geometry shared by every projector: point sources and flat
-# detectors, built from C-arm angles (FORMATS.md convention), RTK's nine parameters or explicit
+# detectors, built from C-arm angles (Documentation/Conventions.md), RTK's nine parameters or explicit
 # vectors, with each view's 3×4 projection matrix.
 vdrr_add_module(NAME VesselDRRProjection
   SOURCES src/vdrrProjectionGeometry.cxx

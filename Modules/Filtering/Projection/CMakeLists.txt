@@ -1,6 +1,6 @@
 # Filtering/Projection: the projectors (integrators) and the ITK filter that drives them:
 # VesselProjectionImageFilter produces the projection stack of line integrals for every view of a
-# ProjectionGeometry; PointSamplingProjector is the seed method (METHOD.md §5–7), ExactProjector the
+# ProjectionGeometry; PointSamplingProjector is the seed method (Documentation/Method.md §5–7), ExactProjector the
 # analytic one (§8: RayIntegrator per ray, a candidate search per tile, DetectorBandSchedule over
 # threads), VoxelProjector the baseline. ProjectorFactory makes any of them by name.
 vdrr_add_module(NAME VesselDRRProjectors

@@ -1,4 +1,4 @@
-# IO/Projection: reading and writing projection geometries: `*.views.json` (FORMATS.md) and RTK's
+# IO/Projection: reading and writing projection geometries: `*.views.json` (Documentation/Formats.md) and RTK's
 # geometry XML (RTKThreeDCircularGeometry version 3), parsed with expat (the XML parser ITK uses).
 vdrr_add_module(NAME VesselDRRProjectionIO
   SOURCES src/vdrrViewsJson.cxx src/vdrrRtkGeometryXml.cxx

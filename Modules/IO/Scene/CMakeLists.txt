@@ -1,4 +1,4 @@
-# IO/Scene: reading and writing `*.scene.json` (FORMATS.md): objects, cylinders, μ, CSG
+# IO/Scene: reading and writing `*.scene.json` (Documentation/Formats.md): objects, cylinders, μ, CSG
 # expressions and optional views, with errors that name the file, the JSON path and the value.
 vdrr_add_module(NAME VesselDRRSceneIO
   SOURCES src/vdrrSceneJson.cxx

@@ -10,7 +10,7 @@ namespace vdrr
 
 /** \class ArcLengthTable
  * \brief The slicing of a trajectory into chords of length d, and the table (u_i, z_i) that maps
- * distance along the curve to parameter (METHOD.md §2).
+ * distance along the curve to parameter (Documentation/Method.md §2).
  *
  * u_{i+1} is the *first* parameter after u_i whose chord from t(u_i) is d: the crossing is
  * bracketed by marching in small parameter steps and refined by bisection, so a curve that bends

@@ -14,7 +14,7 @@ namespace vdrr
 {
 
 /** Rotation-minimising frame vectors at given parameters by the double-reflection method
- * (Wang et al. 2008; METHOD.md §3), seeded at the first parameter with a normal perpendicular to
+ * (Wang et al. 2008; Documentation/Method.md §3), seeded at the first parameter with a normal perpendicular to
  * the tangent. Returns one unit normal per parameter, each perpendicular to the curve's tangent. */
 std::vector<Eigen::Vector3d> RotationMinimizingNormals(const Trajectory & trajectory,
                                                        const std::vector<double> & parameters);
@@ -24,7 +24,7 @@ std::shared_ptr<const Trajectory> MakeTrajectory(const TrajectorySpec & spec);
 
 /** \class GeneralizedCylinder
  * \brief A trajectory, its arc-length table, a radius profile and a cross-section, sliced into
- * sections of chord length d (METHOD.md §1–4).
+ * sections of chord length d (Documentation/Method.md §1–4).
  */
 class GeneralizedCylinder
 {
@@ -99,12 +99,12 @@ struct CompiledExpression
 /** Geometry parameters shared by every projector. */
 struct SceneGeometryOptions
 {
-  double sectionLength = 0.5; ///< d, mm (METHOD.md §2)
+  double sectionLength = 0.5; ///< d, mm (Documentation/Method.md §2)
 };
 
 /** \class CompiledScene
  * \brief A scene made ready to render: cylinders built and sliced, μ resolved, expressions
- * resolved to indices, sections in global priority order (METHOD.md §6).
+ * resolved to indices, sections in global priority order (Documentation/Method.md §6).
  */
 class CompiledScene
 {

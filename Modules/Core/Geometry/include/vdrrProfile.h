@@ -7,10 +7,10 @@
 namespace vdrr
 {
 
-/** What the profile's abscissa s measures (FORMATS.md `radius.along`). */
+/** What the profile's abscissa s measures (Documentation/Formats.md `radius.along`). */
 enum class ProfileParameter
 {
-  Distance,  ///< s = z / L, the fraction of the length along the curve (the default; METHOD.md §2)
+  Distance,  ///< s = z / L, the fraction of the length along the curve (the default; Documentation/Method.md §2)
   Parameter, ///< s = u, the trajectory parameter (kept to compare with the seed paper)
 };
 

@@ -11,7 +11,7 @@
 namespace vdrr
 {
 
-/** How a trajectory was given (FORMATS.md `trajectory`); kept as data so that scenes round-trip. */
+/** How a trajectory was given (Documentation/Formats.md `trajectory`); kept as data so that scenes round-trip. */
 struct TrajectorySpec
 {
   enum class Type
@@ -30,7 +30,7 @@ struct TrajectorySpec
   std::vector<double> pointRadii;
 };
 
-/** Cross-section shape (FORMATS.md `section`): the radius profile gives the semi-major axis. */
+/** Cross-section shape (Documentation/Formats.md `section`): the radius profile gives the semi-major axis. */
 struct CrossSectionSpec
 {
   enum class Shape
@@ -61,7 +61,7 @@ struct CylinderSpec
   std::optional<RadiusProfile> muScale;
 };
 
-/** A CSG expression over the cylinders of one object (FORMATS.md `expression`). */
+/** A CSG expression over the cylinders of one object (Documentation/Formats.md `expression`). */
 struct CsgExpression
 {
   enum class Op
@@ -94,7 +94,7 @@ struct SceneObject
   std::optional<std::string> material;
 };
 
-/** An ordered list of objects; order is priority (METHOD.md §6). */
+/** An ordered list of objects; order is priority (Documentation/Method.md §6). */
 struct Scene
 {
   std::vector<SceneObject> objects;

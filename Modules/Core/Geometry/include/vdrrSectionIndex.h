@@ -12,7 +12,7 @@ namespace vdrr
 
 /** \class SectionIndex
  * \brief A uniform grid over section bounds, so that a point's membership test touches only the
- * sections near it (METHOD.md §6 [beyond]). Each cell lists, in ascending order, the indices of the
+ * sections near it (Documentation/Method.md §6 [beyond]). Each cell lists, in ascending order, the indices of the
  * sections whose bounds overlap it.
  */
 class SectionIndex

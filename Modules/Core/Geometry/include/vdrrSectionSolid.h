@@ -7,7 +7,7 @@ namespace vdrr
 {
 
 /** \class SectionSolid
- * \brief The solid of one slice S_i = <p1, n1, C1, p2, n2, C2> of a generalised cylinder (METHOD.md §4):
+ * \brief The solid of one slice S_i = <p1, n1, C1, p2, n2, C2> of a generalised cylinder (Documentation/Method.md §4):
  * geometry only, apart from what renders it (vdrr::Section adds the cylinder, object, priority and
  * μ scale), as pbrt keeps a shape apart from its primitive.
  *
@@ -38,7 +38,7 @@ struct SectionSolid
     return r > 0 ? r : 0;
   }
 
-  /** The corrected interior test of METHOD.md §4. */
+  /** The corrected interior test of Documentation/Method.md §4. */
   bool Contains(const Eigen::Vector3d & x) const
   {
     const Eigen::Vector3d d1 = x - p1;
@@ -67,7 +67,7 @@ struct SectionSolid
    * end-face extent (the solid is the convex hull of its two end faces). */
   double AxisOffsetBound() const;
 
-  /** A box that provably contains the section (METHOD.md §5, see the implementation). */
+  /** A box that provably contains the section (Documentation/Method.md §5, see the implementation). */
   Eigen::AlignedBox3d Bounds() const;
 };
 

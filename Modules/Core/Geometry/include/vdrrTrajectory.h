@@ -9,7 +9,7 @@ namespace vdrr
 {
 
 /** \class Trajectory
- * \brief A space curve t(u), u in [0, 1]: the centreline of a generalised cylinder (METHOD.md §1).
+ * \brief A space curve t(u), u in [0, 1]: the centreline of a generalised cylinder (Documentation/Method.md §1).
  *
  * A new kind of trajectory is added by deriving from this class; nothing downstream of
  * the sections (the projectors) needs to know about it.
@@ -31,7 +31,7 @@ public:
 };
 
 /** \class HermiteTrajectory
- * \brief Cubic Hermite curve from end points and end tangents: t'(0) = T0, t'(1) = T1 (METHOD.md §1). */
+ * \brief Cubic Hermite curve from end points and end tangents: t'(0) = T0, t'(1) = T1 (Documentation/Method.md §1). */
 class HermiteTrajectory : public Trajectory
 {
 public:
@@ -54,7 +54,7 @@ private:
 
 /** \class CentrelineTrajectory
  * \brief A chain of cubic Hermite spans through measured centreline points, with centripetal
- * Catmull-Rom tangents (METHOD.md §1 [beyond]).
+ * Catmull-Rom tangents (Documentation/Method.md §1 [beyond]).
  *
  * The global parameter u is the centripetal knot parameter scaled to [0, 1]: point k sits at
  * u_k = Breakpoints()[k] = (sum_{j<k} |p_{j+1} - p_j|^(1/2)) / (sum over all spans), and each span

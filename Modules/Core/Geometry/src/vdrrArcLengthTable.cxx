@@ -33,7 +33,7 @@ ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength
   double ui = 0.0;
   Eigen::Vector3d pi = trajectory.Evaluate(ui);
   const double d2 = chordLength * chordLength;
-  // METHOD.md §2: march from u_i until the chord first reaches d, then bisect on the bracket.
+  // Documentation/Method.md §2: march from u_i until the chord first reaches d, then bisect on the bracket.
   for (;;)
   {
     double lo = ui;

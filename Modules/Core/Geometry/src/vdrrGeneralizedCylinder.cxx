@@ -28,7 +28,7 @@ RotationMinimizingNormals(const Trajectory & trajectory, const std::vector<doubl
   Eigen::Vector3d r = Eigen::Vector3d::Unit(least);
   r = (r - r.dot(t) * t).normalized();
   normals.push_back(r);
-  // METHOD.md §3: the double-reflection method (Wang, Jüttler, Zheng, Liu 2008).
+  // Documentation/Method.md §3: the double-reflection method (Wang, Jüttler, Zheng, Liu 2008).
   for (std::size_t i = 1; i < parameters.size(); ++i)
   {
     const Eigen::Vector3d xNext = trajectory.Evaluate(parameters[i]);
@@ -117,7 +117,7 @@ GeneralizedCylinder::GeneralizedCylinder(const CylinderSpec & spec, double mu, d
 double
 GeneralizedCylinder::RadiusAtDistance(double z) const
 {
-  // METHOD.md §2: interpolate in distance by default; in the parameter only on request.
+  // Documentation/Method.md §2: interpolate in distance by default; in the parameter only on request.
   const double s =
     m_Radius.Along() == ProfileParameter::Distance ? z / m_Table.Length() : m_Table.ParameterAtDistance(z);
   return m_Radius.Evaluate(s);

@@ -9,7 +9,7 @@ namespace vdrr
 
 namespace
 {
-/** Largest in-plane distance from the centre of an end face to its boundary (METHOD.md §5).
+/** Largest in-plane distance from the centre of an end face to its boundary (Documentation/Method.md §5).
  *
  * The face is the cut of the cone by the end plane, tilted by θ from the chord axis. A face point at
  * in-plane distance s has axial coordinate |w| <= s·sinθ and axis offset >= s·cosθ; it is inside the

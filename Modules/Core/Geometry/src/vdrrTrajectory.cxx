@@ -21,7 +21,7 @@ HermiteTrajectory::HermiteTrajectory(const Eigen::Vector3d & p0,
 Eigen::Vector3d
 HermiteTrajectory::Evaluate(double u) const
 {
-  // METHOD.md §1: t(u) = h00 P0 + h10 T0 + h01 P1 + h11 T1
+  // Documentation/Method.md §1: t(u) = h00 P0 + h10 T0 + h01 P1 + h11 T1
   const double u2 = u * u;
   const double u3 = u2 * u;
   const double h00 = 2 * u3 - 3 * u2 + 1;

@@ -1,4 +1,4 @@
-// Slicing a trajectory into chords of length d and the table (u_i, z_i) (METHOD.md §2).
+// Slicing a trajectory into chords of length d and the table (u_i, z_i) (Documentation/Method.md §2).
 
 #include "vdrrArcLengthTable.h"
 #include "vdrrGeometryTestHelpers.h"
@@ -187,7 +187,7 @@ TEST(ArcLengthTable, RandomHermiteAndCentrelineCurves)
 
 TEST(ArcLengthTable, FindsTheFirstCrossingOnALoop)
 {
-  // METHOD.md §2: p0 = (0,0,0), p1 = (1,0,0), t0 = (30,30,0), t1 = (30,-30,0) makes a loop of
+  // Documentation/Method.md §2: p0 = (0,0,0), p1 = (1,0,0), t0 = (30,30,0), t1 = (30,-30,0) makes a loop of
   // about 21 mm that crosses itself; from many t(u_i) a later part of the curve comes back within d.
   const vdrr::HermiteTrajectory t(
     Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(30, 30, 0), Eigen::Vector3d(30, -30, 0));

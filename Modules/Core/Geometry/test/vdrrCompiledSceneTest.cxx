@@ -1,5 +1,5 @@
 // Compiling a scene: μ resolution, CSG expressions, rendered flags, section order and ranges, and
-// radii from centreline points (METHOD.md §2, §6; FORMATS.md `radius`, `expression`).
+// radii from centreline points (Documentation/Method.md §2, §6; Documentation/Formats.md `radius`, `expression`).
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrScene.h"

@@ -1,4 +1,4 @@
-// Exactly once, by brute force (METHOD.md §5–6): on the global lattice δ·(i,j,k), the exclusion
+// Exactly once, by brute force (Documentation/Method.md §5–6): on the global lattice δ·(i,j,k), the exclusion
 // rule visits every rendered section's snapped box and claims the points that are inside the
 // section, satisfy the object's expression, are in no earlier rendered section of the same object
 // and in no earlier object's expression. Every point of the scene's union must be claimed exactly
@@ -99,7 +99,7 @@ struct Lattice
   }
 };
 
-/** Snapped box of a section in lattice indices: lo = ⌊lo/δ⌋, hi = ⌈hi/δ⌉ (METHOD.md §5). */
+/** Snapped box of a section in lattice indices: lo = ⌊lo/δ⌋, hi = ⌈hi/δ⌉ (Documentation/Method.md §5). */
 void
 SnappedBox(const Section & s, std::int64_t lo[3], std::int64_t hi[3])
 {
@@ -464,7 +464,7 @@ TEST(ExactlyOnce, NestedExpressionsAcrossThreeObjects)
 
 TEST(ExactlyOnce, ExcludingEveryEarlierRenderedSectionLosesPointsAfterANonUnionObject)
 {
-  // METHOD.md §6 read literally excludes a point lying in ANY earlier rendered section, of any
+  // Documentation/Method.md §6 read literally excludes a point lying in ANY earlier rendered section, of any
   // object. After an intersection or a difference that drops points of a rendered cylinder from
   // its object, a later object overlapping those points would then leave a hole: the rule must
   // exclude by earlier objects' expressions, as the test above does. This shows the difference.

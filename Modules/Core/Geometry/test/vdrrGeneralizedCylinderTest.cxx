@@ -1,5 +1,5 @@
 // Generalised cylinders: the radius profile along distance versus along the parameter (the six
-// tubes of the seed paper, METHOD.md §2) and the rotation-minimising frame (METHOD.md §3).
+// tubes of the seed paper, Documentation/Method.md §2) and the rotation-minimising frame (Documentation/Method.md §3).
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrGeometryTestHelpers.h"

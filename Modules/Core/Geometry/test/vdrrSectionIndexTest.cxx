@@ -1,4 +1,4 @@
-// The spatial index over sections (METHOD.md §6 [beyond]): it may list too many sections for a
+// The spatial index over sections (Documentation/Method.md §6 [beyond]): it may list too many sections for a
 // point, never too few, and lists them in priority order.
 
 #include "vdrrSectionIndex.h"

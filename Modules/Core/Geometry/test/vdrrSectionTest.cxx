@@ -1,4 +1,4 @@
-// Sections, their interior test and their bounds (METHOD.md §4–5).
+// Sections, their interior test and their bounds (Documentation/Method.md §4–5).
 
 #include "vdrrSection.h"
 #include "vdrrGeneralizedCylinder.h"
@@ -52,7 +52,7 @@ MakeSection(const Eigen::Vector3d & p1,
 }
 
 /** A section with strongly tilted end planes and a taper as steep as the tilts allow while the
- * section stays bounded (METHOD.md §5: beyond that the cylinder code rejects it). */
+ * section stays bounded (Documentation/Method.md §5: beyond that the cylinder code rejects it). */
 Section
 RandomExtremeSection(Rng & rng)
 {
@@ -193,7 +193,7 @@ TEST(Section, ContainsMatchesTheSolidOnAStraightSection)
 
 TEST(Section, CorrectedInteriorTestAdmitsTheInside)
 {
-  // METHOD.md §4: the printed (x - p2)·t2 > 0 cannot hold together with being between the end
+  // Documentation/Method.md §4: the printed (x - p2)·t2 > 0 cannot hold together with being between the end
   // planes; the corrected (x - p2)·n2 < 0 does.
   const Eigen::Vector3d p1(1, 2, 3), p2(4, 6, 3); // chord 5, along (0.6, 0.8, 0)
   const Eigen::Vector3d a = (p2 - p1).normalized();
@@ -251,7 +251,7 @@ TEST(Section, ZeroRadiusContainsNothing)
 
 TEST(Section, BoundsOfAStraightDiscAreTheMethodFormula)
 {
-  // METHOD.md §5: a disc of radius r with unit normal n has half extent r·sqrt(1 - n_k²).
+  // Documentation/Method.md §5: a disc of radius r with unit normal n has half extent r·sqrt(1 - n_k²).
   const Eigen::Vector3d n = Eigen::Vector3d(1, 2, 2) / 3;
   const Section s = MakeSection({ 0, 0, 0 }, n, 1e-6 * n, n, 3, 3);
   const Eigen::AlignedBox3d box = s.Bounds();
@@ -265,7 +265,7 @@ TEST(Section, BoundsOfAStraightDiscAreTheMethodFormula)
 
 TEST(Section, InteriorLiesInsideBoundsForRandomCylinders)
 {
-  // METHOD.md §5: "a test must show that no interior point lies outside the box".
+  // Documentation/Method.md §5: "a test must show that no interior point lies outside the box".
   Rng rng(302);
   int rejected = 0, sections = 0;
   long checked = 0, inside = 0;
@@ -306,7 +306,7 @@ TEST(Section, InteriorLiesInsideBoundsForExtremeSections)
 
 TEST(Section, ConsecutiveSectionsNeverBothClaimAPoint)
 {
-  // METHOD.md §4: the shared plane at p_{i+1} belongs to section i+1 only; near it every point of
+  // Documentation/Method.md §4: the shared plane at p_{i+1} belongs to section i+1 only; near it every point of
   // the tube belongs to exactly one of the two.
   Rng rng(304);
   int rejected = 0;

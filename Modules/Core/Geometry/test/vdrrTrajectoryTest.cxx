@@ -1,4 +1,4 @@
-// Trajectories (METHOD.md §1): the cubic Hermite curve and the centreline through points.
+// Trajectories (Documentation/Method.md §1): the cubic Hermite curve and the centreline through points.
 
 #include "vdrrTrajectory.h"
 #include "vdrrGeneralizedCylinder.h"

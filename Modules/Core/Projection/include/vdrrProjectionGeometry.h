@@ -12,14 +12,14 @@ namespace vdrr
 
 using Matrix34d = Eigen::Matrix<double, 3, 4>;
 
-/** A flat detector's pixel grid (FORMATS.md `detector`). */
+/** A flat detector's pixel grid (Documentation/Formats.md `detector`). */
 struct DetectorSpec
 {
   std::array<unsigned, 2> size { { 1024, 1024 } }; ///< columns (u), rows (v)
   Eigen::Vector2d spacing { 0.2, 0.2 };            ///< mm along u and v
 };
 
-/** C-arm angles as in FORMATS.md (LPS patient coordinates, isocentre at the origin). */
+/** C-arm angles as in Documentation/Formats.md (LPS patient coordinates, isocentre at the origin). */
 struct CArmAngles
 {
   double primaryDeg = 0;   ///< > 0 LAO, < 0 RAO
@@ -75,7 +75,7 @@ public:
                                      const Eigen::Vector3d & uAxis,
                                      const Eigen::Vector3d & vAxis,
                                      const DetectorSpec & detector);
-  /** A C-arm view (FORMATS.md "C-arm angles"): the PA frame (source on +y, u = +x, v = −z) turned by
+  /** A C-arm view (Documentation/Conventions.md "C-arm angles"): the PA frame (source on +y, u = +x, v = −z) turned by
    * R = Rz(primary)·Rx(−secondary), i.e. the primary about the patient's z axis, then the secondary
    * about the rotated u axis. The pixel grid is centred on the detector centre. Throws
    * vdrr::InputError naming the parameter (RequireInRange) unless 0 < sod < sid and the angles are

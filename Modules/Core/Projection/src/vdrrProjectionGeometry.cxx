@@ -148,7 +148,7 @@ ProjectionView::FromCArm(std::string name, const CArmAngles & angles, const Dete
 
   using Eigen::AngleAxisd;
   using Eigen::Vector3d;
-  // FORMATS.md "C-arm angles": the primary turns the PA frame about the patient's z axis (LAO takes
+  // Documentation/Conventions.md "C-arm angles": the primary turns the PA frame about the patient's z axis (LAO takes
   // the detector, on −y at PA, towards +x); the secondary then turns it about the rotated u axis, with
   // the sign that takes the detector towards the head (+z) for cranial angles.
   const Eigen::Matrix3d toWorld = (AngleAxisd(Radians(angles.primaryDeg), Vector3d::UnitZ()) *

@@ -127,7 +127,7 @@ ExpectSameGeometry(const ProjectionView & actual, const ProjectionView & expecte
 }
 
 // ---------------------------------------------------------------------------------------------
-// C-arm convention (FORMATS.md "C-arm angles"): pinned so that nobody's sign convention drifts.
+// C-arm convention (Documentation/Conventions.md "C-arm angles"): pinned so that nobody's sign convention drifts.
 
 TEST(CArmConvention, PosteriorAnterior)
 {

@@ -10,7 +10,7 @@ namespace vdrr
 {
 
 /** \class ExactProjector
- * \brief Exact line integrals by ray casting (METHOD.md §8 [beyond]).
+ * \brief Exact line integrals by ray casting (Documentation/Method.md §8 [beyond]).
  *
  * Each section is a convex solid, so a ray meets it in one interval (IntersectRaySection). The
  * intervals of one cylinder are merged into a sorted list, an object's CSG expression is evaluated as

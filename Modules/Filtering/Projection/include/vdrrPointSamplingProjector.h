@@ -10,7 +10,7 @@ namespace vdrr
 {
 
 /** \class PointSamplingProjector
- * \brief The seed method (METHOD.md §5–7): implicit volume rendering by point sampling.
+ * \brief The seed method (Documentation/Method.md §5–7): implicit volume rendering by point sampling.
  *
  * Every rendered section scans the points δ·(i, j, k) of the one global lattice inside its snapped
  * box. A point is rendered when it is inside the section and the object's CSG expression, and not
@@ -49,7 +49,7 @@ public:
   itkGetConstMacro(DropletRadius, double);
   double GetEffectiveDropletRadius() const;
 
-  /** The exclusion rule of METHOD.md §6. Switching it off is a debugging option: every section then
+  /** The exclusion rule of Documentation/Method.md §6. Switching it off is a debugging option: every section then
    * renders all its interior points, so overlaps are counted once per section that contains them. */
   itkSetMacro(Exclusion, bool);
   itkGetConstMacro(Exclusion, bool);

@@ -27,7 +27,7 @@ struct FirstHitLabel
 };
 
 /** \class RayIntegrator
- * \brief The exact projector's per-ray rule (METHOD.md §6, §8): from the sections one ray crosses,
+ * \brief The exact projector's per-ray rule (Documentation/Method.md §6, §8): from the sections one ray crosses,
  * its line integral Σ μ·L and its first-hit label, after CSG and first-wins priority.
  *
  * The intervals of one cylinder are merged into a sorted list, an object's CSG expression is

@@ -13,7 +13,7 @@ namespace vdrr
 {
 
 /** \class RaySectionData
- * \brief A SectionSolid laid out for ray tests (METHOD.md §8): the end planes and the frame of the
+ * \brief A SectionSolid laid out for ray tests (Documentation/Method.md §8): the end planes and the frame of the
  * chord axis with the ellipse's minor axis pre-divided by the axis ratio.
  *
  * The interior of a section is convex: the nappe r(w) >= 0 of an elliptic cone about the chord axis
@@ -46,7 +46,7 @@ namespace detail
 {
 /** Signed distance of o from the plane through p with unit normal n. Both sections that share a
  * plane evaluate it here from identical inputs, so their slab limits agree to the last bit and
- * consecutive sections abut with no gap and no overlap (METHOD.md §4). */
+ * consecutive sections abut with no gap and no overlap (Documentation/Method.md §4). */
 inline double
 PlaneValue(const Eigen::Vector3d & n, const Eigen::Vector3d & p, const Eigen::Vector3d & o)
 {
@@ -80,7 +80,7 @@ MakeLane(const RaySectionData & d, const RaySectionOrigin & o)
            o.toCentre.y(), o.toCentre.z() };
 }
 
-/** METHOD.md §8 for one section: see IntersectRaySection below. Written without branches (every
+/** Documentation/Method.md §8 for one section: see IntersectRaySection below. Written without branches (every
  * candidate limit is computed, then selected), so that a loop over sections vectorises; the scalar
  * and the vectorised evaluation perform the same IEEE operations and agree to the last bit.
  * `Apex`: impose the nappe r(w) >= 0 explicitly, needed only when the apex can meet the slab
@@ -98,7 +98,7 @@ IntersectLane(const RaySectionLane & l,
 {
   constexpr double infinity = std::numeric_limits<double>::infinity();
   // The half-open slab (x − p1)·n1 >= 0, (x − p2)·n2 < 0. Both sections sharing a plane compute its
-  // crossing from identical numbers by identical operations, so they abut exactly (METHOD.md §4).
+  // crossing from identical numbers by identical operations, so they abut exactly (Documentation/Method.md §4).
   // A crossing divides by zero when the ray is parallel to its plane; it is then not selected.
   const double rate1 = l.n1x * dx + l.n1y * dy + l.n1z * dz;
   const double rate2 = l.n2x * dx + l.n2y * dy + l.n2z * dz;
@@ -163,7 +163,7 @@ IntersectLane(const RaySectionLane & l,
  * test itself, so that sections sharing a plane get the same plane value whoever calls). */
 RaySectionOrigin MakeRaySectionOrigin(const RaySectionData & s, const Eigen::Vector3d & origin);
 
-/** METHOD.md §8: the interval [tIn, tOut] ⊂ [tMin, tMax] where the ray o + t·d (d a unit vector)
+/** Documentation/Method.md §8: the interval [tIn, tOut] ⊂ [tMin, tMax] where the ray o + t·d (d a unit vector)
  * is inside the section, from the origin terms of MakeRaySectionOrigin(s, o). Returns false when
  * the interval is empty or a single point.
  *
@@ -231,7 +231,7 @@ private:
   std::vector<std::size_t> m_ApexLanes; ///< lanes whose apex may meet the slab: redone with the apex limit
 };
 
-/** METHOD.md §8: the interval [tIn, tOut] ⊂ [tMin, tMax] where the ray origin + t·unitDirection is
+/** Documentation/Method.md §8: the interval [tIn, tOut] ⊂ [tMin, tMax] where the ray origin + t·unitDirection is
  * inside the section's solid (the same solid as SectionSolid::Contains). Returns false when the ray
  * misses it (or only touches it). */
 bool IntersectRaySection(const SectionSolid & section,

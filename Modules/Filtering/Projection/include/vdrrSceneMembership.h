@@ -10,7 +10,7 @@ namespace vdrr
 {
 
 /** \class SceneMembership
- * \brief The exactly-once rule of METHOD.md §6 as point queries, for every projector that samples
+ * \brief The exactly-once rule of Documentation/Method.md §6 as point queries, for every projector that samples
  * points.
  *
  * A point x of the scene is rendered by exactly one section: the first rendered section (in global

@@ -58,7 +58,7 @@ struct VoxelizationStatistics
  *
  * Partial volume: each voxel holds the mean of SceneMembership::MuAt() over s×s×s sub-samples at the
  * centres of its s³ sub-cells, so a voxel cut by a vessel wall holds μ times (approximately) the
- * fraction of it that lies inside, and overlapping cylinders count once (METHOD.md §6). Only voxels
+ * fraction of it that lies inside, and overlapping cylinders count once (Documentation/Method.md §6). Only voxels
  * overlapping a rendered section's box are sampled; all others are empty by construction.
  *
  * The work is split over z slices with threader->ParallelizeArray (serial when threader is null);

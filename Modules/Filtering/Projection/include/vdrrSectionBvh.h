@@ -32,7 +32,7 @@ struct BvhRay
 
 /** \class SectionBvh
  * \brief A bounding volume hierarchy over boxes (the sections' Section::Bounds()), for the exact
- * projector's ray queries (METHOD.md §8 [beyond]).
+ * projector's ray queries (Documentation/Method.md §8 [beyond]).
  *
  * Built top-down by the surface area heuristic over 16 bins per axis, with a median split where the
  * bins cannot separate the boxes; stored flat in depth-first order (an inner node's left child is

@@ -11,7 +11,7 @@ namespace vdrr
 {
 
 /** \class Splatter
- * \brief Adds one droplet's path length to the pixels of a view (METHOD.md §7).
+ * \brief Adds one droplet's path length to the pixels of a view (Documentation/Method.md §7).
  *
  * The droplet at x (radius ρ, absorption μ) adds μ·w·2√(ρ² − b²) to every pixel whose ray from the
  * source passes at distance b < ρ from x, with w = δ³/((4/3)πρ³). The candidate pixels are those

@@ -38,7 +38,7 @@ struct LatticeBox
   }
 };
 
-/** METHOD.md §5: snap outward to the global lattice, lo = δ⌊lo/δ⌋, hi = δ⌈hi/δ⌉ (as indices). */
+/** Documentation/Method.md §5: snap outward to the global lattice, lo = δ⌊lo/δ⌋, hi = δ⌈hi/δ⌉ (as indices). */
 LatticeBox
 SnapToLattice(const Eigen::AlignedBox3d & box, double delta)
 {
@@ -186,7 +186,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
   m_Statistics.sections = sections.size();
   const SectionIndex index(sections);
   const SceneMembership membership(scene, index, m_Exclusion);
-  // METHOD.md §7: each droplet stands for a cell of volume δ³ while ∫ s(b) dA = (4/3)πρ³.
+  // Documentation/Method.md §7: each droplet stands for a cell of volume δ³ while ∫ s(b) dA = (4/3)πρ³.
   const double weight = m_Delta * m_Delta * m_Delta / (4.0 / 3.0 * M_PI * rho * rho * rho);
 
   std::vector<int> order;
@@ -289,7 +289,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
     m_Statistics.peakWorkingBytes =
       std::max<std::uint64_t>(m_Statistics.peakWorkingBytes, batchAccepted * sizeof(Droplet));
 
-    // Splat the batch into every view (METHOD.md §7, several views in one pass).
+    // Splat the batch into every view (Documentation/Method.md §7, several views in one pass).
     parallel(views * bandsPerView,
              [&](std::size_t task)
              {

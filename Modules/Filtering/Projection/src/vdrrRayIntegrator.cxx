@@ -194,7 +194,7 @@ RayIntegrator::FirstHit(Scratch & s, std::size_t n, FirstHitLabel & label) const
   ResetGroups(s);
 }
 
-/** Per cylinder: its sections' intervals, merged (sections are in cylinder order, METHOD.md §6);
+/** Per cylinder: its sections' intervals, merged (sections are in cylinder order, Documentation/Method.md §6);
  * the hits are left sorted by section. */
 void
 RayIntegrator::BuildGroups(Scratch & s, std::size_t hits) const

@@ -248,7 +248,7 @@ Splatter::SplatPixels(const ViewData & d,
     for (int i = i0; i <= i1; ++i, du += d.su)
     {
       const double b2 = ((a * du + rowLinear) * du + rowConstant) * inverseRow[i];
-      // METHOD.md §7: s(b) = 2√(ρ² − b²) for b < ρ, else 0. Branch-free (adding an exact 0 outside
+      // Documentation/Method.md §7: s(b) = 2√(ρ² − b²) for b < ρ, else 0. Branch-free (adding an exact 0 outside
       // the droplet changes nothing): whether a pixel of the footprint box falls inside the droplet
       // is too irregular for a branch predictor. Single precision is what the image stores anyway.
       const float inside = static_cast<float>(std::max(m_Rho2 - b2, 0.0));

@@ -170,7 +170,7 @@ TEST(RaySection, ClosedFormsForACylinder)
   EXPECT_TRUE(Near(tOut, 4, 1e-14));
   EXPECT_FALSE(IntersectRaySection(s, Eigen::Vector3d(-700, 2.5, 0), Eigen::Vector3d(1, 0, 0), 0, 2000, tIn, tOut));
   // A ray parallel to the end planes lying in the start plane belongs to the section, in the end
-  // plane it does not (the half-open slab of METHOD.md §4).
+  // plane it does not (the half-open slab of Documentation/Method.md §4).
   EXPECT_TRUE(IntersectRaySection(s, Eigen::Vector3d(0, -900, 0), Eigen::Vector3d(0, 1, 0), 0, 2000, tIn, tOut));
   EXPECT_FALSE(IntersectRaySection(s, Eigen::Vector3d(5, -900, 0), Eigen::Vector3d(0, 1, 0), 0, 2000, tIn, tOut));
   // tMax short of the solid.

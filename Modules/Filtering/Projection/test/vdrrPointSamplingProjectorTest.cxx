@@ -22,7 +22,7 @@ SideOn(double delta)
 
 } // namespace
 
-// METHOD.md §7: the weighted droplet sum estimates the line integral. Its error on one ray is a
+// Documentation/Method.md §7: the weighted droplet sum estimates the line integral. Its error on one ray is a
 // lattice quadrature error of the droplet kernel, whose mean falls with δ (measured 0.61%, 0.36%,
 // 0.22% at δ = 0.2, 0.1, 0.05) while single pixels keep a residue of about 1% from the kernel's
 // sqrt edge; hence the per-pixel bounds of 3% at δ = 0.1 (r/20) and 2% at δ = 0.05, and the
@@ -42,7 +42,7 @@ TEST(PointSamplingProjector, SideOnCylinderMatchesClosedFormAndConverges)
             << fine.maxRelative << ")\n";
 }
 
-// In a (nearly) parallel beam Σ p · pixel area (at the object) = μ · volume (METHOD.md §7). The
+// In a (nearly) parallel beam Σ p · pixel area (at the object) = μ · volume (Documentation/Method.md §7). The
 // pixel pitch (0.13 mm at the object, as for the coronary views) is below the droplet diameter and
 // incommensurate with δ: a pixel grid much coarser than a droplet samples each footprint at a few
 // fixed offsets and the identity then holds only to about 1%.
@@ -98,7 +98,7 @@ BruteForceUnionCount(const CompiledScene & scene, double delta)
 }
 } // namespace
 
-// METHOD.md §6: every lattice point of the union is rendered exactly once.
+// Documentation/Method.md §6: every lattice point of the union is rendered exactly once.
 TEST(PointSamplingProjector, OverlappingUnionRendersEachLatticePointOnce)
 {
   const double delta = 0.25;

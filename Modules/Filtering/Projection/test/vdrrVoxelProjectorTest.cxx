@@ -118,7 +118,7 @@ InCylinder(const CompiledScene & scene, int c, const Eigen::Vector3d & x)
   return false;
 }
 
-/** μ at x by the rule of METHOD.md §6 written out directly: the first object whose expression
+/** μ at x by the rule of Documentation/Method.md §6 written out directly: the first object whose expression
  * contains x, and in it the first rendered cylinder that contains x. */
 double
 BruteForceMu(const CompiledScene & scene, const Eigen::Vector3d & x)

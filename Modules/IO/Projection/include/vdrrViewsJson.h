@@ -9,7 +9,7 @@
 namespace vdrr
 {
 
-/** Parse a views document (FORMATS.md `*.views.json`, or the `views` block of a scene file).
+/** Parse a views document (Documentation/Formats.md `*.views.json`, or the `views` block of a scene file).
  * \param document  the JSON object holding `detector` and `views`
  * \param file      file name for error messages
  * \param jsonPath  JSON path of `document` inside the file ("" for a views file, "views" ... as
@@ -26,7 +26,7 @@ ProjectionGeometry ParseViewsJson(const nlohmann::json & document,
 ProjectionGeometry ReadViewsFile(const std::string & file);
 
 /** The views document for a geometry: C-arm and RTK views keep their angles, others are explicit.
- * Its keys are in the order of FORMATS.md (`format`, `detector`, `views`; each view's `name` first),
+ * Its keys are in the order of Documentation/Formats.md (`format`, `detector`, `views`; each view's `name` first),
  * wherever it is written: a views file, a scene's `views` block, an application's `views.json`. */
 nlohmann::ordered_json ViewsToJson(const ProjectionGeometry & geometry);
 

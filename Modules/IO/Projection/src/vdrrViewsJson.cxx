@@ -214,7 +214,7 @@ VectorToJson(const Eigen::Vector3d & v)
   return ordered_json::array({ v[0], v[1], v[2] });
 }
 
-/** The views document, its keys in the order of FORMATS.md. */
+/** The views document, its keys in the order of Documentation/Formats.md. */
 ordered_json
 ViewsDocument(const ProjectionGeometry & geometry)
 {

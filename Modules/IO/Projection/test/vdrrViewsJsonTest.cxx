@@ -21,7 +21,7 @@ using vdrr::RtkParameters;
 using vdrr::testing::ExpectSameGeometry;
 using Spec = vdrr::ProjectionView::Specification;
 
-/** The example of FORMATS.md. */
+/** The example of Documentation/Formats.md. */
 const char * const formatsExample = R"({
   "format": "vesseldrr-views/1",
   "detector": { "size": [1024, 1024], "spacing": [0.2, 0.2] },

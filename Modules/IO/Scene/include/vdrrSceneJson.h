@@ -18,7 +18,7 @@ struct SceneFile
   std::optional<ProjectionGeometry> views;
 };
 
-/** Parse a scene document (FORMATS.md "Scene").
+/** Parse a scene document (Documentation/Formats.md "Scene").
  *
  * Everything is checked, and every problem is a vdrr::InputError naming `file`, the JSON path
  * (`objects[0].cylinders[2].radius`) and the offending value; unknown keys are errors with the

@@ -15,7 +15,7 @@ namespace vdrr
 {
 
 /** The vessel-tree file formats VesselDRR reads and writes, told apart by the file name's ending:
- * `.scene.json`/`.json` (FORMATS.md), TubeTK/MetaIO `.tre`, `.swc`, and `.csv` centreline tables. */
+ * `.scene.json`/`.json` (Documentation/Formats.md), TubeTK/MetaIO `.tre`, `.swc`, and `.csv` centreline tables. */
 enum class VesselFormat
 {
   SceneJson,
@@ -88,7 +88,7 @@ struct SampledCentreline
 
 /** The centrelines the point-list formats are written from. A cylinder given as a centreline with
  * per-point radii (and no explicit radius) is written as its own points, unchanged. Any other is
- * sampled at its arc-length table (METHOD.md §2: every chord d along the curve, and its end) with
+ * sampled at its arc-length table (Documentation/Method.md §2: every chord d along the curve, and its end) with
  * the radius there, so that reading the file back slices into the same sections; a last chord
  * shorter than d/100 is merged into the one before, as points that close survive no format.
  * Throws std::invalid_argument for what these formats cannot hold: an elliptic cross-section, or

@@ -59,7 +59,7 @@ struct DensityBump
 /** \struct ThoraxOptions
  * \brief The anatomy of a ThoraxPhantom: sizes in mm, densities in g/cm³, positions in patient
  * coordinates (LPS: x toward the patient's left, y toward the back, z toward the head) with the
- * heart centred at the origin (FORMATS.md "C-arm angles": the isocentre is the origin).
+ * heart centred at the origin (Documentation/Conventions.md "C-arm angles": the isocentre is the origin).
  *
  * Default values are an average adult: a 340 × 240 mm chest whose centre lies 25 mm to the right
  * of and 35 mm behind the heart's, twelve thoracic vertebrae and twelve pairs of ribs. `scale`

@@ -22,7 +22,7 @@ struct VesselBranch
  * \brief The branching structure of a compiled scene, recovered from its geometry.
  *
  * Scene files and the formats trees arrive in do not all say which vessel feeds which, but a child
- * always starts inside its parent's lumen (FORMATS.md: branches are overlapping unions). So a
+ * always starts inside its parent's lumen (Documentation/Formats.md: branches are overlapping unions). So a
  * cylinder's parent is the earlier cylinder of the same object whose lumen contains the child's
  * first centreline point, nearest to its centreline; a cylinder with none is a root. Distances
  * along the tree (for a contrast bolus that travels with the blood) are then sums of arc lengths.
