@@ -6,6 +6,7 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrComparisonPanel.h"
 #include "vdrrGrayImage.h"
+#include "vdrrJsonWriter.h"
 #include "vdrrRealismReport.h"
 #include "vdrrRealismScore.h"
 
@@ -95,7 +96,7 @@ ComparePair(const Options & options, const vdrr::StatisticsOptions & statistics)
   vdrr::StagedOutputs outputs;
   if (!options.report.empty())
   {
-    outputs.StageText(options.report, vdrr::ToJson(comparison).dump(2) + "\n");
+    outputs.StageText(options.report, vdrr::JsonText(nlohmann::ordered_json(vdrr::ToJson(comparison))));
   }
   if (!options.panel.empty())
   {
@@ -165,7 +166,7 @@ CompareWithReferences(const Options & options, const vdrr::StatisticsOptions & s
   vdrr::StagedOutputs outputs;
   if (!options.report.empty())
   {
-    outputs.StageText(options.report, json().dump(2) + "\n");
+    outputs.StageText(options.report, vdrr::JsonText(nlohmann::ordered_json(json())));
   }
   if (!options.markdown.empty())
   {

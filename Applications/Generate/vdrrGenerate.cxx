@@ -2,6 +2,7 @@
 // angles, tortuosity) on an ellipsoidal heart, written as a scene and, optionally, its topology.
 #include "vdrrApplication.h"
 #include "vdrrAtomicFile.h"
+#include "vdrrJsonWriter.h"
 #include "vdrrSceneJson.h"
 #include "vdrrTreeGenerator.h"
 
@@ -72,7 +73,7 @@ Generate(Options options)
   outputs.Stage(options.output, [&](const std::string & path) { vdrr::WriteSceneFile(tree.scene, path); });
   if (!options.topology.empty())
   {
-    outputs.StageText(options.topology, vdrr::TopologyToJson(tree).dump(2) + "\n");
+    outputs.StageText(options.topology, vdrr::JsonText(vdrr::TopologyToJson(tree)));
   }
   outputs.Commit();
   std::cout << options.output << ": " << tree.segments.size() << " segments (" << vdrr::ToString(options.tree.preset)

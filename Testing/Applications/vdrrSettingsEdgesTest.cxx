@@ -331,24 +331,14 @@ TEST_P(SettingsEdges, ValuesInsideReproduceTheRunFromItsSettings)
 
 TEST_P(SettingsEdges, ValuesJustOutsideAreRefusedInOneLine)
 {
-  if (m_Row->IsBoolean())
-  {
-    GTEST_SKIP() << "a flag has no values outside";
-  }
   // A settings file the application wrote itself, to spoil one value of.
   const fs::path good = m_Directory / "good";
   const Result run = RunAngiogram(Arguments(good, {}), m_Directory / "stderr.txt");
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json settings = vdrr::ReadJsonFile((good / "settings.json").string());
-  for (const double value : OutsideValues(*m_Row))
+  const fs::path output = m_Directory / "refused";
+  const auto expectFileRefused = [&](const std::string & text, const std::string & expected)
   {
-    const std::string text = ValueText(*m_Row, value);
-    SCOPED_TRACE(std::string(m_Row->key) + " = " + text);
-    const fs::path output = m_Directory / "refused";
-    ExpectOneLineRefusal(RunAngiogram(Arguments(output, Setting(text)), m_Directory / "stderr.txt"),
-                         std::string(m_Row->option) + ": expected",
-                         output);
-
     nlohmann::json spoilt = settings;
     std::string pointer = m_Row->key;
     std::replace(pointer.begin(), pointer.end(), '.', '/');
@@ -358,8 +348,27 @@ TEST_P(SettingsEdges, ValuesJustOutsideAreRefusedInOneLine)
     ExpectOneLineRefusal(
       RunAngiogram({ VDRR_LCA_SCENE, "--views", m_Views.string(), "--settings", file.string(), "-o", output.string() },
                    m_Directory / "stderr.txt"),
-      "spoilt.settings.json: " + std::string(m_Row->key) + ": expected",
+      "spoilt.settings.json: " + std::string(m_Row->key) + ": expected " + expected,
       output);
+  };
+  if (m_Row->IsBoolean())
+  {
+    // A flag has no value on the command line; in a file, anything but true or false is refused.
+    for (const std::string text : { "1", "0", "\"true\"", "null" })
+    {
+      SCOPED_TRACE(std::string(m_Row->key) + " = " + text);
+      expectFileRefused(text, "true or false");
+    }
+    return;
+  }
+  for (const double value : OutsideValues(*m_Row))
+  {
+    const std::string text = ValueText(*m_Row, value);
+    SCOPED_TRACE(std::string(m_Row->key) + " = " + text);
+    ExpectOneLineRefusal(RunAngiogram(Arguments(output, Setting(text)), m_Directory / "stderr.txt"),
+                         std::string(m_Row->option) + ": expected",
+                         output);
+    expectFileRefused(text, "");
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrScene.h"
+#include "vdrrSection.h"
 #include "vdrrTrajectory.h"
 
 #include "vdrrEigen.h"
@@ -53,6 +54,40 @@ PerpendicularBasis(const Eigen::Vector3d & n, Eigen::Vector3d & e1, Eigen::Vecto
   n.cwiseAbs().minCoeff(&least);
   e1 = (Eigen::Vector3d::Unit(least) - n(least) * n).normalized();
   e2 = n.cross(e1);
+}
+
+/** A section filled in by hand, as MakeSections would: unit end normals,
+ * the chord axis, and the major axis along majorHint made perpendicular to it (any perpendicular
+ * where the hint lies along the axis). */
+inline Section
+MakeSection(const Eigen::Vector3d & p1,
+            const Eigen::Vector3d & n1,
+            const Eigen::Vector3d & p2,
+            const Eigen::Vector3d & n2,
+            double r1,
+            double r2,
+            double ratio = 1,
+            const Eigen::Vector3d & majorHint = Eigen::Vector3d::UnitZ())
+{
+  Section s;
+  s.p1 = p1;
+  s.n1 = n1.normalized();
+  s.p2 = p2;
+  s.n2 = n2.normalized();
+  s.chord = (p2 - p1).norm();
+  s.axis = (p2 - p1) / s.chord;
+  s.r1 = r1;
+  s.r2 = r2;
+  s.ratio = ratio;
+  Eigen::Vector3d m = majorHint - majorHint.dot(s.axis) * s.axis;
+  if (m.norm() < 1e-3)
+  {
+    Eigen::Vector3d e2;
+    PerpendicularBasis(s.axis, m, e2);
+  }
+  s.major = m.normalized();
+  s.minor = s.axis.cross(s.major);
+  return s;
 }
 
 /** A random hermite cylinder: chord 5–30 mm, end tangents within about 70 degrees of the chord and

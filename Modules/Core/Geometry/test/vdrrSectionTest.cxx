@@ -13,43 +13,12 @@
 namespace
 {
 using vdrr::Section;
+using vdrr::testing::MakeSection;
 using vdrr::testing::PerpendicularBasis;
 using vdrr::testing::RandomUnit;
 using vdrr::testing::Rng;
 using vdrr::testing::Uniform;
 using vdrr::testing::UniformInBox;
-
-/** A section filled in by hand, as MakeSections would. */
-Section
-MakeSection(const Eigen::Vector3d & p1,
-            const Eigen::Vector3d & n1,
-            const Eigen::Vector3d & p2,
-            const Eigen::Vector3d & n2,
-            double r1,
-            double r2,
-            double ratio = 1,
-            const Eigen::Vector3d & majorHint = Eigen::Vector3d::UnitZ())
-{
-  Section s;
-  s.p1 = p1;
-  s.n1 = n1.normalized();
-  s.p2 = p2;
-  s.n2 = n2.normalized();
-  s.chord = (p2 - p1).norm();
-  s.axis = (p2 - p1) / s.chord;
-  s.r1 = r1;
-  s.r2 = r2;
-  s.ratio = ratio;
-  Eigen::Vector3d m = majorHint - majorHint.dot(s.axis) * s.axis;
-  if (m.norm() < 1e-3)
-  {
-    Eigen::Vector3d e2;
-    PerpendicularBasis(s.axis, m, e2);
-  }
-  s.major = m.normalized();
-  s.minor = s.axis.cross(s.major);
-  return s;
-}
 
 /** A section with strongly tilted end planes and a taper as steep as the tilts allow while the
  * section stays bounded (Documentation/Method.md §5: beyond that the cylinder code rejects it). */

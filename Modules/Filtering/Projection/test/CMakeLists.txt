@@ -6,3 +6,5 @@ vdrr_add_gtest(NAME VesselDRRProjectorsTests
     vdrrProjectorFactoryTest.cxx
     vdrrMaterialStacksTest.cxx
   LIBS VesselDRRProjectors)
+# The exact projector's section tests build their sections with the geometry tests' MakeSection.
+target_include_directories(VesselDRRProjectorsTests PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Core/Geometry/test)

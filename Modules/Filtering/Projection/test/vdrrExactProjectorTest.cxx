@@ -1,4 +1,5 @@
 #include "vdrrExactProjector.h"
+#include "vdrrGeometryTestHelpers.h"
 #include "vdrrPointSamplingProjector.h"
 #include "vdrrProjectorTestScenes.h"
 #include "vdrrRaySection.h"
@@ -18,6 +19,7 @@
 using namespace vdrr;
 using namespace vdrr::test;
 using Op = CsgExpression::Op;
+using vdrr::testing::MakeSection;
 
 namespace
 {
@@ -33,31 +35,6 @@ MarchedLength(const Section & s, const Eigen::Vector3d & o, const Eigen::Vector3
     inside += s.Contains(o + (t0 + (i + 0.5) * h) * d) ? 1 : 0;
   }
   return inside * h;
-}
-
-Section
-MakeSection(const Eigen::Vector3d & p1,
-            const Eigen::Vector3d & n1,
-            const Eigen::Vector3d & p2,
-            const Eigen::Vector3d & n2,
-            double r1,
-            double r2,
-            double ratio,
-            const Eigen::Vector3d & majorHint)
-{
-  Section s;
-  s.p1 = p1;
-  s.p2 = p2;
-  s.n1 = n1.normalized();
-  s.n2 = n2.normalized();
-  s.chord = (p2 - p1).norm();
-  s.axis = (p2 - p1) / s.chord;
-  s.major = (majorHint - majorHint.dot(s.axis) * s.axis).normalized();
-  s.minor = s.axis.cross(s.major);
-  s.r1 = r1;
-  s.r2 = r2;
-  s.ratio = ratio;
-  return s;
 }
 
 /** Sections with tilted end planes, tapers, ellipses, an apex inside the slab, a steep cone. */

@@ -51,6 +51,10 @@ SceneFile ReadSceneFile(const std::string & file);
  * names and order are kept. Views are written in the object form, as ViewsToJson gives them. */
 nlohmann::json SceneToJson(const Scene & scene, const std::optional<ProjectionGeometry> & views = {});
 
+/** The text WriteSceneFile writes (JsonText of the scene document, keys in the format's order), for
+ * callers that stage or compare it; parsed back first, as WriteSceneFile does. */
+std::string SceneText(const Scene & scene, const std::optional<ProjectionGeometry> & views = {});
+
 /** Write a `*.scene.json` file atomically (temporary name, then rename), keys in the format's
  * order. The document is parsed back before writing, so that a file is only written when it can
  * be read: a scene that does not satisfy the format throws std::invalid_argument and leaves

@@ -558,19 +558,37 @@ SceneToJson(const Scene & scene, const std::optional<ProjectionGeometry> & views
   return nlohmann::json(SceneDocument(scene, views));
 }
 
-void
-WriteSceneFile(const Scene & scene, const std::string & file, const std::optional<ProjectionGeometry> & views)
+namespace
 {
-  const ordered_json document = SceneDocument(scene, views);
+
+/** The scene document, parsed back first so that nothing unreadable is ever written. */
+ordered_json
+ReadableSceneDocument(const Scene & scene, const std::optional<ProjectionGeometry> & views, const std::string & name)
+{
+  ordered_json document = SceneDocument(scene, views);
   try
   {
-    ParseSceneJson(nlohmann::json(document), file);
+    ParseSceneJson(nlohmann::json(document), name);
   }
   catch (const InputError & e)
   {
     throw std::invalid_argument(std::string("not writing an unreadable scene: ") + e.what());
   }
-  WriteJsonFile(document, file);
+  return document;
+}
+
+} // namespace
+
+std::string
+SceneText(const Scene & scene, const std::optional<ProjectionGeometry> & views)
+{
+  return JsonText(ReadableSceneDocument(scene, views, "scene"));
+}
+
+void
+WriteSceneFile(const Scene & scene, const std::string & file, const std::optional<ProjectionGeometry> & views)
+{
+  WriteJsonFile(ReadableSceneDocument(scene, views, file), file);
 }
 
 } // namespace vdrr

@@ -35,7 +35,8 @@ std::vector<ProjectedCentreline> ProjectCentrelines(const CompiledScene & scene,
  * `{"view": name, "matrix": [[..4..] ×3], "segments": [{"id", "label", "name", "points": [[i,j]...],
  * "distance_mm", "radius_mm", "radius_px", "depth_mm"}]}` (label = cylinder index + 1, as in the
  * label map). */
-nlohmann::json CentrelinesToJson(const ProjectionView & view, const std::vector<ProjectedCentreline> & centrelines);
+nlohmann::ordered_json CentrelinesToJson(const ProjectionView & view,
+                                         const std::vector<ProjectedCentreline> & centrelines);
 
 } // namespace vdrr
 

@@ -128,7 +128,7 @@ StageAngiogramViewLabels(StagedOutputs & outputs,
                 [&](const std::string & path) { WriteImage(labels.labels.GetPointer(), path); });
   outputs.Stage(directory / names.Depth(v),
                 [&](const std::string & path) { WriteImage(labels.depth.GetPointer(), path); });
-  outputs.StageText(directory / names.Centrelines(v), CentrelinesToJson(view, labels.centrelines).dump(1) + "\n");
+  outputs.StageText(directory / names.Centrelines(v), JsonText(CentrelinesToJson(view, labels.centrelines)));
 }
 
 std::string

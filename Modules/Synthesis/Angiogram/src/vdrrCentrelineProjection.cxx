@@ -41,25 +41,25 @@ ProjectCentrelines(const CompiledScene & scene, const ProjectionView & view, dou
   return out;
 }
 
-nlohmann::json
+nlohmann::ordered_json
 CentrelinesToJson(const ProjectionView & view, const std::vector<ProjectedCentreline> & centrelines)
 {
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   j["view"] = view.Name();
   const Matrix34d P = view.ProjectionMatrix();
-  j["matrix"] = nlohmann::json::array();
+  j["matrix"] = nlohmann::ordered_json::array();
   for (int r = 0; r < 3; ++r)
   {
     j["matrix"].push_back({ P(r, 0), P(r, 1), P(r, 2), P(r, 3) });
   }
-  j["segments"] = nlohmann::json::array();
+  j["segments"] = nlohmann::ordered_json::array();
   for (const auto & line : centrelines)
   {
-    nlohmann::json s;
+    nlohmann::ordered_json s;
     s["id"] = line.cylinder;
     s["label"] = line.cylinder + 1;
     s["name"] = line.name;
-    s["points"] = nlohmann::json::array();
+    s["points"] = nlohmann::ordered_json::array();
     for (const auto & p : line.pixels)
     {
       s["points"].push_back({ p.x(), p.y() });

@@ -362,12 +362,12 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       options.seed = treeSeed;
       const GeneratedTree tree = GenerateTree(options);
       scene = tree.scene;
-      const std::string sceneText = SceneToJson(tree.scene).dump(2) + "\n";
+      const std::string sceneText = SceneText(tree.scene);
       if (!std::filesystem::exists(sceneFile) || ReadSmallFile(sceneFile) != sceneText)
       {
         StagedOutputs treeFiles;
         treeFiles.StageText(sceneFile, sceneText);
-        treeFiles.StageText(treeDir / "topology.json", TopologyToJson(tree).dump(2) + "\n");
+        treeFiles.StageText(treeDir / "topology.json", JsonText(TopologyToJson(tree)));
         treeFiles.Commit();
       }
     }
