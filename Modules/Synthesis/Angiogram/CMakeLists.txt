@@ -6,6 +6,7 @@ vdrr_add_module(NAME VesselDRRAngiogram
   SOURCES
     src/vdrrVesselTree.cxx
     src/vdrrContrastBolus.cxx
+    src/vdrrGuidingCatheter.cxx
     src/vdrrCardiacMotion.cxx
     src/vdrrCentrelineProjection.cxx
     src/vdrrAngiogramRenderer.cxx

@@ -11,7 +11,10 @@ namespace vdrr
  * coefficients are NIST's (see MassAttenuation); the compositions are those of NIST's tables:
  * Water (liquid), Blood (whole blood, ICRU-44), SoftTissue (soft tissue, ICRU-44), CorticalBone
  * (cortical bone, ICRU-44), Iodine (Z = 53), Aluminium (Z = 13), Copper (Z = 29), Air (dry, near
- * sea level). */
+ * sea level), and the devices' metals: Iron (Z = 26: stainless-steel catheter braids and guidewire
+ * cores, whose chromium and nickel move μ/ρ by a few per cent either way) and Tungsten (Z = 74:
+ * radiopaque guidewire tips and markers; platinum, Z = 78, attenuates within about 10% of it over
+ * the spectrum, its K edge at 78.4 keV instead of 69.5). */
 enum class Material
 {
   Water,
@@ -21,13 +24,16 @@ enum class Material
   Iodine,
   Aluminium,
   Copper,
-  Air
+  Air,
+  Iron,
+  Tungsten
 };
 
 /** Every material, in the enum's order (for loops and tests). */
 constexpr Material AllMaterials[] = { Material::Water,        Material::Blood,  Material::SoftTissue,
                                       Material::CorticalBone, Material::Iodine, Material::Aluminium,
-                                      Material::Copper,       Material::Air };
+                                      Material::Copper,       Material::Air,    Material::Iron,
+                                      Material::Tungsten };
 
 /** Lowest and highest tabulated photon energy (keV). */
 constexpr double MinimumTabulatedEnergyKeV = 10.0;
@@ -36,7 +42,7 @@ constexpr double MaximumTabulatedEnergyKeV = 150.0;
 constexpr double IodineKEdgeKeV = 33.1694;
 
 /** Canonical lower-case name: "water", "blood", "soft_tissue", "cortical_bone", "iodine",
- * "aluminium", "copper", "air". */
+ * "aluminium", "copper", "air", "iron", "tungsten". */
 const char * ToString(Material material);
 
 /** Parses a name as ToString writes it (case-insensitive; "-" or " " for "_", "aluminum" and
@@ -54,7 +60,7 @@ Material MaterialFromString(const std::string & name);
 double MassAttenuation(Material material, double energyKeV);
 
 /** Density in g/cm³ from NIST's Table 2 (water 1.0, blood 1.06, soft tissue 1.06, cortical bone
- * 1.92, iodine 4.93, aluminium 2.699, copper 8.96, air 1.20479e-3). */
+ * 1.92, iodine 4.93, aluminium 2.699, copper 8.96, air 1.20479e-3, iron 7.874, tungsten 19.3). */
 double NominalDensity(Material material);
 
 /** Linear attenuation coefficient μ = (μ/ρ)·ρ in mm⁻¹ for a density in g/cm³ (the factor 1/10

@@ -19,7 +19,7 @@ namespace
 // Energy-Absorption Coefficients (version 1.4), NIST Standard Reference Database 126 (2004),
 // https://www.nist.gov/pml/x-ray-mass-attenuation-coefficients. Columns: photon energy (NIST gives
 // MeV; here keV) and μ/ρ in cm²/g, every grid point from 10 to 150 keV. Elements: Table 3
-// (ElemTab/z13, z29, z53); compounds and mixtures: Table 4 (ComTab/water, blood, tissue, bone, air).
+// (ElemTab/z13, z26, z29, z53, z74); compounds and mixtures: Table 4 (ComTab/water, blood, tissue, bone, air).
 
 // NIST's standard grid of 10–150 keV; the compounds here have no edge in this range (copper's K
 // edge, 8.979 keV, and aluminium's, 1.560 keV, lie below it).
@@ -45,6 +45,18 @@ constexpr double AirMuEn[] = { 4.742, 1.334, 0.5389, 0.1537, 0.06833, 0.04098, 0
 // Iodine, Z = 53, with its K edge at 33.1694 keV as two entries (below, then above the edge).
 constexpr double IodineGridKeV[] = { 10, 15, 20, 30, IodineKEdgeKeV, IodineKEdgeKeV, 40, 50, 60, 80, 100, 150 };
 constexpr double IodineMu[] = { 162.6, 55.12, 25.43, 8.561, 6.553, 35.82, 22.10, 12.32, 7.579, 3.510, 1.942, 0.6978 };
+
+// Iron, Z = 26 (above its K edge, 7.112 keV, throughout).
+constexpr double IronMu[] = { 170.6, 57.08, 25.68, 8.176, 3.629, 1.958, 1.205, 0.5952, 0.3717, 0.1964 };
+
+// Tungsten, Z = 74: its three L edges (10.2068, 11.5440, 12.0998 keV) and its K edge (69.525 keV),
+// each as two entries, and NIST's points between them.
+constexpr double TungstenGridKeV[] = {
+  10, 10.2068, 10.2068, 10.8548, 11.5440, 11.5440, 11.8186, 12.0998, 12.0998, 15,
+  20, 30,      40,      50,      60,      69.525,  69.525,  80,      100,     150
+};
+constexpr double TungstenMu[] = { 96.91, 92.01, 233.4, 198.3, 168.9, 231.2, 226.8, 206.5, 238.2, 138.9,
+                                  65.73, 22.73, 10.67, 5.949, 3.713, 2.552, 11.23, 7.810, 4.438, 1.581 };
 
 template<std::size_t N>
 AttenuationTable
@@ -99,6 +111,10 @@ ToString(Material material)
       return "copper";
     case Material::Air:
       return "air";
+    case Material::Iron:
+      return "iron";
+    case Material::Tungsten:
+      return "tungsten";
   }
   return "unknown";
 }
@@ -156,6 +172,10 @@ NistTable(Material material)
       return MakeTable(StandardGridKeV, CopperMu);
     case Material::Air:
       return MakeTable(StandardGridKeV, AirMu);
+    case Material::Iron:
+      return MakeTable(StandardGridKeV, IronMu);
+    case Material::Tungsten:
+      return MakeTable(TungstenGridKeV, TungstenMu);
   }
   throw std::logic_error("NistTable: unknown material");
 }
@@ -220,6 +240,10 @@ NominalDensity(Material material)
       return 8.96;
     case Material::Air:
       return 1.20479e-3;
+    case Material::Iron:
+      return 7.874;
+    case Material::Tungsten:
+      return 19.3;
   }
   throw std::logic_error("NominalDensity: unknown material");
 }

@@ -37,6 +37,11 @@ constexpr NistPoint NistPoints[] = {
   { Material::Aluminium, 30, 1.128 },
   { Material::Copper, 60, 1.593 },
   { Material::Air, 60, 0.1875 },
+  { Material::Iron, 40, 3.629 },
+  { Material::Iron, 80, 0.5952 },
+  { Material::Tungsten, 60, 3.713 },
+  { Material::Tungsten, 80, 7.810 },
+  { Material::Tungsten, 100, 4.438 },
 };
 
 TEST(Materials, MassAttenuationMatchesNistWithinOnePercent)
@@ -112,6 +117,16 @@ TEST(Materials, LogLogInterpolationIsExactOnAPowerLaw)
   // On the real table, the log midpoint of two grid points is their geometric mean.
   const double e = std::sqrt(40.0 * 50.0);
   EXPECT_NEAR(vdrr::MassAttenuation(Material::Water, e), std::sqrt(0.2683 * 0.2269), 1e-12);
+}
+
+TEST(Materials, TungstenKEdgeJumpsAboutFourfold)
+{
+  // NIST z74: 2.552 cm²/g just below 69.525 keV, 11.23 just above; a device's tip is much darker to
+  // the photons above the edge, which a cardiac spectrum at 80 kVp holds.
+  EXPECT_EQ(vdrr::MassAttenuation(Material::Tungsten, 69.525), 11.23);
+  EXPECT_NEAR(vdrr::MassAttenuation(Material::Tungsten, 69.5), 2.552, 0.01 * 2.552);
+  EXPECT_NEAR(vdrr::NominalDensity(Material::Tungsten), 19.3, 1e-12);
+  EXPECT_NEAR(vdrr::NominalDensity(Material::Iron), 7.874, 1e-12);
 }
 
 TEST(Materials, IodineKEdgeUsesTheCorrectSide)

@@ -4,6 +4,7 @@
 #include "vdrrAngiogramRenderer.h"
 #include "vdrrCardiacMotion.h"
 #include "vdrrContrastBolus.h"
+#include "vdrrGuidingCatheter.h"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -30,7 +31,8 @@ struct AngiogramSettings
 {
   AngiogramParameters imaging;
   SequenceParameters sequence;
-  double concentration = 300; ///< mg iodine / ml in the vessels of a still frame
+  CatheterParameters catheter; ///< the guiding catheter the contrast is injected through
+  double concentration = 300;  ///< mg iodine / ml in the vessels of a still frame
   bool labels = true;
   std::uint32_t seed = 1; ///< noise of the first frame; frame f, view v: seed + 1000·f + v
 };

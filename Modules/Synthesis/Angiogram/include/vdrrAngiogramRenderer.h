@@ -76,6 +76,9 @@ struct AngiogramDisplaySettings
  *
  * 1. The vessels are a scene whose μ is iodine mass per mm (ContrastBolus: FillWithContrast or
  *    ApplyBolus), so the exact projector's line integral is the iodine mass thickness in g/cm².
+ *    Objects that name a material (the guiding catheter's braid and contrast-filled lumen, any
+ *    device a scene holds) have μ = 0.1·density: their stacks are mass thicknesses of that
+ *    material, each one more input to the physics, looked up by name in the MaterialLibrary.
  *    The lumen's blood itself is counted as the soft tissue it lies in (blood and soft tissue
  *    attenuate within 2% of each other), so only the iodine is added.
  * 2. The thorax phantom gives soft-tissue and bone mass thickness per view; they do not change
@@ -99,7 +102,7 @@ public:
   /** What one render of the vessels gives, every image columns × rows × views. */
   struct Frame
   {
-    StackType::Pointer iodine;       ///< g/cm²
+    StackType::Pointer iodine;       ///< g/cm², the vessels' (objects without a material)
     StackType::Pointer transmission; ///< I/I0 through patient and vessels, before the detector
     StackType::Pointer depth;        ///< mm from the source to the first vessel point; 0 off vessels
     LabelStackType::Pointer labels;  ///< cylinder index of that point; −1 off vessels

@@ -103,6 +103,7 @@ ParseAngiogramSettings(const nlohmann::json & document,
   {
     s.imaging.Validate(); // with CheckAngiogramSettingsTogether
     s.sequence.Validate();
+    s.catheter.Validate();
   }
   catch (const InputError & e)
   {

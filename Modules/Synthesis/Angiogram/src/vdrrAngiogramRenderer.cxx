@@ -129,6 +129,8 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
   filter->SetGeometry(m_Geometry);
   filter->SetProjector(m_Projector);
   filter->SetComputeLabels(labels);
+  const std::vector<std::string> & materials = vessels.Materials();
+  filter->SetComputeMaterialStacks(!materials.empty());
   if (m_Parameters.workUnits > 0)
   {
     filter->SetNumberOfWorkUnits(m_Parameters.workUnits);
@@ -138,6 +140,22 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
   Frame frame;
   frame.iodine = filter->GetOutput();
   frame.iodine->DisconnectPipeline();
+  // Objects that name a material (a catheter, a marker) have their own stacks: the vessels' iodine is
+  // what the objects without one give, the total less every material's share.
+  std::vector<StackType::Pointer> stacks;
+  for (unsigned m = 0; m < materials.size(); ++m)
+  {
+    StackType::Pointer stack = filter->GetMaterialStackOutput(m);
+    stack->DisconnectPipeline();
+    stacks.push_back(stack);
+    float * iodine = frame.iodine->GetBufferPointer();
+    const float * share = stack->GetBufferPointer();
+    const std::size_t n = frame.iodine->GetLargestPossibleRegion().GetNumberOfPixels();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      iodine[i] = std::max(0.0f, iodine[i] - share[i]);
+    }
+  }
   if (labels)
   {
     frame.depth = filter->GetFirstHitDepthOutput();
@@ -174,6 +192,10 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
   physics->SetMaterialInput(0, frame.iodine, Material::Iodine);
   physics->SetMaterialInput(1, soft, Material::SoftTissue);
   physics->SetMaterialInput(2, bone, Material::CorticalBone);
+  for (unsigned m = 0; m < materials.size(); ++m)
+  {
+    physics->SetMaterialInput(3 + m, stacks[m], materials[m]);
+  }
   if (m_Parameters.workUnits > 0)
   {
     physics->SetNumberOfWorkUnits(m_Parameters.workUnits);

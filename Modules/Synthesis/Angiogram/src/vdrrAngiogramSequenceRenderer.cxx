@@ -1,5 +1,6 @@
 #include "vdrrAngiogramSequenceRenderer.h"
 
+#include "vdrrGuidingCatheter.h"
 #include "vdrrVesselTree.h"
 
 #include <algorithm>
@@ -27,6 +28,56 @@ ValidatedSequence(const AngiogramSettings & settings)
   return settings;
 }
 
+/** The objects of `scene` the contrast fills (those that name no material), in their order. */
+Scene
+ContrastFilled(const Scene & scene)
+{
+  Scene vessels;
+  for (const SceneObject & object : scene.objects)
+  {
+    if (!object.material)
+    {
+      vessels.objects.push_back(object);
+    }
+  }
+  return vessels;
+}
+
+/** The first root of the tree: the cylinder the catheter engages. */
+int
+RootCylinder(const VesselTree & tree)
+{
+  for (const VesselBranch & branch : tree.Branches())
+  {
+    if (branch.parent < 0)
+    {
+      return branch.cylinder;
+    }
+  }
+  return 0;
+}
+
+/** The frame's scene: the vessels as the contrast fills them, then the scene's own objects of a
+ * material, then the catheter engaged in the (moved) vessels' root; in that order of priority. */
+Scene
+WithDevices(Scene vessels, const Scene & given, const AngiogramSettings & settings, int rootCylinder, double iodine)
+{
+  std::vector<SceneObject> devices;
+  if (settings.catheter.enabled && vessels.NumberOfCylinders() > 0)
+  {
+    devices = GuidingCatheter(vessels, rootCylinder, settings.catheter, iodine);
+  }
+  for (const SceneObject & object : given.objects)
+  {
+    if (object.material)
+    {
+      vessels.objects.push_back(object);
+    }
+  }
+  vessels.objects.insert(vessels.objects.end(), devices.begin(), devices.end());
+  return vessels;
+}
+
 /** View `v`'s labels from the first-hit stacks: mask, label map, depth and projected centrelines. */
 AngiogramViewLabels
 ViewLabels(const AngiogramRenderer::Frame & frame,
@@ -52,7 +103,8 @@ ViewLabels(const AngiogramRenderer::Frame & frame,
   const std::int32_t * c = cylinders->GetBufferPointer();
   for (std::size_t i = 0; i < n; ++i)
   {
-    out.mask->GetBufferPointer()[i] = c[i] >= 0 ? 255 : 0;
+    // The mask is the vessels': a device's pixels keep their own label value but are not vessel.
+    out.mask->GetBufferPointer()[i] = c[i] >= 0 && vessels.CylinderMaterial()[c[i]] < 0 ? 255 : 0;
     // Cylinder index + 1; a 16-bit PNG holds 65534 cylinders, far more than any tree has.
     out.labels->GetBufferPointer()[i] =
       static_cast<unsigned short>(c[i] >= 0 ? std::min<std::int32_t>(c[i] + 1, 65535) : 0);
@@ -75,7 +127,14 @@ AngiogramSequenceRenderer::AngiogramSequenceRenderer(const AngiogramSettings & s
 CompiledScene
 AngiogramSequenceRenderer::FilledVessels(const Scene & vessels) const
 {
-  return CompiledScene(FillWithContrast(vessels, m_Settings.concentration), GeometryOptions(m_Settings));
+  const Scene filled = FillWithContrast(ContrastFilled(vessels), m_Settings.concentration);
+  int root = 0;
+  if (m_Settings.catheter.enabled && filled.NumberOfCylinders() > 0)
+  {
+    root = RootCylinder(VesselTree(CompiledScene(filled, GeometryOptions(m_Settings))));
+  }
+  return CompiledScene(WithDevices(filled, vessels, m_Settings, root, m_Settings.concentration),
+                       GeometryOptions(m_Settings));
 }
 
 AngiogramSequenceFrame
@@ -138,17 +197,20 @@ AngiogramSequenceRenderer::Render(const Scene & vessels, const Progress & progre
     return sequence;
   }
   const SceneGeometryOptions options = GeometryOptions(m_Settings);
-  const VesselTree tree { CompiledScene(vessels, options) };
+  const Scene filled = ContrastFilled(vessels);
+  const VesselTree tree { CompiledScene(filled, options) };
+  const int root = RootCylinder(tree);
   for (unsigned f = 0; f < run.frames; ++f)
   {
     const double time = run.startTime + f / run.frameRate;
-    Scene scene = ApplyBolus(vessels, tree, run.bolus, time, m_Settings.imaging.sectionLength);
+    Scene scene = ApplyBolus(filled, tree, run.bolus, time, m_Settings.imaging.sectionLength);
     double contraction = 0;
     if (run.motion)
     {
       contraction = CardiacContraction(run.cardiac, time);
       scene = DeformScene(scene, contraction, run.heart, run.cardiac);
     }
+    scene = WithDevices(std::move(scene), vessels, m_Settings, root, run.bolus.peakConcentration);
     sequence.frames.push_back(RenderFrame(CompiledScene(scene, options), time, contraction));
     report(0.8 * (f + 1.0) / run.frames);
   }

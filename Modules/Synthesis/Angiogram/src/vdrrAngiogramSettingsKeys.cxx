@@ -32,7 +32,7 @@ MakeKeys()
     { "supersampling", "--supersampling", "k × k rays per pixel for the vessels", "a number of rays per pixel side", "",
       ValueRange::Closed(1, 8).Integers(), +[](Settings & s) -> unsigned & { return s.imaging.supersampling; } },
     { "section_length_mm", "--section-length", "Length of the sections the vessels are cut into, mm",
-      "a length", "mm", ValueRange::Closed(1e-3, 100),
+      "a length", "mm", ValueRange::Closed(1e-3, 10),
       +[](Settings & s) -> double & { return s.imaging.sectionLength; } },
 
     { "beam.kvp", "--kvp", "Tube voltage, kV", "a tube voltage", "kV", ValueRange::LeftOpen(20, 150),
@@ -57,6 +57,11 @@ MakeKeys()
       "a variation", "", ValueRange::Closed(0, 5), +[](Settings & s) -> double & { return s.imaging.thorax.variation; } },
     { "anatomy.water_slab_mm", "--water-slab", "A uniform water slab, mm (added to the anatomy)", "a thickness", "mm",
       ValueRange::Closed(0, 1000), +[](Settings & s) -> double & { return s.imaging.waterSlabMm; } },
+
+    { "devices.catheter", "--no-catheter", "Leave out the guiding catheter engaged in the ostium", "", "",
+      ValueRange::Finite(), +[](Settings & s) -> bool & { return s.catheter.enabled; }, false },
+    { "devices.catheter_french", "--catheter-french", "Guiding catheter's outer diameter, French (3 F = 1 mm)",
+      "a catheter size", "F", ValueRange::Closed(4, 10), +[](Settings & s) -> double & { return s.catheter.french; } },
 
     { "detector.quanta", "--quanta", "Quanta per pixel at the median pixel (exposure control)",
       "quanta per pixel at the median pixel", "", ValueRange::Closed(0, 1e9),

@@ -126,12 +126,15 @@ TEST(AngiogramSequenceRenderer, AStillFrameIsTheFilledTreeWithItsLabels)
     const auto & labels = frame.labels[v];
     const std::size_t n = 48 * 48;
     std::size_t vessel = 0;
+    // Labels 1 .. N are the N vessel cylinders; the catheter's come after them, outside the mask.
+    const std::size_t vessels = scene.NumberOfCylinders();
     for (std::size_t i = 0; i < n; ++i)
     {
       const bool onVessel = labels.mask->GetBufferPointer()[i] == 255;
+      const unsigned short label = labels.labels->GetBufferPointer()[i];
       vessel += onVessel ? 1 : 0;
-      EXPECT_EQ(onVessel, labels.labels->GetBufferPointer()[i] > 0) << i;
-      EXPECT_EQ(onVessel, labels.depth->GetBufferPointer()[i] > 0) << i;
+      EXPECT_EQ(onVessel, label > 0 && label <= vessels) << i;
+      EXPECT_EQ(label > 0, labels.depth->GetBufferPointer()[i] > 0) << i;
     }
     EXPECT_GT(vessel, 20u);
     EXPECT_FALSE(labels.centrelines.empty());

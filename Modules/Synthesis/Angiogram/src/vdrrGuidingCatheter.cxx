@@ -1,0 +1,141 @@
+#include "vdrrGuidingCatheter.h"
+
+#include "vdrrAngiogramSettingsKeys.h"
+#include "vdrrMaterials.h"
+#include "vdrrValueRange.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vdrr
+{
+
+namespace
+{
+
+/** Iodine mass thickness per mm for 1 mg/ml (g/cm³ · 0.1): the unit FillWithContrast gives μ in. */
+constexpr double MassThicknessPerMm = 1e-4;
+
+constexpr double Pi = 3.14159265358979323846;
+
+/** Millimetres per French. */
+constexpr double MmPerFrench = 1.0 / 3.0;
+
+Eigen::Vector3d
+Perpendicular(const Eigen::Vector3d & v, const Eigen::Vector3d & to)
+{
+  Eigen::Vector3d p = v - v.dot(to) * to;
+  if (p.norm() < 1e-3)
+  {
+    p = to.unitOrthogonal();
+  }
+  return p.normalized();
+}
+
+CylinderSpec
+Tube(const std::string & name, const std::vector<Eigen::Vector3d> & points, double radius)
+{
+  CylinderSpec c;
+  c.name = name;
+  c.trajectory.type = TrajectorySpec::Type::Centreline;
+  c.trajectory.points = points;
+  c.radius = RadiusProfile(radius);
+  return c;
+}
+
+} // namespace
+
+void
+CatheterParameters::Validate() const
+{
+  RequireAngiogramSetting("devices.catheter_french", french);
+  RequireInRange("catheter.lumen_fraction", lumenFraction, ValueRange::LeftOpen(0, 1), "a fraction", "");
+  RequireInRange("catheter.braid_fraction", braidFraction, ValueRange::Closed(0, 1), "a fraction", "");
+  RequireInRange("catheter.engagement_mm", engagementMm, ValueRange::Closed(0, 20), "a length", "mm");
+  RequireInRange("catheter.ascending_length_mm", ascendingLengthMm, ValueRange::Closed(60, 300), "a length", "mm");
+  RequireInRange("catheter.descending_length_mm", descendingLengthMm, ValueRange::Closed(0, 600), "a length", "mm");
+}
+
+std::vector<Eigen::Vector3d>
+CatheterCentreline(const Eigen::Vector3d & ostium,
+                   const Eigen::Vector3d & direction,
+                   const CatheterParameters & catheter)
+{
+  const Eigen::Vector3d d = direction.normalized();
+  // The ascending aorta leaves the aortic root upward, to the patient's right (−x) and forward
+  // (−y); the arch carries it back (+y) and to the left (+x); the descending aorta runs down (−z).
+  const Eigen::Vector3d up(0, 0, 1);
+  const Eigen::Vector3d ascending = Eigen::Vector3d(-0.25, -0.2, 1).normalized();
+  const Eigen::Vector3d arch = Eigen::Vector3d(0.45, 1, 0).normalized(); // horizontal
+  // Across the aortic root, away from the ostium, square to the ascending aorta.
+  const Eigen::Vector3d across = Perpendicular(d, ascending);
+  const Eigen::Vector3d root = ostium - 15 * across;
+
+  std::vector<Eigen::Vector3d> points;
+  points.push_back(ostium + catheter.engagementMm * d);
+  points.push_back(ostium - 5 * d);
+  // The secondary curve rests on the aortic wall opposite the ostium, then the shaft climbs.
+  points.push_back(root - 6 * across + 12 * ascending);
+  points.push_back(root - 4 * across + 35 * ascending);
+  for (double s = 60; s < catheter.ascendingLengthMm; s += 25)
+  {
+    points.push_back(root + s * ascending);
+  }
+  // The arch: a half circle of radius 32 mm in the vertical plane through `arch`, from the top of
+  // the ascending aorta to the top of the descending one, in steps of 30 degrees (16.6 mm chords).
+  const double radius = 32;
+  const Eigen::Vector3d top = root + catheter.ascendingLengthMm * ascending;
+  const Eigen::Vector3d centre = top + radius * arch;
+  for (int step = 0; step <= 6; ++step)
+  {
+    const double theta = step * Pi / 6;
+    points.push_back(centre - radius * std::cos(theta) * arch + radius * std::sin(theta) * up);
+  }
+  const Eigen::Vector3d descending = points.back();
+  for (double s = 35; s <= catheter.descendingLengthMm; s += 35)
+  {
+    points.push_back(descending - s * up);
+  }
+  return points;
+}
+
+std::vector<SceneObject>
+GuidingCatheter(const Scene & vessels, int rootCylinder, const CatheterParameters & catheter, double iodineMgPerMl)
+{
+  catheter.Validate();
+  const CylinderSpec * spec = nullptr;
+  int index = 0;
+  for (const SceneObject & object : vessels.objects)
+  {
+    for (const CylinderSpec & cylinder : object.cylinders)
+    {
+      if (index++ == rootCylinder)
+      {
+        spec = &cylinder;
+      }
+    }
+  }
+  if (spec == nullptr)
+  {
+    throw std::invalid_argument("GuidingCatheter: the scene has no cylinder " + std::to_string(rootCylinder));
+  }
+  const std::shared_ptr<const Trajectory> root = MakeTrajectory(spec->trajectory);
+  const std::vector<Eigen::Vector3d> centreline = CatheterCentreline(root->Evaluate(0), root->Derivative(0), catheter);
+
+  const double outer = 0.5 * catheter.french * MmPerFrench;
+  SceneObject lumen;
+  lumen.name = CatheterLumenName;
+  lumen.material = ToString(Material::Iodine);
+  lumen.mu = MassThicknessPerMm * iodineMgPerMl;
+  lumen.cylinders.push_back(Tube(CatheterLumenName, centreline, catheter.lumenFraction * outer));
+
+  // The wall: the outer tube less the lumen, which the lumen's higher priority takes out.
+  SceneObject wall;
+  wall.name = CatheterWallName;
+  wall.material = ToString(Material::Iron);
+  wall.mu = 0.1 * catheter.braidFraction * NominalDensity(Material::Iron);
+  wall.cylinders.push_back(Tube(CatheterWallName, centreline, outer));
+  return { lumen, wall };
+}
+
+} // namespace vdrr
