@@ -5,6 +5,7 @@
 #include "vdrrApplication.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonParser.h"
+#include "vdrrNumberText.h"
 #include "vdrrProgressBar.h"
 #include "vdrrViewsJson.h"
 
@@ -87,8 +88,8 @@ Run(Options & options, const std::vector<const CLI::Option *> & imagingOptions)
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "vdrr-angiogram: " << summary.frames << (summary.frames == 1 ? " frame" : " frames") << " × "
             << summary.views << " views, " << detector.size[0] << "x" << detector.size[1] << ", "
-            << (settings.imaging.energyKeV > 0 ? std::to_string(settings.imaging.energyKeV) + " keV"
-                                               : std::to_string(settings.imaging.kVp) + " kVp")
+            << (settings.imaging.energyKeV > 0 ? vdrr::NumberText(settings.imaging.energyKeV) + " keV"
+                                               : vdrr::NumberText(settings.imaging.kVp) + " kVp")
             << ", " << std::fixed << std::setprecision(2) << seconds << " s -> " << options.output << '\n';
   return 0;
 }

@@ -15,6 +15,7 @@
 
 #include "itkImageFileReader.h"
 #include "itkImageFileWriter.h"
+#include "vdrrNumberText.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -287,14 +288,6 @@ WriteTables(const std::string & directory,
 }
 
 std::string
-Format(double value, int precision = 3)
-{
-  std::ostringstream s;
-  s << std::setprecision(precision) << value;
-  return s.str();
-}
-
-std::string
 Fixed(double value, int decimals)
 {
   std::ostringstream s;
@@ -352,17 +345,17 @@ Speed(const std::string & self, const Common & common, const SpeedOptions & opti
                                           "--method",
                                           method,
                                           "--section-length",
-                                          Format(common.sectionLength, 17),
+                                          vdrr::ExactNumberText(common.sectionLength),
                                           "--threads",
                                           std::to_string(common.threads),
                                           "--delta",
-                                          Format(p.delta, 17),
+                                          vdrr::ExactNumberText(p.delta),
                                           "--droplet-radius",
-                                          Format(p.dropletRadius, 17),
+                                          vdrr::ExactNumberText(p.dropletRadius),
                                           "--supersampling",
                                           std::to_string(p.supersampling),
                                           "--voxel-size",
-                                          Format(p.voxelSize, 17),
+                                          vdrr::ExactNumberText(p.voxelSize),
                                           "--voxel-supersampling",
                                           std::to_string(p.voxelSupersampling) };
           std::cerr << "vdrr-bench: " << Describe(p) << ", " << size << "², " << count << " views...\n";
@@ -373,7 +366,7 @@ Speed(const std::string & self, const Common & common, const SpeedOptions & opti
           if (!reference.empty())
           {
             const auto e = Errors(ReadStack(image), ReadStack(reference));
-            error = Format(100 * e.relativeL1, 3) + "%";
+            error = vdrr::NumberText(100 * e.relativeL1, 3) + "%";
           }
           const double rate = static_cast<double>(r.tested) / r.median;
           rows.push_back({ Describe(p),
@@ -381,7 +374,7 @@ Speed(const std::string & self, const Common & common, const SpeedOptions & opti
                            count,
                            Fixed(1000 * r.median, 1),
                            Fixed(1000 * r.minimum, 1),
-                           Format(rate / 1e6, 4) + (method == "point" ? " M samples/s" : " M rays/s"),
+                           vdrr::NumberText(rate / 1e6, 4) + (method == "point" ? " M samples/s" : " M rays/s"),
                            Fixed(r.peakRssMB, 1),
                            Fixed(static_cast<double>(r.working) / 1e6, 1),
                            error });
@@ -464,10 +457,10 @@ Accuracy(const Common & common, const AccuracyOptions & options)
       const auto e = Errors(r.image, reference.image);
       rows.push_back({ std::filesystem::path(c.scene).stem().stem().string(),
                        Describe(p),
-                       Format(100 * e.relativeL1, 3) + "%",
-                       Format(100 * e.relativeL2, 3) + "%",
-                       Format(e.maximumAbsolute, 3),
-                       Format(100 * e.silhouetteRelativeL1, 3) + "%",
+                       vdrr::NumberText(100 * e.relativeL1, 3) + "%",
+                       vdrr::NumberText(100 * e.relativeL2, 3) + "%",
+                       vdrr::NumberText(e.maximumAbsolute, 3),
+                       vdrr::NumberText(100 * e.silhouetteRelativeL1, 3) + "%",
                        Fixed(e.intensityPsnr, 1),
                        Fixed(r.seconds[0], 2) });
     }

@@ -1,6 +1,7 @@
 #include "vdrrProjectionGeometry.h"
 
 #include "vdrrEigen.h"
+#include "vdrrNumberText.h"
 #include "vdrrValueRange.h"
 #include <cmath>
 #include <sstream>
@@ -81,19 +82,7 @@ ZxyAngles(const Eigen::Matrix3d & worldToFrame)
 std::string
 Format(const Eigen::Vector3d & v)
 {
-  std::ostringstream s;
-  s.precision(17);
-  s << '[' << v[0] << ", " << v[1] << ", " << v[2] << ']';
-  return s.str();
-}
-
-std::string
-Format(double value)
-{
-  std::ostringstream s;
-  s.precision(17);
-  s << value;
-  return s.str();
+  return '[' + ExactNumberText(v[0]) + ", " + ExactNumberText(v[1]) + ", " + ExactNumberText(v[2]) + ']';
 }
 
 } // namespace
@@ -286,8 +275,8 @@ ProjectionView::FindProblem() const
   if (!(m_Detector.spacing[0] > 0) || !(m_Detector.spacing[1] > 0) || !m_Detector.spacing.allFinite())
   {
     return problem("detector.spacing",
-                   "expected positive finite spacings, got [" + Format(m_Detector.spacing[0]) + ", " +
-                     Format(m_Detector.spacing[1]) + "]");
+                   "expected positive finite spacings, got [" + ExactNumberText(m_Detector.spacing[0]) + ", " +
+                     ExactNumberText(m_Detector.spacing[1]) + "]");
   }
   const std::pair<const char *, const Eigen::Vector3d *> vectors[] = {
     { "source", &m_Source }, { "detector_origin", &m_DetectorOrigin }, { "u_axis", &m_UAxis }, { "v_axis", &m_VAxis }
@@ -301,23 +290,25 @@ ProjectionView::FindProblem() const
   }
   if (std::abs(m_UAxis.norm() - 1.0) > axisTolerance)
   {
-    return problem("u_axis", "expected a unit vector, got " + Format(m_UAxis) + " of length " + Format(m_UAxis.norm()));
+    return problem("u_axis",
+                   "expected a unit vector, got " + Format(m_UAxis) + " of length " + ExactNumberText(m_UAxis.norm()));
   }
   if (std::abs(m_VAxis.norm() - 1.0) > axisTolerance)
   {
-    return problem("v_axis", "expected a unit vector, got " + Format(m_VAxis) + " of length " + Format(m_VAxis.norm()));
+    return problem("v_axis",
+                   "expected a unit vector, got " + Format(m_VAxis) + " of length " + ExactNumberText(m_VAxis.norm()));
   }
   if (std::abs(m_UAxis.dot(m_VAxis)) > axisTolerance)
   {
     return problem("v_axis",
                    "expected a vector orthogonal to u_axis, got " + Format(m_VAxis) +
-                     " (u·v = " + Format(m_UAxis.dot(m_VAxis)) + ")");
+                     " (u·v = " + ExactNumberText(m_UAxis.dot(m_VAxis)) + ")");
   }
   const double distance = DetectorNormal().dot(m_Source - m_DetectorOrigin);
   if (std::abs(distance) <= planeTolerance)
   {
-    return problem("source",
-                   "lies on the detector plane (distance " + Format(distance) + " mm), got " + Format(m_Source));
+    return problem(
+      "source", "lies on the detector plane (distance " + ExactNumberText(distance) + " mm), got " + Format(m_Source));
   }
   return std::nullopt;
 }

@@ -2,6 +2,7 @@
 
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
+#include "vdrrNumberText.h"
 
 #include <expat.h>
 
@@ -107,15 +108,6 @@ Shown(const std::string & raw)
     text = text.substr(0, 57) + "...";
   }
   return "\"" + text + "\"";
-}
-
-std::string
-Format(double value)
-{
-  std::ostringstream s;
-  s.precision(17);
-  s << value;
-  return s.str();
 }
 
 /** An XML element as far as RTK's format needs one: its character data is kept in one piece. */
@@ -373,7 +365,8 @@ private:
       case Parameter::CylindricalRadius:
         if (value != 0)
         {
-          Fail(field, "got " + Format(value) + ": cylindrical detectors are not supported, only flat ones (0)");
+          Fail(field,
+               "got " + ExactNumberText(value) + ": cylindrical detectors are not supported, only flat ones (0)");
         }
         break;
     }
@@ -402,7 +395,7 @@ private:
     if (!(m_Parameters.sdd > 0))
     {
       Fail(m_SddField.empty() ? path + ".SourceToDetectorDistance" : m_SddField,
-           (m_SddField.empty() ? std::string("missing (0)") : "got " + Format(m_Parameters.sdd)) +
+           (m_SddField.empty() ? std::string("missing (0)") : "got " + ExactNumberText(m_Parameters.sdd)) +
              ": expected a positive source-to-detector distance; RTK's parallel geometry (0) has no point source");
     }
     if (fileMatrix)
@@ -411,8 +404,8 @@ private:
       if (difference > matrixTolerance)
       {
         Fail(path + "." + matrixElement,
-             "disagrees with the projection's parameters by up to " + Format(difference) + " (tolerance " +
-               Format(matrixTolerance) + ")");
+             "disagrees with the projection's parameters by up to " + ExactNumberText(difference) + " (tolerance " +
+               ExactNumberText(matrixTolerance) + ")");
       }
     }
     char name[32];

@@ -248,12 +248,12 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
       {
         throw InputError(file,
                          pointField,
-                         "expected a finite position, got (" + detail::FormatDouble(p.x()) + ", " +
-                           detail::FormatDouble(p.y()) + ", " + detail::FormatDouble(p.z()) + ")");
+                         "expected a finite position, got (" + ExactNumberText(p.x()) + ", " + ExactNumberText(p.y()) +
+                           ", " + ExactNumberText(p.z()) + ")");
       }
       if (!(radius > 0) || !std::isfinite(radius))
       {
-        throw InputError(file, pointField, "expected a positive radius, got " + detail::FormatDouble(radius));
+        throw InputError(file, pointField, "expected a positive radius, got " + ExactNumberText(radius));
       }
       if (!tube.points.empty() && p == tube.points.back())
       {

@@ -162,7 +162,6 @@ SampleCentrelines(const Scene & scene, const SceneGeometryOptions & options)
 std::string
 SwcText(const Scene & scene, const SceneGeometryOptions & options)
 {
-  using detail::FormatDouble;
   std::string text = "# SWC written by VesselDRR: index type x y z radius parent\n"
                      "# units: mm\n"
                      "# Each cylinder is its own root chain (type 0, undefined); its name follows 'cylinder'.\n";
@@ -175,8 +174,8 @@ SwcText(const Scene & scene, const SceneGeometryOptions & options)
     {
       ++index;
       const auto & p = line.points[k];
-      text += std::to_string(index) + " 0 " + FormatDouble(p.x()) + " " + FormatDouble(p.y()) + " " +
-              FormatDouble(p.z()) + " " + FormatDouble(line.radii[k]) + " " +
+      text += std::to_string(index) + " 0 " + ExactNumberText(p.x()) + " " + ExactNumberText(p.y()) + " " +
+              ExactNumberText(p.z()) + " " + ExactNumberText(line.radii[k]) + " " +
               std::to_string(k == 0 ? -1 : (first + static_cast<long long>(k) - 1)) + "\n";
     }
   }
@@ -192,7 +191,6 @@ WriteSwcFile(const Scene & scene, const std::string & file, const SceneGeometryO
 std::string
 CsvText(const Scene & scene, const SceneGeometryOptions & options)
 {
-  using detail::FormatDouble;
   std::string text = "branch,x,y,z,r\n";
   std::size_t branch = 0;
   for (const auto & line : SampleCentrelines(scene, options))
@@ -200,8 +198,8 @@ CsvText(const Scene & scene, const SceneGeometryOptions & options)
     for (std::size_t k = 0; k < line.points.size(); ++k)
     {
       const auto & p = line.points[k];
-      text += std::to_string(branch) + "," + FormatDouble(p.x()) + "," + FormatDouble(p.y()) + "," +
-              FormatDouble(p.z()) + "," + FormatDouble(line.radii[k]) + "\n";
+      text += std::to_string(branch) + "," + ExactNumberText(p.x()) + "," + ExactNumberText(p.y()) + "," +
+              ExactNumberText(p.z()) + "," + ExactNumberText(line.radii[k]) + "\n";
     }
     ++branch;
   }

@@ -3,9 +3,9 @@
 
 // Pieces the text readers and writers of the vessel formats share; not installed.
 
+#include "vdrrNumberText.h"
 #include "vdrrScene.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -80,15 +80,6 @@ ParseInteger(const std::string & token, long long & value)
   }
   const auto result = std::from_chars(begin, end, value);
   return begin != end && result.ec == std::errc() && result.ptr == end;
-}
-
-/** The shortest text that reads back as the same double. */
-inline std::string
-FormatDouble(double value)
-{
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
 }
 
 /** A centreline cylinder with a radius per point, built from what the reader checked. */
