@@ -6,6 +6,7 @@ vdrr_add_module(NAME VesselDRRDetector
   SOURCES
     src/vdrrDetectorImageFilter.cxx
     src/vdrrXADisplayImageFilter.cxx
+    src/vdrrAcquisitionField.cxx
   PUBLIC_DEPENDS VesselDRRXRay ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

@@ -1,6 +1,7 @@
 #ifndef vdrrAngiogramRenderer_h
 #define vdrrAngiogramRenderer_h
 
+#include "vdrrAcquisitionField.h"
 #include "vdrrDetectorImageFilter.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrPolychromaticModel.h"
@@ -42,6 +43,8 @@ struct AngiogramParameters
   // scatterFraction, scatterSigmaMm, blurSigmaMm, electronicNoise, seed.
   DetectorParameters detector { 2000, 0.45, 40, 0.35, 0, 0 };
   bool noise = true;
+  // The exposed field: collimator blades (or an image intensifier's round field) and vignetting.
+  AcquisitionFieldParameters field;
   // Display (XADisplayImageFilter): log, window by percentiles, gamma, unsharp masking.
   double blackPercentile = 0.5;
   double whitePercentile = 99.5;
@@ -86,9 +89,10 @@ struct AngiogramDisplaySettings
  * 3. The physics combine the three over the spectrum: T = Σ_E w(E) exp(−Σ_m (μ/ρ)_m(E) t_m)
  *    (PolychromaticTransmissionImageFilter, one input per material: iodine, ICRU soft tissue,
  *    ICRU cortical bone).
- * 4. Per view, the detector turns T into quanta (scatter, Poisson noise, blur; DetectorImageFilter)
- *    and the display, fed by it, into an 8- or 16-bit frame (log, window, gamma, edge enhancement;
- *    XADisplayImageFilter).
+ * 4. Per view, the collimator's blades (or a round field) cut the beam (ApplyCollimation), the
+ *    detector turns T into quanta (scatter, Poisson noise, blur; DetectorImageFilter), the
+ *    vignetting lowers the gain toward the field's edge (ApplyVignetting), and the display turns
+ *    that into an 8- or 16-bit frame (log, window, gamma, edge enhancement; XADisplayImageFilter).
  * Labels come from the same exact-projector pass as the iodine: first-hit depth and cylinder.
  */
 class AngiogramRenderer

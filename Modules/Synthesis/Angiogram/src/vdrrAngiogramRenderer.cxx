@@ -39,6 +39,11 @@ AngiogramParameters::Validate() const
   RequireAngiogramSetting("detector.scatter_sigma_mm", detector.scatterSigmaMm);
   RequireAngiogramSetting("detector.blur_mm", detector.blurSigmaMm);
   RequireAngiogramSetting("detector.electronic_noise", detector.electronicNoise);
+  RequireAngiogramSetting("acquisition.collimation", field.collimation);
+  RequireAngiogramSetting("acquisition.field_diameter", field.fieldDiameter);
+  RequireAngiogramSetting("acquisition.edge_mm", field.edgeMm);
+  RequireAngiogramSetting("acquisition.shutter_transmission", field.shutterTransmission);
+  RequireAngiogramSetting("acquisition.vignetting", field.vignetting);
   RequireAngiogramSetting("display.black_percentile", blackPercentile);
   RequireAngiogramSetting("display.white_percentile", whitePercentile);
   RequireAngiogramSetting("display.gamma", gamma);
@@ -49,6 +54,7 @@ AngiogramParameters::Validate() const
   RequireAngiogramSetting("display.edge_sigma_mm", edgeEnhancementSigmaMm);
   CheckAngiogramSettingsTogether(*this);
   ValidateDetectorParameters(detector);
+  field.Validate();
   if (anatomy)
   {
     thorax.Validate();
@@ -230,6 +236,7 @@ AngiogramRenderer::Display(const Frame & frame,
 {
   const double photonsPerPixel = settings.photonsPerPixel < 0 ? PhotonsPerPixel(frame, view) : settings.photonsPerPixel;
   auto transmission = ExtractView<float>(frame.transmission.GetPointer(), view);
+  ApplyCollimation(transmission, m_Parameters.field);
   DetectorParameters detector = m_Parameters.detector;
   detector.photonsPerPixel = m_Parameters.noise ? photonsPerPixel : 0;
   if (!m_Parameters.noise)
@@ -240,11 +247,19 @@ AngiogramRenderer::Display(const Frame & frame,
   auto detect = DetectorImageFilter::New();
   detect->SetInput(transmission);
   detect->SetParameters(detector);
+  if (m_Parameters.workUnits > 0)
+  {
+    detect->SetNumberOfWorkUnits(m_Parameters.workUnits);
+  }
+  detect->Update();
+  itk::Image<float, 2>::Pointer detected = detect->GetOutput();
+  detected->DisconnectPipeline();
+  ApplyVignetting(detected, m_Parameters.field);
   DisplayedView out;
   out.photonsPerPixel = photonsPerPixel;
   const auto show = [&](auto display)
   {
-    display->SetInput(detect->GetOutput());
+    display->SetInput(detected);
     display->SetBlackPercentile(m_Parameters.blackPercentile);
     display->SetWhitePercentile(m_Parameters.whitePercentile);
     display->SetGamma(m_Parameters.gamma);
@@ -260,7 +275,6 @@ AngiogramRenderer::Display(const Frame & frame,
     }
     if (m_Parameters.workUnits > 0)
     {
-      detect->SetNumberOfWorkUnits(m_Parameters.workUnits);
       display->SetNumberOfWorkUnits(m_Parameters.workUnits);
     }
     display->Update();

@@ -1,5 +1,6 @@
 #include "vdrrAngiogramSettingsKeys.h"
 
+#include "vdrrNumberText.h"
 #include "vdrrXADisplayImageFilter.h"
 
 #include <sstream>
@@ -77,6 +78,18 @@ MakeKeys()
     { "detector.electronic_noise", "--electronic-noise", "Read-out noise rms, quanta", "an rms", "quanta",
       ValueRange::Closed(0, 1e6), +[](Settings & s) -> double & { return s.imaging.detector.electronicNoise; } },
 
+    { "acquisition.collimation", "--collimation", "Collimator blades: how far each comes in from its detector edge, fraction of the side",
+      "a fraction", "", ValueRange::Closed(0, 0.45), +[](Settings & s) -> double & { return s.imaging.field.collimation; } },
+    { "acquisition.field_diameter", "--round-field", "An image intensifier's round field, diameter / detector side (0: a flat panel's rectangle)",
+      "a field diameter", "", ValueRange::Closed(0.2, 1.5).OrZero("a flat panel's rectangular field"),
+      +[](Settings & s) -> double & { return s.imaging.field.fieldDiameter; } },
+    { "acquisition.edge_mm", "--field-edge", "Softness of the field's edge, Gaussian sigma at the detector, mm",
+      "a length", "mm", ValueRange::Closed(0.05, 20), +[](Settings & s) -> double & { return s.imaging.field.edgeMm; } },
+    { "acquisition.shutter_transmission", "--shutter-transmission", "Primary beam let through outside the field",
+      "a fraction", "", ValueRange::Closed(0, 1), +[](Settings & s) -> double & { return s.imaging.field.shutterTransmission; } },
+    { "acquisition.vignetting", "--vignetting", "Brightness lost at the field's radius",
+      "a fraction", "", ValueRange::Closed(0, 0.9), +[](Settings & s) -> double & { return s.imaging.field.vignetting; } },
+
     { "display.black_percentile", "--black-percentile", "Percentile shown black", "a percentile", "",
       XADisplayRanges::BlackPercentile(), +[](Settings & s) -> double & { return s.imaging.blackPercentile; } },
     { "display.white_percentile", "--white-percentile", "Percentile shown white", "a percentile", "",
@@ -137,14 +150,6 @@ MakeKeys()
   // clang-format on
 }
 
-std::string
-Shown(double value)
-{
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-
 } // namespace
 
 const std::vector<AngiogramSettingsKey> &
@@ -188,7 +193,7 @@ CheckAngiogramSettingsTogether(const AngiogramParameters & p)
                  FindAngiogramSetting("display.output_maximum").noun);
   if (p.displayBits != 8 && p.displayBits != 16)
   {
-    throw InputError("", "display.bits", "expected 8 or 16, got " + Shown(p.displayBits));
+    throw InputError("", "display.bits", "expected 8 or 16, got " + ExactNumberText(p.displayBits));
   }
 }
 
