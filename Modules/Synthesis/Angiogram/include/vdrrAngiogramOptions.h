@@ -4,6 +4,7 @@
 #include "vdrrAngiogramRenderer.h"
 #include "vdrrCardiacMotion.h"
 #include "vdrrContrastBolus.h"
+#include "vdrrGuidewire.h"
 #include "vdrrGuidingCatheter.h"
 
 #include <nlohmann/json.hpp>
@@ -31,8 +32,9 @@ struct AngiogramSettings
 {
   AngiogramParameters imaging;
   SequenceParameters sequence;
-  CatheterParameters catheter; ///< the guiding catheter the contrast is injected through
-  double concentration = 300;  ///< mg iodine / ml in the vessels of a still frame
+  CatheterParameters catheter;   ///< the guiding catheter the contrast is injected through
+  GuidewireParameters guidewire; ///< a coronary guidewire down the longest path (off by default)
+  double concentration = 300;    ///< mg iodine / ml in the vessels of a still frame
   bool labels = true;
   std::uint32_t seed = 1; ///< noise of the first frame; frame f, view v: seed + 1000·f + v
 };

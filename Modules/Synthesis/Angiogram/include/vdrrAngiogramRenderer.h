@@ -108,8 +108,11 @@ public:
   {
     StackType::Pointer iodine;       ///< g/cm², the vessels' (objects without a material)
     StackType::Pointer transmission; ///< I/I0 through patient and vessels, before the detector
-    StackType::Pointer depth;        ///< mm from the source to the first vessel point; 0 off vessels
-    LabelStackType::Pointer labels;  ///< cylinder index of that point; −1 off vessels
+    StackType::Pointer depth;        ///< mm from the source to the first vessel or device point; 0 off both
+    /** Cylinder index of that point, −1 off both: a vessel's, or a device's after them (number of
+     * vessel cylinders + its index among the devices'). */
+    LabelStackType::Pointer labels;
+    LabelStackType::Pointer vesselLabels; ///< the vessels' first-hit cylinder alone, devices left out
   };
 
   /** `projector` renders the vessels and the thorax's bones; none: ProjectorFactory's "exact" with
@@ -125,8 +128,12 @@ public:
   /** Soft tissue and bone mass thickness (g/cm²); empty stacks of zeros without anatomy. */
   const std::vector<StackType::Pointer> & Anatomy() const { return m_Anatomy; }
 
-  /** Render the vessels (μ in iodine g/cm² per mm) through every view; labels when asked. */
-  Frame Render(const CompiledScene & vessels, bool labels) const;
+  /** Render the vessels (μ in iodine g/cm² per mm) through every view; labels when asked.
+   * `devices` (a catheter, a guidewire: every object of a material) are projected on their own and
+   * laid over the vessels: their stacks are added to the physics, not taken out of the vessels by
+   * priority (the blood a 0.36 mm wire displaces is left counted), and their first hits win the
+   * label where they are nearer. */
+  Frame Render(const CompiledScene & vessels, bool labels, const CompiledScene * devices = nullptr) const;
 
   /** Photons per pixel without the patient that the exposure control gives view `view`. */
   double PhotonsPerPixel(const Frame & frame, unsigned view) const;

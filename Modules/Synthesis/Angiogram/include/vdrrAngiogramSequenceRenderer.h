@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace vdrr
@@ -18,10 +19,21 @@ namespace vdrr
  * about the first vessel point its ray meets. */
 struct AngiogramViewLabels
 {
-  itk::Image<unsigned char, 2>::Pointer mask;    ///< 255 on vessels, 0 elsewhere
-  itk::Image<unsigned short, 2>::Pointer labels; ///< cylinder index + 1 (at most 65535); 0 off vessels
-  itk::Image<float, 2>::Pointer depth;           ///< mm from the source to that point; 0 off vessels
-  std::vector<ProjectedCentreline> centrelines;  ///< the scene's centrelines as the view sees them
+  itk::Image<unsigned char, 2>::Pointer mask; ///< 255 where a ray meets a vessel (devices or not), 0 elsewhere
+  /** Cylinder index + 1 of the first point (at most 65535), 0 off vessels and devices; devices'
+   * cylinders are numbered after the vessels', in the order guidewire, its tip, catheter lumen,
+   * catheter wall (those present). */
+  itk::Image<unsigned short, 2>::Pointer labels;
+  itk::Image<float, 2>::Pointer depth;          ///< mm from the source to that point; 0 off vessels
+  std::vector<ProjectedCentreline> centrelines; ///< the scene's centrelines as the view sees them
+};
+
+/** What one frame renders: the vessels (with any object of a material the scene itself holds,
+ * after them in priority) and the devices laid over them (AngiogramRenderer::Render). */
+struct AngiogramFrameScene
+{
+  CompiledScene vessels;
+  std::optional<CompiledScene> devices; ///< the catheter and the guidewire; none without devices
 };
 
 /** One frame of an angiogram: the still frame, or frame f of a run. */
@@ -80,14 +92,15 @@ public:
   const AngiogramSettings & Settings() const { return m_Settings; }
   const ProjectionGeometry & Geometry() const { return m_Renderer.Geometry(); }
 
-  /** The still frame's scene: `vessels` full of contrast at settings.concentration, compiled at the
-   * settings' section length. Throws std::invalid_argument for a tree that cannot be built. */
-  CompiledScene FilledVessels(const Scene & vessels) const;
+  /** The still frame's scene: `vessels` full of contrast at settings.concentration and the devices
+   * the settings ask for, compiled at the settings' section length. Throws std::invalid_argument
+   * for a tree that cannot be built. */
+  AngiogramFrameScene FilledVessels(const Scene & vessels) const;
 
   /** Render compiled vessels (μ in iodine g/cm² per mm) through every view: the physics, the
    * per-view iodine sums and, when settings.labels, the labels. `images` is left empty: a frame is
    * displayed (Display) once its exposure and window are known. */
-  AngiogramSequenceFrame RenderFrame(const CompiledScene & vessels, double time = 0, double contraction = 0) const;
+  AngiogramSequenceFrame RenderFrame(const AngiogramFrameScene & scene, double time = 0, double contraction = 0) const;
 
   /** One view of a frame through the detector and the display; `seed` draws its noise; `held`
    * fixes the exposure and the window (default: exposure control and percentiles). */

@@ -104,6 +104,7 @@ ParseAngiogramSettings(const nlohmann::json & document,
     s.imaging.Validate(); // with CheckAngiogramSettingsTogether
     s.sequence.Validate();
     s.catheter.Validate();
+    s.guidewire.Validate();
   }
   catch (const InputError & e)
   {

@@ -126,48 +126,113 @@ AngiogramRenderer::AngiogramRenderer(const AngiogramParameters & parameters,
   }
 }
 
-AngiogramRenderer::Frame
-AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
+namespace
 {
-  auto filter = VesselProjectionImageFilter::New();
-  // The filter keeps a shared pointer; the caller keeps the scene alive for the call.
-  filter->SetScene(std::shared_ptr<const CompiledScene>(&vessels, [](const CompiledScene *) {}));
-  filter->SetGeometry(m_Geometry);
-  filter->SetProjector(m_Projector);
-  filter->SetComputeLabels(labels);
-  const std::vector<std::string> & materials = vessels.Materials();
-  filter->SetComputeMaterialStacks(!materials.empty());
-  if (m_Parameters.workUnits > 0)
-  {
-    filter->SetNumberOfWorkUnits(m_Parameters.workUnits);
-  }
-  filter->Update();
 
-  Frame frame;
-  frame.iodine = filter->GetOutput();
-  frame.iodine->DisconnectPipeline();
-  // Objects that name a material (a catheter, a marker) have their own stacks: the vessels' iodine is
-  // what the objects without one give, the total less every material's share.
-  std::vector<StackType::Pointer> stacks;
-  for (unsigned m = 0; m < materials.size(); ++m)
+/** One projection of a compiled scene through every view, with its material stacks. */
+struct ScenePass
+{
+  itk::SmartPointer<VesselProjectionImageFilter> filter;
+  std::vector<itk::Image<float, 3>::Pointer> stacks; ///< one per CompiledScene::Materials()
+};
+
+ScenePass
+Project(const CompiledScene & scene,
+        const ProjectionGeometry & geometry,
+        const Projector::Pointer & projector,
+        bool labels,
+        unsigned workUnits)
+{
+  ScenePass pass;
+  pass.filter = VesselProjectionImageFilter::New();
+  // The filter keeps a shared pointer; the caller keeps the scene alive for the call.
+  pass.filter->SetScene(std::shared_ptr<const CompiledScene>(&scene, [](const CompiledScene *) {}));
+  pass.filter->SetGeometry(geometry);
+  pass.filter->SetProjector(projector);
+  pass.filter->SetComputeLabels(labels);
+  pass.filter->SetComputeMaterialStacks(!scene.Materials().empty());
+  if (workUnits > 0)
   {
-    StackType::Pointer stack = filter->GetMaterialStackOutput(m);
+    pass.filter->SetNumberOfWorkUnits(workUnits);
+  }
+  pass.filter->Update();
+  for (unsigned m = 0; m < scene.Materials().size(); ++m)
+  {
+    itk::Image<float, 3>::Pointer stack = pass.filter->GetMaterialStackOutput(m);
     stack->DisconnectPipeline();
-    stacks.push_back(stack);
+    pass.stacks.push_back(stack);
+  }
+  return pass;
+}
+
+} // namespace
+
+AngiogramRenderer::Frame
+AngiogramRenderer::Render(const CompiledScene & vessels, bool labels, const CompiledScene * devices) const
+{
+  const ScenePass pass = Project(vessels, m_Geometry, m_Projector, labels, m_Parameters.workUnits);
+  Frame frame;
+  frame.iodine = pass.filter->GetOutput();
+  frame.iodine->DisconnectPipeline();
+  const std::size_t n = frame.iodine->GetLargestPossibleRegion().GetNumberOfPixels();
+  // Objects of the scene that name a material have their own stacks: the vessels' iodine is what
+  // the objects without one give, the total less every material's share.
+  for (const StackType::Pointer & stack : pass.stacks)
+  {
     float * iodine = frame.iodine->GetBufferPointer();
     const float * share = stack->GetBufferPointer();
-    const std::size_t n = frame.iodine->GetLargestPossibleRegion().GetNumberOfPixels();
     for (std::size_t i = 0; i < n; ++i)
     {
       iodine[i] = std::max(0.0f, iodine[i] - share[i]);
     }
   }
+  std::vector<std::pair<std::string, StackType::Pointer>> inputs;
+  for (unsigned m = 0; m < pass.stacks.size(); ++m)
+  {
+    inputs.emplace_back(vessels.Materials()[m], pass.stacks[m]);
+  }
   if (labels)
   {
-    frame.depth = filter->GetFirstHitDepthOutput();
-    frame.labels = filter->GetFirstHitCylinderOutput();
+    frame.depth = pass.filter->GetFirstHitDepthOutput();
+    frame.labels = pass.filter->GetFirstHitCylinderOutput();
     frame.depth->DisconnectPipeline();
     frame.labels->DisconnectPipeline();
+    frame.vesselLabels = frame.labels;
+  }
+  if (devices != nullptr && devices->Cylinders().size() > 0)
+  {
+    // The devices, laid over the vessels: projected on their own and added, material by material,
+    // so that a wire inside a vessel is not taken out by the vessel's priority.
+    const ScenePass over = Project(*devices, m_Geometry, m_Projector, labels, m_Parameters.workUnits);
+    for (unsigned m = 0; m < over.stacks.size(); ++m)
+    {
+      inputs.emplace_back(devices->Materials()[m], over.stacks[m]);
+    }
+    if (labels)
+    {
+      // Where a device is the nearer first hit, the pixel is the device's: its cylinders follow the
+      // vessels' (index + number of vessel cylinders). The vessel labels stay in vesselLabels.
+      const auto * deviceDepth = over.filter->GetFirstHitDepthOutput()->GetBufferPointer();
+      const auto * deviceLabel = over.filter->GetFirstHitCylinderOutput()->GetBufferPointer();
+      auto merged = LabelStackType::New();
+      merged->CopyInformation(frame.labels);
+      merged->SetRegions(frame.labels->GetLargestPossibleRegion());
+      merged->Allocate();
+      auto depth = StackType::New();
+      depth->CopyInformation(frame.depth);
+      depth->SetRegions(frame.depth->GetLargestPossibleRegion());
+      depth->Allocate();
+      const auto offset = static_cast<std::int32_t>(vessels.Cylinders().size());
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const std::int32_t vessel = frame.labels->GetBufferPointer()[i];
+        const bool device = deviceLabel[i] >= 0 && (vessel < 0 || deviceDepth[i] < frame.depth->GetBufferPointer()[i]);
+        merged->GetBufferPointer()[i] = device ? offset + deviceLabel[i] : vessel;
+        depth->GetBufferPointer()[i] = device ? deviceDepth[i] : frame.depth->GetBufferPointer()[i];
+      }
+      frame.labels = merged;
+      frame.depth = depth;
+    }
   }
 
   // Soft tissue: the phantom's plus the slab (water, ρ = 1: 0.1 g/cm² per mm); bone: the phantom's.
@@ -198,9 +263,9 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels) const
   physics->SetMaterialInput(0, frame.iodine, Material::Iodine);
   physics->SetMaterialInput(1, soft, Material::SoftTissue);
   physics->SetMaterialInput(2, bone, Material::CorticalBone);
-  for (unsigned m = 0; m < materials.size(); ++m)
+  for (unsigned m = 0; m < inputs.size(); ++m)
   {
-    physics->SetMaterialInput(3 + m, stacks[m], materials[m]);
+    physics->SetMaterialInput(3 + m, inputs[m].second, inputs[m].first);
   }
   if (m_Parameters.workUnits > 0)
   {

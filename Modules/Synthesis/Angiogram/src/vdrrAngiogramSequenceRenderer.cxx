@@ -1,10 +1,12 @@
 #include "vdrrAngiogramSequenceRenderer.h"
 
+#include "vdrrGuidewire.h"
 #include "vdrrGuidingCatheter.h"
 #include "vdrrVesselTree.h"
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 namespace vdrr
 {
@@ -57,15 +59,37 @@ RootCylinder(const VesselTree & tree)
   return 0;
 }
 
-/** The frame's scene: the vessels as the contrast fills them, then the scene's own objects of a
- * material, then the catheter engaged in the (moved) vessels' root; in that order of priority. */
-Scene
-WithDevices(Scene vessels, const Scene & given, const AngiogramSettings & settings, int rootCylinder, double iodine)
+/** Whether the settings put a device in the vessels (for which the tree must be known). */
+bool
+AnyDevice(const AngiogramSettings & settings)
 {
-  std::vector<SceneObject> devices;
-  if (settings.catheter.enabled && vessels.NumberOfCylinders() > 0)
+  return settings.catheter.enabled || settings.guidewire.enabled;
+}
+
+/** A frame's scene: the vessels as the contrast fills them with the scene's own objects of a
+ * material after them (in the file's order of priority), and the devices the settings ask for,
+ * on the (moved) vessels: the guidewire down the longest path, the catheter engaged in the root.
+ * `tree` is the vessels' before they moved (the same cylinders); none, no devices. */
+AngiogramFrameScene
+FrameScene(Scene vessels,
+           const Scene & given,
+           const AngiogramSettings & settings,
+           const VesselTree * tree,
+           double iodine)
+{
+  Scene devices;
+  if (tree != nullptr && vessels.NumberOfCylinders() > 0)
   {
-    devices = GuidingCatheter(vessels, rootCylinder, settings.catheter, iodine);
+    if (settings.guidewire.enabled)
+    {
+      devices.objects = Guidewire(vessels, *tree, settings.guidewire);
+    }
+    if (settings.catheter.enabled)
+    {
+      const std::vector<SceneObject> catheter =
+        GuidingCatheter(vessels, RootCylinder(*tree), settings.catheter, iodine);
+      devices.objects.insert(devices.objects.end(), catheter.begin(), catheter.end());
+    }
   }
   for (const SceneObject & object : given.objects)
   {
@@ -74,8 +98,12 @@ WithDevices(Scene vessels, const Scene & given, const AngiogramSettings & settin
       vessels.objects.push_back(object);
     }
   }
-  vessels.objects.insert(vessels.objects.end(), devices.begin(), devices.end());
-  return vessels;
+  AngiogramFrameScene scene { CompiledScene(vessels, GeometryOptions(settings)), std::nullopt };
+  if (!devices.objects.empty())
+  {
+    scene.devices.emplace(devices, GeometryOptions(settings));
+  }
+  return scene;
 }
 
 /** View `v`'s labels from the first-hit stacks: mask, label map, depth and projected centrelines. */
@@ -101,10 +129,13 @@ ViewLabels(const AngiogramRenderer::Frame & frame,
   out.labels->Allocate();
   const std::size_t n = cylinders->GetLargestPossibleRegion().GetNumberOfPixels();
   const std::int32_t * c = cylinders->GetBufferPointer();
+  const auto vesselHits = ExtractView<std::int32_t>(frame.vesselLabels.GetPointer(), v);
+  const std::int32_t * h = vesselHits->GetBufferPointer();
   for (std::size_t i = 0; i < n; ++i)
   {
-    // The mask is the vessels': a device's pixels keep their own label value but are not vessel.
-    out.mask->GetBufferPointer()[i] = c[i] >= 0 && vessels.CylinderMaterial()[c[i]] < 0 ? 255 : 0;
+    // The mask is the vessels', whatever device lies in front (a device's pixels carry its own
+    // label); objects of the scene's own with a material are not vessel either.
+    out.mask->GetBufferPointer()[i] = h[i] >= 0 && vessels.CylinderMaterial()[h[i]] < 0 ? 255 : 0;
     // Cylinder index + 1; a 16-bit PNG holds 65534 cylinders, far more than any tree has.
     out.labels->GetBufferPointer()[i] =
       static_cast<unsigned short>(c[i] >= 0 ? std::min<std::int32_t>(c[i] + 1, 65535) : 0);
@@ -124,26 +155,25 @@ AngiogramSequenceRenderer::AngiogramSequenceRenderer(const AngiogramSettings & s
 {
 }
 
-CompiledScene
+AngiogramFrameScene
 AngiogramSequenceRenderer::FilledVessels(const Scene & vessels) const
 {
   const Scene filled = FillWithContrast(ContrastFilled(vessels), m_Settings.concentration);
-  int root = 0;
-  if (m_Settings.catheter.enabled && filled.NumberOfCylinders() > 0)
+  std::optional<VesselTree> tree;
+  if (AnyDevice(m_Settings) && filled.NumberOfCylinders() > 0)
   {
-    root = RootCylinder(VesselTree(CompiledScene(filled, GeometryOptions(m_Settings))));
+    tree.emplace(CompiledScene(filled, GeometryOptions(m_Settings)));
   }
-  return CompiledScene(WithDevices(filled, vessels, m_Settings, root, m_Settings.concentration),
-                       GeometryOptions(m_Settings));
+  return FrameScene(filled, vessels, m_Settings, tree ? &*tree : nullptr, m_Settings.concentration);
 }
 
 AngiogramSequenceFrame
-AngiogramSequenceRenderer::RenderFrame(const CompiledScene & vessels, double time, double contraction) const
+AngiogramSequenceRenderer::RenderFrame(const AngiogramFrameScene & scene, double time, double contraction) const
 {
   AngiogramSequenceFrame frame;
   frame.time = time;
   frame.contraction = contraction;
-  frame.rendered = m_Renderer.Render(vessels, m_Settings.labels);
+  frame.rendered = m_Renderer.Render(scene.vessels, m_Settings.labels, scene.devices ? &*scene.devices : nullptr);
   const ProjectionGeometry & geometry = Geometry();
   const auto size = frame.rendered.iodine->GetLargestPossibleRegion().GetSize();
   const std::size_t n = size[0] * size[1];
@@ -153,11 +183,12 @@ AngiogramSequenceRenderer::RenderFrame(const CompiledScene & vessels, double tim
     frame.iodineSum.push_back(std::accumulate(p, p + n, 0.0));
     if (m_Settings.labels)
     {
-      frame.labels.push_back(ViewLabels(frame.rendered, v, vessels, geometry));
+      frame.labels.push_back(ViewLabels(frame.rendered, v, scene.vessels, geometry));
     }
   }
   frame.rendered.depth = nullptr;
   frame.rendered.labels = nullptr;
+  frame.rendered.vesselLabels = nullptr;
   return frame;
 }
 
@@ -199,7 +230,6 @@ AngiogramSequenceRenderer::Render(const Scene & vessels, const Progress & progre
   const SceneGeometryOptions options = GeometryOptions(m_Settings);
   const Scene filled = ContrastFilled(vessels);
   const VesselTree tree { CompiledScene(filled, options) };
-  const int root = RootCylinder(tree);
   for (unsigned f = 0; f < run.frames; ++f)
   {
     const double time = run.startTime + f / run.frameRate;
@@ -210,8 +240,8 @@ AngiogramSequenceRenderer::Render(const Scene & vessels, const Progress & progre
       contraction = CardiacContraction(run.cardiac, time);
       scene = DeformScene(scene, contraction, run.heart, run.cardiac);
     }
-    scene = WithDevices(std::move(scene), vessels, m_Settings, root, run.bolus.peakConcentration);
-    sequence.frames.push_back(RenderFrame(CompiledScene(scene, options), time, contraction));
+    sequence.frames.push_back(RenderFrame(
+      FrameScene(std::move(scene), vessels, m_Settings, &tree, run.bolus.peakConcentration), time, contraction));
     report(0.8 * (f + 1.0) / run.frames);
   }
   for (unsigned v = 0; v < views; ++v)

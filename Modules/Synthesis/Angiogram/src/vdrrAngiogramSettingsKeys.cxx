@@ -63,6 +63,8 @@ MakeKeys()
       ValueRange::Finite(), +[](Settings & s) -> bool & { return s.catheter.enabled; }, false },
     { "devices.catheter_french", "--catheter-french", "Guiding catheter's outer diameter, French (3 F = 1 mm)",
       "a catheter size", "F", ValueRange::Closed(4, 10), +[](Settings & s) -> double & { return s.catheter.french; } },
+    { "devices.guidewire", "--guidewire", "A 0.014\" guidewire with a radiopaque tip down the tree's longest path", "", "",
+      ValueRange::Finite(), +[](Settings & s) -> bool & { return s.guidewire.enabled; }, true },
 
     { "detector.quanta", "--quanta", "Quanta per pixel at the median pixel (exposure control)",
       "quanta per pixel at the median pixel", "", ValueRange::Closed(0, 1e9),

@@ -376,7 +376,7 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       scene = ReadVesselFile(Resolve(m.file, m.treeFiles[t]).string()).scene;
     }
     const AngiogramSequenceRenderer pipeline(settings, geometry);
-    std::optional<CompiledScene> compiled;
+    std::optional<AngiogramFrameScene> compiled;
     try
     {
       compiled.emplace(pipeline.FilledVessels(scene));

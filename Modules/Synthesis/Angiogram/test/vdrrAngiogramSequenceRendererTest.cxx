@@ -11,12 +11,6 @@
 namespace
 {
 
-vdrr::Scene
-Coronaries()
-{
-  return vdrr::ReadSceneFile(std::string(VDRR_DATA_DIR) + "/Scenes/lca.scene.json").scene;
-}
-
 vdrr::AngiogramSettings
 SmallRun(unsigned frames)
 {
@@ -44,7 +38,7 @@ TEST(AngiogramSequenceRenderer, ARunHoldsTheFirstFramesExposureAndTheFullestFram
 {
   const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
   const vdrr::AngiogramSequenceRenderer pipeline(SmallRun(3), geometry);
-  const vdrr::AngiogramSequence sequence = pipeline.Render(Coronaries());
+  const vdrr::AngiogramSequence sequence = pipeline.Render(vdrr::test::Coronaries());
   ASSERT_FALSE(sequence.still);
   ASSERT_EQ(sequence.frames.size(), 3u);
   ASSERT_EQ(sequence.held.size(), 2u);
@@ -88,10 +82,11 @@ TEST(AngiogramSequenceRenderer, ARunOfBlankFramesRendersAsABlankStillFrameDoes)
   settings.imaging.detectorQuanta = 1e-9;
   const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
   const vdrr::AngiogramSequenceRenderer pipeline(settings, geometry);
-  const vdrr::AngiogramSequence sequence = pipeline.Render(Coronaries());
+  const vdrr::AngiogramSequence sequence = pipeline.Render(vdrr::test::Coronaries());
   ASSERT_EQ(sequence.frames.size(), 2u);
   settings.sequence.frames = 0;
-  const vdrr::AngiogramSequence still = vdrr::AngiogramSequenceRenderer(settings, geometry).Render(Coronaries());
+  const vdrr::AngiogramSequence still =
+    vdrr::AngiogramSequenceRenderer(settings, geometry).Render(vdrr::test::Coronaries());
   const auto * flat = still.frames[0].images[0].image.GetPointer();
   for (unsigned v = 0; v < 2; ++v)
   {
@@ -109,7 +104,7 @@ TEST(AngiogramSequenceRenderer, AStillFrameIsTheFilledTreeWithItsLabels)
   vdrr::AngiogramSettings settings = SmallRun(0);
   const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
   const vdrr::AngiogramSequenceRenderer pipeline(settings, geometry);
-  const auto scene = Coronaries();
+  const auto scene = vdrr::test::Coronaries();
   const vdrr::AngiogramSequence sequence = pipeline.Render(scene);
   ASSERT_TRUE(sequence.still);
   ASSERT_EQ(sequence.frames.size(), 1u);
@@ -126,14 +121,22 @@ TEST(AngiogramSequenceRenderer, AStillFrameIsTheFilledTreeWithItsLabels)
     const auto & labels = frame.labels[v];
     const std::size_t n = 48 * 48;
     std::size_t vessel = 0;
-    // Labels 1 .. N are the N vessel cylinders; the catheter's come after them, outside the mask.
+    // Labels 1 .. N are the N vessel cylinders; the catheter's come after them where it is the
+    // nearer first hit, and the mask is the vessels' whatever lies in front.
     const std::size_t vessels = scene.NumberOfCylinders();
     for (std::size_t i = 0; i < n; ++i)
     {
       const bool onVessel = labels.mask->GetBufferPointer()[i] == 255;
       const unsigned short label = labels.labels->GetBufferPointer()[i];
       vessel += onVessel ? 1 : 0;
-      EXPECT_EQ(onVessel, label > 0 && label <= vessels) << i;
+      if (label > 0 && label <= vessels)
+      {
+        EXPECT_TRUE(onVessel) << i;
+      }
+      if (label == 0)
+      {
+        EXPECT_FALSE(onVessel) << i;
+      }
       EXPECT_EQ(label > 0, labels.depth->GetBufferPointer()[i] > 0) << i;
     }
     EXPECT_GT(vessel, 20u);
@@ -146,7 +149,7 @@ TEST(AngiogramSequenceRenderer, WithoutLabelsGivesNone)
   vdrr::AngiogramSettings settings = SmallRun(0);
   settings.labels = false;
   const vdrr::AngiogramSequenceRenderer pipeline(settings, vdrr::test::CoronaryViews(32, 4.0));
-  const auto sequence = pipeline.Render(Coronaries());
+  const auto sequence = pipeline.Render(vdrr::test::Coronaries());
   EXPECT_TRUE(sequence.frames[0].labels.empty());
   EXPECT_EQ(sequence.frames[0].images.size(), 2u);
 }

@@ -2,6 +2,9 @@
 #define vdrrAngiogramTestViews_h
 
 #include "vdrrProjectionGeometry.h"
+#include "vdrrSceneJson.h"
+
+#include <string>
 
 namespace vdrr::test
 {
@@ -25,6 +28,13 @@ CoronaryViews(unsigned pixels, double spacing)
   geometry.AddView(ProjectionView::FromCArm("LAO30_CRA20", lao, detector));
   geometry.AddView(ProjectionView::FromCArm("RAO30_CAU20", rao, detector));
   return geometry;
+}
+
+/** The committed LCA tree (Data/Scenes/lca.scene.json). */
+inline Scene
+Coronaries()
+{
+  return ReadSceneFile(std::string(VDRR_DATA_DIR) + "/Scenes/lca.scene.json").scene;
 }
 
 } // namespace vdrr::test

@@ -17,12 +17,6 @@
 namespace
 {
 
-vdrr::Scene
-Coronaries()
-{
-  return vdrr::ReadSceneFile(std::string(VDRR_DATA_DIR) + "/Scenes/lca.scene.json").scene;
-}
-
 vdrr::AngiogramSettings
 Still(bool catheter)
 {
@@ -68,7 +62,7 @@ TEST(GuidingCatheter, TheCentrelineLeavesTheOstiumAndClimbsTheAorta)
 
 TEST(GuidingCatheter, LumenOfIodineInsideAWallOfSteel)
 {
-  const vdrr::Scene vessels = Coronaries();
+  const vdrr::Scene vessels = vdrr::test::Coronaries();
   vdrr::CatheterParameters catheter;
   catheter.french = 6;
   const std::vector<vdrr::SceneObject> objects = vdrr::GuidingCatheter(vessels, 0, catheter, 350);
@@ -90,23 +84,24 @@ TEST(GuidingCatheter, LumenOfIodineInsideAWallOfSteel)
 TEST(GuidingCatheter, AFrameShowsItWithItsOwnLabelOutsideTheVesselMask)
 {
   const auto geometry = vdrr::test::CoronaryViews(96, 1.5);
-  const vdrr::Scene vessels = Coronaries();
+  const vdrr::Scene vessels = vdrr::test::Coronaries();
   const vdrr::AngiogramSequenceRenderer with(Still(true), geometry);
   const vdrr::AngiogramSequenceRenderer without(Still(false), geometry);
-  const vdrr::CompiledScene scene = with.FilledVessels(vessels);
-  ASSERT_EQ(scene.Materials().size(), 2u);
+  const vdrr::AngiogramFrameScene scene = with.FilledVessels(vessels);
+  ASSERT_TRUE(scene.devices);
+  ASSERT_EQ(scene.devices->Materials().size(), 2u);
+  EXPECT_TRUE(scene.vessels.Materials().empty());
   const vdrr::AngiogramSequenceFrame a = with.RenderFrame(scene);
   const vdrr::AngiogramSequenceFrame b = without.RenderFrame(without.FilledVessels(vessels));
   const int firstDevice = static_cast<int>(vessels.NumberOfCylinders());
   const std::size_t n = 96 * 96;
   for (unsigned v = 0; v < 2; ++v)
   {
-    // The vessels' iodine is the same with the catheter and without it (the catheter's lumen has a
-    // stack of its own), to float rounding of the subtraction.
+    // The vessels' iodine is the same with the catheter and without it: the catheter is laid over
+    // them in a pass of its own, its lumen a stack of its own.
     for (std::size_t i = 0; i < n; ++i)
     {
-      ASSERT_NEAR(
-        a.rendered.iodine->GetBufferPointer()[v * n + i], b.rendered.iodine->GetBufferPointer()[v * n + i], 1e-6);
+      ASSERT_EQ(a.rendered.iodine->GetBufferPointer()[v * n + i], b.rendered.iodine->GetBufferPointer()[v * n + i]);
     }
     std::size_t catheterPixels = 0;
     std::size_t darker = 0;
@@ -116,18 +111,93 @@ TEST(GuidingCatheter, AFrameShowsItWithItsOwnLabelOutsideTheVesselMask)
       if (label > firstDevice)
       {
         ++catheterPixels;
-        EXPECT_EQ(a.labels[v].mask->GetBufferPointer()[i], 0) << "a catheter pixel in the vessel mask";
         darker += a.rendered.transmission->GetBufferPointer()[v * n + i] <
                   b.rendered.transmission->GetBufferPointer()[v * n + i];
       }
-      else
-      {
-        EXPECT_EQ(a.labels[v].mask->GetBufferPointer()[i], b.labels[v].mask->GetBufferPointer()[i]);
-      }
+      // The mask is the vessels', catheter in front or not.
+      EXPECT_EQ(a.labels[v].mask->GetBufferPointer()[i], b.labels[v].mask->GetBufferPointer()[i]);
     }
     // The catheter crosses the field (2 mm wide, 1.5 mm pixels: a line of pixels), and where it is
     // the first thing a ray meets the image is darker than without it.
     EXPECT_GT(catheterPixels, 40u) << "view " << v;
     EXPECT_EQ(darker, catheterPixels) << "view " << v;
+  }
+}
+
+TEST(Guidewire, FollowsTheLongestPathWithATungstenTip)
+{
+  const vdrr::Scene vessels = vdrr::test::Coronaries();
+  const vdrr::VesselTree tree(vdrr::CompiledScene(vessels, vdrr::SceneGeometryOptions()));
+  const std::vector<Eigen::Vector3d> path = vdrr::LongestPathCentreline(vessels, tree, 2, 3);
+  ASSERT_GE(path.size(), 10u);
+  double length = 0;
+  for (std::size_t k = 1; k < path.size(); ++k)
+  {
+    const double step = (path[k] - path[k - 1]).norm();
+    EXPECT_GT(step, 0.9) << k;
+    // 2 mm along a vessel; at a junction the child starts off its parent's centreline, inside the
+    // parent's lumen (a radius of at most 2.5 mm here).
+    EXPECT_LT(step, 2 + 2.5) << k;
+    // It never doubles back.
+    if (k + 1 < path.size())
+    {
+      EXPECT_GT((path[k] - path[k - 1]).dot(path[k + 1] - path[k]), 0) << k;
+    }
+    length += step;
+  }
+  // As long as the farthest end is from its root, less the 3 mm margin (to the sampling step).
+  double farthest = 0;
+  for (const auto & b : tree.Branches())
+  {
+    farthest = std::max(farthest, b.distanceFromRoot + b.length);
+  }
+  EXPECT_NEAR(length, farthest - 3, 2.5);
+
+  vdrr::GuidewireParameters wire;
+  const std::vector<vdrr::SceneObject> objects = vdrr::Guidewire(vessels, tree, wire);
+  ASSERT_EQ(objects.size(), 2u);
+  EXPECT_EQ(*objects[0].material, "iron");
+  EXPECT_EQ(*objects[1].material, "tungsten");
+  EXPECT_DOUBLE_EQ(*objects[1].mu, 0.1 * wire.fill * vdrr::NominalDensity(vdrr::Material::Tungsten));
+  // The tip is the last ~30 mm and joins the wire.
+  const auto & tip = objects[1].cylinders[0].trajectory.points;
+  const auto & body = objects[0].cylinders[0].trajectory.points;
+  EXPECT_EQ(body.back(), tip.front());
+  double tipLength = 0;
+  for (std::size_t k = 1; k < tip.size(); ++k)
+  {
+    tipLength += (tip[k] - tip[k - 1]).norm();
+  }
+  EXPECT_NEAR(tipLength, wire.tipLengthMm, 2.1);
+  wire.diameterMm = 0;
+  EXPECT_THROW(vdrr::Guidewire(vessels, tree, wire), vdrr::InputError);
+}
+
+TEST(Guidewire, AFrameWithTheWireHasItsLabelsOutsideTheMask)
+{
+  const auto geometry = vdrr::test::CoronaryViews(96, 1.5);
+  vdrr::AngiogramSettings settings = Still(false);
+  settings.guidewire.enabled = true;
+  const vdrr::AngiogramSequenceRenderer pipeline(settings, geometry);
+  const vdrr::Scene vessels = vdrr::test::Coronaries();
+  const vdrr::AngiogramFrameScene scene = pipeline.FilledVessels(vessels);
+  ASSERT_TRUE(scene.devices);
+  ASSERT_EQ(scene.devices->Materials().size(), 2u); // iron, tungsten
+  const vdrr::AngiogramSequenceFrame frame = pipeline.RenderFrame(scene);
+  // The wire runs inside the vessels, laid over them: the image is darker along it than without it,
+  // and the vessel mask is the same (the vessel is the first thing its rays meet).
+  const vdrr::AngiogramSequenceRenderer plain(Still(false), geometry);
+  const vdrr::AngiogramSequenceFrame without = plain.RenderFrame(plain.FilledVessels(vessels));
+  for (unsigned v = 0; v < 2; ++v)
+  {
+    const std::size_t n = 96 * 96;
+    std::size_t darker = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ASSERT_EQ(frame.labels[v].mask->GetBufferPointer()[i], without.labels[v].mask->GetBufferPointer()[i]);
+      darker += frame.rendered.transmission->GetBufferPointer()[v * n + i] <
+                without.rendered.transmission->GetBufferPointer()[v * n + i];
+    }
+    EXPECT_GT(darker, 30u) << "view " << v;
   }
 }
