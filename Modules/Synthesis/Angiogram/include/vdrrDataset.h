@@ -40,7 +40,16 @@ struct DatasetManifest
   unsigned noiseDraws = 10;
   AngiogramSettings imaging;
   bool anatomyPerTree = true; ///< each tree gets its own patient (anatomy seed = tree seed)
+  /** Imaging settings drawn per tree (domain randomisation): a settings key of a real-valued row
+   * (`detector.quanta`) and the interval its value is drawn from, uniformly, inside the row's range.
+   * In the manifest's order (keys sorted); empty: every tree takes `imaging` as it is. */
+  std::vector<std::pair<std::string, std::array<double, 2>>> imagingRanges;
 };
+
+/** Tree t's imaging settings: the manifest's `imaging`, its own anatomy seed when anatomyPerTree,
+ * and its draws from imagingRanges (seeded by the tree's seed, so a tree's settings do not depend
+ * on how many trees the manifest has). */
+AngiogramSettings TreeImaging(const DatasetManifest & manifest, unsigned tree);
 
 /** Read and check a manifest; every problem is a vdrr::InputError naming the file and JSON path. */
 DatasetManifest ReadDatasetManifest(const std::string & file);

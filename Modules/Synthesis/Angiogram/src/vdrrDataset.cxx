@@ -2,6 +2,8 @@
 
 #include "vdrrAngiogramOutputs.h"
 #include "vdrrAngiogramSequenceRenderer.h"
+#include "vdrrAngiogramSettingsKeys.h"
+#include "vdrrJsonDiagnostics.h"
 #include "vdrrJsonObjectReader.h"
 #include "vdrrJsonParser.h"
 #include "vdrrJsonWriter.h"
@@ -216,10 +218,63 @@ ReadDatasetManifest(const std::string & file)
     m.imaging = ParseAngiogramSettings(document["imaging"], file, "imaging");
   }
   r.Known("imaging");
+  if (r.Has("imaging_ranges"))
+  {
+    const nlohmann::json & ranges = document["imaging_ranges"];
+    if (!ranges.is_object())
+    {
+      throw InputError(
+        file, "imaging_ranges", "expected an object of settings keys and [min, max], got " + ShownJsonValue(&ranges));
+    }
+    for (auto it = ranges.begin(); it != ranges.end(); ++it)
+    {
+      const std::string field = JsonMember("imaging_ranges", it.key());
+      const AngiogramSettingsKey * row = nullptr;
+      try
+      {
+        row = &FindAngiogramSetting(it.key());
+      }
+      catch (const std::out_of_range &)
+      {
+        throw InputError(file, field, "not a settings key (Documentation/Formats.md, settings.json)");
+      }
+      if (row->IsBoolean() || row->IsInteger())
+      {
+        throw InputError(file, field, "only real-valued settings are drawn; this one is a flag or a whole number");
+      }
+      const nlohmann::json & pair = it.value();
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number() || !pair[1].is_number() ||
+          !row->range.Contains(pair[0].get<double>()) || !row->range.Contains(pair[1].get<double>()) ||
+          pair[0].get<double>() > pair[1].get<double>())
+      {
+        throw InputError(file,
+                         field,
+                         "expected [min, max] with min <= max, each " + row->Expected() + ", got " +
+                           ShownJsonValue(&pair));
+      }
+      m.imagingRanges.emplace_back(it.key(), std::array<double, 2> { pair[0].get<double>(), pair[1].get<double>() });
+    }
+  }
+  r.Known("imaging_ranges");
   r.Finish();
   if (m.imaging.sequence.frames != 0)
   {
     throw InputError(file, "imaging.sequence.frames", "a dataset renders still frames: expected 0");
+  }
+  // Every tree's draws must make settings that hold together (a white level above the black one):
+  // checked now, so that a run never stops half way.
+  for (unsigned t = 0; t < m.trees && !m.imagingRanges.empty(); ++t)
+  {
+    const AngiogramSettings drawn = TreeImaging(m, t);
+    try
+    {
+      drawn.imaging.Validate();
+    }
+    catch (const InputError & e)
+    {
+      throw InputError(
+        file, "imaging_ranges", "tree " + std::to_string(t) + " draws " + e.Field() + ": " + e.Problem());
+    }
   }
   // Refuse absurd requests before any work.
   const ProjectionGeometry views = DatasetViews(m);
@@ -236,6 +291,25 @@ ReadDatasetManifest(const std::string & file)
     throw InputError(file, "trees", s.str());
   }
   return m;
+}
+
+AngiogramSettings
+TreeImaging(const DatasetManifest & m, unsigned tree)
+{
+  AngiogramSettings settings = m.imaging;
+  const std::uint64_t treeSeed = m.firstSeed + tree;
+  if (m.anatomyPerTree)
+  {
+    settings.imaging.thorax.seed = m.treeFiles.empty() ? treeSeed : tree + 1;
+  }
+  // Its own stream: the draws change neither the tree nor its views.
+  PortableRandom random((m.treeFiles.empty() ? treeSeed : tree + 1) ^ 0x696d6167696e67ull);
+  for (const auto & [key, range] : m.imagingRanges)
+  {
+    const double value = random.Uniform(range[0], range[1]);
+    std::get<double & (*)(AngiogramSettings &)>(FindAngiogramSetting(key).field)(settings) = value;
+  }
+  return settings;
 }
 
 ProjectionGeometry
@@ -290,11 +364,7 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     std::filesystem::create_directories(treeDir);
     const std::uint64_t treeSeed = m.firstSeed + t;
     const std::string source = m.treeFiles.empty() ? ToString(m.preset) : m.treeFiles[t];
-    AngiogramSettings settings = m.imaging;
-    if (m.anatomyPerTree)
-    {
-      settings.imaging.thorax.seed = m.treeFiles.empty() ? treeSeed : t + 1;
-    }
+    const AngiogramSettings settings = TreeImaging(m, t);
     const auto viewDir = [&](unsigned v) { return treeDir / Numbered("view", v); };
     for (unsigned v = 0; v < views; ++v)
     {
@@ -440,6 +510,15 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
   run["noise_draws"] = m.noiseDraws;
   run["anatomy_per_tree"] = m.anatomyPerTree;
   run["imaging"] = AngiogramSettingsToJson(m.imaging);
+  if (!m.imagingRanges.empty())
+  {
+    nlohmann::ordered_json ranges = nlohmann::ordered_json::object();
+    for (const auto & [key, range] : m.imagingRanges)
+    {
+      ranges[key] = { range[0], range[1] };
+    }
+    run["imaging_ranges"] = ranges;
+  }
   finals.StageText(directory / "manifest.json", JsonText(run));
   finals.Commit();
   return summary;

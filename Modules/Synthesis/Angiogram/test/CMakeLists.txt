@@ -1,4 +1,4 @@
 vdrr_add_gtest(NAME VesselDRRAngiogramTests
   SOURCES vdrrVesselTreeTest.cxx vdrrContrastBolusTest.cxx vdrrCardiacMotionTest.cxx vdrrAngiogramLabelsTest.cxx
-    vdrrAngiogramRendererTest.cxx vdrrAngiogramSequenceRendererTest.cxx vdrrGuidingCatheterTest.cxx
+    vdrrAngiogramRendererTest.cxx vdrrAngiogramSequenceRendererTest.cxx vdrrGuidingCatheterTest.cxx vdrrTreeImagingTest.cxx
   LIBS VesselDRRAngiogram VesselDRRSceneIO)
