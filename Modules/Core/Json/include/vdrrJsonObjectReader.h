@@ -47,7 +47,7 @@ public:
   /** A number in `range`; `expected` says what it is ("a fraction in [0, 0.95]"). */
   void Number(const char * key, double & field, const ValueRange & range, const std::string & expected)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -65,7 +65,7 @@ public:
   void Count(const char * key, TUnsigned & field, const ValueRange & range, const std::string & expected)
   {
     static_assert(std::is_unsigned_v<TUnsigned>, "counts and seeds are unsigned");
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -83,7 +83,7 @@ public:
 
   void Boolean(const char * key, bool & field)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -95,7 +95,7 @@ public:
   /** The members of the object `key`, read by `read` and then finished. */
   void Object(const char * key, const std::function<void(JsonObjectReader &)> & read)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -108,7 +108,7 @@ public:
 
   void String(const char * key, std::string & field)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -119,7 +119,7 @@ public:
 
   void Strings(const char * key, std::vector<std::string> & field)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -139,7 +139,7 @@ public:
   /** Two numbers [a, b], a <= b, both in `range`. */
   void Pair(const char * key, std::array<double, 2> & field, const ValueRange & range, const std::string & expected)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {
@@ -156,12 +156,12 @@ public:
   }
 
   /** Accept `key`, read by someone else. */
-  void Known(const char * key) { m_Known.push_back(key); }
+  void Known(const char * key) { m_Known.emplace_back(key); }
 
   /** Two numbers, each in `range`. */
   void Two(const char * key, std::array<double, 2> & field, const ValueRange & range, const std::string & expected)
   {
-    m_Known.push_back(key);
+    m_Known.emplace_back(key);
     const auto it = m_Object.find(key);
     if (it == m_Object.end())
     {

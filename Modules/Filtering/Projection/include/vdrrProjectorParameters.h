@@ -26,7 +26,7 @@ public:
 
   ProjectorParameters & Set(const std::string & name, Value value)
   {
-    m_Values[name] = std::move(value);
+    m_Values[name] = value;
     return *this;
   }
 

@@ -35,8 +35,8 @@ DetectorTiles::DetectorTiles(const ProjectionView & view,
   const unsigned rows = view.Detector().size[1];
   m_TilesX = (columns + tileSize - 1) / tileSize;
   m_TilesY = (rows + tileSize - 1) / tileSize;
-  const Eigen::Vector3d source = view.Source();
-  const Eigen::Vector3d origin = view.DetectorOrigin();
+  const Eigen::Vector3d & source = view.Source();
+  const Eigen::Vector3d & origin = view.DetectorOrigin();
   Eigen::Vector3d normal = view.DetectorNormal();
   if (normal.dot(origin - source) < 0)
   {

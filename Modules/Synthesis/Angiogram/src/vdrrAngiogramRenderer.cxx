@@ -199,7 +199,7 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels, const Comp
     frame.labels->DisconnectPipeline();
     frame.vesselLabels = frame.labels;
   }
-  if (devices != nullptr && devices->Cylinders().size() > 0)
+  if (devices != nullptr && !devices->Cylinders().empty())
   {
     // The devices, laid over the vessels: projected on their own and added, material by material,
     // so that a wire inside a vessel is not taken out by the vessel's priority.

@@ -72,14 +72,14 @@ CatheterCentreline(const Eigen::Vector3d & ostium,
   const Eigen::Vector3d root = ostium - 15 * across;
 
   std::vector<Eigen::Vector3d> points;
-  points.push_back(ostium + catheter.engagementMm * d);
-  points.push_back(ostium - 5 * d);
+  points.emplace_back(ostium + catheter.engagementMm * d);
+  points.emplace_back(ostium - 5 * d);
   // The secondary curve rests on the aortic wall opposite the ostium, then the shaft climbs.
-  points.push_back(root - 6 * across + 12 * ascending);
-  points.push_back(root - 4 * across + 35 * ascending);
+  points.emplace_back(root - 6 * across + 12 * ascending);
+  points.emplace_back(root - 4 * across + 35 * ascending);
   for (double s = 60; s < catheter.ascendingLengthMm; s += 25)
   {
-    points.push_back(root + s * ascending);
+    points.emplace_back(root + s * ascending);
   }
   // The arch: a half circle of radius 32 mm in the vertical plane through `arch`, from the top of
   // the ascending aorta to the top of the descending one, in steps of 30 degrees (16.6 mm chords).
@@ -89,12 +89,12 @@ CatheterCentreline(const Eigen::Vector3d & ostium,
   for (int step = 0; step <= 6; ++step)
   {
     const double theta = step * Pi / 6;
-    points.push_back(centre - radius * std::cos(theta) * arch + radius * std::sin(theta) * up);
+    points.emplace_back(centre - radius * std::cos(theta) * arch + radius * std::sin(theta) * up);
   }
   const Eigen::Vector3d descending = points.back();
   for (double s = 35; s <= catheter.descendingLengthMm; s += 35)
   {
-    points.push_back(descending - s * up);
+    points.emplace_back(descending - s * up);
   }
   return points;
 }
