@@ -4,6 +4,7 @@
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrProjectorFactory.h"
 #include "vdrrRtkGeometryXml.h"
+#include "vdrrSceneTransform.h"
 #include "vdrrVesselFormats.h"
 #include "vdrrViewsJson.h"
 
@@ -119,6 +120,12 @@ AddImportOptions(CLI::App & app, ImportOptions & options)
     "Attenuation of an imported tree in mm^-1 (.tre/.swc/.csv carry none; default 0.0975, iodinated blood)");
   app.add_option(
     "--swc-units", options.swcUnits, "Unit of an SWC input, mm or um; overrides its '# units:' header line");
+  app.add_flag("--centre,--center",
+               options.centre,
+               "Move the tree's bounding-box centre to the isocentre (real trees come in their scanner's coordinates)");
+  app.add_option("--translate", options.translate, "Move the tree by X,Y,Z mm (after --centre)")
+    ->delimiter(',')
+    ->expected(3);
 }
 
 SceneFile
@@ -148,7 +155,25 @@ LoadScene(const std::string & file, const ImportOptions & import)
       throw std::invalid_argument("--swc-units: the input is not an SWC file");
     }
   }
-  return ReadVesselFile(file, read);
+  SceneFile scene = ReadVesselFile(file, read);
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  if (import.centre)
+  {
+    offset = -SceneCentre(scene.scene);
+  }
+  if (!import.translate.empty())
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      RequireOption("--translate", import.translate[d], ValueRange::Closed(-1e6, 1e6), "a distance", "mm");
+      offset[d] += import.translate[d];
+    }
+  }
+  if (offset != Eigen::Vector3d::Zero())
+  {
+    scene.scene = TranslatedScene(scene.scene, offset);
+  }
+  return scene;
 }
 
 void

@@ -168,6 +168,25 @@ add_test(NAME Angiograms.SamplesAreReproducible
     $<TARGET_FILE:vdrr-angiogram> ${OUT}/sample-lca.scene.json --views ${V}/lca-clinical.views.json --seed 1
       --no-labels -o ${OUT}/sample-lca)
 set_tests_properties(Angiograms.SamplesAreReproducible PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree)
+# A real tree as it comes: a centreline table with CRLF line ends, 180 mm from the isocentre. No
+# view sees it where it is (0 samples accepted); --centre brings it into every view.
+add_test(NAME Import.OffCentreTreeIsOutOfView
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/off-centre
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/off-centre-crlf.csv;--views;${V}/lca-clinical.views.json;--method;exact;-o;${OUT}/off-centre"
+    "-DEXPECT_STDOUT=samples tested, 0 accepted"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Import.CentreBringsTheTreeIntoView
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/centred
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/off-centre-crlf.csv;--centre;--views;${V}/lca-clinical.views.json;--method;exact;-o;${OUT}/centred"
+    "-DEXPECT_STDOUT=samples tested, [1-9][0-9]* accepted"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Import.TranslateTakesThreeFiniteNumbers
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/translate-nan -DEXPECT_FAILURE=ON
+    "-DEXPECT_STDERR=--translate: expected a distance"
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/off-centre-crlf.csv;--translate;1,2,nan;--views;${V}/lca-clinical.views.json;-o;${OUT}/translate-nan"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Import.OffCentreTreeIsOutOfView Import.CentreBringsTheTreeIntoView
+  Import.TranslateTakesThreeFiniteNumbers PROPERTIES LABELS app)
 add_test(NAME Compare.SampleFrames
   COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples
     "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/compare-samples/report.json;--panel;${OUT}/compare-samples/panel.png"

@@ -9,6 +9,7 @@ vdrr_add_module(NAME VesselDRRGeometry
     src/vdrrArcLengthTable.cxx
     src/vdrrProfile.cxx
     src/vdrrScene.cxx
+    src/vdrrSceneTransform.cxx
     src/vdrrSectionSolid.cxx
     src/vdrrGeneralizedCylinder.cxx
     src/vdrrSectionIndex.cxx

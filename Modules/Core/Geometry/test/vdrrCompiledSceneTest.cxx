@@ -3,6 +3,7 @@
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrScene.h"
+#include "vdrrSceneTransform.h"
 
 #include <gtest/gtest.h>
 
@@ -396,4 +397,41 @@ TEST(CompiledScene, BoundsCoverEverySectionAndNoMore)
   EXPECT_NEAR(scene.Bounds().max().y(), 8, 1e-6);
   EXPECT_NEAR(scene.Bounds().min().z(), -1, 1e-6);
   EXPECT_NEAR(scene.Bounds().max().z(), 1, 1e-6);
+}
+
+TEST(SceneTransform, TranslatingMovesEveryPointAndCentringTheBoundingBox)
+{
+  vdrr::Scene scene;
+  vdrr::SceneObject object;
+  object.mu = 0.1;
+  vdrr::CylinderSpec hermite;
+  hermite.name = "h";
+  hermite.trajectory.p0 = Eigen::Vector3d(100, 0, 0);
+  hermite.trajectory.p1 = Eigen::Vector3d(120, 0, 0);
+  hermite.radius = vdrr::RadiusProfile(2);
+  vdrr::CylinderSpec line;
+  line.name = "c";
+  line.trajectory.type = vdrr::TrajectorySpec::Type::Centreline;
+  line.trajectory.points = { { 110, 0, 0 }, { 110, 10, 0 }, { 110, 20, 5 } };
+  line.radius = vdrr::RadiusProfile(1);
+  object.cylinders = { hermite, line };
+  scene.objects.push_back(object);
+
+  const Eigen::Vector3d offset(-5, 7, 1.5);
+  const vdrr::Scene moved = vdrr::TranslatedScene(scene, offset);
+  EXPECT_EQ(moved.objects[0].cylinders[0].trajectory.p0, hermite.trajectory.p0 + offset);
+  EXPECT_EQ(moved.objects[0].cylinders[0].trajectory.p1, hermite.trajectory.p1 + offset);
+  EXPECT_EQ(moved.objects[0].cylinders[0].trajectory.t0, hermite.trajectory.t0); // directions stay
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(moved.objects[0].cylinders[1].trajectory.points[k], line.trajectory.points[k] + offset);
+  }
+  // The bounds move with it, and centring puts their centre at the origin (to a nanometre: the
+  // sections' bounds are conservative by a few 1e-8 mm, and rounding differs where the points do).
+  EXPECT_LT((vdrr::SceneCentre(moved) - vdrr::SceneCentre(scene) - offset).norm(), 1e-6);
+  const vdrr::Scene centred = vdrr::TranslatedScene(scene, -vdrr::SceneCentre(scene));
+  EXPECT_LT(vdrr::SceneCentre(centred).norm(), 1e-6);
+  const Eigen::AlignedBox3d box = vdrr::CompiledScene(centred, vdrr::SceneGeometryOptions()).Bounds();
+  EXPECT_NEAR(box.min().x(), -box.max().x(), 1e-6);
+  EXPECT_THROW(vdrr::SceneCentre(vdrr::Scene()), std::invalid_argument);
 }
