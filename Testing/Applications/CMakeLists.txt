@@ -185,8 +185,14 @@ add_test(NAME Import.TranslateTakesThreeFiniteNumbers
     "-DEXPECT_STDERR=--translate: expected a distance"
     "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/off-centre-crlf.csv;--translate;1,2,nan;--views;${V}/lca-clinical.views.json;-o;${OUT}/translate-nan"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+# A tube with a repeated point, as real files have them: read, the repeat merged (one warning line).
+add_test(NAME Import.RepeatedPointIsMerged
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/repeated
+    "-DCOMMAND=$<TARGET_FILE:vdrr-inspect>;${PROJECT_SOURCE_DIR}/Testing/Data/repeated-point.tre"
+    "-DEXPECT_STDOUT=1 objects, 1 cylinders"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
 set_tests_properties(Import.OffCentreTreeIsOutOfView Import.CentreBringsTheTreeIntoView
-  Import.TranslateTakesThreeFiniteNumbers PROPERTIES LABELS app)
+  Import.TranslateTakesThreeFiniteNumbers Import.RepeatedPointIsMerged PROPERTIES LABELS app)
 add_test(NAME Compare.SampleFrames
   COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples
     "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/compare-samples/report.json;--panel;${OUT}/compare-samples/panel.png"

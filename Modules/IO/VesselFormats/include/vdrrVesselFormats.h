@@ -6,6 +6,7 @@
 #include "vdrrSceneJson.h"
 
 #include "vdrrEigen.h"
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -48,6 +49,9 @@ struct VesselReadOptions
   /** SWC: the unit of positions and radii. Overrides the file's `# units:` header line; one of
    * the two is required (there is no default: neuron SWC is in µm, vessel SWC often in mm). */
   std::optional<LengthUnit> swcUnits;
+  /** Where a reader says what it changed in a real file (one line per file: repeated consecutive
+   * points merged). None: the line goes to std::cerr as `warning: ...`. */
+  std::function<void(const std::string &)> warning;
 };
 
 /** TubeTK `.tre`, read with ITK's MetaIO (MetaScene, as ITK's SpatialObjectReader does; that

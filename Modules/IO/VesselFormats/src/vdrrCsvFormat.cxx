@@ -50,6 +50,7 @@ Scene
 ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & options)
 {
   const std::vector<std::string> known { "x", "y", "z", "r", "branch" };
+  detail::RepeatedPoints repeated;
   // Column index of x, y, z, r, branch; -1 until the header names it.
   int column[5] = { -1, -1, -1, -1, -1 };
   std::size_t columns = 0;
@@ -143,11 +144,9 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
     }
     Branch & branch = branches[it->second];
     const Eigen::Vector3d p(value[0], value[1], value[2]);
-    if (!branch.points.empty() && p == branch.points.back())
+    if (!branch.points.empty() && repeated.Repeats(p, branch.points.back(), "line " + std::to_string(lineNumber)))
     {
-      throw InputError(file,
-                       "line " + std::to_string(lineNumber),
-                       "point repeats the previous point of its branch; consecutive points must be distinct");
+      continue;
     }
     branch.points.push_back(p);
     branch.radii.push_back(value[3]);
@@ -181,6 +180,7 @@ ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & 
   }
   Scene scene;
   scene.objects.push_back(std::move(object));
+  repeated.Report(file, options);
   return scene;
 }
 

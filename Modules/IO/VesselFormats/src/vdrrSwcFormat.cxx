@@ -63,6 +63,7 @@ Scene
 ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & options)
 {
   std::vector<Node> nodes;
+  detail::RepeatedPoints repeated;
   std::unordered_map<long long, std::size_t> byIndex;
   std::optional<LengthUnit> headerUnit;
   std::size_t unitLine = 0;
@@ -223,16 +224,11 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
         const Node & node = nodes[next];
         reached[next] = true;
         const Eigen::Vector3d p = scale * node.position;
-        if (p == points.back())
+        if (!repeated.Repeats(p, points.back(), "line " + std::to_string(node.line)))
         {
-          throw InputError(file,
-                           "line " + std::to_string(node.line),
-                           "node " + std::to_string(node.index) +
-                             " repeats its parent's position; consecutive points "
-                             "of a vessel must be distinct");
+          points.push_back(p);
+          radii.push_back(scale * node.radius);
         }
-        points.push_back(p);
-        radii.push_back(scale * node.radius);
         if (node.children.size() != 1)
         {
           for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
@@ -242,6 +238,14 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
           break;
         }
         next = node.children.front();
+      }
+      if (points.size() < 2)
+      {
+        throw InputError(file,
+                         "line " + std::to_string(nodes[from].line),
+                         "node " + std::to_string(nodes[from].index) +
+                           " starts a run of one distinct point (its nodes repeat its position); a vessel needs "
+                           "at least two distinct points");
       }
       object.cylinders.push_back(detail::MakeCentrelineCylinder(
         "run-" + std::to_string(object.cylinders.size()), std::move(points), std::move(radii)));
@@ -259,6 +263,7 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
   }
   Scene scene;
   scene.objects.push_back(std::move(object));
+  repeated.Report(file, options);
   return scene;
 }
 

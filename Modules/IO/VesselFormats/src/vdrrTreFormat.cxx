@@ -106,6 +106,7 @@ ClosestOnPolyline(const Tube & tube, const Eigen::Vector3d & x)
 Scene
 ReadTreFile(const std::string & file, const VesselReadOptions & options)
 {
+  detail::RepeatedPoints repeated;
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error))
   {
@@ -255,14 +256,11 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
       {
         throw InputError(file, pointField, "expected a positive radius, got " + ExactNumberText(radius));
       }
-      if (!tube.points.empty() && p == tube.points.back())
+      if (tube.points.empty() || !repeated.Repeats(p, tube.points.back(), pointField))
       {
-        throw InputError(file,
-                         pointField,
-                         "repeats point " + std::to_string(j - 1) + "; consecutive points of a tube must be distinct");
+        tube.points.push_back(p);
+        tube.radii.push_back(radius);
       }
-      tube.points.push_back(p);
-      tube.radii.push_back(radius);
       ++j;
     }
     if (tube.points.size() < 2)
@@ -334,6 +332,7 @@ ReadTreFile(const std::string & file, const VesselReadOptions & options)
   }
   Scene scene;
   scene.objects.push_back(std::move(object));
+  repeated.Report(file, options);
   return scene;
 }
 

@@ -5,9 +5,11 @@
 
 #include "vdrrNumberText.h"
 #include "vdrrScene.h"
+#include "vdrrVesselFormats.h"
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -81,6 +83,50 @@ ParseInteger(const std::string & token, long long & value)
   const auto result = std::from_chars(begin, end, value);
   return begin != end && result.ec == std::errc() && result.ptr == end;
 }
+
+/** Repeated consecutive points, as real files have them (a node at its parent's position): the
+ * repeat is dropped, keeping the first point's radius, and the file gets one warning line saying
+ * how many were merged and where the first was. Nothing else about the geometry changes. */
+class RepeatedPoints
+{
+public:
+  /** Whether `p` repeats `previous`; counts it, and remembers where the first one was. */
+  bool Repeats(const Eigen::Vector3d & p, const Eigen::Vector3d & previous, const std::string & where)
+  {
+    if (p != previous)
+    {
+      return false;
+    }
+    if (m_Merged++ == 0)
+    {
+      m_First = where;
+    }
+    return true;
+  }
+  /** The warning line, if anything was merged. */
+  void Report(const std::string & file, const VesselReadOptions & options) const
+  {
+    if (m_Merged == 0)
+    {
+      return;
+    }
+    const std::string line = file + ": merged " + std::to_string(m_Merged) + " repeated consecutive point" +
+                             (m_Merged == 1 ? "" : "s") + " (the first at " + m_First +
+                             ") into the point before; nothing else was changed";
+    if (options.warning)
+    {
+      options.warning(line);
+    }
+    else
+    {
+      std::cerr << "warning: " << line << '\n';
+    }
+  }
+
+private:
+  std::size_t m_Merged = 0;
+  std::string m_First;
+};
 
 /** A centreline cylinder with a radius per point, built from what the reader checked. */
 inline CylinderSpec

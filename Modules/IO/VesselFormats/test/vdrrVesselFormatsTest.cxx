@@ -135,8 +135,10 @@ TEST(CsvReader, ErrorsNameTheLineAndColumn)
   EXPECT_EQ(e.Field(), "line 4");
   EXPECT_NE(std::string(e.what()).find("at least two distinct points"), std::string::npos) << e.what();
 
+  // A repeated point is merged; what is left, one point, is no centreline.
   e = ExpectInputError([] { Csv("x,y,z,r\n0,0,0,1\n0,0,0,2\n"); });
-  EXPECT_EQ(e.Field(), "line 3");
+  EXPECT_EQ(e.Field(), "line 2");
+  EXPECT_NE(std::string(e.what()).find("at least two distinct points"), std::string::npos) << e.what();
 
   e = ExpectInputError([] { Csv("# nothing\n"); });
   EXPECT_EQ(e.Field(), "header");
@@ -217,8 +219,10 @@ TEST(SwcReader, ErrorsNameTheLineAndColumn)
   EXPECT_EQ(e.Field(), "line 2");
   EXPECT_NE(std::string(e.what()).find("two distinct points"), std::string::npos);
 
+  // A node at its parent's position is merged into it; a run left with one point is refused.
   e = ExpectInputError([&] { Swc(head + "1 0 0 0 0 1 -1\n2 0 0 0 0 1 1\n"); });
-  EXPECT_EQ(e.Field(), "line 3");
+  EXPECT_EQ(e.Field(), "line 2");
+  EXPECT_NE(std::string(e.what()).find("at least two distinct points"), std::string::npos) << e.what();
 
   e = ExpectInputError([&] { Swc(head + "1 0 0 0 0 1 -1\n2 0 1 0 0 1 2\n"); });
   EXPECT_EQ(e.Field(), "line 3, column parent");
@@ -323,7 +327,7 @@ TEST(TreReader, ErrorsNameTheTubeAndPoint)
     WriteGroup(group, (dir / "repeat.tre").string());
   }
   e = ExpectInputError([&] { ReadTreFile((dir / "repeat.tre").string()); });
-  EXPECT_EQ(e.Field(), "tube 0 (Id 3) point 1");
+  EXPECT_EQ(e.Field(), "tube 0 (Id 3)"); // one point left once the repeat is merged
 
   WriteText(dir / "garbage.tre", "this is not a MetaIO file\n");
   e = ExpectInputError([&] { ReadTreFile((dir / "garbage.tre").string()); });
@@ -458,3 +462,35 @@ TEST(TreReader, ParentIdsMustNameAnObjectAndFormNoCycle)
   std::filesystem::remove_all(dir);
 }
 } // namespace
+
+TEST(VesselReaders, RepeatedConsecutivePointsAreMergedWithOneWarningLine)
+{
+  std::vector<std::string> warnings;
+  vdrr::VesselReadOptions options;
+  options.warning = [&](const std::string & line) { warnings.push_back(line); };
+  options.swcUnits = vdrr::LengthUnit::Millimetre;
+  // CSV: two repeats in one branch, one in another; CRLF line ends.
+  std::istringstream csv("branch,x,y,z,r\r\na,0,0,0,1\r\na,0,0,0,1\r\na,5,0,0,1\r\na,5,0,0,1\r\na,9,0,0,1\r\n"
+                         "b,5,0,0,0.5\r\nb,5,4,0,0.5\r\nb,5,4,0,0.5\r\n");
+  const vdrr::Scene fromCsv = vdrr::ParseCsv(csv, "t.csv", options);
+  ASSERT_EQ(fromCsv.objects[0].cylinders.size(), 2u);
+  EXPECT_EQ(fromCsv.objects[0].cylinders[0].trajectory.points.size(), 3u);
+  EXPECT_EQ(fromCsv.objects[0].cylinders[1].trajectory.points.size(), 2u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("t.csv: merged 3 repeated consecutive points (the first at line 3)"), std::string::npos)
+    << warnings[0];
+  // SWC: a node at its parent's position (BraVa-style files have them).
+  warnings.clear();
+  std::istringstream swc("1 0 0 0 0 1 -1\n2 0 0 0 0 1 1\n3 0 10 0 0 1 2\n");
+  const vdrr::Scene fromSwc = vdrr::ParseSwc(swc, "t.swc", options);
+  ASSERT_EQ(fromSwc.objects[0].cylinders.size(), 1u);
+  EXPECT_EQ(fromSwc.objects[0].cylinders[0].trajectory.points.size(), 2u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("t.swc: merged 1 repeated consecutive point (the first at line 2)"), std::string::npos)
+    << warnings[0];
+  // A file without repeats says nothing.
+  warnings.clear();
+  std::istringstream clean("x,y,z,r\n0,0,0,1\n3,0,0,1\n");
+  vdrr::ParseCsv(clean, "c.csv", options);
+  EXPECT_TRUE(warnings.empty());
+}
