@@ -165,10 +165,10 @@ ParseSwc(std::istream & in, const std::string & file, const VesselReadOptions & 
   const std::optional<LengthUnit> unit = options.swcUnits ? options.swcUnits : headerUnit;
   if (!unit)
   {
-    throw InputError(
-      file,
-      "header units",
-      "no unit given: add a '# units: mm' (or um) line to the header (vdrr-convert also takes --swc-units)");
+    throw InputError(file,
+                     "header units",
+                     "no unit given: add a '# units: mm' (or um) line to the header, or give --swc-units mm|um (every "
+                     "application that reads a tree takes it)");
   }
   if (nodes.empty())
   {
