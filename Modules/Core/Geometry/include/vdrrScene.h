@@ -100,6 +100,9 @@ struct Scene
   std::vector<SceneObject> objects;
 
   std::size_t NumberOfCylinders() const;
+  /** Cylinder `index` counted over all objects in order (the numbering of CompiledScene's
+   * cylinders, labels and VesselTree). Throws std::invalid_argument when there is none. */
+  const CylinderSpec & Cylinder(std::size_t index) const;
 };
 
 /** Human-readable name of an operator, as in the scene format. */

@@ -1,5 +1,8 @@
 #include "vdrrScene.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace vdrr
 {
 
@@ -30,6 +33,22 @@ Scene::NumberOfCylinders() const
     n += o.cylinders.size();
   }
   return n;
+}
+
+const CylinderSpec &
+Scene::Cylinder(std::size_t index) const
+{
+  std::size_t k = index;
+  for (const auto & o : objects)
+  {
+    if (k < o.cylinders.size())
+    {
+      return o.cylinders[k];
+    }
+    k -= o.cylinders.size();
+  }
+  throw std::invalid_argument("the scene has no cylinder " + std::to_string(index) + " (it has " +
+                              std::to_string(NumberOfCylinders()) + ")");
 }
 
 const char *

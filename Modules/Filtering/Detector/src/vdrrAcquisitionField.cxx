@@ -31,6 +31,8 @@ struct FieldGeometry
       half[d] = 0.5 * n[d] * spacing[d];
     }
   }
+  /** The radius of a round field of `diameter` × the shorter side, mm. */
+  double RoundFieldRadius(double diameter) const { return diameter * std::min(half[0], half[1]); }
   /** Offset of pixel (i, j) from the detector's centre, mm. */
   double X(std::size_t i) const { return (i + 0.5) * spacing[0] - half[0]; }
   double Y(std::size_t j) const { return (j + 0.5) * spacing[1] - half[1]; }
@@ -66,7 +68,7 @@ ApplyCollimation(itk::Image<float, 2> * transmission, const AcquisitionFieldPara
   const FieldGeometry g(transmission);
   // Blades: each reaches collimation × its side in from the edge.
   const double open[2] = { g.half[0] * (1 - 2 * field.collimation), g.half[1] * (1 - 2 * field.collimation) };
-  const double radius = 0.5 * field.fieldDiameter * std::min(2 * g.half[0], 2 * g.half[1]);
+  const double radius = g.RoundFieldRadius(field.fieldDiameter);
   float * pixel = transmission->GetBufferPointer();
   for (std::size_t j = 0; j < g.n[1]; ++j)
   {
@@ -95,8 +97,8 @@ ApplyVignetting(itk::Image<float, 2> * detected, const AcquisitionFieldParameter
     return;
   }
   const FieldGeometry g(detected);
-  const double radius = field.fieldDiameter > 0 ? 0.5 * field.fieldDiameter * std::min(2 * g.half[0], 2 * g.half[1])
-                                                : std::hypot(g.half[0], g.half[1]);
+  const double radius =
+    field.fieldDiameter > 0 ? g.RoundFieldRadius(field.fieldDiameter) : std::hypot(g.half[0], g.half[1]);
   float * pixel = detected->GetBufferPointer();
   for (std::size_t j = 0; j < g.n[1]; ++j)
   {

@@ -7,6 +7,10 @@
 namespace vdrr
 {
 
+/** μ per mm of iodine at 1 mg/ml (1e-3 g/cm³ × 0.1): a contrast-filled object's line integral is then
+ * its iodine mass thickness in g/cm². */
+constexpr double IodineMassThicknessPerMm = 1e-4;
+
 /** A contrast injection as the blood carries it (all times in s, distances in mm along the tree).
  *
  * At the root the concentration rises smoothly (a logistic of width `riseTime`) at `arrivalTime`,

@@ -10,14 +10,6 @@
 namespace vdrr
 {
 
-namespace
-{
-
-// mg/ml to the μ (mm^-1) whose line integral is mass thickness in g/cm²: c/1000 g/cm³ × 0.1 cm/mm.
-constexpr double MassThicknessPerMm = 1e-4;
-
-} // namespace
-
 void
 BolusParameters::Validate() const
 {
@@ -48,10 +40,10 @@ FillWithContrast(const Scene & scene, double concentration)
   Scene out = scene;
   for (auto & object : out.objects)
   {
-    object.mu = MassThicknessPerMm * concentration;
+    object.mu = IodineMassThicknessPerMm * concentration;
     for (auto & cylinder : object.cylinders)
     {
-      cylinder.mu = MassThicknessPerMm * concentration;
+      cylinder.mu = IodineMassThicknessPerMm * concentration;
       cylinder.muScale.reset();
     }
   }

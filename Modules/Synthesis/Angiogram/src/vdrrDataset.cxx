@@ -226,6 +226,7 @@ ReadDatasetManifest(const std::string & file)
       throw InputError(
         file, "imaging_ranges", "expected an object of settings keys and [min, max], got " + ShownJsonValue(&ranges));
     }
+    JsonObjectReader inner(ranges, file, "imaging_ranges");
     for (auto it = ranges.begin(); it != ranges.end(); ++it)
     {
       const std::string field = JsonMember("imaging_ranges", it.key());
@@ -242,18 +243,11 @@ ReadDatasetManifest(const std::string & file)
       {
         throw InputError(file, field, "only real-valued settings are drawn; this one is a flag or a whole number");
       }
-      const nlohmann::json & pair = it.value();
-      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number() || !pair[1].is_number() ||
-          !row->range.Contains(pair[0].get<double>()) || !row->range.Contains(pair[1].get<double>()) ||
-          pair[0].get<double>() > pair[1].get<double>())
-      {
-        throw InputError(file,
-                         field,
-                         "expected [min, max] with min <= max, each " + row->Expected() + ", got " +
-                           ShownJsonValue(&pair));
-      }
-      m.imagingRanges.emplace_back(it.key(), std::array<double, 2> { pair[0].get<double>(), pair[1].get<double>() });
+      std::array<double, 2> range {};
+      inner.Pair(it.key().c_str(), range, row->range, "[min, max] with min <= max, each " + row->Expected());
+      m.imagingRanges.emplace_back(it.key(), range);
     }
+    inner.Finish();
   }
   r.Known("imaging_ranges");
   r.Finish();

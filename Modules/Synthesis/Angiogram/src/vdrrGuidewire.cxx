@@ -1,5 +1,6 @@
 #include "vdrrGuidewire.h"
 
+#include "vdrrDeviceTube.h"
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrMaterials.h"
 #include "vdrrValueRange.h"
@@ -8,44 +9,6 @@
 
 namespace vdrr
 {
-
-namespace
-{
-
-const CylinderSpec &
-CylinderAt(const Scene & scene, int index)
-{
-  int k = 0;
-  for (const SceneObject & object : scene.objects)
-  {
-    for (const CylinderSpec & cylinder : object.cylinders)
-    {
-      if (k++ == index)
-      {
-        return cylinder;
-      }
-    }
-  }
-  throw std::invalid_argument("Guidewire: the scene has no cylinder " + std::to_string(index));
-}
-
-SceneObject
-Wire(const char * name, Material material, double fill, double radius, std::vector<Eigen::Vector3d> points)
-{
-  SceneObject object;
-  object.name = name;
-  object.material = ToString(material);
-  object.mu = 0.1 * fill * NominalDensity(material);
-  CylinderSpec c;
-  c.name = name;
-  c.trajectory.type = TrajectorySpec::Type::Centreline;
-  c.trajectory.points = std::move(points);
-  c.radius = RadiusProfile(radius);
-  object.cylinders.push_back(std::move(c));
-  return object;
-}
-
-} // namespace
 
 void
 GuidewireParameters::Validate() const
@@ -78,7 +41,7 @@ LongestPathCentreline(const Scene & vessels, const VesselTree & tree, double ste
   std::vector<Eigen::Vector3d> points;
   for (std::size_t k = 0; k < chain.size(); ++k)
   {
-    const GeneralizedCylinder cylinder(CylinderAt(vessels, chain[k]), 1.0, step);
+    const GeneralizedCylinder cylinder(vessels.Cylinder(chain[k]), 1.0, step);
     const double end =
       k + 1 < chain.size() ? branches[chain[k + 1]].junctionDistance : std::max(0.0, cylinder.Length() - endMarginMm);
     for (double z = 0; z <= end + 1e-9; z += step)
@@ -113,18 +76,18 @@ Guidewire(const Scene & vessels, const VesselTree & tree, const GuidewireParamet
     --split;
   }
   const double radius = 0.5 * wire.diameterMm;
-  std::vector<SceneObject> objects;
-  objects.push_back(Wire(GuidewireName,
-                         Material::Iron,
-                         wire.fill,
-                         radius,
-                         std::vector<Eigen::Vector3d>(path.begin(), path.begin() + split + 1)));
-  objects.push_back(Wire(GuidewireTipName,
-                         Material::Tungsten,
-                         wire.fill,
-                         radius,
-                         std::vector<Eigen::Vector3d>(path.begin() + split, path.end())));
-  return objects;
+  return {
+    DeviceTube(GuidewireName,
+               Material::Iron,
+               MetalMassThicknessPerMm(Material::Iron, wire.fill),
+               std::vector<Eigen::Vector3d>(path.begin(), path.begin() + split + 1),
+               radius),
+    DeviceTube(GuidewireTipName,
+               Material::Tungsten,
+               MetalMassThicknessPerMm(Material::Tungsten, wire.fill),
+               std::vector<Eigen::Vector3d>(path.begin() + split, path.end()),
+               radius),
+  };
 }
 
 } // namespace vdrr

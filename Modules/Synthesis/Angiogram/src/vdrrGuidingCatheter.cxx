@@ -1,6 +1,8 @@
 #include "vdrrGuidingCatheter.h"
 
 #include "vdrrAngiogramSettingsKeys.h"
+#include "vdrrContrastBolus.h"
+#include "vdrrDeviceTube.h"
 #include "vdrrMaterials.h"
 #include "vdrrValueRange.h"
 
@@ -12,9 +14,6 @@ namespace vdrr
 
 namespace
 {
-
-/** Iodine mass thickness per mm for 1 mg/ml (g/cm³ · 0.1): the unit FillWithContrast gives μ in. */
-constexpr double MassThicknessPerMm = 1e-4;
 
 constexpr double Pi = 3.14159265358979323846;
 
@@ -30,17 +29,6 @@ Perpendicular(const Eigen::Vector3d & v, const Eigen::Vector3d & to)
     p = to.unitOrthogonal();
   }
   return p.normalized();
-}
-
-CylinderSpec
-Tube(const std::string & name, const std::vector<Eigen::Vector3d> & points, double radius)
-{
-  CylinderSpec c;
-  c.name = name;
-  c.trajectory.type = TrajectorySpec::Type::Centreline;
-  c.trajectory.points = points;
-  c.radius = RadiusProfile(radius);
-  return c;
 }
 
 } // namespace
@@ -103,39 +91,27 @@ std::vector<SceneObject>
 GuidingCatheter(const Scene & vessels, int rootCylinder, const CatheterParameters & catheter, double iodineMgPerMl)
 {
   catheter.Validate();
-  const CylinderSpec * spec = nullptr;
-  int index = 0;
-  for (const SceneObject & object : vessels.objects)
+  if (rootCylinder < 0)
   {
-    for (const CylinderSpec & cylinder : object.cylinders)
-    {
-      if (index++ == rootCylinder)
-      {
-        spec = &cylinder;
-      }
-    }
+    throw std::invalid_argument("GuidingCatheter: no root cylinder " + std::to_string(rootCylinder));
   }
-  if (spec == nullptr)
-  {
-    throw std::invalid_argument("GuidingCatheter: the scene has no cylinder " + std::to_string(rootCylinder));
-  }
-  const std::shared_ptr<const Trajectory> root = MakeTrajectory(spec->trajectory);
+  const std::shared_ptr<const Trajectory> root = MakeTrajectory(vessels.Cylinder(rootCylinder).trajectory);
   const std::vector<Eigen::Vector3d> centreline = CatheterCentreline(root->Evaluate(0), root->Derivative(0), catheter);
 
   const double outer = 0.5 * catheter.french * MmPerFrench;
-  SceneObject lumen;
-  lumen.name = CatheterLumenName;
-  lumen.material = ToString(Material::Iodine);
-  lumen.mu = MassThicknessPerMm * iodineMgPerMl;
-  lumen.cylinders.push_back(Tube(CatheterLumenName, centreline, catheter.lumenFraction * outer));
-
-  // The wall: the outer tube less the lumen, which the lumen's higher priority takes out.
-  SceneObject wall;
-  wall.name = CatheterWallName;
-  wall.material = ToString(Material::Iron);
-  wall.mu = 0.1 * catheter.braidFraction * NominalDensity(Material::Iron);
-  wall.cylinders.push_back(Tube(CatheterWallName, centreline, outer));
-  return { lumen, wall };
+  return {
+    DeviceTube(CatheterLumenName,
+               Material::Iodine,
+               IodineMassThicknessPerMm * iodineMgPerMl,
+               centreline,
+               catheter.lumenFraction * outer),
+    // The wall: the outer tube less the lumen, which the lumen's higher priority takes out.
+    DeviceTube(CatheterWallName,
+               Material::Iron,
+               MetalMassThicknessPerMm(Material::Iron, catheter.braidFraction),
+               centreline,
+               outer),
+  };
 }
 
 } // namespace vdrr

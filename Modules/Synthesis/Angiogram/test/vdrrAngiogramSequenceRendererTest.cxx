@@ -14,9 +14,7 @@ namespace
 vdrr::AngiogramSettings
 SmallRun(unsigned frames)
 {
-  vdrr::AngiogramSettings settings;
-  settings.imaging.anatomy = false;
-  settings.imaging.waterSlabMm = 150;
+  vdrr::AngiogramSettings settings = vdrr::test::WaterSlabSettings();
   settings.sequence.frames = frames;
   settings.sequence.frameRate = 2;
   settings.sequence.motion = true;

@@ -1,6 +1,7 @@
 #ifndef vdrrAngiogramTestViews_h
 #define vdrrAngiogramTestViews_h
 
+#include "vdrrAngiogramOptions.h"
 #include "vdrrProjectionGeometry.h"
 #include "vdrrSceneJson.h"
 
@@ -28,6 +29,16 @@ CoronaryViews(unsigned pixels, double spacing)
   geometry.AddView(ProjectionView::FromCArm("LAO30_CRA20", lao, detector));
   geometry.AddView(ProjectionView::FromCArm("RAO30_CAU20", rao, detector));
   return geometry;
+}
+
+/** Settings for a quick frame: no thorax, a 150 mm water slab for the patient. */
+inline AngiogramSettings
+WaterSlabSettings()
+{
+  AngiogramSettings settings;
+  settings.imaging.anatomy = false;
+  settings.imaging.waterSlabMm = 150;
+  return settings;
 }
 
 /** The committed LCA tree (Data/Scenes/lca.scene.json). */

@@ -20,9 +20,7 @@ namespace
 vdrr::AngiogramSettings
 Still(bool catheter)
 {
-  vdrr::AngiogramSettings settings;
-  settings.imaging.anatomy = false;
-  settings.imaging.waterSlabMm = 150;
+  vdrr::AngiogramSettings settings = vdrr::test::WaterSlabSettings();
   settings.imaging.noise = false;
   settings.catheter.enabled = catheter;
   return settings;
