@@ -20,6 +20,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 # RTK geometry XML is parsed with expat directly (libexpat-dev comes with libinsighttoolkit5-dev).
 find_package(EXPAT REQUIRED)
+# Display PNGs are encoded with libpng directly (vdrrImageFileWriting: one filter and zlib's RLE
+# strategy, 2.7x faster than ITK's PNGImageIO); libpng-dev comes with libinsighttoolkit5-dev.
+find_package(PNG REQUIRED)
 set(VesselDRR_ITK_COMPONENTS
   ITKCommon ITKImageIntensity ITKImageSources ITKImageGrid ITKImageFunction ITKImageStatistics
   ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML ITKIOSpatialObjects ITKSpatialObjects

@@ -1,5 +1,6 @@
 #include "vdrrApplication.h"
 
+#include "vdrrImageFileWriting.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrProjectorFactory.h"
@@ -9,8 +10,7 @@
 #include "vdrrViewsJson.h"
 
 #include "itkExtractImageFilter.h"
-#include "itkImageFileWriter.h"
-#include "itkIntensityWindowingImageFilter.h"
+#include "itkUnaryGeneratorImageFilter.h"
 
 #include <cmath>
 #include <cstdio>
@@ -334,29 +334,49 @@ MakeProjector(const ProjectorOptions & options)
 }
 
 void
-WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file)
+WriteViewPng(const itk::Image<float, 3> * lineIntegrals,
+             unsigned view,
+             double i0,
+             float low,
+             const std::string & file,
+             ImageCompression compression)
 {
   using StackType = itk::Image<float, 3>;
   using SliceType = itk::Image<float, 2>;
   using PngType = itk::Image<unsigned char, 2>;
   auto extract = itk::ExtractImageFilter<StackType, SliceType>::New();
-  extract->SetInput(stack);
-  StackType::RegionType region = stack->GetLargestPossibleRegion();
+  extract->SetInput(lineIntegrals);
+  StackType::RegionType region = lineIntegrals->GetLargestPossibleRegion();
   region.SetIndex(2, view);
   region.SetSize(2, 0);
   extract->SetExtractionRegion(region);
   extract->SetDirectionCollapseToSubmatrix();
-  auto window = itk::IntensityWindowingImageFilter<SliceType, PngType>::New();
+  // The intensity I = I0·exp(−p) windowed [low, I0] -> [0, 255] in one pass, as
+  // IntensityWindowingImageFilter maps it (truncating); pixels that see no vessel skip the exponential.
+  const auto high = static_cast<float>(i0);
+  const double factor = 255.0 / (high > low ? high - low : 1.0);
+  auto window = itk::UnaryGeneratorImageFilter<SliceType, PngType>::New();
   window->SetInput(extract->GetOutput());
-  window->SetWindowMinimum(low);
-  window->SetWindowMaximum(high > low ? high : low + 1);
-  window->SetOutputMinimum(0);
-  window->SetOutputMaximum(255);
-  auto writer = itk::ImageFileWriter<PngType>::New();
-  writer->SetInput(window->GetOutput());
-  writer->SetFileName(file);
-  writer->SetImageIO(nullptr);
-  writer->Update();
+  window->SetFunctor(
+    [=](float p) -> unsigned char
+    {
+      const float intensity = p == 0 ? high : high * std::exp(-p);
+      if (intensity < low)
+      {
+        return 0;
+      }
+      if (intensity > high)
+      {
+        return 255;
+      }
+      return static_cast<unsigned char>((static_cast<double>(intensity) - low) * factor);
+    });
+  // One work unit each: views are written side by side (StagedOutputs::StageConcurrently), and a
+  // 1024² slice is too little work to split again.
+  extract->SetNumberOfWorkUnits(1);
+  window->SetNumberOfWorkUnits(1);
+  window->Update();
+  WriteImage(window->GetOutput(), file, compression);
 }
 
 } // namespace vdrr

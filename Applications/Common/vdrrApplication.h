@@ -2,6 +2,7 @@
 #define vdrrApplication_h
 
 #include "vdrrGeneralizedCylinder.h"
+#include "vdrrImageFileWriting.h"
 #include "vdrrProjectionGeometry.h"
 #include "vdrrProjector.h"
 #include "vdrrSceneJson.h"
@@ -101,8 +102,14 @@ void AddProjectorOptions(CLI::App & app, ProjectorOptions & options);
  * Projector::EstimateCost. */
 Projector::Pointer MakeProjector(const ProjectorOptions & options);
 
-/** Write one view of a stack as an 8-bit PNG, windowing [low, high] to [0, 255]. */
-void WriteViewPng(const itk::Image<float, 3> * stack, unsigned view, float low, float high, const std::string & file);
+/** Write one view of a line-integral stack as an 8-bit PNG of its intensity I0·exp(−p), windowed
+ * [low, I0] to [0, 255] (I0, the unattenuated background, is white). */
+void WriteViewPng(const itk::Image<float, 3> * lineIntegrals,
+                  unsigned view,
+                  double i0,
+                  float low,
+                  const std::string & file,
+                  ImageCompression compression);
 
 } // namespace vdrr
 

@@ -9,7 +9,7 @@
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrViewsJson.h"
 
-#include "itkImageFileWriter.h"
+#include "itkMultiThreaderBase.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,23 +37,40 @@ struct Options
   unsigned threads = 0;
   double maxSamples = 2.0e10;
   double maxMemory = 8.0e9;
+  std::string compression = "none";
 };
 
 /** The intensity shown black in the PNGs: that of the 99th percentile of the line integral over the
  * pixels that see a vessel, so that the vessels have the contrast of a displayed angiogram instead
  * of the faint grey a window down to the single densest crossing would give them. */
 float
-DisplayWindowLow(const vdrr::ProjectionStackType * lineIntegrals, double i0)
+DisplayWindowLow(const vdrr::ProjectionStackType * lineIntegrals, double i0, unsigned threads)
 {
-  const std::size_t n = lineIntegrals->GetBufferedRegion().GetNumberOfPixels();
+  const auto & size = lineIntegrals->GetBufferedRegion().GetSize();
+  const std::size_t perView = size[0] * size[1];
   const float * p = lineIntegrals->GetBufferPointer();
-  std::vector<float> vessel;
-  for (std::size_t i = 0; i < n; ++i)
+  // The vessel pixels of each view are gathered on their own work unit, then joined.
+  std::vector<std::vector<float>> perViewVessel(size[2]);
+  auto threader = itk::MultiThreaderBase::New();
+  if (threads > 0)
   {
-    if (p[i] > 0)
+    threader->SetMaximumNumberOfThreads(threads);
+    threader->SetNumberOfWorkUnits(threads);
+  }
+  threader->ParallelizeArray(
+    0,
+    size[2],
+    [&](itk::SizeValueType v)
     {
-      vessel.push_back(p[i]);
-    }
+      std::vector<float> & vessel = perViewVessel[v];
+      const float * view = p + v * perView;
+      std::copy_if(view, view + perView, std::back_inserter(vessel), [](float value) { return value > 0; });
+    },
+    nullptr);
+  std::vector<float> vessel;
+  for (const std::vector<float> & v : perViewVessel)
+  {
+    vessel.insert(vessel.end(), v.begin(), v.end());
   }
   if (vessel.empty())
   {
@@ -69,6 +87,17 @@ Render(const Options & options)
   vdrr::RequireOption("--section-length", options.sectionLength, vdrr::ValueRange::Above(0), "a number");
   vdrr::RequireOption("--i0", options.i0, vdrr::ValueRange::Above(0), "a number");
   vdrr::Projector::Pointer projector = vdrr::MakeProjector(options.projector);
+  const vdrr::ImageCompression compression = [&]()
+  {
+    try
+    {
+      return vdrr::ImageCompressionFromName(options.compression);
+    }
+    catch (const std::invalid_argument & e)
+    {
+      throw std::invalid_argument(std::string("--compression: ") + e.what());
+    }
+  }();
   const auto start = std::chrono::steady_clock::now();
   const vdrr::SceneFile sceneFile = vdrr::LoadScene(options.scene, options.import);
   const vdrr::ProjectionGeometry geometry = vdrr::LoadGeometry(options.views, sceneFile, options.scene);
@@ -125,39 +154,37 @@ Render(const Options & options)
     filter->Update();
   }
   vdrr::ProjectionStackType::Pointer lineIntegrals = filter->GetOutput();
-  const vdrr::ProjectionStackType::Pointer intensity =
-    vdrr::ComputeIntensity(lineIntegrals, options.i0, options.threads);
-
-  const float displayLow = DisplayWindowLow(lineIntegrals, options.i0);
+  const float displayLow = DisplayWindowLow(lineIntegrals, options.i0, options.threads);
 
   // Everything is written under temporary names and renamed at the end: a failed run leaves no
   // partial output and never replaces an existing one.
   const std::filesystem::path out(options.outputDirectory);
   std::filesystem::create_directories(out);
+  // The line-integral stack and the PNGs are written side by side (StageConcurrently: each encoder
+  // is single-threaded); then the intensities overwrite the line integrals in place, since a fresh
+  // stack's page faults cost more than its exponentials. Written one after the other with a second
+  // stack and zlib's default level, the outputs took five times the projector's time.
   vdrr::StagedOutputs outputs;
-  const auto writeStack = [](const vdrr::ProjectionStackType * image)
-  {
-    return [image](const std::string & path)
-    {
-      auto writer = itk::ImageFileWriter<vdrr::ProjectionStackType>::New();
-      writer->SetInput(image);
-      writer->SetFileName(path);
-      writer->SetUseCompression(true);
-      writer->Update();
-    };
-  };
-  outputs.Stage(out / "line-integrals.mha", writeStack(lineIntegrals));
-  outputs.Stage(out / "intensity.mha", writeStack(intensity));
+  std::vector<vdrr::StagedOutputs::Write> images;
+  images.push_back({ out / "line-integrals.mha", [&](const std::string & path) {
+                      vdrr::WriteImage(lineIntegrals.GetPointer(), path, compression);
+                    } });
   for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
   {
     std::ostringstream name;
     name << "view-" << std::setw(3) << std::setfill('0') << v << ".png";
     // One window for every view, so that views are comparable: the unattenuated background I0 is
     // white and the densest 1% of vessel pixels black.
-    outputs.Stage(out / name.str(),
-                  [&](const std::string & path)
-                  { vdrr::WriteViewPng(intensity, v, displayLow, static_cast<float>(options.i0), path); });
+    images.push_back({ out / name.str(), [&, v](const std::string & path) {
+                        vdrr::WriteViewPng(lineIntegrals, v, options.i0, displayLow, path, compression);
+                      } });
   }
+  outputs.StageConcurrently(images, options.threads);
+  const vdrr::ProjectionStackType::Pointer intensity =
+    vdrr::ComputeIntensityInPlace(lineIntegrals, options.i0, options.threads);
+  lineIntegrals = nullptr;
+  outputs.Stage(out / "intensity.mha",
+                [&](const std::string & path) { vdrr::WriteImage(intensity.GetPointer(), path, compression); });
   outputs.StageText(out / "views.json", vdrr::JsonText(vdrr::ViewsToJson(geometry)));
   bool rtkWritten = true;
   try
@@ -201,6 +228,12 @@ main(int argc, char ** argv)
       vdrr::AddImportOptions(app, options.import);
       app.add_option("--i0", options.i0, "Unattenuated intensity I0 (photons per pixel)")->capture_default_str();
       app.add_option("--threads", options.threads, "Work units (0: all cores)")->capture_default_str();
+      app
+        .add_option("--compression",
+                    options.compression,
+                    "The .mha stacks: none (raw, fastest), fast (zlib level 1, about 18x smaller for a sparse tree) or "
+                    "best (level 9); PNGs are always deflated, at level 1 unless best")
+        ->capture_default_str();
       app.add_option("--max-memory", options.maxMemory, "Refuse renders that would need more bytes (images, voxels)")
         ->capture_default_str();
       app

@@ -190,9 +190,19 @@ add_test(NAME Import.RepeatedPointIsMerged
   COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/repeated
     "-DCOMMAND=$<TARGET_FILE:vdrr-inspect>;${PROJECT_SOURCE_DIR}/Testing/Data/repeated-point.tre"
     "-DEXPECT_STDOUT=1 objects, 1 cylinders"
+    "-DEXPECT_WARNING=^warning: .*repeated-point.tre: .*merged"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+# An RTK file as RTK reads it: version "3.0", elements RTK's reader does not use (skipped, and named
+# in one warning line).
+add_test(NAME Import.RtkFileAsRtkReadsIt
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/rtk-as-rtk
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${S}/lca.scene.json;--rtk-geometry;${PROJECT_SOURCE_DIR}/Testing/Data/rtk-as-rtk-reads-it.xml;--detector-size;64;64;--detector-spacing;3;3;--method;exact;-o;${OUT}/rtk-as-rtk"
+    "-DEXPECT_WARNING=^warning: .*rtk-as-rtk-reads-it.xml: ignored 2 elements that RTK's reader does not use either: Scanner, Projection.0..Gantry$"
+    "-DEXPECT_STDOUT=1 views, .* [1-9][0-9]* accepted"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
 set_tests_properties(Import.OffCentreTreeIsOutOfView Import.CentreBringsTheTreeIntoView
-  Import.TranslateTakesThreeFiniteNumbers Import.RepeatedPointIsMerged PROPERTIES LABELS app)
+  Import.TranslateTakesThreeFiniteNumbers Import.RepeatedPointIsMerged Import.RtkFileAsRtkReadsIt
+  PROPERTIES LABELS app)
 add_test(NAME Compare.SampleFrames
   COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples
     "-DCOMMAND=$<TARGET_FILE:vdrr-compare>;${A}/lca-run-frame-010.png;${A}/lca-run-frame-018.png;-o;${OUT}/compare-samples/report.json;--panel;${OUT}/compare-samples/panel.png"

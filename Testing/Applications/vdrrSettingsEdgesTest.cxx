@@ -202,7 +202,9 @@ protected:
     m_Row = &vdrr::AngiogramSettingsKeys()[GetParam()];
     std::string name = m_Row->key;
     std::replace(name.begin(), name.end(), '.', '-');
-    m_Directory = fs::path(VDRR_TEST_OUTPUT_DIR) / "settings-edges" / name;
+    // One directory per test and row: ctest runs a row's tests at once, in separate processes.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    m_Directory = fs::path(VDRR_TEST_OUTPUT_DIR) / "settings-edges" / name / test.substr(0, test.find('/'));
     fs::remove_all(m_Directory);
     fs::create_directories(m_Directory);
     m_Views = m_Directory / "tiny.views.json";

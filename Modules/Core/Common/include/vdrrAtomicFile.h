@@ -1,7 +1,10 @@
 #ifndef vdrrAtomicFile_h
 #define vdrrAtomicFile_h
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -9,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -92,6 +96,63 @@ public:
     const std::filesystem::path temporary = TemporarySibling(target);
     m_Staged.emplace_back(temporary, target);
     write(temporary.string());
+  }
+
+  /** One output of StageConcurrently(): its target and how to write it. */
+  struct Write
+  {
+    std::filesystem::path target;
+    std::function<void(const std::string &)> write;
+  };
+
+  /** Stage() for several outputs at once, on up to `threads` threads (0: one per core): image
+   * encoders are single-threaded, so a render's PNGs and stacks are written side by side. Every
+   * write runs, even after one fails; then the first failure is rethrown. The writes must not
+   * share mutable state. */
+  void StageConcurrently(const std::vector<Write> & writes, unsigned threads = 0)
+  {
+    std::vector<std::string> temporaries;
+    for (const Write & w : writes)
+    {
+      const std::filesystem::path temporary = TemporarySibling(w.target);
+      m_Staged.emplace_back(temporary, w.target);
+      temporaries.push_back(temporary.string());
+    }
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const auto workers = static_cast<unsigned>(std::min<std::size_t>(writes.size(), threads > 0 ? threads : cores));
+    std::atomic<std::size_t> next { 0 };
+    std::vector<std::exception_ptr> failures(writes.size());
+    const auto work = [&]()
+    {
+      for (std::size_t i = next++; i < writes.size(); i = next++)
+      {
+        try
+        {
+          writes[i].write(temporaries[i]);
+        }
+        catch (...)
+        {
+          failures[i] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < workers; ++t)
+    {
+      pool.emplace_back(work);
+    }
+    work();
+    for (std::thread & t : pool)
+    {
+      t.join();
+    }
+    for (const std::exception_ptr & failure : failures)
+    {
+      if (failure)
+      {
+        std::rethrow_exception(failure);
+      }
+    }
   }
 
   void StageText(const std::filesystem::path & target, const std::string & text)

@@ -2,6 +2,7 @@
 #define vdrrTrajectory_h
 
 #include "vdrrEigen.h"
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -28,6 +29,11 @@ public:
   /** Parameter values where the curve's pieces join (0 and 1 included); slicing brackets
    * crossings between consecutive breakpoints so that no piece is stepped over. */
   virtual std::vector<double> Breakpoints() const { return { 0.0, 1.0 }; }
+
+  /** An upper bound of |t'(u)| over piece k, [Breakpoints()[k], Breakpoints()[k + 1]], or infinity
+   * (the default) when none is known. With it the arc-length table strides where the curve cannot
+   * reach the next section's end yet, instead of stepping through every piece in 4096 steps. */
+  virtual double SpeedBound(std::size_t piece) const;
 };
 
 /** \class HermiteTrajectory
@@ -42,6 +48,9 @@ public:
 
   Eigen::Vector3d Evaluate(double u) const override;
   Eigen::Vector3d Derivative(double u) const override;
+  /** Three times the longest leg of the curve's Bézier control polygon (the derivative of a cubic
+   * Bézier curve is a quadratic one on those legs, inside their convex hull). */
+  double SpeedBound(std::size_t piece) const override;
 
   const Eigen::Vector3d & P0() const { return m_P0; }
   const Eigen::Vector3d & P1() const { return m_P1; }
@@ -71,6 +80,8 @@ public:
   Eigen::Vector3d Evaluate(double u) const override;
   Eigen::Vector3d Derivative(double u) const override;
   std::vector<double> Breakpoints() const override;
+  /** The span's own bound, divided by its length in u. */
+  double SpeedBound(std::size_t piece) const override;
 
   const std::vector<Eigen::Vector3d> & Points() const { return m_Points; }
 

@@ -2,10 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace vdrr
 {
+
+double
+Trajectory::SpeedBound(std::size_t) const
+{
+  return std::numeric_limits<double>::infinity();
+}
 
 HermiteTrajectory::HermiteTrajectory(const Eigen::Vector3d & p0,
                                      const Eigen::Vector3d & p1,
@@ -40,6 +47,14 @@ HermiteTrajectory::Derivative(double u) const
   const double d01 = -6 * u2 + 6 * u;
   const double d11 = 3 * u2 - 2 * u;
   return d00 * m_P0 + d10 * m_T0 + d01 * m_P1 + d11 * m_T1;
+}
+
+double
+HermiteTrajectory::SpeedBound(std::size_t) const
+{
+  // Bézier control points P0, P0 + T0/3, P1 − T1/3, P1: the legs are T0/3, P1 − P0 − (T0 + T1)/3, T1/3.
+  const double middle = (m_P1 - m_P0 - (m_T0 + m_T1) / 3).norm();
+  return std::max({ m_T0.norm(), 3 * middle, m_T1.norm() });
 }
 
 namespace
@@ -149,6 +164,12 @@ std::vector<double>
 CentrelineTrajectory::Breakpoints() const
 {
   return m_Knots;
+}
+
+double
+CentrelineTrajectory::SpeedBound(std::size_t piece) const
+{
+  return m_Spans.at(piece).SpeedBound(0) / (m_Knots[piece + 1] - m_Knots[piece]);
 }
 
 } // namespace vdrr

@@ -2,6 +2,8 @@
 
 #include "itkMultiThreaderBase.h"
 
+#include <algorithm>
+
 namespace vdrr
 {
 
@@ -159,6 +161,24 @@ VesselProjectionImageFilter::EnlargeOutputRequestedRegion(itk::DataObject * outp
   }
 }
 
+namespace
+{
+/** FillBuffer(0) on every work unit: a stack of 8 views of 1024² is 32 MiB, whose first touch
+ * (page faults and zeroing) took a tenth of the exact projector's own time on one thread. */
+void
+ZeroInParallel(VesselProjectionImageFilter::OutputImageType & image, itk::MultiThreaderBase & threader)
+{
+  float * buffer = image.GetBufferPointer();
+  const std::size_t n = image.GetBufferedRegion().GetNumberOfPixels();
+  constexpr std::size_t chunk = std::size_t(1) << 18; // 1 MiB of floats
+  threader.ParallelizeArray(
+    0,
+    (n + chunk - 1) / chunk,
+    [&](itk::SizeValueType c) { std::fill(buffer + c * chunk, buffer + std::min(n, (c + 1) * chunk), 0.0f); },
+    nullptr);
+}
+} // namespace
+
 void
 VesselProjectionImageFilter::GenerateData()
 {
@@ -178,14 +198,14 @@ VesselProjectionImageFilter::GenerateData()
   {
     itkExceptionMacro(<< "the " << m_Projector->GetNameOfClass() << " cannot compute per-material line integrals");
   }
-  OutputImageType * output = this->GetOutput();
-  output->SetBufferedRegion(output->GetRequestedRegion());
-  output->Allocate();
-  output->FillBuffer(0.0f);
-
   // Work units split the work; the threader's threads (the machine's cores by default) run them.
   itk::MultiThreaderBase * threader = this->GetMultiThreader();
   threader->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+
+  OutputImageType * output = this->GetOutput();
+  output->SetBufferedRegion(output->GetRequestedRegion());
+  output->Allocate();
+  ZeroInParallel(*output, *threader);
 
   ProjectionTarget target;
   target.lineIntegrals = output->GetBufferPointer();
@@ -206,7 +226,7 @@ VesselProjectionImageFilter::GenerateData()
     OutputImageType * stack = this->GetMaterialStackOutput(m);
     stack->SetBufferedRegion(stack->GetLargestPossibleRegion());
     stack->Allocate();
-    stack->FillBuffer(0.0f);
+    ZeroInParallel(*stack, *threader);
     target.materialLineIntegrals.push_back(stack->GetBufferPointer());
   }
   target.progress = [this](double fraction) { this->UpdateProgress(static_cast<float>(fraction)); };

@@ -3,6 +3,7 @@
 
 #include "vdrrProjectionGeometry.h"
 
+#include <functional>
 #include <string>
 
 namespace vdrr
@@ -14,12 +15,18 @@ namespace vdrr
  * so that the detector centre is at u = v = 0, and so does this reader.
  * As in RTK's reader, a parameter element sets the current value wherever it appears (at the top or
  * inside a <Projection>) and each projection takes the values current at its end; names are compared
- * without regard to case. A projection's <Matrix>, when present, must agree with its parameters
- * within RTK's own tolerance (0.001 per element). Collimation elements are read but ignored (they only
- * restrict RTK's reconstructions); a cylindrical detector and RTK's parallel geometry (sdd = 0) are
- * refused. Views are named `view-000`, `view-001`, ... in file order and keep their RTK parameters.
- * Throws vdrr::InputError naming the file, the element (`Projection[1].GantryAngle`) and the value. */
-ProjectionGeometry ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector);
+ * without regard to case. The version attribute is read as RTK reads it (its leading integer: "3.0"
+ * is 3) and must be 3 or 2. Elements RTK's reader does not use are skipped as RTK skips them (what
+ * they hold is still read) and named in one warning line, given to `warning` (by default printed on
+ * std::cerr as `warning: ...`). A projection's <Matrix>, when present, must agree with its
+ * parameters within RTK's own tolerance (0.001 per element). Collimation elements are read but
+ * ignored (they only restrict RTK's reconstructions); a cylindrical detector and RTK's parallel
+ * geometry (sdd = 0) are refused. Views are named `view-000`, `view-001`, ... in file order and keep
+ * their RTK parameters. Throws vdrr::InputError naming the file, the element
+ * (`Projection[1].GantryAngle`) and the value. */
+ProjectionGeometry ReadRtkGeometryFile(const std::string & file,
+                                       const DetectorSpec & detector,
+                                       const std::function<void(const std::string &)> & warning = {});
 
 /** Write RTK's geometry XML atomically. Every view must be expressible in RTK's parameters
  * (ProjectionView::ToRtk); otherwise throws std::invalid_argument naming the view. The layout is

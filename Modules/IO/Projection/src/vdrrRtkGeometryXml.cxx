@@ -13,7 +13,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
+#include <iostream>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -251,8 +253,10 @@ public:
     }
     const auto version = root.attributes.find("version");
     const std::string versionText = version == root.attributes.end() ? std::string() : version->second;
-    // RTK reads version 2 files as version 3: the format only grew.
-    if (versionText != "3" && versionText != "2")
+    // RTK reads the attribute with atoi ("3.0" is 3; a missing or unreadable one is 0) and accepts
+    // version 2 as version 3: the format only grew.
+    const long number = std::strtol(versionText.c_str(), nullptr, 10);
+    if (number != currentVersion && number != 2)
     {
       Fail(std::string(rootElement) + ".version",
            "expected version " + std::to_string(currentVersion) + " (or 2), got " + Shown(versionText));
@@ -260,14 +264,7 @@ public:
     RequireBlank(root, rootElement);
     for (const XmlElement & child : root.children)
     {
-      if (Lowercase(child.name) == Lowercase(projectionElement))
-      {
-        ReadProjection(child);
-      }
-      else
-      {
-        ReadParameter(child, child.name);
-      }
+      ReadTopLevel(child, child.name);
     }
     if (m_Geometry.NumberOfViews() == 0)
     {
@@ -275,6 +272,9 @@ public:
     }
     return std::move(m_Geometry);
   }
+
+  /** The elements RTK's reader has no use for, as `Projection[0].Comment`, in file order. */
+  const std::vector<std::string> & IgnoredElements() const { return m_Ignored; }
 
 private:
   [[noreturn]] void Fail(const std::string & field, const std::string & problem) const
@@ -321,12 +321,50 @@ private:
     return numbers;
   }
 
-  void ReadParameter(const XmlElement & element, const std::string & field)
+  /** A child of the root, or of an element RTK does not know there: RTK's reader matches element
+   * names wherever they are nested, so what an unknown element holds is read as if it stood in its
+   * place. */
+  void ReadTopLevel(const XmlElement & element, const std::string & field)
+  {
+    if (Lowercase(element.name) == Lowercase(projectionElement))
+    {
+      ReadProjection(element);
+    }
+    else if (!ReadParameter(element, field))
+    {
+      for (const XmlElement & child : element.children)
+      {
+        ReadTopLevel(child, field + "." + child.name);
+      }
+    }
+  }
+
+  /** A child of a projection, or of an element RTK does not know inside one. */
+  void ReadInProjection(const XmlElement & element, const std::string & field, std::optional<Matrix34d> & fileMatrix)
+  {
+    if (Lowercase(element.name) == Lowercase(matrixElement))
+    {
+      const std::vector<double> numbers = Numbers(element, field, 12, "12 finite numbers (3 rows of 4)");
+      fileMatrix = Eigen::Map<const Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(numbers.data());
+    }
+    else if (!ReadParameter(element, field))
+    {
+      for (const XmlElement & child : element.children)
+      {
+        ReadInProjection(child, field + "." + child.name, fileMatrix);
+      }
+    }
+  }
+
+  /** Reads a parameter element; an element RTK does not know is noted for the warning and
+   * returns false. */
+  bool ReadParameter(const XmlElement & element, const std::string & field)
   {
     const auto it = ParameterElements().find(Lowercase(element.name));
     if (it == ParameterElements().end())
     {
-      Fail(field, "unknown element <" + element.name + ">");
+      m_Ignored.push_back(field);
+      return false;
     }
     const double value = Numbers(element, field, 1, "one finite number").front();
     RtkParameters & p = m_Parameters;
@@ -370,6 +408,7 @@ private:
         }
         break;
     }
+    return true;
   }
 
   void ReadProjection(const XmlElement & projection)
@@ -380,16 +419,7 @@ private:
     std::optional<Matrix34d> fileMatrix;
     for (const XmlElement & child : projection.children)
     {
-      const std::string field = path + "." + child.name;
-      if (Lowercase(child.name) == Lowercase(matrixElement))
-      {
-        const std::vector<double> numbers = Numbers(child, field, 12, "12 finite numbers (3 rows of 4)");
-        fileMatrix = Eigen::Map<const Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(numbers.data());
-      }
-      else
-      {
-        ReadParameter(child, field);
-      }
+      ReadInProjection(child, path + "." + child.name, fileMatrix);
     }
 
     if (!(m_Parameters.sdd > 0))
@@ -423,6 +453,7 @@ private:
   RtkParameters m_Parameters;
   std::string m_SddField;
   ProjectionGeometry m_Geometry;
+  std::vector<std::string> m_Ignored;
 };
 
 /** One element per line, the way RTK's writer lays them out. */
@@ -435,14 +466,41 @@ WriteElement(std::ostream & out, const std::string & indent, const char * name, 
 } // namespace
 
 ProjectionGeometry
-ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector)
+ReadRtkGeometryFile(const std::string & file,
+                    const DetectorSpec & detector,
+                    const std::function<void(const std::string &)> & warning)
 {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error))
   {
     throw InputError(file, "", "cannot open the file for reading");
   }
-  return RtkGeometryParser(file, detector).Parse(ParseXmlFile(file));
+  RtkGeometryParser parser(file, detector);
+  ProjectionGeometry geometry = parser.Parse(ParseXmlFile(file));
+  const std::vector<std::string> & ignored = parser.IgnoredElements();
+  if (!ignored.empty())
+  {
+    std::string list;
+    for (std::size_t i = 0; i < ignored.size() && i < 3; ++i)
+    {
+      list += (i == 0 ? "" : ", ") + ignored[i];
+    }
+    if (ignored.size() > 3)
+    {
+      list += " and " + std::to_string(ignored.size() - 3) + " more";
+    }
+    const std::string line = file + ": ignored " + std::to_string(ignored.size()) + " element" +
+                             (ignored.size() == 1 ? "" : "s") + " that RTK's reader does not use either: " + list;
+    if (warning)
+    {
+      warning(line);
+    }
+    else
+    {
+      std::cerr << "warning: " << line << '\n';
+    }
+  }
+  return geometry;
 }
 
 void

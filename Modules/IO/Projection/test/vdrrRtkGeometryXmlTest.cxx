@@ -8,6 +8,7 @@
 
 #include <regex>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -194,6 +195,37 @@ TEST_F(RtkGeometryXml, KeepsValuesAsRtksReaderDoes)
   EXPECT_EQ(geometry.View(1).Rtk()->inPlaneDeg, 3);
 }
 
+TEST_F(RtkGeometryXml, ReadsVersionsAndSkipsElementsAsRtksReaderDoes)
+{
+  // RTK reads the version with atoi, and an element it does not know is skipped while what it
+  // holds is still read: here an InPlaneAngle wrapped in an unknown <Extra>.
+  const std::string file = WriteText("as-rtk.xml",
+                                     RtkDocument("<Comment>bench</Comment>\n",
+                                                 "<Colour>red</Colour><Extra><InPlaneAngle>5</InPlaneAngle></Extra>\n",
+                                                 "<RTKThreeDCircularGeometry version=\"3.0\">"));
+  std::vector<std::string> warnings;
+  const ProjectionGeometry geometry =
+    vdrr::ReadRtkGeometryFile(file, DetectorSpec(), [&](const std::string & line) { warnings.push_back(line); });
+  ASSERT_EQ(geometry.NumberOfViews(), 2u);
+  EXPECT_EQ(geometry.View(1).Rtk()->inPlaneDeg, 5);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            file + ": ignored 3 elements that RTK's reader does not use either: Comment, Projection[1].Colour, "
+                   "Projection[1].Extra");
+  warnings.clear();
+  vdrr::ReadRtkGeometryFile(
+    WriteText("plain.xml", RtkDocument()), DetectorSpec(), [&](const std::string & line) { warnings.push_back(line); });
+  EXPECT_TRUE(warnings.empty());
+  for (const char * version : { "2", " 3", "3abc" })
+  {
+    EXPECT_NO_THROW(vdrr::ReadRtkGeometryFile(
+      WriteText("version.xml",
+                RtkDocument("", "", std::string("<RTKThreeDCircularGeometry version=\"") + version + "\">")),
+      DetectorSpec()))
+      << version;
+  }
+}
+
 TEST_F(RtkGeometryXml, RefusesViewsRtkCannotExpress)
 {
   const ProjectionView pa = ProjectionView::FromCArm("pa", vdrr::CArmAngles {}, DetectorSpec());
@@ -230,6 +262,9 @@ TEST_F(RtkGeometryXml, ErrorsNameTheFileTheElementAndTheValue)
       "RTKThreeDCircularGeometry.version",
       "expected version 3 (or 2), got \"1\"" },
     { RtkDocument("", "", "<RTKThreeDCircularGeometry>"), "RTKThreeDCircularGeometry.version", "got \"\"" },
+    { RtkDocument("", "", "<RTKThreeDCircularGeometry version=\"v3\">"),
+      "RTKThreeDCircularGeometry.version",
+      "got \"v3\"" },
     { "<Geometry version=\"3\"/>", "Geometry", "expected the root element <RTKThreeDCircularGeometry>" },
     { RtkDocument("", "<SourceOffsetX>abc</SourceOffsetX>\n"),
       "Projection[1].SourceOffsetX",
@@ -241,7 +276,6 @@ TEST_F(RtkGeometryXml, ErrorsNameTheFileTheElementAndTheValue)
     { RtkDocument("<SourceToDetectorDistance>0</SourceToDetectorDistance>\n"),
       "SourceToDetectorDistance",
       "got 0: expected a positive source-to-detector distance" },
-    { RtkDocument("", "<Colour>red</Colour>\n"), "Projection[1].Colour", "unknown element <Colour>" },
     { RtkDocument("<RadiusCylindricalDetector>500</RadiusCylindricalDetector>\n"),
       "RadiusCylindricalDetector",
       "cylindrical detectors are not supported" },

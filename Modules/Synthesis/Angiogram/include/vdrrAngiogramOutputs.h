@@ -3,6 +3,7 @@
 
 #include "vdrrAngiogramSequenceRenderer.h"
 #include "vdrrAtomicFile.h"
+#include "vdrrImageFileWriting.h" // WriteImage, at ImageCompression::Fast here
 
 #include <filesystem>
 #include <string>
@@ -58,10 +59,6 @@ void WriteAngiogramSequence(const std::filesystem::path & directory,
                             const AngiogramSequence & sequence,
                             const AngiogramSettings & settings,
                             const ProjectionGeometry & geometry);
-
-/** Write a 2-D image with ITK (the file name's extension picks the format) to `file`. */
-template<typename TImage>
-void WriteImage(const TImage * image, const std::string & file);
 
 } // namespace vdrr
 

@@ -4,8 +4,6 @@
 #include "vdrrJsonWriter.h"
 #include "vdrrViewsJson.h"
 
-#include "itkImageFileWriter.h"
-
 #include <cstdio>
 #include <sstream>
 
@@ -59,22 +57,6 @@ AngiogramFileNames::Iodine() const
 {
   return prefix + "iodine.mha";
 }
-
-template<typename TImage>
-void
-WriteImage(const TImage * image, const std::string & file)
-{
-  auto writer = itk::ImageFileWriter<TImage>::New();
-  writer->SetInput(image);
-  writer->SetFileName(file);
-  writer->SetUseCompression(true);
-  writer->Update();
-}
-
-template void WriteImage(const itk::Image<unsigned char, 2> *, const std::string &);
-template void WriteImage(const itk::Image<unsigned short, 2> *, const std::string &);
-template void WriteImage(const itk::Image<float, 2> *, const std::string &);
-template void WriteImage(const itk::Image<float, 3> *, const std::string &);
 
 void
 StageDisplayedView(StagedOutputs & outputs,
