@@ -108,7 +108,7 @@ main(int argc, char ** argv)
                      "thorax anatomy, a tungsten spectrum, detector noise and blur, clinical display. Writes "
                      "view-NNN.png, -mask.png, -labels.png, -depth.mha, -centrelines.json, iodine.mha, views.json and "
                      "settings.json (frames prefixed frame-NNN- in a run)." };
-      app.add_option("scene", options.scene, "Vessel tree (.scene.json, .tre, .swc, .csv)")
+      app.add_option("scene", options.scene, "Vessel tree (.scene.json, .tre, .swc, .csv, .vtk, .vtp)")
         ->required()
         ->check(CLI::ExistingFile);
       vdrr::AddViewOptions(app, options.views);

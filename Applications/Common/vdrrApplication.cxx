@@ -3,6 +3,7 @@
 #include "vdrrImageFileWriting.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
+#include "vdrrNumberText.h"
 #include "vdrrProjectorFactory.h"
 #include "vdrrRtkGeometryXml.h"
 #include "vdrrSceneTransform.h"
@@ -12,6 +13,7 @@
 #include "itkExtractImageFilter.h"
 #include "itkUnaryGeneratorImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -117,9 +119,13 @@ AddImportOptions(CLI::App & app, ImportOptions & options)
   app.add_option(
     "--mu",
     options.mu,
-    "Attenuation of an imported tree in mm^-1 (.tre/.swc/.csv carry none; default 0.0975, iodinated blood)");
+    "Attenuation of an imported tree in mm^-1 (.tre/.swc/.csv/.vtk/.vtp carry none; default 0.0975, iodinated blood)");
   app.add_option(
     "--swc-units", options.swcUnits, "Unit of an SWC input, mm or um; overrides its '# units:' header line");
+  app.add_option("--radius-array",
+                 options.radiusArray,
+                 "VTK input: the point array holding the radius (default MaximumInscribedSphereRadius, VMTK's, "
+                 "else Radius)");
   app.add_flag("--centre,--center",
                options.centre,
                "Move the tree's bounding-box centre to the isocentre (real trees come in their scanner's coordinates)");
@@ -131,7 +137,8 @@ AddImportOptions(CLI::App & app, ImportOptions & options)
 SceneFile
 LoadScene(const std::string & file, const ImportOptions & import)
 {
-  // By the file name's ending: .scene.json/.json, .tre (TubeTK), .swc, .csv (centreline table).
+  // By the file name's ending: .scene.json/.json, .tre (TubeTK), .swc, .csv (centreline table),
+  // .vtk/.vtp (VTK polylines).
   const VesselFormat format = VesselFormatOf(file);
   VesselReadOptions read;
   if (import.mu)
@@ -139,7 +146,8 @@ LoadScene(const std::string & file, const ImportOptions & import)
     RequireOption("--mu", *import.mu, ValueRange::AtLeast(0), "a number", "mm^-1");
     if (format == VesselFormat::SceneJson)
     {
-      throw std::invalid_argument("--mu: a scene file has its own mu; the option is for .tre, .swc and .csv input");
+      throw std::invalid_argument(
+        "--mu: a scene file has its own mu; the option is for .tre, .swc, .csv, .vtk and .vtp input");
     }
     read.mu = *import.mu;
   }
@@ -154,6 +162,14 @@ LoadScene(const std::string & file, const ImportOptions & import)
     {
       throw std::invalid_argument("--swc-units: the input is not an SWC file");
     }
+  }
+  if (!import.radiusArray.empty())
+  {
+    if (format != VesselFormat::Vtk && format != VesselFormat::Vtp)
+    {
+      throw std::invalid_argument("--radius-array: the input is not a VTK file (.vtk, .vtp)");
+    }
+    read.radiusArray = import.radiusArray;
   }
   SceneFile scene = ReadVesselFile(file, read);
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
@@ -268,14 +284,37 @@ FailingCylinderPath(const Scene & scene, const std::string & file, const SceneGe
 std::shared_ptr<const CompiledScene>
 CompileScene(const Scene & scene, const std::string & file, const SceneGeometryOptions & options)
 {
+  std::shared_ptr<const CompiledScene> compiled;
   try
   {
-    return std::make_shared<const CompiledScene>(scene, options);
+    compiled = std::make_shared<const CompiledScene>(scene, options);
   }
   catch (const std::invalid_argument & e)
   {
     throw InputError(file, FailingCylinderPath(scene, file, options), e.what());
   }
+  // Real centrelines have kinks; the sections there are shortened (ArcLengthTable), and said so.
+  std::size_t shortened = 0;
+  std::size_t cylinders = 0;
+  double shortest = options.sectionLength;
+  for (const GeneralizedCylinder & cylinder : compiled->Cylinders())
+  {
+    const ArcLengthTable & table = cylinder.Table();
+    if (table.ShortenedSections() > 0)
+    {
+      shortened += table.ShortenedSections();
+      ++cylinders;
+      shortest = std::min(shortest, table.ShortestChord());
+    }
+  }
+  if (shortened > 0)
+  {
+    std::cerr << "warning: " << file << ": " << shortened << " section" << (shortened == 1 ? "" : "s") << " of "
+              << cylinders << " cylinder" << (cylinders == 1 ? "" : "s")
+              << " shortened at tight bends (the shortest chord " << NumberText(shortest) << " mm, --section-length "
+              << NumberText(options.sectionLength) << " mm)\n";
+  }
+  return compiled;
 }
 
 void

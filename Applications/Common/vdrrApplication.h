@@ -42,17 +42,19 @@ struct ImportOptions
 {
   std::optional<double> mu;      ///< mm^-1; absent: vdrr::DefaultVesselMu
   std::string swcUnits;          ///< "mm" or "um"; empty: the SWC file's `# units:` header line
+  std::string radiusArray;       ///< VTK: the radius point array; empty: VesselReadOptions' default
   bool centre = false;           ///< move the tree's bounding-box centre to the isocentre
   std::vector<double> translate; ///< X,Y,Z mm added to every point, after --centre
 };
 
-/** Add `--mu`, `--swc-units`, `--centre` and `--translate` to a command line. */
+/** Add `--mu`, `--swc-units`, `--radius-array`, `--centre` and `--translate` to a command line. */
 void AddImportOptions(CLI::App & app, ImportOptions & options);
 
 /** Read a scene from any vessel format by the file name's ending (vdrr::ReadVesselFile):
  * `*.scene.json`/`*.json`, TubeTK `.tre`, `.swc` (units from its header or --swc-units), `.csv`
- * centreline tables; imported trees get μ = --mu or vdrr::DefaultVesselMu. The options are checked
- * against the file (one-line errors: a negative μ, an unknown unit, --mu for a scene file,
+ * centreline tables, VTK `.vtk`/`.vtp` polylines (radius from --radius-array); imported trees get μ = --mu or
+ * vdrr::DefaultVesselMu. The options are checked against the file (one-line errors: a negative μ, an unknown unit, --mu
+ * for a scene file,
  * --swc-units for a file that is not SWC). Then `--centre` moves the tree's bounding-box centre to
  * the isocentre and `--translate X,Y,Z` moves it by that many mm (vdrr::TranslatedScene); a
  * scene's own views stay where they are. */

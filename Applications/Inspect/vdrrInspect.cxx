@@ -103,7 +103,9 @@ main(int argc, char ** argv)
     {
       Options options;
       CLI::App app { "Describe a scene's generalised cylinders: length, sections and bounds, or radius profiles." };
-      app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
+      app.add_option("scene", options.scene, "Scene or vessel tree (.scene.json, .tre, .swc, .csv, .vtk, .vtp)")
+        ->required()
+        ->check(CLI::ExistingFile);
       app.add_option("--section-length", options.sectionLength, "Section chord length d in mm")->capture_default_str();
       vdrr::AddImportOptions(app, options.import);
       app.add_option("--profile",

@@ -220,7 +220,9 @@ main(int argc, char ** argv)
     {
       Options options;
       CLI::App app { "Render a vessel scene into line-integral and intensity projection stacks, one image per view." };
-      app.add_option("scene", options.scene, "Scene file (*.scene.json)")->required()->check(CLI::ExistingFile);
+      app.add_option("scene", options.scene, "Scene or vessel tree (.scene.json, .tre, .swc, .csv, .vtk, .vtp)")
+        ->required()
+        ->check(CLI::ExistingFile);
       vdrr::AddViewOptions(app, options.views);
       app.add_option("-o,--output", options.outputDirectory, "Output directory")->required();
       vdrr::AddProjectorOptions(app, options.projector);

@@ -192,6 +192,34 @@ add_test(NAME Import.RepeatedPointIsMerged
     "-DEXPECT_STDOUT=1 objects, 1 cylinders"
     "-DEXPECT_WARNING=^warning: .*repeated-point.tre: .*merged"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+# A tree as real SWC morphologies come: micrometres, CRLF, a colour code in the type column, no
+# units header, 76 mm off-centre, and hairpin kinks that a 0.5 mm section cannot follow: rendered,
+# with the kinked sections shortened and said so in one line.
+add_test(NAME Import.KinkedTreeIsSlicedAndCentred
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/kinked
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/kinked-um-crlf.swc;--swc-units;um;--centre;--views;${V}/lca-clinical.views.json;--method;exact;-o;${OUT}/kinked"
+    "-DEXPECT_WARNING=^warning: .*kinked-um-crlf.swc: [0-9]+ sections of 3 cylinders shortened at tight bends"
+    "-DEXPECT_STDOUT=samples tested, [1-9][0-9]* accepted"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+# A VMTK-style centreline in XML VTK (appended raw, zlib-compressed, 64-bit headers, float32 points),
+# in scanner coordinates with a repeated point: read, merged (one warning line), centred, rendered.
+add_test(NAME Import.VtkCentrelinesAreReadAndCentred
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/vtk-centrelines
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/vtk/centrelines-appended-zlib-uint64.vtp;--centre;--views;${V}/lca-clinical.views.json;--method;exact;-o;${OUT}/vtk-centrelines"
+    "-DEXPECT_WARNING=^warning: .*centrelines-appended-zlib-uint64.vtp: merged 1 repeated consecutive point"
+    "-DEXPECT_STDOUT=128 sections, .* [1-9][0-9]* accepted"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Import.RadiusArrayMustBeInTheFile
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/vtk-radius -DEXPECT_FAILURE=ON
+    "-DEXPECT_STDERR=centrelines-ascii.vtk: point data: no point array \"Diameter\"; the file has Abscissas, MaximumInscribedSphereRadius"
+    "-DCOMMAND=$<TARGET_FILE:vdrr-render>;${PROJECT_SOURCE_DIR}/Testing/Data/vtk/centrelines-ascii.vtk;--radius-array;Diameter;--views;${V}/lca-clinical.views.json;-o;${OUT}/vtk-radius"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Import.ConvertCentresAVtkTree
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/vtk-convert
+    "-DCOMMAND=$<TARGET_FILE:vdrr-convert>;${PROJECT_SOURCE_DIR}/Testing/Data/vtk/centrelines-binary.vtk;--centre;${OUT}/vtk-convert/centrelines.scene.json"
+    "-DEXPECT_FILES=centrelines.scene.json"
+    "-DEXPECT_WARNING=merged 1 repeated consecutive point"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
 # An RTK file as RTK reads it: version "3.0", elements RTK's reader does not use (skipped, and named
 # in one warning line).
 add_test(NAME Import.RtkFileAsRtkReadsIt
@@ -202,6 +230,8 @@ add_test(NAME Import.RtkFileAsRtkReadsIt
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
 set_tests_properties(Import.OffCentreTreeIsOutOfView Import.CentreBringsTheTreeIntoView
   Import.TranslateTakesThreeFiniteNumbers Import.RepeatedPointIsMerged Import.RtkFileAsRtkReadsIt
+  Import.KinkedTreeIsSlicedAndCentred Import.VtkCentrelinesAreReadAndCentred Import.RadiusArrayMustBeInTheFile
+  Import.ConvertCentresAVtkTree
   PROPERTIES LABELS app)
 add_test(NAME Compare.SampleFrames
   COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/compare-samples

@@ -49,6 +49,7 @@ vdrr_add_fuzzer(vdrrRtkGeometryXmlFuzzer SOURCES vdrrRtkGeometryXmlFuzzer.cxx LI
 vdrr_add_fuzzer(vdrrTreFuzzer SOURCES vdrrTreFuzzer.cxx LIBS VesselDRRVesselIO)
 vdrr_add_fuzzer(vdrrSwcFuzzer SOURCES vdrrSwcFuzzer.cxx LIBS VesselDRRVesselIO)
 vdrr_add_fuzzer(vdrrCsvFuzzer SOURCES vdrrCsvFuzzer.cxx LIBS VesselDRRVesselIO)
+vdrr_add_fuzzer(vdrrVtkFuzzer SOURCES vdrrVtkFuzzer.cxx LIBS VesselDRRVesselIO)
 
 # Dataset manifests and their imaging settings (Modules/Synthesis/Angiogram).
 vdrr_add_fuzzer(vdrrDatasetManifestFuzzer SOURCES vdrrDatasetManifestFuzzer.cxx LIBS VesselDRRAngiogram DICT json.dict)

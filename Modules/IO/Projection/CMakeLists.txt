@@ -1,10 +1,10 @@
 # IO/Projection: reading and writing projection geometries: `*.views.json` (Documentation/Formats.md) and RTK's
-# geometry XML (RTKThreeDCircularGeometry version 3), parsed with expat (the XML parser ITK uses), and the
+# geometry XML (RTKThreeDCircularGeometry version 3, read through IO/Xml), and the
 # projection images themselves at a chosen compression (vdrrImageFileWriting).
 vdrr_add_module(NAME VesselDRRProjectionIO
   SOURCES src/vdrrViewsJson.cxx src/vdrrRtkGeometryXml.cxx src/vdrrImageFileWriting.cxx
   PUBLIC_DEPENDS VesselDRRProjection VesselDRRJson
-  PRIVATE_DEPENDS EXPAT::EXPAT PNG::PNG ${ITK_LIBRARIES})
+  PRIVATE_DEPENDS VesselDRRXml PNG::PNG ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)
 endif()

@@ -3,6 +3,7 @@
 
 #include "vdrrTrajectory.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace vdrr
@@ -14,8 +15,10 @@ namespace vdrr
  *
  * u_{i+1} is the *first* parameter after u_i whose chord from t(u_i) is d: the crossing is
  * bracketed by marching in small parameter steps and refined by bisection, so a curve that bends
- * back cannot make it jump to a later crossing. z_{i+1} = z_i + d; the last entry is u = 1 at
- * z_n = z_{n-1} + |t(1) - t(u_{n-1})|.
+ * back cannot make it jump to a later crossing. z_{i+1} = z_i + d_i; the last entry is u = 1 at
+ * z_n = z_{n-1} + |t(1) - t(u_{n-1})|. d_i = d except at tight bends [beyond the method]: where a
+ * chord of d would leave either end's tangent 45° or more from the chord, it is halved until
+ * neither is (at most to d/256), so that real centrelines with kinks are sliced, not refused.
  */
 class ArcLengthTable
 {
@@ -26,6 +29,9 @@ public:
   const std::vector<double> & U() const { return m_U; }
   const std::vector<double> & Z() const { return m_Z; }
   double ChordLength() const { return m_ChordLength; }
+  /** Sections shortened at tight bends, and the shortest chord (d when none was). */
+  std::size_t ShortenedSections() const { return m_ShortenedSections; }
+  double ShortestChord() const { return m_ShortestChord; }
 
   /** Length along the slicing polyline, z_n. */
   double Length() const { return m_Z.back(); }
@@ -40,6 +46,8 @@ private:
   std::vector<double> m_U;
   std::vector<double> m_Z;
   double m_ChordLength;
+  std::size_t m_ShortenedSections = 0;
+  double m_ShortestChord;
 };
 
 } // namespace vdrr

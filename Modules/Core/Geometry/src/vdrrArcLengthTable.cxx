@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace vdrr
@@ -16,10 +17,16 @@ namespace
  * their chords, so a short piece also gets a short spatial step.) */
 constexpr int StepsPerPiece = 4096;
 constexpr int BisectionIterations = 60;
+/** A section whose end tangents turn 45° or more from its chord is shortened (halved, at most
+ * eight times: d/256); a smooth vessel at d = 0.5 mm turns a few degrees per section. The interior
+ * test of a section needs both ends within 90° of the chord. */
+constexpr double CosineOfSharpestTurn = 0.70710678118654752;
+constexpr double MaximumShortening = 256;
 } // namespace
 
 ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength)
   : m_ChordLength(chordLength)
+  , m_ShortestChord(chordLength)
 {
   if (!(chordLength > 0) || !std::isfinite(chordLength))
   {
@@ -32,19 +39,21 @@ ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength
   m_Z.push_back(0.0);
   double ui = 0.0;
   Eigen::Vector3d pi = trajectory.Evaluate(ui);
-  const double d2 = chordLength * chordLength;
-  // Documentation/Method.md §2: march from u_i until the chord first reaches d, then bisect on the
+  std::size_t pieceOfUi = 0;
+
+  // Documentation/Method.md §2: march from u_i until the chord first reaches c, then bisect on the
   // bracket. Where the trajectory bounds its speed M on the current piece, a point at distance r
-  // from p_i cannot reach distance d within (d − r)/M, so the march strides that far at once: it
+  // from p_i cannot reach distance c within (c − r)/M, so the march strides that far at once: it
   // still finds the first crossing, in far fewer evaluations (a tenth of the instructions for the
-  // coronary scene's tables).
-  std::size_t piece = 0;
-  for (;;)
+  // coronary scene's tables). Returns the crossing, or nothing when the curve ends first.
+  const auto crossing = [&](double c) -> std::optional<double>
   {
+    const double c2 = c * c;
+    std::size_t piece = pieceOfUi;
     double lo = ui;
     double r = 0;
-    bool crossed = false;
     double hi = ui;
+    bool crossed = false;
     while (hi < 1.0)
     {
       while (piece + 2 < breaks.size() && lo >= breaks[piece + 1])
@@ -55,11 +64,11 @@ ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength
       const double speed = trajectory.SpeedBound(piece);
       if (speed > 0 && std::isfinite(speed))
       {
-        advance = std::max(step, std::min((chordLength - r) / speed, breaks[piece + 1] - lo));
+        advance = std::max(step, std::min((c - r) / speed, breaks[piece + 1] - lo));
       }
       hi = std::min(1.0, lo + advance);
       const double distance2 = (trajectory.Evaluate(hi) - pi).squaredNorm();
-      if (distance2 >= d2)
+      if (distance2 >= c2)
       {
         crossed = true;
         break;
@@ -69,12 +78,12 @@ ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength
     }
     if (!crossed)
     {
-      break;
+      return std::nullopt;
     }
     for (int it = 0; it < BisectionIterations; ++it)
     {
       const double mid = 0.5 * (lo + hi);
-      if ((trajectory.Evaluate(mid) - pi).squaredNorm() >= d2)
+      if ((trajectory.Evaluate(mid) - pi).squaredNorm() >= c2)
       {
         hi = mid;
       }
@@ -83,10 +92,45 @@ ArcLengthTable::ArcLengthTable(const Trajectory & trajectory, double chordLength
         lo = mid;
       }
     }
-    ui = hi;
+    return hi;
+  };
+  // Whether the tangents at both ends of the chord from u_i to u turn less than the limit from it.
+  const auto gentle = [&](double u)
+  {
+    const Eigen::Vector3d chord = (trajectory.Evaluate(u) - pi).normalized();
+    const Eigen::Vector3d t0 = trajectory.Derivative(ui).normalized();
+    const Eigen::Vector3d t1 = trajectory.Derivative(u).normalized();
+    return t0.dot(chord) > CosineOfSharpestTurn && t1.dot(chord) > CosineOfSharpestTurn;
+  };
+
+  for (;;)
+  {
+    double c = chordLength;
+    std::optional<double> next = crossing(c);
+    // Near a tight bend (real centrelines have kinks) the section is shortened until its ends
+    // turn less than the limit from its chord, instead of refusing the curve.
+    while (next && !gentle(*next) && c > chordLength / MaximumShortening)
+    {
+      c *= 0.5;
+      next = crossing(c);
+    }
+    if (!next)
+    {
+      break;
+    }
+    if (c < chordLength)
+    {
+      ++m_ShortenedSections;
+      m_ShortestChord = std::min(m_ShortestChord, c);
+    }
+    ui = *next;
     pi = trajectory.Evaluate(ui);
+    while (pieceOfUi + 2 < breaks.size() && ui >= breaks[pieceOfUi + 1])
+    {
+      ++pieceOfUi;
+    }
     m_U.push_back(ui);
-    m_Z.push_back(m_Z.back() + chordLength);
+    m_Z.push_back(m_Z.back() + c);
     if (ui >= 1.0)
     {
       return;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -23,8 +24,19 @@ Chord(const vdrr::Trajectory & t, double a, double b)
   return (t.Evaluate(b) - t.Evaluate(a)).norm();
 }
 
-/** The properties every table must have: u strictly increasing from 0 to 1, z_i = i·d, every chord
- * d except the last which is at most d and is what the last z step says. */
+/** Whether both end tangents of the chord from t(a) to t(b) turn less than 45° from it. */
+bool
+Gentle(const vdrr::Trajectory & t, double a, double b)
+{
+  const Eigen::Vector3d chord = (t.Evaluate(b) - t.Evaluate(a)).normalized();
+  return t.Derivative(a).normalized().dot(chord) > std::sqrt(0.5) &&
+         t.Derivative(b).normalized().dot(chord) > std::sqrt(0.5);
+}
+
+/** The properties every table must have: u strictly increasing from 0 to 1, each z step the chord
+ * it stands for, every chord d except the last (at most d) and those shortened at tight bends:
+ * d / 2^m (m ≤ 8), each of them gentle (its ends within 45° of it) unless m = 8, and as many of
+ * them as ShortenedSections() says. */
 void
 CheckTable(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, double d)
 {
@@ -37,22 +49,34 @@ CheckTable(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, doubl
   EXPECT_EQ(z.front(), 0.0);
   EXPECT_DOUBLE_EQ(table.ChordLength(), d);
   const std::size_t n = u.size() - 1; // number of sections
+  std::size_t shortened = 0;
+  double shortest = d;
   for (std::size_t i = 0; i < n; ++i)
   {
     EXPECT_LT(u[i], u[i + 1]) << "entry " << i;
     const double c = Chord(t, u[i], u[i + 1]);
+    EXPECT_NEAR(z[i + 1] - z[i], c, 1e-9 * (1 + d)) << "section " << i << " of " << n;
     if (i + 1 < n)
     {
-      EXPECT_NEAR(c, d, 1e-9) << "section " << i << " of " << n;
-      EXPECT_NEAR(z[i + 1], (i + 1) * d, 1e-9 * (i + 1)) << "entry " << i + 1;
+      const double halvings = std::round(std::log2(d / c));
+      EXPECT_NEAR(c, d / std::exp2(halvings), 1e-9) << "section " << i << " of " << n;
+      EXPECT_GE(halvings, 0) << "section " << i;
+      EXPECT_LE(halvings, 8) << "section " << i;
+      if (halvings > 0)
+      {
+        ++shortened;
+        shortest = std::min(shortest, c);
+        EXPECT_TRUE(halvings == 8 || Gentle(t, u[i], u[i + 1])) << "shortened section " << i;
+      }
     }
     else
     {
       EXPECT_LE(c, d + 1e-9) << "last section";
       EXPECT_GT(c, 0);
-      EXPECT_NEAR(z[i + 1] - z[i], c, 1e-9) << "last section";
     }
   }
+  EXPECT_EQ(shortened, table.ShortenedSections());
+  EXPECT_NEAR(shortest, table.ShortestChord(), 1e-9);
   EXPECT_DOUBLE_EQ(table.Length(), z.back());
 }
 
@@ -64,10 +88,13 @@ int
 CheckFirstCrossing(const vdrr::Trajectory & t, const vdrr::ArcLengthTable & table, int samples, Rng & rng)
 {
   const auto & u = table.U();
-  const double d = table.ChordLength();
+  const auto & z = table.Z();
   int later = 0;
   for (std::size_t i = 0; i + 1 < u.size(); ++i)
   {
+    // The section's own chord (d, or shorter at a tight bend); the last one ends where the curve
+    // does, never having reached d.
+    const double d = i + 2 < u.size() ? z[i + 1] - z[i] : table.ChordLength();
     const Eigen::Vector3d pi = t.Evaluate(u[i]);
     const double span = u[i + 1] - u[i];
     for (int s = 1; s < samples; ++s)
@@ -244,4 +271,69 @@ TEST(ArcLengthTable, RejectsNonPositiveChordLength)
   EXPECT_THROW(vdrr::ArcLengthTable(t, -1), std::invalid_argument);
   EXPECT_THROW(vdrr::ArcLengthTable(t, std::nan("")), std::invalid_argument);
   EXPECT_THROW(vdrr::ArcLengthTable(t, std::numeric_limits<double>::infinity()), std::invalid_argument);
+}
+
+TEST(ArcLengthTable, ShortensSectionsAtTightBendsOnly)
+{
+  // A hairpin: points 0.15 mm apart that turn back by 150 degrees, sliced at d = 0.5 mm.
+  const vdrr::CentrelineTrajectory hairpin({ Eigen::Vector3d(-0.6, 0, 0),
+                                             Eigen::Vector3d(-0.3, 0, 0),
+                                             Eigen::Vector3d(0, 0, 0),
+                                             Eigen::Vector3d(0.13, 0.075, 0),
+                                             Eigen::Vector3d(-0.17, 0.25, 0),
+                                             Eigen::Vector3d(-0.6, 0.5, 0) });
+  const double d = 0.5;
+  const vdrr::ArcLengthTable table(hairpin, d);
+  EXPECT_GT(table.ShortenedSections(), 0u);
+  EXPECT_LT(table.ShortestChord(), d);
+  EXPECT_GE(table.ShortestChord(), d / 256);
+  const auto & u = table.U();
+  const auto & z = table.Z();
+  std::size_t shortened = 0;
+  for (std::size_t k = 0; k + 1 < u.size(); ++k)
+  {
+    const Eigen::Vector3d chord = hairpin.Evaluate(u[k + 1]) - hairpin.Evaluate(u[k]);
+    // Each step of z is its chord; every section but the last is d or d / 2^m.
+    EXPECT_NEAR(z[k + 1] - z[k], chord.norm(), 1e-9);
+    if (k + 2 < u.size())
+    {
+      const double ratio = d / chord.norm();
+      EXPECT_NEAR(ratio, std::exp2(std::round(std::log2(ratio))), 1e-6) << k;
+      shortened += ratio > 1.5 ? 1 : 0;
+      // Both ends turn less than 45 degrees from the chord: the section's interior test holds.
+      EXPECT_GT(hairpin.Derivative(u[k]).normalized().dot(chord.normalized()), std::sqrt(0.5) - 1e-9) << k;
+      EXPECT_GT(hairpin.Derivative(u[k + 1]).normalized().dot(chord.normalized()), std::sqrt(0.5) - 1e-9) << k;
+    }
+  }
+  EXPECT_EQ(shortened, table.ShortenedSections());
+
+  // A gentle curve is sliced at d throughout.
+  const vdrr::HermiteTrajectory gentle(
+    Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(20, 0, 0), Eigen::Vector3d(20, 10, 0), Eigen::Vector3d(20, -10, 0));
+  const vdrr::ArcLengthTable smooth(gentle, d);
+  EXPECT_EQ(smooth.ShortenedSections(), 0u);
+  EXPECT_EQ(smooth.ShortestChord(), d);
+  CheckTable(gentle, smooth, d);
+}
+
+TEST(ArcLengthTable, SpeedBoundsHoldOnEveryPiece)
+{
+  // The stride of the march is safe only if SpeedBound really bounds |t'(u)| on each piece.
+  Rng rng(11);
+  std::vector<Eigen::Vector3d> points;
+  for (int k = 0; k < 12; ++k)
+  {
+    points.push_back(UniformInBox(rng, Eigen::Vector3d(-5, -5, -5), Eigen::Vector3d(5, 5, 5)));
+  }
+  const vdrr::CentrelineTrajectory t(points);
+  const std::vector<double> breaks = t.Breakpoints();
+  for (std::size_t piece = 0; piece + 1 < breaks.size(); ++piece)
+  {
+    const double bound = t.SpeedBound(piece);
+    for (int s = 0; s <= 200; ++s)
+    {
+      const double u = breaks[piece] + (breaks[piece + 1] - breaks[piece]) * s / 200.0;
+      EXPECT_LE(t.Derivative(u).norm(), bound * (1 + 1e-12)) << piece << ' ' << s;
+    }
+  }
 }

@@ -22,7 +22,9 @@ enum class VesselFormat
   SceneJson,
   Tre,
   Swc,
-  Csv
+  Csv,
+  Vtk,
+  Vtp
 };
 
 /** The format a file name's ending names (case-insensitive); an unknown ending is an InputError
@@ -52,6 +54,9 @@ struct VesselReadOptions
   /** Where a reader says what it changed in a real file (one line per file: repeated consecutive
    * points merged). None: the line goes to std::cerr as `warning: ...`. */
   std::function<void(const std::string &)> warning;
+  /** VTK: the point-data array holding the radius. Empty: MaximumInscribedSphereRadius (VMTK's
+   * centrelines), else Radius, else radius. */
+  std::string radiusArray;
 };
 
 /** TubeTK `.tre`, read with ITK's MetaIO (MetaScene, as ITK's SpatialObjectReader does; that
@@ -79,7 +84,22 @@ Scene ReadSwcFile(const std::string & file, const VesselReadOptions & options = 
 Scene ParseCsv(std::istream & in, const std::string & file, const VesselReadOptions & options = {});
 Scene ReadCsvFile(const std::string & file, const VesselReadOptions & options = {});
 
-/** Any of the four formats, by the file name's ending. */
+/** VTK polyline centrelines, as VMTK (vmtkcenterlines) and many pipelines write them: legacy `.vtk`
+ * (ASCII or BINARY; the classic cell layout and VTK 5.1's OFFSETS/CONNECTIVITY) and XML `.vtp`
+ * (ascii, base64 binary or appended data, raw or base64, plain or zlib-compressed, either byte
+ * order, 32- or 64-bit headers). Every line cell becomes one centreline cylinder `line-K` of one
+ * object; the radius at each point comes from the one-component point array
+ * options.radiusArray. VMTK's centrelines run from the inlet to each outlet and so share their
+ * first stretch: the object's union counts it once. Lengths in mm (VTK carries no unit). Vertex,
+ * polygon and strip cells are skipped with one warning line; repeated consecutive points are
+ * merged as in the other readers. Errors name the file, the section or array, and the value. */
+Scene ReadVtkFile(const std::string & file, const VesselReadOptions & options = {});
+Scene ReadVtpFile(const std::string & file, const VesselReadOptions & options = {});
+/** The same for a file's whole content already in memory; `file` names it in the messages. */
+Scene ParseVtk(const std::string & text, const std::string & file, const VesselReadOptions & options = {});
+Scene ParseVtp(std::string text, const std::string & file, const VesselReadOptions & options = {});
+
+/** Any of the formats, by the file name's ending. */
 SceneFile ReadVesselFile(const std::string & file, const VesselReadOptions & options = {});
 
 /** A cylinder as points along its centreline with the radius at each. */

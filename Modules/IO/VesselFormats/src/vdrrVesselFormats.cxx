@@ -39,7 +39,15 @@ VesselFormatOf(const std::string & file)
   {
     return VesselFormat::Csv;
   }
-  throw InputError(file, "", "unknown file type (known endings: .scene.json, .json, .tre, .swc, .csv)");
+  if (EndsWith(name, ".vtk"))
+  {
+    return VesselFormat::Vtk;
+  }
+  if (EndsWith(name, ".vtp"))
+  {
+    return VesselFormat::Vtp;
+  }
+  throw InputError(file, "", "unknown file type (known endings: .scene.json, .json, .tre, .swc, .csv, .vtk, .vtp)");
 }
 
 std::optional<LengthUnit>
@@ -88,6 +96,10 @@ ReadVesselFile(const std::string & file, const VesselReadOptions & options)
       return SceneFile { ReadSwcFile(file, options), std::nullopt };
     case VesselFormat::Csv:
       return SceneFile { ReadCsvFile(file, options), std::nullopt };
+    case VesselFormat::Vtk:
+      return SceneFile { ReadVtkFile(file, options), std::nullopt };
+    case VesselFormat::Vtp:
+      return SceneFile { ReadVtpFile(file, options), std::nullopt };
   }
   throw std::logic_error("unreachable");
 }
@@ -229,6 +241,9 @@ WriteVesselFile(const SceneFile & scene, const std::string & file, const SceneGe
     case VesselFormat::Csv:
       WriteCsvFile(scene.scene, file, options);
       return;
+    case VesselFormat::Vtk:
+    case VesselFormat::Vtp:
+      throw InputError(file, "", "VTK files are read, not written (write .scene.json, .tre, .swc or .csv)");
   }
 }
 

@@ -1,3 +1,3 @@
 vdrr_add_gtest(NAME VesselDRRVesselIOTests
-  SOURCES vdrrVesselFormatsTest.cxx
+  SOURCES vdrrVesselFormatsTest.cxx vdrrVtkFormatTest.cxx
   LIBS VesselDRRVesselIO ${ITK_LIBRARIES})

@@ -423,8 +423,8 @@ TEST(VesselFormats, ByFileNameEnding)
   EXPECT_EQ(VesselFormatOf("B.TRE"), VesselFormat::Tre);
   EXPECT_EQ(VesselFormatOf("b.swc"), VesselFormat::Swc);
   EXPECT_EQ(VesselFormatOf("b.Csv"), VesselFormat::Csv);
-  const auto e = ExpectInputError([] { VesselFormatOf("b.vtp"); });
-  EXPECT_EQ(e.File(), "b.vtp");
+  const auto e = ExpectInputError([] { VesselFormatOf("b.vti"); }); // VTK image data: not a tree
+  EXPECT_EQ(e.File(), "b.vti");
   EXPECT_EQ(ParseLengthUnit("UM"), LengthUnit::Micrometre);
   EXPECT_EQ(ParseLengthUnit(" mm"), LengthUnit::Millimetre);
   EXPECT_FALSE(ParseLengthUnit("cm"));
