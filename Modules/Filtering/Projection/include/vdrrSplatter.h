@@ -64,16 +64,19 @@ private:
   /** Droplets seen under a half-angle below asin(SmallAngle) use the per-view footprint bound. */
   static constexpr double SmallAngle = 0.02;
 
-  /** Add the footprint of one projected droplet (the pixel part of Splat). */
+  /** Add the footprint of one projected droplet (the pixel part of Splat): t, its pixel position
+   * (ci, cj), the block's projected radius, |w|² and w·n (w = x − S), and the quadratic form
+   * (a, b, c) of b² on the detector, all computed by SplatBlock. */
   void SplatPixels(const ViewData & d,
                    double t,
                    double ci,
                    double cj,
                    double radius,
-                   double wu,
-                   double wv,
                    double w2,
                    double wn,
+                   double a,
+                   double b,
+                   double c,
                    double mu,
                    float * image,
                    unsigned rowBegin,

@@ -128,13 +128,16 @@ Splatter::SplatBlock(std::size_t view,
 {
   const ViewData & d = m_Views[view];
   const std::size_t stride = (n == 1) ? 0 : 1; // Splat passes the three coordinates of one vector
-  double t[BlockSize], ci[BlockSize], cj[BlockSize], radius[BlockSize], wu[BlockSize], wv[BlockSize], w2[BlockSize],
-    wn[BlockSize];
+  double t[BlockSize], ci[BlockSize], cj[BlockSize], radius[BlockSize], w2[BlockSize], wn[BlockSize], qa[BlockSize],
+    qb[BlockSize], qc[BlockSize];
   for (std::size_t first = 0; first < n; first += BlockSize)
   {
     const std::size_t count = std::min(BlockSize, n - first);
-    // The projection of every droplet of the block: central projection H = S + t·w onto the
-    // detector plane, t the magnification at x; no branches, so the loop vectorises.
+    // Everything of every droplet of the block that does not depend on its pixels, in one loop
+    // without branches that the compiler vectorises: the central projection H = S + t·w onto the
+    // detector plane (t the magnification at x), the conservative projected radius, and the
+    // quadratic form of b² (SplatPixels). Per droplet and view this was most of the cost: the
+    // footprints themselves are a few pixels.
     for (std::size_t k = 0; k < count; ++k)
     {
       const std::size_t e = (first + k) * stride;
@@ -143,13 +146,21 @@ Splatter::SplatBlock(std::size_t view,
       const double z = zs[e] - d.source.z();
       wn[k] = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
       t[k] = d.planeDistance / wn[k];
-      wu[k] = x * d.u.x() + y * d.u.y() + z * d.u.z();
-      wv[k] = x * d.v.x() + y * d.v.y() + z * d.v.z();
+      const double wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
+      const double wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
       w2[k] = x * x + y * y + z * z;
-      ci[k] = (wu[k] * t[k] - d.originU) * d.inverseSu;
-      cj[k] = (wv[k] * t[k] - d.originV) * d.inverseSv;
+      ci[k] = (wu * t[k] - d.originU) * d.inverseSu;
+      cj[k] = (wv * t[k] - d.originV) * d.inverseSv;
       // Conservative projected radius: see SplatPixels for the case this bound does not cover.
       radius[k] = t[k] * m_Rho * d.footprintFactor;
+      const double hu = t[k] * wu;
+      const double hv = t[k] * wv;
+      const double h2 = t[k] * t[k] * w2[k];
+      const double inverseT = wn[k] * d.inversePlaneDistance; // 1/t without a second division
+      const double inverseT2 = inverseT * inverseT;
+      qa[k] = (h2 - hu * hu) * inverseT2;
+      qb[k] = (h2 - hv * hv) * inverseT2;
+      qc[k] = -hu * hv * inverseT2;
     }
     for (std::size_t k = 0; k < count; ++k)
     {
@@ -158,10 +169,11 @@ Splatter::SplatBlock(std::size_t view,
                   ci[k],
                   cj[k],
                   radius[k],
-                  wu[k],
-                  wv[k],
                   w2[k],
                   wn[k],
+                  qa[k],
+                  qb[k],
+                  qc[k],
                   mus[(first + k) * stride],
                   image,
                   rowBegin,
@@ -170,16 +182,17 @@ Splatter::SplatBlock(std::size_t view,
   }
 }
 
-void
+inline void
 Splatter::SplatPixels(const ViewData & d,
                       double t,
                       double ci,
                       double cj,
                       double radius,
-                      double wu,
-                      double wv,
                       double w2,
                       double wn,
+                      double a,
+                      double b,
+                      double c,
                       double mu,
                       float * image,
                       unsigned rowBegin,
@@ -214,26 +227,22 @@ Splatter::SplatPixels(const ViewData & d,
   // Rows first: a task that owns a band of rows rejects most droplets here, cheaply.
   const int j0 = std::max(static_cast<int>(rowBegin), CeilToInt(cj - radius * d.inverseSv));
   const int j1 = std::min(static_cast<int>(rowEnd) - 1, FloorToInt(cj + radius * d.inverseSv));
+  if (j0 > j1)
+  {
+    return;
+  }
   const int i0 = std::max(0, CeilToInt(ci - radius * d.inverseSu));
   const int i1 = std::min(d.columns - 1, FloorToInt(ci + radius * d.inverseSu));
-  if (j0 > j1 || i0 > i1)
+  if (i0 > i1)
   {
     return;
   }
   const float scaleF = static_cast<float>(mu * m_Weight * 2);
   // b from the detector plane: with h = H − S (H the projection of x) and Δ = P − H for a pixel P,
   // (P − S) × (x − S) = Δ × h / t, so b² = (|Δ|²|h|² − (Δ·h)²) / (t²·|P − S|²). With Δ = du·u + dv·v
-  // the numerator is the quadratic form A·du² + 2C·du·dv + B·dv² (nothing cancels: everything is in
+  // the numerator is the quadratic form a·du² + 2c·du·dv + b·dv² (nothing cancels: everything is in
   // terms of the small offset Δ), and 1/|P − S|² comes from a per-view table, so a pixel costs a
-  // handful of multiplications and no division.
-  const double hu = t * wu;
-  const double hv = t * wv;
-  const double h2 = t * t * w2;
-  const double inverseT = wn * d.inversePlaneDistance; // 1/t without a second division
-  const double inverseT2 = inverseT * inverseT;
-  const double a = (h2 - hu * hu) * inverseT2;
-  const double b = (h2 - hv * hv) * inverseT2;
-  const double c = -hu * hv * inverseT2;
+  // handful of multiplications and no division. a, b and c come from the block (SplatBlock).
   const float * inverseRay2 = d.inverseRayLength2.data();
   const double du0 = (i0 - ci) * d.su;
   for (int j = j0; j <= j1; ++j)
