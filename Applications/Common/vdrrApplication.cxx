@@ -9,6 +9,7 @@
 #include "vdrrSceneTransform.h"
 #include "vdrrVesselFormats.h"
 #include "vdrrViewsJson.h"
+#include "vdrrWarning.h"
 
 #include "itkExtractImageFilter.h"
 #include "itkUnaryGeneratorImageFilter.h"
@@ -309,10 +310,11 @@ CompileScene(const Scene & scene, const std::string & file, const SceneGeometryO
   }
   if (shortened > 0)
   {
-    std::cerr << "warning: " << file << ": " << shortened << " section" << (shortened == 1 ? "" : "s") << " of "
-              << cylinders << " cylinder" << (cylinders == 1 ? "" : "s")
-              << " shortened at tight bends (the shortest chord " << NumberText(shortest) << " mm, --section-length "
-              << NumberText(options.sectionLength) << " mm)\n";
+    Warn({},
+         file + ": " + std::to_string(shortened) + " section" + (shortened == 1 ? "" : "s") + " of " +
+           std::to_string(cylinders) + " cylinder" + (cylinders == 1 ? "" : "s") +
+           " shortened at tight bends (the shortest chord " + NumberText(shortest) + " mm, --section-length " +
+           NumberText(options.sectionLength) + " mm)");
   }
   return compiled;
 }

@@ -1,13 +1,12 @@
 #include "vdrrJsonParser.h"
 
+#include "vdrrFileText.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <vector>
 
 namespace vdrr
@@ -150,18 +149,7 @@ ReadJsonFile(const std::string & file)
   {
     throw InputError(file, "", "is a directory, expected a JSON file");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open for reading");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-  {
-    throw InputError(file, "", "read failed");
-  }
-  return ParseJsonText(text.str(), file);
+  return ParseJsonText(ReadFileText(file), file);
 }
 
 } // namespace vdrr

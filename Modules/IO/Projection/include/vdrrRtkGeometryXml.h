@@ -2,8 +2,8 @@
 #define vdrrRtkGeometryXml_h
 
 #include "vdrrProjectionGeometry.h"
+#include "vdrrWarning.h"
 
-#include <functional>
 #include <string>
 
 namespace vdrr
@@ -26,7 +26,7 @@ namespace vdrr
  * (`Projection[1].GantryAngle`) and the value. */
 ProjectionGeometry ReadRtkGeometryFile(const std::string & file,
                                        const DetectorSpec & detector,
-                                       const std::function<void(const std::string &)> & warning = {});
+                                       const WarningSink & warning = {});
 
 /** Write RTK's geometry XML atomically. Every view must be expressible in RTK's parameters
  * (ProjectionView::ToRtk); otherwise throws std::invalid_argument naming the view. The layout is

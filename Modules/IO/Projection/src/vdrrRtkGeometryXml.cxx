@@ -3,6 +3,7 @@
 #include "vdrrAtomicFile.h"
 #include "vdrrInputError.h"
 #include "vdrrNumberText.h"
+#include "vdrrWarning.h"
 #include "vdrrXmlDocument.h"
 
 #include <algorithm>
@@ -12,9 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iomanip>
-#include <iostream>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -347,9 +346,7 @@ WriteElement(std::ostream & out, const std::string & indent, const char * name, 
 } // namespace
 
 ProjectionGeometry
-ReadRtkGeometryFile(const std::string & file,
-                    const DetectorSpec & detector,
-                    const std::function<void(const std::string &)> & warning)
+ReadRtkGeometryFile(const std::string & file, const DetectorSpec & detector, const WarningSink & warning)
 {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error))
@@ -372,14 +369,7 @@ ReadRtkGeometryFile(const std::string & file,
     }
     const std::string line = file + ": ignored " + std::to_string(ignored.size()) + " element" +
                              (ignored.size() == 1 ? "" : "s") + " that RTK's reader does not use either: " + list;
-    if (warning)
-    {
-      warning(line);
-    }
-    else
-    {
-      std::cerr << "warning: " << line << '\n';
-    }
+    Warn(warning, line);
   }
   return geometry;
 }

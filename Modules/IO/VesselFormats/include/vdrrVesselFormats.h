@@ -4,9 +4,9 @@
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrScene.h"
 #include "vdrrSceneJson.h"
+#include "vdrrWarning.h"
 
 #include "vdrrEigen.h"
-#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -53,7 +53,7 @@ struct VesselReadOptions
   std::optional<LengthUnit> swcUnits;
   /** Where a reader says what it changed in a real file (one line per file: repeated consecutive
    * points merged). None: the line goes to std::cerr as `warning: ...`. */
-  std::function<void(const std::string &)> warning;
+  WarningSink warning;
   /** VTK: the point-data array holding the radius. Empty: MaximumInscribedSphereRadius (VMTK's
    * centrelines), else Radius, else radius. */
   std::string radiusArray;

@@ -1,4 +1,5 @@
 // The structure of a MetaIO (.tre) file, checked before ITK's MetaIO parser reads it.
+#include "vdrrFileText.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonDiagnostics.h"
 #include "vdrrVesselFormatsPrivate.h"
@@ -7,8 +8,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -24,12 +23,7 @@ public:
   explicit MetaIOChecker(const std::string & file)
     : m_File(file)
   {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-    {
-      throw InputError(file, "", "cannot open for reading");
-    }
-    m_Data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    m_Data = ReadFileText(file);
   }
 
   void Check()

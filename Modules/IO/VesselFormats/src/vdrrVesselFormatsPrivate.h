@@ -6,10 +6,10 @@
 #include "vdrrNumberText.h"
 #include "vdrrScene.h"
 #include "vdrrVesselFormats.h"
+#include "vdrrWarning.h"
 
 #include <cmath>
 #include <cstdlib>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -113,14 +113,7 @@ public:
     const std::string line = file + ": merged " + std::to_string(m_Merged) + " repeated consecutive point" +
                              (m_Merged == 1 ? "" : "s") + " (the first at " + m_First +
                              ") into the point before; nothing else was changed";
-    if (options.warning)
-    {
-      options.warning(line);
-    }
-    else
-    {
-      std::cerr << "warning: " << line << '\n';
-    }
+    Warn(options.warning, line);
   }
 
 private:

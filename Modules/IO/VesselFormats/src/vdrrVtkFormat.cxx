@@ -4,6 +4,7 @@
 // centreline cylinder; the radius is a named point-data array.
 #include "vdrrVesselFormats.h"
 
+#include "vdrrFileText.h"
 #include "vdrrInputError.h"
 #include "vdrrVesselFormatsPrivate.h"
 #include "vdrrXmlDocument.h"
@@ -15,8 +16,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -39,79 +38,104 @@ struct Polylines
 
 constexpr const char * DefaultRadiusArrays[] = { "MaximumInscribedSphereRadius", "Radius", "radius" };
 
-std::string
-FileText(const std::string & file)
+/** A VTK value type (a legacy lower-case or an XML name), parsed once per array. */
+struct VtkType
 {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open for reading");
-  }
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+  std::size_t size = 0;
+  bool floating = false;
+  bool isUnsigned = false;
+};
 
-/** Bytes per value of a VTK type name (legacy lower-case or XML), 0 when unknown. */
-std::size_t
-TypeSize(const std::string & type, bool & floating)
+std::optional<VtkType>
+ParseVtkType(const std::string & name)
 {
-  const std::string t = detail::Lower(type);
-  floating = t == "float" || t == "double" || t == "float32" || t == "float64";
+  const std::string t = detail::Lower(name);
+  VtkType type;
+  type.floating = t == "float" || t == "double" || t == "float32" || t == "float64";
+  type.isUnsigned = t.rfind("unsigned", 0) == 0 || t.rfind("uint", 0) == 0 || t == "vtktypeuint64";
   if (t == "float" || t == "float32" || t == "int" || t == "unsigned_int" || t == "int32" || t == "uint32")
-    return 4;
-  if (t == "double" || t == "float64" || t == "long" || t == "unsigned_long" || t == "vtktypeint64" ||
-      t == "vtktypeuint64" || t == "vtkidtype" || t == "int64" || t == "uint64")
-    return 8;
-  if (t == "short" || t == "unsigned_short" || t == "int16" || t == "uint16")
-    return 2;
-  if (t == "char" || t == "unsigned_char" || t == "bit" || t == "int8" || t == "uint8")
-    return 1;
-  return 0;
+    type.size = 4;
+  else if (t == "double" || t == "float64" || t == "long" || t == "unsigned_long" || t == "vtktypeint64" ||
+           t == "vtktypeuint64" || t == "vtkidtype" || t == "int64" || t == "uint64")
+    type.size = 8;
+  else if (t == "short" || t == "unsigned_short" || t == "int16" || t == "uint16")
+    type.size = 2;
+  else if (t == "char" || t == "unsigned_char" || t == "bit" || t == "int8" || t == "uint8")
+    type.size = 1;
+  else
+    return std::nullopt;
+  return type;
 }
 
-/** One value of `size` bytes at `p` in the given byte order, as a double. */
-double
-BinaryValue(const unsigned char * p, const std::string & type, std::size_t size, bool bigEndian)
+/** The `size` bytes at `p`, in the given byte order, as an unsigned integer. */
+std::uint64_t
+UnsignedBits(const unsigned char * p, std::size_t size, bool bigEndian)
 {
-  unsigned char b[8];
+  std::uint64_t bits = 0;
   for (std::size_t i = 0; i < size; ++i)
   {
-    b[i] = bigEndian ? p[size - 1 - i] : p[i];
+    bits = (bits << 8) | p[bigEndian ? i : size - 1 - i];
   }
-  const std::string t = detail::Lower(type);
-  const bool isUnsigned = t.rfind("unsigned", 0) == 0 || t.rfind("uint", 0) == 0 || t == "vtktypeuint64";
-  switch (size)
+  return bits;
+}
+
+/** One value of `type` at `p` in the given byte order, as a double. */
+double
+BinaryValue(const unsigned char * p, const VtkType & type, bool bigEndian)
+{
+  const std::uint64_t bits = UnsignedBits(p, type.size, bigEndian);
+  switch (type.size)
   {
     case 1:
-      return isUnsigned ? static_cast<double>(b[0]) : static_cast<double>(static_cast<signed char>(b[0]));
+      return type.isUnsigned ? static_cast<double>(bits) : static_cast<std::int8_t>(bits);
     case 2:
-    {
-      std::uint16_t v;
-      std::memcpy(&v, b, 2);
-      return isUnsigned ? v : static_cast<std::int16_t>(v);
-    }
+      return type.isUnsigned ? static_cast<double>(bits) : static_cast<std::int16_t>(bits);
     case 4:
     {
-      if (t == "float" || t == "float32")
+      if (type.floating)
       {
         float f;
-        std::memcpy(&f, b, 4);
+        const auto word = static_cast<std::uint32_t>(bits);
+        std::memcpy(&f, &word, 4);
         return f;
       }
-      std::uint32_t v;
-      std::memcpy(&v, b, 4);
-      return isUnsigned ? v : static_cast<std::int32_t>(v);
+      return type.isUnsigned ? static_cast<double>(bits) : static_cast<std::int32_t>(bits);
     }
     default:
     {
-      if (t == "double" || t == "float64")
+      if (type.floating)
       {
         double f;
-        std::memcpy(&f, b, 8);
+        std::memcpy(&f, &bits, 8);
         return f;
       }
-      std::uint64_t v;
-      std::memcpy(&v, b, 8);
-      return isUnsigned ? static_cast<double>(v) : static_cast<double>(static_cast<std::int64_t>(v));
+      return type.isUnsigned ? static_cast<double>(bits) : static_cast<double>(static_cast<std::int64_t>(bits));
+    }
+  }
+}
+
+/** A count in a header or attribute (at most 2^31), or nothing. */
+std::optional<std::size_t>
+CountOf(const std::string & token)
+{
+  long long n = 0;
+  if (!detail::ParseInteger(token, n) || n < 0 || n > (1LL << 31))
+  {
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(n);
+}
+
+/** Every value finite, or an error naming the first that is not. */
+void
+RequireFinite(const std::vector<double> & values, const std::string & file, const std::string & field)
+{
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    if (!std::isfinite(values[i]))
+    {
+      throw InputError(
+        file, field, "value " + std::to_string(i) + ": expected a finite number, got " + NumberText(values[i]));
     }
   }
 }
@@ -314,23 +338,23 @@ private:
   std::size_t Count(const std::string & field)
   {
     const std::string token = Token();
-    long long n = 0;
-    if (!detail::ParseInteger(token, n) || n < 0 || n > (1LL << 31))
+    const std::optional<std::size_t> n = CountOf(token);
+    if (!n)
     {
       Fail(field, "expected a count, got " + Shown(token));
     }
-    return static_cast<std::size_t>(n);
+    return *n;
   }
 
   /** `count` values of `type`: ASCII tokens, or big-endian bytes starting after the keyword line. */
-  std::vector<double> Values(std::size_t count, const std::string & type, const std::string & field)
+  std::vector<double> Values(std::size_t count, const std::string & typeName, const std::string & field)
   {
-    bool floating = false;
-    const std::size_t size = TypeSize(type, floating);
-    if (size == 0)
+    const std::optional<VtkType> type = ParseVtkType(typeName);
+    if (!type)
     {
-      Fail(field, "unknown data type " + Shown(type));
+      Fail(field, "unknown data type " + Shown(typeName));
     }
+    const std::size_t size = type->size;
     std::vector<double> values;
     values.reserve(std::min<std::size_t>(count, 1u << 24));
     if (m_Binary)
@@ -345,7 +369,7 @@ private:
       const auto * p = reinterpret_cast<const unsigned char *>(m_Text.data() + m_Position);
       for (std::size_t i = 0; i < count; ++i)
       {
-        values.push_back(BinaryValue(p + i * size, type, size, true));
+        values.push_back(BinaryValue(p + i * size, *type, true));
       }
       m_Position += count * size;
     }
@@ -362,13 +386,7 @@ private:
         values.push_back(value);
       }
     }
-    for (std::size_t i = 0; i < values.size(); ++i)
-    {
-      if (!std::isfinite(values[i]))
-      {
-        Fail(field, "value " + std::to_string(i) + ": expected a finite number, got " + NumberText(values[i]));
-      }
-    }
+    RequireFinite(values, m_File, field);
     return values;
   }
 
@@ -592,14 +610,14 @@ private:
   std::size_t Count(const XmlElement & e, const std::string & attribute) const
   {
     const std::string text = Attribute(e, attribute);
-    long long n = 0;
     if (text.empty())
       return 0;
-    if (!detail::ParseInteger(text, n) || n < 0 || n > (1LL << 31))
+    const std::optional<std::size_t> n = CountOf(text);
+    if (!n)
     {
       Fail("Piece." + attribute, "expected a count, got " + Shown(text));
     }
-    return static_cast<std::size_t>(n);
+    return *n;
   }
 
   std::uint64_t Header(const std::string & bytes, std::size_t index, const std::string & field) const
@@ -608,15 +626,9 @@ private:
     {
       Fail(field, "the binary header is cut short");
     }
-    // Read as an integer, not through BinaryValue's double: a 64-bit size may not fit one.
-    std::uint64_t value = 0;
-    for (std::size_t i = 0; i < m_HeaderSize; ++i)
-    {
-      const auto byte =
-        static_cast<unsigned char>(bytes[index * m_HeaderSize + (m_BigEndian ? i : m_HeaderSize - 1 - i)]);
-      value = (value << 8) | byte;
-    }
-    return value;
+    // An integer, not BinaryValue's double: a 64-bit size may not fit one.
+    return UnsignedBits(
+      reinterpret_cast<const unsigned char *>(bytes.data()) + index * m_HeaderSize, m_HeaderSize, m_BigEndian);
   }
 
   /** The raw bytes of an array stored as a header and a payload (binary or appended data). For a
@@ -692,11 +704,11 @@ private:
 
   std::vector<double> Values(const XmlElement & array, const std::string & field, std::size_t count)
   {
-    const std::string type = Attribute(array, "type");
-    bool floating = false;
-    const std::size_t size = TypeSize(type, floating);
-    if (size == 0)
-      Fail(field, "unknown data type " + Shown(type));
+    const std::string typeName = Attribute(array, "type");
+    const std::optional<VtkType> type = ParseVtkType(typeName);
+    if (!type)
+      Fail(field, "unknown data type " + Shown(typeName));
+    const std::size_t size = type->size;
     const std::string format = Attribute(array, "format");
     std::vector<double> values;
     if (format == "ascii")
@@ -734,8 +746,7 @@ private:
       }
       for (std::size_t i = 0; i + size <= bytes.size() && values.size() <= count; i += size)
       {
-        values.push_back(
-          BinaryValue(reinterpret_cast<const unsigned char *>(bytes.data()) + i, type, size, m_BigEndian));
+        values.push_back(BinaryValue(reinterpret_cast<const unsigned char *>(bytes.data()) + i, *type, m_BigEndian));
       }
     }
     if (values.size() != count)
@@ -744,11 +755,7 @@ private:
            "expected " + std::to_string(count) + " values, got " +
              (values.size() > count ? "more" : std::to_string(values.size())));
     }
-    for (std::size_t i = 0; i < values.size(); ++i)
-    {
-      if (!std::isfinite(values[i]))
-        Fail(field, "value " + std::to_string(i) + ": expected a finite number, got " + NumberText(values[i]));
-    }
+    RequireFinite(values, m_File, field);
     return values;
   }
 
@@ -846,12 +853,9 @@ ScenePolylines(const Polylines & data, const std::string & file, const VesselRea
   repeated.Report(file, options);
   if (data.otherCells > 0)
   {
-    const std::string line = file + ": ignored " + std::to_string(data.otherCells) +
-                             " vertex, polygon or strip cells; only lines are centrelines";
-    if (options.warning)
-      options.warning(line);
-    else
-      std::cerr << "warning: " << line << '\n';
+    Warn(options.warning,
+         file + ": ignored " + std::to_string(data.otherCells) +
+           " vertex, polygon or strip cells; only lines are centrelines");
   }
   Scene scene;
   scene.objects.push_back(std::move(object));
@@ -869,13 +873,13 @@ ParseVtk(const std::string & text, const std::string & file, const VesselReadOpt
 Scene
 ReadVtkFile(const std::string & file, const VesselReadOptions & options)
 {
-  return ParseVtk(FileText(file), file, options);
+  return ParseVtk(ReadFileText(file), file, options);
 }
 
 Scene
 ReadVtpFile(const std::string & file, const VesselReadOptions & options)
 {
-  return ParseVtp(FileText(file), file, options);
+  return ParseVtp(ReadFileText(file), file, options);
 }
 
 Scene

@@ -52,6 +52,15 @@ WriteText(const std::filesystem::path & file, const std::string & text)
   out << text;
 }
 
+/** Default options but μ: robust to options added later, unlike an aggregate initialiser. */
+VesselReadOptions
+WithMu(double mu)
+{
+  VesselReadOptions options;
+  options.mu = mu;
+  return options;
+}
+
 Scene
 Csv(const std::string & text, const VesselReadOptions & options = {})
 {
@@ -84,7 +93,7 @@ TEST(CsvReader, ColumnsInAnyOrderAndCaseGroupedByBranch)
                           "0.9, b, 0, 3, 0\n"
                           "\n"
                           "1.3, a, 4, 0, 1\n",
-                          VesselReadOptions { 0.05, {}, {} });
+                          WithMu(0.05));
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_DOUBLE_EQ(*scene.objects[0].mu, 0.05);
   ASSERT_EQ(scene.objects[0].cylinders.size(), 2u);
@@ -284,7 +293,7 @@ TEST(TreReader, WorldCoordinatesAndJunctionOntoTheParentCentreline)
   const std::string file = (dir / "tree.tre").string();
   WriteGroup(group, file);
 
-  const Scene scene = ReadTreFile(file, VesselReadOptions { 0.03, {}, {} });
+  const Scene scene = ReadTreFile(file, WithMu(0.03));
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_DOUBLE_EQ(*scene.objects[0].mu, 0.03);
   ASSERT_EQ(scene.objects[0].cylinders.size(), 2u);

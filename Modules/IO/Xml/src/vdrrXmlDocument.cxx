@@ -1,11 +1,10 @@
 #include "vdrrXmlDocument.h"
 
+#include "vdrrFileText.h"
 #include "vdrrInputError.h"
 
 #include <expat.h>
 
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <memory>
 #include <new>
@@ -85,12 +84,7 @@ struct XmlTreeBuilder
 XmlElement
 ReadXmlDocument(const std::string & file, std::size_t maximumBytes)
 {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(file, "", "cannot open the file for reading");
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = ReadFileText(file);
   if (text.size() > maximumBytes)
   {
     throw InputError(file,
