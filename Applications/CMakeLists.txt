@@ -29,4 +29,16 @@ target_sources(vdrr-angiogram PRIVATE Angiogram/vdrrAngiogramSettingsOptions.cxx
 target_link_libraries(vdrr-angiogram PRIVATE VesselDRRAngiogram)
 vdrr_add_application(vdrr-dataset Dataset/vdrrDataset.cxx)
 target_link_libraries(vdrr-dataset PRIVATE VesselDRRAngiogram)
+# MPI where it is found (Debian's libopenmpi-dev): mpirun -np K vdrr-dataset hands batches out to
+# the ranks (Dataset/vdrrDatasetMpi.h). Without it vdrr-dataset still runs shards (--shard I/N).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_sources(vdrr-dataset PRIVATE Dataset/vdrrDatasetMpi.cxx)
+  target_link_libraries(vdrr-dataset PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(vdrr-dataset PRIVATE VDRR_WITH_MPI)
+  message(STATUS "vdrr-dataset: MPI ${MPI_CXX_VERSION} found, mpirun runs are built")
+else()
+  message(STATUS "vdrr-dataset: MPI not found (libopenmpi-dev), built without mpirun runs")
+endif()
+set(VDRR_DATASET_WITH_MPI ${MPI_CXX_FOUND} CACHE INTERNAL "vdrr-dataset is built with MPI")
 vdrr_add_application(vdrr-views Views/vdrrViews.cxx)

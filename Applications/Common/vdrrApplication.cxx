@@ -23,9 +23,6 @@
 namespace vdrr
 {
 
-namespace
-{
-/** A message on one line: each run of white space holding a line break becomes one blank. */
 std::string
 OneLine(const std::string & message)
 {
@@ -58,7 +55,6 @@ OneLine(const std::string & message)
   }
   return line;
 }
-} // namespace
 
 int
 RunApplication(const char * program, const std::function<int()> & body)

@@ -22,6 +22,9 @@
 namespace vdrr
 {
 
+/** A message on one line: each run of white space holding a line break becomes one blank. */
+std::string OneLine(const std::string & message);
+
 /** Run an application body; any exception becomes one line `<program>: error: <what>` on stderr
  * and exit status 1 (errors are caught once, at main). */
 int RunApplication(const char * program, const std::function<int()> & body);

@@ -155,6 +155,17 @@ add_test(NAME Dataset.ResumeRedoesWhatChanged
 set_tests_properties(Dataset.ResumeRedoesWhatChanged PROPERTIES LABELS app FIXTURES_REQUIRED dataset
   DEPENDS Dataset.Resume PASS_REGULAR_EXPRESSION "vdrr-dataset: 8 images \\(8 rendered, 0 kept\\)")
 
+# Shards and a dry run (issue 14; the splits themselves are Testing/Dataset): a bad --shard is one
+# line, --dry-run counts the work and writes nothing.
+vdrr_add_failure_test(DatasetBadShard "--shard: expected I/N with 0 <= I < N .*got '3/3'"
+  $<TARGET_FILE:vdrr-dataset> ${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json --shard 3/3 -o ${OUT}/failure-DatasetBadShard)
+add_test(NAME Dataset.DryRun
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/dataset-dry-run -DEXPECT_NO_OUTPUT=ON
+    "-DCOMMAND=$<TARGET_FILE:vdrr-dataset>;${PROJECT_SOURCE_DIR}/Data/Datasets/small.dataset.json;--dry-run;-o;${OUT}/dataset-dry-run"
+    "-DEXPECT_STDOUT=^vdrr-dataset --dry-run: 4 items \\(2 trees x 2 views\\), 8 images; 4 items left to render.*s per item.*core-s per image.*GB on disk \\([0-9]+ kB per item\\)"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Dataset.DryRun PROPERTIES LABELS app)
+
 # Data/Angiograms: the committed samples are what `Tools/run angiograms` makes (bit for bit), and
 # vdrr-compare reads them, pairwise and against the reference angiograms when those are present.
 set(A ${PROJECT_SOURCE_DIR}/Data/Angiograms)

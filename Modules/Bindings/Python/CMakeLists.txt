@@ -15,12 +15,17 @@ target_compile_options(_vesseldrr PRIVATE -Wall -Wextra)
 set(VesselDRR_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/vesseldrr)
 set_target_properties(_vesseldrr PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VesselDRR_PYTHON_PACKAGE_DIR})
 # The pure-Python part of the package, next to the extension in the build tree.
-set(VesselDRR_PYTHON_SOURCES vesseldrr/__init__.py vesseldrr/torch.py)
+set(VesselDRR_PYTHON_SOURCES vesseldrr/__init__.py vesseldrr/interop.py vesseldrr/torch.py)
+# The package's Python files beside the module, copied again whenever one changes.
+set(copied)
 foreach(source IN LISTS VesselDRR_PYTHON_SOURCES)
-  add_custom_command(TARGET _vesseldrr POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${source}
-      ${CMAKE_BINARY_DIR}/python/${source})
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/${source}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${CMAKE_BINARY_DIR}/python/${source}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+  list(APPEND copied ${CMAKE_BINARY_DIR}/python/${source})
 endforeach()
+add_custom_target(vesseldrr-python-files ALL DEPENDS ${copied})
+add_dependencies(_vesseldrr vesseldrr-python-files)
 
 # Relative to the install prefix: /usr/local/lib/python3.11/dist-packages by default, where
 # Debian's python3 looks.

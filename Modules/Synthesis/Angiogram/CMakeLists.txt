@@ -17,7 +17,9 @@ vdrr_add_module(NAME VesselDRRAngiogram
     src/vdrrAngiogramOptions.cxx
     src/vdrrAngiogramSettingsKeys.cxx
     src/vdrrAngiogramRun.cxx
+    src/vdrrDatasetWork.cxx
     src/vdrrDataset.cxx
+    src/vdrrDatasetEstimate.cxx
   PUBLIC_DEPENDS VesselDRRProjectors VesselDRRProjectionIO VesselDRRSceneIO VesselDRRVesselIO VesselDRRTreeGenerator VesselDRRHeart VesselDRRAnatomy VesselDRRXRay VesselDRRDetector VesselDRRJson
     ${ITK_LIBRARIES})
 if(VesselDRR_BUILD_TESTING)

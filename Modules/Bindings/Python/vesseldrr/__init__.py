@@ -1,7 +1,8 @@
 """VesselDRR: digitally reconstructed radiographs of vessel trees, exactly known geometry.
 
 The C++ library through NumPy: scenes (read_scene, generate_tree, scene_from_centrelines), views
-(read_views, carm_views, views_from_matrices, views_from_camera) and render(). Errors raise
+(read_views, carm_views, views_from_matrices, views_from_camera, and the DiffDRR and DeepDRR
+conventions in vesseldrr.interop) and render(). Errors raise
 InputError (a ValueError) for bad files and values, ValueError for other refusals, with the same
 one-line messages as the command-line applications.
 
@@ -29,6 +30,7 @@ from ._vesseldrr import (  # noqa: F401  (the module's public names)
     views_from_matrices,
     views_from_xa,
 )
+from .interop import deepdrr_camera, diffdrr_camera, views_from_deepdrr, views_from_diffdrr  # noqa: F401
 
 __all__ = [
     "Dataset",
@@ -38,12 +40,16 @@ __all__ = [
     "Scene",
     "Views",
     "carm_views",
+    "deepdrr_camera",
+    "diffdrr_camera",
     "generate_tree",
     "read_scene",
     "read_views",
     "render",
     "scene_from_centrelines",
     "views_from_camera",
+    "views_from_deepdrr",
+    "views_from_diffdrr",
     "views_from_matrices",
     "views_from_xa",
 ]

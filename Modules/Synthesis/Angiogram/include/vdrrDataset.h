@@ -2,8 +2,10 @@
 #define vdrrDataset_h
 
 #include "vdrrAngiogramOptions.h"
+#include "vdrrDatasetWork.h"
 #include "vdrrTreeGenerator.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -67,27 +69,64 @@ ProjectionGeometry DatasetViews(const DatasetManifest & manifest);
 /** What a dataset run did. */
 struct DatasetSummary
 {
-  std::size_t images = 0;   ///< images the dataset holds
+  std::size_t images = 0;   ///< images of the items this run was given (all of them, without a batch source)
   std::size_t rendered = 0; ///< images rendered by this run
   std::size_t skipped = 0;  ///< images found finished and kept
+  /** Items (tree views) of the whole dataset that were not finished, by this run or any other, when
+   * it ended; 0 means the dataset is complete and its index was written. Counted only when the run
+   * finishes the dataset (DatasetRunOptions::finish). */
+  std::size_t missingItems = 0;
+  bool indexed = false; ///< index.csv, views.json and manifest.json were written
 };
 
-/** Progress of a dataset run: items (tree × view) done of all, images done. */
+/** Progress of a dataset run: items (tree × view) done of those it was given, images done. */
 using DatasetProgress = std::function<void(std::size_t itemsDone, std::size_t items, std::size_t imagesDone)>;
+
+/** How a run takes its share of a dataset. */
+struct DatasetRunOptions
+{
+  DatasetProgress progress;
+  /** The batches to render (DatasetWork: a shard's share, or an MPI rank's requests); empty: every
+   * item of the dataset. */
+  DatasetBatchSource batches;
+  /** Items the batches hold, for progress (0: every item of the dataset). */
+  std::size_t items = 0;
+  /** At the end, write the index if every item of the dataset is finished (FinishDataset). */
+  bool finish = true;
+};
 
 /** Render the dataset into `directory`: `tree-TTT/tree.scene.json` (and `topology.json` for a
  * generated tree), `tree-TTT/view-VVV/image-NN.png` for every noise draw with the view's labels
- * beside them (`mask.png`, `labels.png`, `depth.mha`, `centrelines.json`, `iodine.mha`), and
- * `index.csv` listing every image with its tree, view, noise seed and imaging parameters, plus
- * `manifest.json` (the manifest as run). Resumable: an item (a tree's view) is kept when its `done`
- * marker records the tree, view, noise seeds and imaging settings the manifest asks for now, and
- * made again otherwise (a changed manifest redoes what it changed). An interrupted item has no
- * marker: its files are written under hidden temporary names (StagedOutputs), which a run killed by a
- * signal may leave behind and the next run removes before redoing the item. Noise seeds are
- * seed + 10^6·tree + 1000·view + draw (32 bits), distinct for up to 4000 trees and 1000 views. */
+ * beside them (`mask.png`, `labels.png`, `depth.mha`, `centrelines.json`, `iodine.mha`), and, once
+ * every item is finished, `index.csv` listing every image with its tree, view, noise seed and
+ * imaging parameters, plus `views.json` and `manifest.json` (the manifest as run). Resumable: an
+ * item (a tree's view) is kept when its `done` marker records the tree, view, noise seeds and
+ * imaging settings the manifest asks for now, and made again otherwise (a changed manifest redoes
+ * what it changed). An interrupted item has no marker: its files are written under hidden temporary
+ * names (StagedOutputs), which a run killed by a signal may leave behind and the next run removes
+ * before redoing the item. Runs given disjoint batches (shards, MPI ranks) may share `directory`:
+ * each item's folder is written by one run, a tree's shared files are written whole under temporary
+ * names and renamed, and the index is written by whichever run finds the dataset complete. Noise
+ * seeds are seed + 10^6·tree + 1000·view + draw (32 bits), distinct for up to 4000 trees and 1000
+ * views. */
 DatasetSummary RunDataset(const DatasetManifest & manifest,
                           const std::filesystem::path & directory,
-                          const DatasetProgress & progress = {});
+                          const DatasetRunOptions & options = {});
+
+/** Items of the dataset in `directory` that are not finished (no `done` marker recording what the
+ * manifest asks for now), counting up to `limit` of them, tree by tree; the first is stored in
+ * `first` when given. */
+std::size_t MissingDatasetItems(const DatasetManifest & manifest,
+                                const ProjectionGeometry & geometry,
+                                const std::filesystem::path & directory,
+                                std::size_t limit = SIZE_MAX,
+                                std::string * first = nullptr);
+
+/** Write `index.csv`, `views.json` and `manifest.json` of a dataset whose every item is finished;
+ * returns the number of unfinished items (up to `limit`) and writes nothing when there are any. */
+std::size_t FinishDataset(const DatasetManifest & manifest,
+                          const std::filesystem::path & directory,
+                          std::size_t limit = SIZE_MAX);
 
 } // namespace vdrr
 

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace vdrr
 {
@@ -22,16 +23,19 @@ std::uint32_t DatasetNoiseSeed(const DatasetManifest & manifest, std::size_t tre
  * Making it builds the tree (generated from the manifest's preset and the tree's seed, or read from
  * its file), its imaging settings (TreeImaging) and the angiogram pipeline (which projects the
  * tree's own anatomy), fills the tree with contrast and renders the frame through every view; each
- * image is then that frame displayed with its own noise (Display). Throws vdrr::InputError naming
- * the tree's file (or `tree-TTT/tree.scene.json` under `directory` for a generated tree) when the
- * tree cannot be built. */
+ * image is then that frame displayed with its own noise (Display). Given `views` (indices into
+ * `geometry`, ascending), only those views are rendered, and each comes out exactly as it does in a
+ * render of all views (every view's image and labels depend on the tree and that view alone): this
+ * is how a shard or an MPI rank renders its share of a tree. Throws vdrr::InputError naming the
+ * tree's file (or `generatedTreeName` for a generated tree) when the tree cannot be built. */
 class DatasetTree
 {
 public:
   DatasetTree(const DatasetManifest & manifest,
               const ProjectionGeometry & geometry,
               unsigned tree,
-              const std::string & generatedTreeName = "");
+              const std::string & generatedTreeName = "",
+              const std::vector<unsigned> & views = {});
 
   unsigned Index() const { return m_Index; }
   /** The generator's seed (manifest first_seed + tree); 0 for a tree read from a file. */
@@ -42,9 +46,14 @@ public:
   const Scene & TreeScene() const { return m_Scene; }
   /** The generated tree with its topology; none for a tree read from a file. */
   const std::optional<GeneratedTree> & Generated() const { return m_Generated; }
-  /** The frame through every view: iodine, transmission and, with labels, each view's labels. */
+  /** The frame through the rendered views, in their order: iodine, transmission and, with labels,
+   * each view's labels; FrameIndex gives a view's place in it. */
   const AngiogramSequenceFrame & Frame() const { return m_Frame; }
-  /** Image `draw` of view `view`: the frame through the detector with DatasetNoiseSeed's noise. */
+  /** Where view `view` (an index into the dataset's geometry) lies in Frame(); throws
+   * std::out_of_range for a view this tree was not rendered through. */
+  unsigned FrameIndex(unsigned view) const;
+  /** Image `draw` of view `view` (an index into the dataset's geometry): the frame through the
+   * detector with DatasetNoiseSeed's noise. */
   AngiogramRenderer::DisplayedView Display(unsigned view, unsigned draw) const;
 
 private:
@@ -55,6 +64,7 @@ private:
   AngiogramSettings m_Settings;
   Scene m_Scene;
   std::optional<GeneratedTree> m_Generated;
+  std::vector<unsigned> m_Views; ///< the rendered views, as indices into the dataset's geometry
   std::optional<AngiogramSequenceRenderer> m_Pipeline;
   AngiogramSequenceFrame m_Frame;
 };

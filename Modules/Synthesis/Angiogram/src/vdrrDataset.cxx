@@ -339,15 +339,48 @@ DatasetViews(const DatasetManifest & m)
   return geometry;
 }
 
-DatasetSummary
-RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, const DatasetProgress & progress)
+namespace
 {
-  const ProjectionGeometry geometry = DatasetViews(m);
+
+std::string
+TreeSource(const DatasetManifest & m, unsigned t)
+{
+  return m.treeFiles.empty() ? ToString(m.preset) : m.treeFiles[t];
+}
+
+std::filesystem::path
+TreeDirectory(const std::filesystem::path & directory, unsigned t)
+{
+  return directory / Numbered("tree", t);
+}
+
+std::filesystem::path
+ViewDirectory(const std::filesystem::path & directory, unsigned t, unsigned v)
+{
+  return TreeDirectory(directory, t) / Numbered("view", v);
+}
+
+/** Whether item (t, v) is finished: its marker records what the manifest asks for now. */
+bool
+ItemDone(const DatasetManifest & m,
+         const ProjectionGeometry & geometry,
+         const std::filesystem::path & directory,
+         unsigned t,
+         unsigned v,
+         const AngiogramSettings & settings)
+{
+  const std::filesystem::path marker = ViewDirectory(directory, t, v) / "done";
+  std::error_code error;
+  return std::filesystem::exists(marker, error) &&
+         ReadSmallFile(marker) ==
+           ItemFingerprint(m, TreeSource(m, t), m.firstSeed + t, settings, geometry.View(v), t, v);
+}
+
+/** index.csv: every image of the dataset, whoever rendered it. */
+std::string
+IndexText(const DatasetManifest & m, const ProjectionGeometry & geometry)
+{
   const unsigned views = static_cast<unsigned>(geometry.NumberOfViews());
-  std::filesystem::create_directories(directory);
-  DatasetSummary summary;
-  const std::size_t items = std::size_t(m.trees) * views;
-  std::size_t itemsDone = 0;
   std::ostringstream index;
   index
     << "image,tree,tree_seed,tree_source,view,view_name,primary_deg,secondary_deg,sid_mm,sod_mm,noise_draw,noise_seed,"
@@ -355,12 +388,9 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
        "centrelines\n";
   for (unsigned t = 0; t < m.trees; ++t)
   {
-    const std::filesystem::path treeDir = directory / Numbered("tree", t);
-    std::filesystem::create_directories(treeDir);
     const std::uint64_t treeSeed = m.firstSeed + t;
-    const std::string source = m.treeFiles.empty() ? ToString(m.preset) : m.treeFiles[t];
+    const std::string source = TreeSource(m, t);
     const AngiogramSettings settings = TreeImaging(m, t);
-    const auto viewDir = [&](unsigned v) { return treeDir / Numbered("view", v); };
     for (unsigned v = 0; v < views; ++v)
     {
       const auto & carm = geometry.View(v).CArm();
@@ -394,74 +424,14 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
         }
       }
     }
-    std::vector<unsigned> todo;
-    for (unsigned v = 0; v < views; ++v)
-    {
-      const std::filesystem::path marker = viewDir(v) / "done";
-      if (std::filesystem::exists(marker) &&
-          ReadSmallFile(marker) == ItemFingerprint(m, source, treeSeed, settings, geometry.View(v), t, v))
-      {
-        summary.skipped += m.noiseDraws;
-        ++itemsDone;
-      }
-      else
-      {
-        todo.push_back(v);
-      }
-    }
-    summary.images += std::size_t(views) * m.noiseDraws;
-    if (todo.empty())
-    {
-      if (progress)
-        progress(itemsDone, items, summary.rendered + summary.skipped);
-      continue;
-    }
-    // The tree, rendered through every view (DatasetTree); a generated one is written once, with its
-    // topology.
-    const std::filesystem::path sceneFile = treeDir / "tree.scene.json";
-    const DatasetTree tree(m, geometry, t, sceneFile.string());
-    if (tree.Generated())
-    {
-      const std::string sceneText = SceneText(tree.TreeScene());
-      if (!std::filesystem::exists(sceneFile) || ReadSmallFile(sceneFile) != sceneText)
-      {
-        StagedOutputs treeFiles;
-        treeFiles.StageText(sceneFile, sceneText);
-        treeFiles.StageText(treeDir / "topology.json", JsonText(TopologyToJson(*tree.Generated())));
-        treeFiles.Commit();
-      }
-    }
-    const AngiogramSequenceFrame & frame = tree.Frame();
-    for (const unsigned v : todo)
-    {
-      const std::filesystem::path dir = viewDir(v);
-      std::filesystem::create_directories(dir);
-      RemoveTemporaries(dir);
-      StagedOutputs outputs;
-      for (unsigned n = 0; n < m.noiseDraws; ++n)
-      {
-        StageDisplayedView(outputs, dir / (Numbered("image", n, 2) + ".png"), tree.Display(v, n));
-      }
-      AngiogramFileNames names;
-      names.numberViews = false;
-      if (settings.labels)
-      {
-        StageAngiogramViewLabels(outputs, dir, names, v, frame.labels[v], geometry.View(v));
-      }
-      const auto iodine = ExtractView<float>(frame.rendered.iodine.GetPointer(), v);
-      outputs.Stage(dir / "iodine.mha", [&](const std::string & path) { WriteImage(iodine.GetPointer(), path); });
-      outputs.Commit();
-      // The marker last: an item without it is redone whole on the next run.
-      WriteTextFileAtomically(dir / "done", ItemFingerprint(m, source, treeSeed, settings, geometry.View(v), t, v));
-      summary.rendered += m.noiseDraws;
-      ++itemsDone;
-      if (progress)
-        progress(itemsDone, items, summary.rendered + summary.skipped);
-    }
   }
-  StagedOutputs finals;
-  finals.StageText(directory / "index.csv", index.str());
-  finals.StageText(directory / "views.json", JsonText(ViewsToJson(geometry)));
+  return index.str();
+}
+
+/** manifest.json: the manifest as run, its trees and views resolved. */
+std::string
+RunManifestText(const DatasetManifest & m)
+{
   nlohmann::ordered_json run;
   run["format"] = "vesseldrr-dataset/1";
   run["trees"] =
@@ -490,8 +460,172 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
     }
     run["imaging_ranges"] = ranges;
   }
-  finals.StageText(directory / "manifest.json", JsonText(run));
-  finals.Commit();
+  return JsonText(run);
+}
+
+/** Render the items `todo` of one batch, calling itemDone() after each is committed. */
+void
+RenderBatch(const DatasetManifest & m,
+            const ProjectionGeometry & geometry,
+            const std::filesystem::path & directory,
+            const DatasetBatch & batch,
+            const std::vector<unsigned> & todo,
+            const std::function<void()> & itemDone)
+{
+  const unsigned t = batch.tree;
+  const std::filesystem::path treeDir = TreeDirectory(directory, t);
+  std::filesystem::create_directories(treeDir);
+  // The tree, rendered through the views to do (DatasetTree); a generated one is written with its
+  // topology by every run that renders it (the same bytes, renamed into place whole).
+  const std::filesystem::path sceneFile = treeDir / "tree.scene.json";
+  const DatasetTree tree(m, geometry, t, sceneFile.string(), todo);
+  if (tree.Generated())
+  {
+    const std::string sceneText = SceneText(tree.TreeScene());
+    std::error_code error;
+    if (!std::filesystem::exists(sceneFile, error) || ReadSmallFile(sceneFile) != sceneText)
+    {
+      StagedOutputs treeFiles;
+      treeFiles.StageText(sceneFile, sceneText);
+      treeFiles.StageText(treeDir / "topology.json", JsonText(TopologyToJson(*tree.Generated())));
+      treeFiles.Commit();
+    }
+  }
+  const AngiogramSequenceFrame & frame = tree.Frame();
+  const AngiogramSettings & settings = tree.Settings();
+  for (const unsigned v : todo)
+  {
+    const unsigned local = tree.FrameIndex(v);
+    const std::filesystem::path dir = ViewDirectory(directory, t, v);
+    std::filesystem::create_directories(dir);
+    RemoveTemporaries(dir);
+    StagedOutputs outputs;
+    for (unsigned n = 0; n < m.noiseDraws; ++n)
+    {
+      StageDisplayedView(outputs, dir / (Numbered("image", n, 2) + ".png"), tree.Display(v, n));
+    }
+    AngiogramFileNames names;
+    names.numberViews = false;
+    if (settings.labels)
+    {
+      StageAngiogramViewLabels(outputs, dir, names, v, frame.labels[local], geometry.View(v));
+    }
+    const auto iodine = ExtractView<float>(frame.rendered.iodine.GetPointer(), local);
+    outputs.Stage(dir / "iodine.mha", [&](const std::string & path) { WriteImage(iodine.GetPointer(), path); });
+    outputs.Commit();
+    // The marker last: an item without it is redone whole on the next run.
+    WriteTextFileAtomically(dir / "done",
+                            ItemFingerprint(m, TreeSource(m, t), m.firstSeed + t, settings, geometry.View(v), t, v));
+    itemDone();
+  }
+}
+
+} // namespace
+
+std::size_t
+MissingDatasetItems(const DatasetManifest & m,
+                    const ProjectionGeometry & geometry,
+                    const std::filesystem::path & directory,
+                    std::size_t limit,
+                    std::string * first)
+{
+  std::size_t missing = 0;
+  const unsigned views = static_cast<unsigned>(geometry.NumberOfViews());
+  for (unsigned t = 0; t < m.trees && missing < limit; ++t)
+  {
+    const AngiogramSettings settings = TreeImaging(m, t);
+    for (unsigned v = 0; v < views && missing < limit; ++v)
+    {
+      if (!ItemDone(m, geometry, directory, t, v, settings))
+      {
+        if (missing++ == 0 && first)
+        {
+          *first = Numbered("tree", t) + "/" + Numbered("view", v);
+        }
+      }
+    }
+  }
+  return missing;
+}
+
+std::size_t
+FinishDataset(const DatasetManifest & manifest, const std::filesystem::path & directory, std::size_t limit)
+{
+  const DatasetManifest & m = manifest;
+  const ProjectionGeometry geometry = DatasetViews(m);
+  const std::size_t missing = MissingDatasetItems(m, geometry, directory, limit);
+  if (missing == 0)
+  {
+    // Every item is finished, so nothing writes into the trees' folders any more: what a killed run
+    // left there (a tree's scene staged when it died) goes.
+    for (unsigned t = 0; t < manifest.trees; ++t)
+    {
+      RemoveTemporaries(TreeDirectory(directory, t));
+    }
+    StagedOutputs finals;
+    finals.StageText(directory / "index.csv", IndexText(m, geometry));
+    finals.StageText(directory / "views.json", JsonText(ViewsToJson(geometry)));
+    finals.StageText(directory / "manifest.json", RunManifestText(m));
+    finals.Commit();
+  }
+  return missing;
+}
+
+DatasetSummary
+RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, const DatasetRunOptions & options)
+{
+  const ProjectionGeometry geometry = DatasetViews(m);
+  const unsigned views = static_cast<unsigned>(geometry.NumberOfViews());
+  std::filesystem::create_directories(directory);
+  const DatasetBatchSource next =
+    options.batches ? options.batches : BatchesInOrder(DatasetBatches(m.trees, views, views));
+  const std::size_t items = options.items ? options.items : std::size_t(m.trees) * views;
+  DatasetSummary summary;
+  std::size_t itemsDone = 0;
+  const auto report = [&]()
+  {
+    if (options.progress)
+      options.progress(itemsDone, items, summary.rendered + summary.skipped);
+  };
+  while (const std::optional<DatasetBatch> batch = next())
+  {
+    const AngiogramSettings settings = TreeImaging(m, batch->tree);
+    std::vector<unsigned> todo;
+    for (const unsigned v : batch->views)
+    {
+      if (ItemDone(m, geometry, directory, batch->tree, v, settings))
+      {
+        summary.skipped += m.noiseDraws;
+        ++itemsDone;
+      }
+      else
+      {
+        todo.push_back(v);
+      }
+    }
+    summary.images += batch->views.size() * m.noiseDraws;
+    if (todo.empty())
+    {
+      report();
+      continue;
+    }
+    RenderBatch(m,
+                geometry,
+                directory,
+                *batch,
+                todo,
+                [&]()
+                {
+                  summary.rendered += m.noiseDraws;
+                  ++itemsDone;
+                  report();
+                });
+  }
+  if (options.finish)
+  {
+    summary.missingItems = FinishDataset(m, directory);
+    summary.indexed = summary.missingItems == 0;
+  }
   return summary;
 }
 

@@ -3,7 +3,9 @@
 #include "vdrrInputError.h"
 #include "vdrrVesselFormats.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 namespace vdrr
 {
@@ -18,7 +20,8 @@ DatasetNoiseSeed(const DatasetManifest & manifest, std::size_t tree, std::size_t
 DatasetTree::DatasetTree(const DatasetManifest & manifest,
                          const ProjectionGeometry & geometry,
                          unsigned tree,
-                         const std::string & generatedTreeName)
+                         const std::string & generatedTreeName,
+                         const std::vector<unsigned> & views)
   : m_Manifest(manifest)
   , m_Index(tree)
   , m_Source(manifest.treeFiles.empty() ? ToString(manifest.preset) : manifest.treeFiles.at(tree))
@@ -37,7 +40,20 @@ DatasetTree::DatasetTree(const DatasetManifest & manifest,
   {
     m_Scene = ReadVesselFile(ResolveManifestPath(manifest, manifest.treeFiles[tree]).string()).scene;
   }
-  m_Pipeline.emplace(m_Settings, geometry);
+  ProjectionGeometry rendered;
+  for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
+  {
+    if (views.empty() || std::binary_search(views.begin(), views.end(), v))
+    {
+      rendered.AddView(geometry.View(v));
+      m_Views.push_back(v);
+    }
+  }
+  if (m_Views.size() != (views.empty() ? geometry.NumberOfViews() : views.size()))
+  {
+    throw std::invalid_argument("DatasetTree: views must be ascending indices into the dataset's views");
+  }
+  m_Pipeline.emplace(m_Settings, rendered);
   std::optional<AngiogramFrameScene> compiled;
   try
   {
@@ -54,10 +70,22 @@ DatasetTree::DatasetTree(const DatasetManifest & manifest,
   m_Frame = m_Pipeline->RenderFrame(*compiled);
 }
 
+unsigned
+DatasetTree::FrameIndex(unsigned view) const
+{
+  const auto found = std::lower_bound(m_Views.begin(), m_Views.end(), view);
+  if (found == m_Views.end() || *found != view)
+  {
+    throw std::out_of_range("DatasetTree: view " + std::to_string(view) + " was not rendered for tree " +
+                            std::to_string(m_Index));
+  }
+  return static_cast<unsigned>(found - m_Views.begin());
+}
+
 AngiogramRenderer::DisplayedView
 DatasetTree::Display(unsigned view, unsigned draw) const
 {
-  return m_Pipeline->Display(m_Frame, view, DatasetNoiseSeed(m_Manifest, m_Index, view, draw));
+  return m_Pipeline->Display(m_Frame, FrameIndex(view), DatasetNoiseSeed(m_Manifest, m_Index, view, draw));
 }
 
 } // namespace vdrr

@@ -1,0 +1,27 @@
+# Datasets split over processes (issue 14): shards in turn and at once, MPI, killed shards and
+# ranks, --merge; each the single run byte for byte (CheckDatasetSplit.sh). The MPI tests need
+# vdrr-dataset built with MPI and mpirun (Debian's openmpi-bin); they run on loopback only.
+find_program(VDRR_BASH bash REQUIRED)
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/CheckDatasetSplit.sh)
+set(manifest ${PROJECT_SOURCE_DIR}/Testing/Data/shards.dataset.json)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/split)
+find_program(VDRR_MPIRUN mpirun)
+set(scenarios shards-in-turn shards-at-once slurm-array killed-shard merge)
+if(VDRR_DATASET_WITH_MPI AND VDRR_MPIRUN)
+  list(APPEND scenarios mpi killed-rank)
+else()
+  message(STATUS "Dataset.Mpi* tests: skipped (vdrr-dataset without MPI, or no mpirun)")
+endif()
+foreach(scenario IN LISTS scenarios)
+  string(REPLACE "-" ";" words ${scenario})
+  set(name "")
+  foreach(word IN LISTS words)
+    string(SUBSTRING ${word} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${word} 1 -1 rest)
+    string(APPEND name ${first}${rest})
+  endforeach()
+  add_test(NAME Dataset.Split${name}
+    COMMAND ${VDRR_BASH} ${script} ${scenario} $<TARGET_FILE:vdrr-dataset> ${manifest} ${work} "${VDRR_MPIRUN}")
+  set_tests_properties(Dataset.Split${name} PROPERTIES LABELS "app;dataset" TIMEOUT 300)
+endforeach()
