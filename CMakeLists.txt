@@ -61,6 +61,7 @@ add_subdirectory(Modules/Synthesis/TreeGenerator)
 add_subdirectory(Modules/Synthesis/Anatomy)
 add_subdirectory(Modules/Synthesis/Angiogram)
 add_subdirectory(Modules/Analysis/Comparison)
+add_subdirectory(Modules/IO/DatasetExport)
 
 # The Python module, for Debian's python3 (whose numpy and pybind11 Tools/run installs): prefer
 # /usr/bin/python3 over another python3 earlier on the PATH. Not in the sanitizer and fuzzing

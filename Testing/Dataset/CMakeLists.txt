@@ -25,3 +25,12 @@ foreach(scenario IN LISTS scenarios)
     COMMAND ${VDRR_BASH} ${script} ${scenario} $<TARGET_FILE:vdrr-dataset> ${manifest} ${work} "${VDRR_MPIRUN}")
   set_tests_properties(Dataset.Split${name} PROPERTIES LABELS "app;dataset" TIMEOUT 300)
 endforeach()
+
+# vdrr-export's layouts read back by Python's tarfile and json and by h5py (test_exports.py).
+if(TARGET vdrr-export)
+  find_program(VDRR_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME Dataset.Exports
+    COMMAND ${VDRR_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_exports.py)
+  set_tests_properties(Dataset.Exports PROPERTIES LABELS "app;dataset;python" TIMEOUT 300
+    ENVIRONMENT "VDRR_DATASET=$<TARGET_FILE:vdrr-dataset>;VDRR_EXPORT=$<TARGET_FILE:vdrr-export>;VDRR_MANIFEST=${manifest};VDRR_WORK=${CMAKE_CURRENT_BINARY_DIR}/exports")
+endif()

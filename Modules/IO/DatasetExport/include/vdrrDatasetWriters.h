@@ -1,0 +1,32 @@
+#ifndef vdrrDatasetWriters_h
+#define vdrrDatasetWriters_h
+
+// The four exporters behind ExportDataset, each writing into a fresh `output` (a folder, or the
+// HDF5 file) that ExportDataset renames into place when it returns.
+
+#include "vdrrDatasetExport.h"
+
+#include <opencv2/core.hpp>
+
+namespace vdrr
+{
+
+DatasetExportSummary WriteWebDataset(const FinishedDataset & dataset,
+                                     const std::filesystem::path & output,
+                                     const DatasetExportOptions & options);
+/** `name`: the dataset's name, from its folder's DatasetNNN_Name. */
+DatasetExportSummary WriteNnUnetDataset(const FinishedDataset & dataset,
+                                        const std::filesystem::path & output,
+                                        const std::string & name);
+DatasetExportSummary WriteCocoDataset(const FinishedDataset & dataset, const std::filesystem::path & output);
+DatasetExportSummary WriteHdf5Dataset(const FinishedDataset & dataset, const std::filesystem::path & output);
+
+/** A dataset PNG as it is (8 or 16 bits, one channel); throws vdrr::InputError naming the file. */
+cv::Mat ReadDatasetPng(const std::filesystem::path & file);
+
+/** The bytes of a file; throws vdrr::InputError naming it. */
+std::string ReadDatasetFile(const std::filesystem::path & file);
+
+} // namespace vdrr
+
+#endif
