@@ -73,9 +73,17 @@ main(int argc, char ** argv)
   const int rank = 0;
   const int ranks = 1;
 #endif
-  // Under MPI every rank reads the same command line and manifest: one of them reports.
+  // Under MPI every rank reads the same command line and manifest: one of them reports, and a
+  // mistake in either is said once, by rank 0 (a rank's own rendering failure is said by that
+  // rank, on stderr directly: vdrrDatasetMpi.cxx).
   std::ostringstream quiet;
   std::ostream & out = rank == 0 ? std::cout : quiet;
+  // std::cerr gets its own buffer back before `quiet` goes (it is flushed at exit).
+  struct Silence
+  {
+    std::streambuf * saved;
+    ~Silence() { std::cerr.rdbuf(saved); }
+  } silence { rank != 0 ? std::cerr.rdbuf(quiet.rdbuf()) : std::cerr.rdbuf() };
   const int status = vdrr::RunApplication(
     "vdrr-dataset",
     [&]()

@@ -6,8 +6,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
-#include <iostream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -153,7 +153,8 @@ MpiDatasetRun::Run(const DatasetManifest & manifest,
   {
     // The other ranks would wait for this one for ever: a failed rank ends the job, and what was
     // finished stays on disk for a rerun.
-    std::cerr << "vdrr-dataset: rank " << m_Rank << ": error: " << OneLine(e.what()) << std::endl;
+    std::fprintf(stderr, "vdrr-dataset: rank %d: error: %s\n", m_Rank, OneLine(e.what()).c_str());
+    std::fflush(stderr);
     MPI_Abort(MPI_COMM_WORLD, 1);
   }
   if (dispatcher.joinable())

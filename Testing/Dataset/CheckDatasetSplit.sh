@@ -3,7 +3,8 @@
 # another or all at once into one folder, an MPI run, and runs killed part way (a shard, an MPI
 # rank) whose rerun keeps what was finished and renders only the rest.
 #   CheckDatasetSplit.sh SCENARIO VDRR_DATASET MANIFEST WORK [MPIRUN]
-# SCENARIO: shards-in-turn | shards-at-once | slurm-array | mpi | killed-shard | killed-rank | merge
+# SCENARIO: shards-in-turn | shards-at-once | slurm-array | mpi | mpi-bad-input | killed-shard |
+#           killed-rank | merge
 set -euo pipefail
 scenario=$1 dataset=$2 manifest=$3 work=$4 mpirun=${5:-}
 reference=$work/reference
@@ -77,6 +78,15 @@ case "$scenario" in
     mpi -np 3 "$dataset" "$manifest" -o "$out" >"$work/$scenario.log" 2>&1 || { cat "$work/$scenario.log" >&2; fail "mpirun failed"; }
     grep -q "rank 0: [0-9]* images ([0-9]* rendered, 0 kept)" "$work/$scenario.log" || fail "no summary from rank 0"
     same
+    ;;
+  mpi-bad-input)
+    # A mistake is said once (by rank 0), not once per rank, and nothing is written.
+    if mpi -np 3 "$dataset" "$manifest" -o "$out" --shard 1/2 >"$work/$scenario.log" 2>&1; then fail "mpirun exited 0"; fi
+    said=$(grep -c "^vdrr-dataset: error: --shard: an MPI run hands out the items itself" "$work/$scenario.log" || true)
+    [ "$said" = 1 ] || { cat "$work/$scenario.log" >&2; fail "the error was said $said times"; }
+    grep -q "Segmentation\|signal" "$work/$scenario.log" && fail "a rank crashed: $(cat "$work/$scenario.log")"
+    [ -e "$out" ] && fail "a refused run wrote $out"
+    echo "$scenario: one line, nothing written"
     ;;
   killed-shard)
     "$dataset" "$manifest" -o "$out" --shard 0/1 >/dev/null 2>&1 &
