@@ -12,6 +12,9 @@ if(VDRR_DATASET_WITH_MPI AND VDRR_MPIRUN)
 else()
   message(STATUS "Dataset.Mpi* tests: skipped (vdrr-dataset without MPI, or no mpirun)")
 endif()
+add_test(NAME Dataset.SplitReference
+  COMMAND ${VDRR_BASH} ${script} reference $<TARGET_FILE:vdrr-dataset> ${manifest} ${work})
+set_tests_properties(Dataset.SplitReference PROPERTIES LABELS "app;dataset" FIXTURES_SETUP dataset-split-reference)
 foreach(scenario IN LISTS scenarios)
   string(REPLACE "-" ";" words ${scenario})
   set(name "")
@@ -23,7 +26,8 @@ foreach(scenario IN LISTS scenarios)
   endforeach()
   add_test(NAME Dataset.Split${name}
     COMMAND ${VDRR_BASH} ${script} ${scenario} $<TARGET_FILE:vdrr-dataset> ${manifest} ${work} "${VDRR_MPIRUN}")
-  set_tests_properties(Dataset.Split${name} PROPERTIES LABELS "app;dataset" TIMEOUT 300)
+  set_tests_properties(Dataset.Split${name} PROPERTIES LABELS "app;dataset" TIMEOUT 300
+    FIXTURES_REQUIRED dataset-split-reference)
 endforeach()
 
 # vdrr-export's layouts read back by Python's tarfile and json and by h5py (test_exports.py).

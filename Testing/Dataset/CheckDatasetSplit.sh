@@ -3,7 +3,7 @@
 # another or all at once into one folder, an MPI run, and runs killed part way (a shard, an MPI
 # rank) whose rerun keeps what was finished and renders only the rest.
 #   CheckDatasetSplit.sh SCENARIO VDRR_DATASET MANIFEST WORK [MPIRUN]
-# SCENARIO: shards-in-turn | shards-at-once | slurm-array | mpi | mpi-bad-input | killed-shard |
+# SCENARIO: reference | shards-in-turn | shards-at-once | slurm-array | mpi | mpi-bad-input | killed-shard |
 #           killed-rank | merge
 set -euo pipefail
 scenario=$1 dataset=$2 manifest=$3 work=$4 mpirun=${5:-}
@@ -18,14 +18,15 @@ fail() { echo "FAIL ($scenario): $*" >&2; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 mpi() { "$mpirun" --oversubscribe --mca btl self,vader --mca oob_tcp_if_include lo "$@"; }
 
-# The single run every split is compared with, made once (a lock for ctest -j).
-(
-  flock 9
-  if [ ! -f "$reference/index.csv" ]; then
-    rm -rf "$reference"
-    "$dataset" "$manifest" -o "$reference" >/dev/null 2>&1 || fail "the single run failed"
-  fi
-) 9>"$work/.reference.lock"
+# The single run every split is compared with: made by the `reference` scenario (ctest's fixture
+# Dataset.SplitReference, run before the others, so that it is never a stale binary's).
+if [ "$scenario" = reference ]; then
+  rm -rf "$reference"
+  "$dataset" "$manifest" -o "$reference" >/dev/null 2>&1 || fail "the single run failed"
+  echo "reference: $(($(wc -l <"$reference/index.csv") - 1)) images"
+  exit 0
+fi
+[ -f "$reference/index.csv" ] || fail "no reference in $reference: run the scenario 'reference' first"
 
 same() {
   diff -r "$reference" "$out" >/dev/null || { diff -rq "$reference" "$out" | head -5 >&2; fail "differs from the single run"; }

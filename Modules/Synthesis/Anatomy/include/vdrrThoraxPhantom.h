@@ -176,6 +176,14 @@ public:
    * texture) along the segment from `from` to `to`, bone displacement not subtracted. */
   double SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const;
 
+  /** Project() evaluates the texture (the bumps) on a grid of every k-th pixel of a view and
+   * interpolates bilinearly in between, once per pixel rather than per ray, while the organs,
+   * whose edges are sharp, are traced ray by ray: the bumps cost three transcendental functions
+   * each and are smooth. k is this: the grid spacing on the detector at most a quarter of the
+   * narrowest bump's σ (finer still at the bump, which the magnification shrinks), so that the
+   * interpolation error is below 1% of a bump's amplitude; at most 16 pixels. */
+  unsigned TextureGridStep(const DetectorSpec & detector) const;
+
   /** The skeleton: objects in priority order (trabecular cores, posterior elements, cortical
    * bone), μ per mm = 0.1 × bone volume fraction × corticalBoneDensity. */
   const Scene & BoneScene() const { return m_BoneScene; }
@@ -202,6 +210,10 @@ public:
 
 private:
   void BuildSkeleton(ThoraxRandom & random);
+  /** The organs' part of SoftTissueMassThickness, g/cm³·mm, along the unit direction `d`. */
+  double OrganMass(const Eigen::Vector3d & from, const Eigen::Vector3d & d, double length) const;
+  /** The texture's part, g/cm³·mm. */
+  double TextureMass(const Eigen::Vector3d & from, const Eigen::Vector3d & d, double length) const;
 
   ThoraxOptions m_Options;
   EllipticCylinder m_Body;

@@ -472,33 +472,32 @@ ThoraxPhantom::Materials() const
 }
 
 double
-ThoraxPhantom::SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const
+ThoraxPhantom::OrganMass(const Eigen::Vector3d & from, const Eigen::Vector3d & d, double length) const
 {
-  const Eigen::Vector3d segment = to - from;
-  const double length = segment.norm();
-  if (!(length > 0))
+  const RayInterval body = m_Body.Intersect(from, d).Clipped(0, length);
+  if (body.IsEmpty())
   {
     return 0;
   }
-  const Eigen::Vector3d d = segment / length;
-  const RayInterval body = m_Body.Intersect(from, d).Clipped(0, length);
-  double mass = 0; // g/cm³ · mm
-  if (!body.IsEmpty())
+  // Lungs (inside the body) less the heart and what lies below the diaphragm.
+  const std::vector<RayInterval> lungs { m_Lungs[0].Intersect(from, d).Clipped(body.lo, body.hi),
+                                         m_Lungs[1].Intersect(from, d).Clipped(body.lo, body.hi) };
+  double lungLength = 0;
+  if (!lungs[0].IsEmpty() || !lungs[1].IsEmpty())
   {
-    // Lungs (inside the body) less the heart and what lies below the diaphragm.
-    const std::vector<RayInterval> lungs { m_Lungs[0].Intersect(from, d).Clipped(body.lo, body.hi),
-                                           m_Lungs[1].Intersect(from, d).Clipped(body.lo, body.hi) };
-    double lungLength = 0;
-    if (!lungs[0].IsEmpty() || !lungs[1].IsEmpty())
-    {
-      lungLength = LengthOfDifference(
-        lungs, { m_Heart.Intersect(from, d), m_Domes[0].Intersect(from, d), m_Domes[1].Intersect(from, d) });
-    }
-    mass =
-      m_Options.softTissueDensity * body.Length() - (m_Options.softTissueDensity - m_Options.lungDensity) * lungLength;
+    lungLength = LengthOfDifference(
+      lungs, { m_Heart.Intersect(from, d), m_Domes[0].Intersect(from, d), m_Domes[1].Intersect(from, d) });
   }
+  return m_Options.softTissueDensity * body.Length() -
+         (m_Options.softTissueDensity - m_Options.lungDensity) * lungLength;
+}
+
+double
+ThoraxPhantom::TextureMass(const Eigen::Vector3d & from, const Eigen::Vector3d & d, double length) const
+{
   // Gaussian bumps, integrated in closed form over the segment:
   // ∫₀ᴸ exp(−((t − t₀)² + δ²)/(2σ²)) dt = exp(−δ²/(2σ²))·σ·√(π/2)·[erf((L − t₀)/(σ√2)) + erf(t₀/(σ√2))].
+  double mass = 0;
   for (const DensityBump & bump : m_Bumps)
   {
     const Eigen::Vector3d c = bump.centre - from;
@@ -513,7 +512,33 @@ ThoraxPhantom::SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen
     mass += bump.density * across * bump.sigma * std::sqrt(Pi / 2) *
             (std::erf((length - t0) * inverse) + std::erf(t0 * inverse));
   }
-  return std::max(0.0, 0.1 * mass); // mm → cm
+  return mass;
+}
+
+double
+ThoraxPhantom::SoftTissueMassThickness(const Eigen::Vector3d & from, const Eigen::Vector3d & to) const
+{
+  const Eigen::Vector3d segment = to - from;
+  const double length = segment.norm();
+  if (!(length > 0))
+  {
+    return 0;
+  }
+  const Eigen::Vector3d d = segment / length;
+  return std::max(0.0, 0.1 * (OrganMass(from, d, length) + TextureMass(from, d, length))); // mm → cm
+}
+
+unsigned
+ThoraxPhantom::TextureGridStep(const DetectorSpec & detector) const
+{
+  double sigma = std::numeric_limits<double>::infinity();
+  for (const DensityBump & bump : m_Bumps)
+  {
+    sigma = std::min(sigma, bump.sigma);
+  }
+  const double spacing = std::max(detector.spacing[0], detector.spacing[1]);
+  const double step = std::floor(0.25 * sigma / spacing);
+  return static_cast<unsigned>(std::clamp(std::isfinite(step) ? step : 16.0, 1.0, 16.0));
 }
 
 std::vector<ThoraxPhantom::ImageType::Pointer>
@@ -562,6 +587,42 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   float * softBuffer = soft->GetBufferPointer();
   const float * boneBuffer = bone->GetBufferPointer();
 
+  // The texture at every step-th pixel centre of each view (and at the last row and column),
+  // interpolated bilinearly below (TextureGridStep).
+  const std::size_t step = TextureGridStep(detector);
+  const auto nodes = [&](std::size_t pixels) { return (pixels - 1 + step - 1) / step + 1; };
+  const std::size_t nodeColumns = nodes(columns);
+  const std::size_t nodeRows = nodes(rows);
+  const auto nodePixel = [&](std::size_t node, std::size_t pixels) { return std::min(node * step, pixels - 1); };
+  std::vector<double> texture(views * nodeRows * nodeColumns);
+  const auto textureRow = [&](std::size_t task)
+  {
+    const std::size_t v = task / nodeRows;
+    const std::size_t r = task % nodeRows;
+    const ProjectionView & view = geometry.View(v);
+    const Eigen::Vector3d source = view.Source();
+    for (std::size_t c = 0; c < nodeColumns; ++c)
+    {
+      const Eigen::Vector3d segment =
+        view.PixelCentre(double(nodePixel(c, columns)), double(nodePixel(r, rows))) - source;
+      const double length = segment.norm();
+      texture[(v * nodeRows + r) * nodeColumns + c] = TextureMass(source, segment / length, length);
+    }
+  };
+  const auto textureAt = [&](std::size_t v, std::size_t i, std::size_t j)
+  {
+    const std::size_t c = std::min(i / step, nodeColumns - 2 + (nodeColumns == 1));
+    const std::size_t r = std::min(j / step, nodeRows - 2 + (nodeRows == 1));
+    const std::size_t c1 = std::min(c + 1, nodeColumns - 1);
+    const std::size_t r1 = std::min(r + 1, nodeRows - 1);
+    const double i0 = double(nodePixel(c, columns));
+    const double j0 = double(nodePixel(r, rows));
+    const double fi = c1 > c ? (double(i) - i0) / (double(nodePixel(c1, columns)) - i0) : 0;
+    const double fj = r1 > r ? (double(j) - j0) / (double(nodePixel(r1, rows)) - j0) : 0;
+    const double * t = texture.data() + v * nodeRows * nodeColumns;
+    return (1 - fj) * ((1 - fi) * t[r * nodeColumns + c] + fi * t[r * nodeColumns + c1]) +
+           fj * ((1 - fi) * t[r1 * nodeColumns + c] + fi * t[r1 * nodeColumns + c1]);
+  };
   const auto traceRow = [&](std::size_t task)
   {
     const std::size_t v = task / rows;
@@ -570,9 +631,19 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
     const Eigen::Vector3d source = view.Source();
     for (std::size_t i = 0; i < columns; ++i)
     {
+      const double pixelTexture = textureAt(v, i, row);
       double sum = 0;
-      rays.ForEachRay(
-        i, row, [&](double ii, double jj) { sum += SoftTissueMassThickness(source, view.PixelCentre(ii, jj)); });
+      rays.ForEachRay(i,
+                      row,
+                      [&](double ii, double jj)
+                      {
+                        const Eigen::Vector3d segment = view.PixelCentre(ii, jj) - source;
+                        const double length = segment.norm();
+                        if (length > 0)
+                        {
+                          sum += std::max(0.0, 0.1 * (OrganMass(source, segment / length, length) + pixelTexture));
+                        }
+                      });
       const std::size_t index = (v * rows + row) * columns + i;
       const double value = sum * rays.Weight() - displaced * boneBuffer[index];
       softBuffer[index] = static_cast<float>(std::max(0.0, value));
@@ -583,6 +654,8 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   {
     threader->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
   }
+  threader->ParallelizeArray(
+    0, views * nodeRows, [&textureRow](itk::SizeValueType task) { textureRow(task); }, nullptr);
   threader->ParallelizeArray(
     0, views * rows, [&traceRow](itk::SizeValueType task) { traceRow(task); }, nullptr);
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <numeric>
 
 using namespace vdrr;
@@ -149,6 +150,40 @@ TEST(ThoraxPhantom, PaViewLayoutBoundsAndSpine)
   const double atSpine = bone[static_cast<std::size_t>(std::lround(row)) * n + std::lround(column)];
   EXPECT_GT(atSpine, 1.0);
   EXPECT_LT(atSpine, 6.0);
+}
+
+// Project() takes the texture from a coarse grid (TextureGridStep) and the organs ray by ray: it
+// equals SoftTissueMassThickness along every pixel's central ray, less the displaced bone, to
+// within 2e-3 g/cm² (of about 20; 1% of a bump's amplitude), on a coarse and a fine detector and
+// over grids that do and do not fit the step.
+TEST(ThoraxPhantom, ProjectEqualsTheRayIntegrals)
+{
+  ThoraxOptions options;
+  options.textureBumps = 64;
+  options.textureSigma = Eigen::Vector2d(15, 20); // the sharpest bumps the phantom draws
+  ThoraxPhantom phantom(options);
+  for (const unsigned n : { 97u, 128u, 509u })
+  {
+    const ProjectionGeometry geometry = CArmGeometry(25, -15, n, 154.0 / n);
+    EXPECT_EQ(phantom.TextureGridStep(geometry.Detector()), n == 97 ? 2u : n == 128 ? 3u : 12u);
+    const auto images = phantom.Project(geometry);
+    const ProjectionView & view = geometry.View(0);
+    const double displaced = options.softTissueDensity / options.corticalBoneDensity;
+    double worst = 0;
+    for (unsigned j = 0; j < n; ++j)
+    {
+      for (unsigned i = 0; i < n; ++i)
+      {
+        const std::size_t p = std::size_t { j } * n + i;
+        const double expected = std::max(0.0,
+                                         phantom.SoftTissueMassThickness(view.Source(), view.PixelCentre(i, j)) -
+                                           displaced * images[1]->GetBufferPointer()[p]);
+        worst = std::max(worst, std::abs(images[0]->GetBufferPointer()[p] - expected));
+      }
+    }
+    EXPECT_LT(worst, 2e-3) << n << " pixels";
+    std::cout << n << " pixels: largest difference " << worst << " g/cm²\n";
+  }
 }
 
 TEST(ThoraxPhantom, DeterministicAndSeeded)
