@@ -5,7 +5,6 @@
 #include "vdrrJsonParser.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <set>
 
 namespace vdrr
@@ -14,12 +13,13 @@ namespace vdrr
 namespace
 {
 
+/** An image's sample key: its path with `/` as `_` and without `.png`. */
 std::string
-Key(unsigned tree, unsigned view, unsigned draw)
+Key(const std::string & image)
 {
-  char text[64];
-  std::snprintf(text, sizeof(text), "tree-%03u_view-%03u_image-%02u", tree, view, draw);
-  return text;
+  std::string key = image.substr(0, image.size() - 4);
+  std::replace(key.begin(), key.end(), '/', '_');
+  return key;
 }
 
 } // namespace
@@ -61,9 +61,9 @@ FinishedDataset::FinishedDataset(const std::filesystem::path & directory)
         e.view = v;
         e.draw = n;
         e.noiseSeed = DatasetNoiseSeed(m_Manifest, t, v, n);
-        e.key = Key(t, v, n);
         e.image = DatasetImagePath(t, v, n);
-        e.folder = std::filesystem::path(e.image).parent_path().string();
+        e.key = Key(e.image);
+        e.folder = DatasetItemFolder(t, v);
         m_Images.push_back(std::move(e));
       }
     }
@@ -86,10 +86,8 @@ FinishedDataset::FinishedDataset(const std::filesystem::path & directory)
 std::map<std::string, std::string>
 FinishedDataset::TreeCategories(unsigned tree) const
 {
-  char folder[32];
-  std::snprintf(folder, sizeof(folder), "tree-%03u", tree);
   std::map<std::string, std::string> categories;
-  const std::filesystem::path topology = m_Directory / folder / "topology.json";
+  const std::filesystem::path topology = m_Directory / DatasetTreeFolder(tree) / "topology.json";
   std::error_code error;
   if (std::filesystem::is_regular_file(topology, error))
   {
@@ -100,9 +98,7 @@ FinishedDataset::TreeCategories(unsigned tree) const
     }
   }
   // Cylinders the topology does not name (a tree file's, a device's) are categories of their own.
-  char view[32];
-  std::snprintf(view, sizeof(view), "view-%03u", 0u);
-  const nlohmann::json c = ReadJsonFile((m_Directory / folder / view / "centrelines.json").string());
+  const nlohmann::json c = ReadJsonFile((m_Directory / DatasetItemFolder(tree, 0) / "centrelines.json").string());
   for (const auto & segment : c.at("segments"))
   {
     const std::string name = segment.at("name").get<std::string>();
@@ -114,9 +110,7 @@ FinishedDataset::TreeCategories(unsigned tree) const
 std::vector<int>
 FinishedDataset::LabelCategories(unsigned tree, unsigned view) const
 {
-  char folder[64];
-  std::snprintf(folder, sizeof(folder), "tree-%03u/view-%03u", tree, view);
-  const std::filesystem::path file = m_Directory / folder / "centrelines.json";
+  const std::filesystem::path file = m_Directory / DatasetItemFolder(tree, view) / "centrelines.json";
   const nlohmann::json c = ReadJsonFile(file.string());
   const std::map<std::string, std::string> names = TreeCategories(tree);
   std::vector<int> categories;

@@ -59,6 +59,10 @@ DatasetManifest ReadDatasetManifest(const std::string & file);
 /** Where RunDataset writes image `draw` of tree `tree` in view `view`, relative to the dataset's
  * folder, as index.csv lists it: `tree-000/view-001/image-02.png`. */
 std::string DatasetImagePath(std::size_t tree, std::size_t view, std::size_t draw);
+/** A tree's folder, relative to the dataset's: `tree-000` (its scene and topology). */
+std::string DatasetTreeFolder(std::size_t tree);
+/** An item's folder, relative to the dataset's: `tree-000/view-001` (its images, labels, marker). */
+std::string DatasetItemFolder(std::size_t tree, std::size_t view);
 
 /** A path the manifest gives (a tree or views file), relative to the manifest's folder unless absolute. */
 std::filesystem::path ResolveManifestPath(const DatasetManifest & manifest, const std::string & path);

@@ -84,9 +84,21 @@ ReadSmallFile(const std::filesystem::path & file)
 } // namespace
 
 std::string
+DatasetTreeFolder(std::size_t tree)
+{
+  return Numbered("tree", tree);
+}
+
+std::string
+DatasetItemFolder(std::size_t tree, std::size_t view)
+{
+  return DatasetTreeFolder(tree) + "/" + Numbered("view", view);
+}
+
+std::string
 DatasetImagePath(std::size_t tree, std::size_t view, std::size_t draw)
 {
-  return Numbered("tree", tree) + "/" + Numbered("view", view) + "/" + Numbered("image", draw, 2) + ".png";
+  return DatasetItemFolder(tree, view) + "/" + Numbered("image", draw, 2) + ".png";
 }
 
 std::filesystem::path
@@ -351,13 +363,13 @@ TreeSource(const DatasetManifest & m, unsigned t)
 std::filesystem::path
 TreeDirectory(const std::filesystem::path & directory, unsigned t)
 {
-  return directory / Numbered("tree", t);
+  return directory / DatasetTreeFolder(t);
 }
 
 std::filesystem::path
 ViewDirectory(const std::filesystem::path & directory, unsigned t, unsigned v)
 {
-  return TreeDirectory(directory, t) / Numbered("view", v);
+  return directory / DatasetItemFolder(t, v);
 }
 
 /** Whether item (t, v) is finished: its marker records what the manifest asks for now. */
@@ -405,7 +417,7 @@ IndexText(const DatasetManifest & m, const ProjectionGeometry & geometry)
       };
       for (unsigned n = 0; n < m.noiseDraws; ++n)
       {
-        const std::string rel = Numbered("tree", t) + "/" + Numbered("view", v) + "/";
+        const std::string rel = DatasetItemFolder(t, v) + "/";
         index << DatasetImagePath(t, v, n) << ',' << t << ',' << (m.treeFiles.empty() ? std::to_string(treeSeed) : "")
               << ',' << source << ',' << v << ',' << geometry.View(v).Name() << ',' << angle(&CArmAngles::primaryDeg)
               << ',' << angle(&CArmAngles::secondaryDeg) << ',' << angle(&CArmAngles::sid) << ','
@@ -540,7 +552,7 @@ MissingDatasetItems(const DatasetManifest & m,
       {
         if (missing++ == 0 && first)
         {
-          *first = Numbered("tree", t) + "/" + Numbered("view", v);
+          *first = DatasetItemFolder(t, v);
         }
       }
     }

@@ -79,14 +79,11 @@ EstimateDataset(const DatasetManifest & manifest, const std::filesystem::path & 
   e.coreSecondsPerItem = e.secondsPerItem * e.threads;
 
   // The tree's own files (its scene and topology) are written once per tree, not per view.
-  const std::filesystem::path tree = scratch.path / "tree-000";
-  const double all = BytesUnder(tree);
+  const double all = BytesUnder(scratch.path / DatasetTreeFolder(0));
   double views = 0;
   for (unsigned v = 0; v < e.sampleViews; ++v)
   {
-    char name[32];
-    std::snprintf(name, sizeof(name), "view-%03u", v);
-    views += BytesUnder(tree / name);
+    views += BytesUnder(scratch.path / DatasetItemFolder(0, v));
   }
   e.bytesPerItem = views / e.sampleViews + (all - views) / static_cast<double>(e.views);
   // index.csv: one line of about 250 characters per image; views.json about 1 kB per view.
