@@ -7,14 +7,16 @@ Run by ctest (Dataset.Exports) with VDRR_DATASET, VDRR_EXPORT, VDRR_MANIFEST and
 import csv
 import json
 import os
-import struct
 import subprocess
+import sys
 import tarfile
-import zlib
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "Python"))
+from vdrr_png import read_png  # noqa: E402  (the suites' one PNG reader)
 
 DATASET = os.environ["VDRR_DATASET"]
 EXPORT = os.environ["VDRR_EXPORT"]
@@ -22,52 +24,12 @@ MANIFEST = os.environ["VDRR_MANIFEST"]
 WORK = Path(os.environ["VDRR_WORK"])
 
 
-def read_png(path):
-    """A one-channel, 8- or 16-bit, non-interlaced PNG (what vdrr-dataset writes), decoded here with
-    zlib alone, so that the check does not go through the library that wrote it."""
-    data = Path(path).read_bytes()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat = 8, b""
-    while pos < len(data):
-        (length,) = struct.unpack(">I", data[pos:pos + 4])
-        kind, chunk = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + length]
-        pos += 12 + length
-        if kind == b"IHDR":
-            width, height, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", chunk)
-            assert colour == 0 and interlace == 0 and depth in (8, 16)
-        elif kind == b"IDAT":
-            idat += chunk
-    bpp = depth // 8
-    stride = width * bpp
-    raw = zlib.decompress(idat)
-    rows, previous = [], bytearray(stride)
-    for r in range(height):
-        f, line = raw[r * (stride + 1)], bytearray(raw[r * (stride + 1) + 1:(r + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b = previous[i]
-            c = previous[i - bpp] if i >= bpp else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line))
-        previous = line
-    return np.frombuffer(b"".join(rows), dtype=">u2" if depth == 16 else np.uint8).reshape(height, width).astype(
-        np.uint16 if depth == 16 else np.uint8)
-
-
 @pytest.fixture(scope="module")
 def dataset():
+    # Rendered afresh by the binary under test (a folder kept from an earlier build would be stale).
     out = WORK / "dataset"
-    if not (out / "index.csv").exists():
-        subprocess.run([DATASET, MANIFEST, "-o", str(out)], check=True, capture_output=True)
+    subprocess.run(["rm", "-rf", str(out)], check=True)
+    subprocess.run([DATASET, MANIFEST, "-o", str(out)], check=True, capture_output=True)
     rows = list(csv.DictReader(open(out / "index.csv")))
     views = json.load(open(out / "views.json"))["views"]
     return out, rows, views

@@ -24,6 +24,9 @@ DatasetExportSummary WriteHdf5Dataset(const FinishedDataset & dataset, const std
 /** A dataset PNG as it is (8 or 16 bits, one channel); throws vdrr::InputError naming the file. */
 cv::Mat ReadDatasetPng(const std::filesystem::path & file);
 
+/** A dataset's mask.png as 0/1 (8 bits): what nnU-Net's labels and HDF5's masks hold. */
+cv::Mat ReadDatasetMask(const std::filesystem::path & file);
+
 /** The bytes of a file; throws vdrr::InputError naming it. */
 std::string ReadDatasetFile(const std::filesystem::path & file);
 

@@ -57,13 +57,14 @@ public:
 
 private:
   /** A tree's cylinder names → category names (its topology's vessels, where it has one). */
-  std::map<std::string, std::string> TreeCategories(unsigned tree) const;
+  std::map<std::string, std::string> ReadTreeCategories(unsigned tree) const;
 
   std::filesystem::path m_Directory;
   DatasetManifest m_Manifest;
   ProjectionGeometry m_Geometry;
   std::vector<DatasetImageEntry> m_Images;
   std::vector<std::string> m_Categories;
+  std::vector<std::map<std::string, std::string>> m_TreeCategories; ///< ReadTreeCategories, per tree
 };
 
 } // namespace vdrr

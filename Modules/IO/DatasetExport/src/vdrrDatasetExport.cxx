@@ -57,6 +57,14 @@ ReadDatasetPng(const std::filesystem::path & file)
   return image;
 }
 
+cv::Mat
+ReadDatasetMask(const std::filesystem::path & file)
+{
+  cv::Mat mask;
+  cv::compare(ReadDatasetPng(file), 0, mask, cv::CMP_GT); // 0 or 255
+  return mask / 255;
+}
+
 std::string
 ReadDatasetFile(const std::filesystem::path & file)
 {

@@ -73,7 +73,8 @@ FinishedDataset::FinishedDataset(const std::filesystem::path & directory)
     std::set<std::string> categories;
     for (unsigned t = 0; t < m_Manifest.trees; ++t)
     {
-      for (const auto & [cylinder, category] : TreeCategories(t))
+      m_TreeCategories.push_back(ReadTreeCategories(t));
+      for (const auto & [cylinder, category] : m_TreeCategories.back())
       {
         categories.insert(category);
       }
@@ -84,7 +85,7 @@ FinishedDataset::FinishedDataset(const std::filesystem::path & directory)
 }
 
 std::map<std::string, std::string>
-FinishedDataset::TreeCategories(unsigned tree) const
+FinishedDataset::ReadTreeCategories(unsigned tree) const
 {
   std::map<std::string, std::string> categories;
   const std::filesystem::path topology = m_Directory / DatasetTreeFolder(tree) / "topology.json";
@@ -112,7 +113,7 @@ FinishedDataset::LabelCategories(unsigned tree, unsigned view) const
 {
   const std::filesystem::path file = m_Directory / DatasetItemFolder(tree, view) / "centrelines.json";
   const nlohmann::json c = ReadJsonFile(file.string());
-  const std::map<std::string, std::string> names = TreeCategories(tree);
+  const std::map<std::string, std::string> & names = m_TreeCategories.at(tree);
   std::vector<int> categories;
   for (const auto & segment : c.at("segments"))
   {

@@ -176,9 +176,7 @@ WriteHdf5Dataset(const FinishedDataset & dataset, const std::filesystem::path & 
     imageArray.WriteRow(i, image.ptr());
     if (masks)
     {
-      cv::Mat mask = ReadDatasetPng(root / e.folder / "mask.png");
-      cv::compare(mask, 0, mask, cv::CMP_GT);
-      mask /= 255;
+      const cv::Mat mask = ReadDatasetMask(root / e.folder / "mask.png");
       masks->WriteRow(i, mask.ptr());
       cv::Mat label = ReadDatasetPng(root / e.folder / "labels.png");
       label.convertTo(label, CV_16U);

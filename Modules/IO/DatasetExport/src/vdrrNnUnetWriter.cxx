@@ -58,11 +58,7 @@ WriteNnUnetDataset(const FinishedDataset & dataset,
     // The image as it is (its PNG bytes), the mask as 0/1.
     const std::filesystem::path image = output / "imagesTr" / (std::string(name) + "_0000.png");
     std::filesystem::copy_file(root / e.image, image);
-    const cv::Mat mask = ReadDatasetPng(root / e.folder / "mask.png");
-    cv::Mat label;
-    cv::compare(mask, 0, label, cv::CMP_GT);
-    label /= 255;
-    WritePng(output / "labelsTr" / (std::string(name) + ".png"), label);
+    WritePng(output / "labelsTr" / (std::string(name) + ".png"), ReadDatasetMask(root / e.folder / "mask.png"));
     cases += std::string(name) + "," + e.image + "," + std::to_string(e.tree) + "," + std::to_string(e.view) + "," +
              std::to_string(e.draw) + "," + std::to_string(e.noiseSeed) + "\n";
     summary.files += 2;

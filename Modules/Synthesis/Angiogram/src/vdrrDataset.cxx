@@ -561,16 +561,15 @@ MissingDatasetItems(const DatasetManifest & m,
 }
 
 std::size_t
-FinishDataset(const DatasetManifest & manifest, const std::filesystem::path & directory, std::size_t limit)
+FinishDataset(const DatasetManifest & m, const std::filesystem::path & directory, std::size_t limit)
 {
-  const DatasetManifest & m = manifest;
   const ProjectionGeometry geometry = DatasetViews(m);
   const std::size_t missing = MissingDatasetItems(m, geometry, directory, limit);
   if (missing == 0)
   {
     // Every item is finished, so nothing writes into the trees' folders any more: what a killed run
     // left there (a tree's scene staged when it died) goes.
-    for (unsigned t = 0; t < manifest.trees; ++t)
+    for (unsigned t = 0; t < m.trees; ++t)
     {
       RemoveTemporaries(TreeDirectory(directory, t));
     }
