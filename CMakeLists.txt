@@ -27,7 +27,7 @@ find_package(PNG REQUIRED)
 set(VesselDRR_ITK_COMPONENTS
   ITKCommon ITKImageIntensity ITKImageSources ITKImageGrid ITKImageFunction ITKImageStatistics
   ITKIOImageBase ITKIOMeta ITKIOPNG ITKIONRRD ITKIOTIFF ITKIOXML ITKIOGDCM ITKIOSpatialObjects ITKSpatialObjects
-  ITKImageNoise ITKSmoothing ITKImageFilterBase ITKThresholding)
+  ITKImageNoise ITKSmoothing ITKImageFilterBase ITKThresholding ITKTransform ITKOptimizersv4)
 find_package(ITK 5.2 REQUIRED COMPONENTS ${VesselDRR_ITK_COMPONENTS})
 include(${ITK_USE_FILE})
 # OpenCV compares our images with real angiograms (quality: SSIM, PSNR; ximgproc: skeletons; photo:
@@ -61,6 +61,7 @@ add_subdirectory(Modules/Synthesis/TreeGenerator)
 add_subdirectory(Modules/Synthesis/Anatomy)
 add_subdirectory(Modules/Synthesis/Angiogram)
 add_subdirectory(Modules/Analysis/Comparison)
+add_subdirectory(Modules/Registration/Pose)
 add_subdirectory(Modules/IO/DatasetExport)
 
 # The Python module, for Debian's python3 (whose numpy and pybind11 Tools/run installs): prefer

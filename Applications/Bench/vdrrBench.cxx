@@ -10,6 +10,7 @@
 #include "vdrrApplication.h"
 #include "vdrrAtomicFile.h"
 #include "vdrrProjectionErrors.h"
+#include "vdrrRegistrationBench.h"
 #include "vdrrVesselProjectionImageFilter.h"
 #include "vdrrViewsJson.h"
 
@@ -537,6 +538,22 @@ main(int argc, char ** argv)
         "--case", accuracy.cases, "SCENE=VIEWS pairs (default: the coronary tree and the paper scenes)");
       accuracyApp->add_option("-o,--output", accuracy.output, "Directory for accuracy.csv and accuracy.md");
 
+      RegistrationBenchOptions registration;
+      CLI::App * registrationApp = app.add_subcommand(
+        "registration", "2-D/3-D registration on known-answer cases of the default angiograms, random start offsets");
+      registrationApp->add_option("--cases", registration.cases, "Cases per view count")->capture_default_str();
+      registrationApp->add_option("--view-counts", registration.viewCounts, "Comma-separated: 1, 2")
+        ->delimiter(',')
+        ->capture_default_str();
+      registrationApp->add_option("--overlays", registration.overlays, "Cases whose overlays are written")
+        ->capture_default_str();
+      registrationApp->add_flag("--scale", registration.scale, "Also find an isotropic scale");
+      registrationApp->add_flag(
+        "--clean", registration.clean, "Frames of the vessels alone (no anatomy, noise, catheter)");
+      registrationApp->add_option("--seed", registration.seed, "The cases' stream")->capture_default_str();
+      registrationApp->add_option("-o,--output", registration.output, "Directory for registration.csv and .md")
+        ->required();
+
       // Internal: one speed configuration in a child process.
       vdrr::ProjectorOptions runProjector;
       unsigned runSize = 0, runCount = 0, runRepeats = 1;
@@ -560,6 +577,8 @@ main(int argc, char ** argv)
         return RunOne(common, runProjector, runSize, runCount, runRepeats, runImage);
       if (*speedApp)
         return Speed(argv[0], common, speed);
+      if (*registrationApp)
+        return RunRegistrationBench(registration);
       return Accuracy(common, accuracy);
     });
 }

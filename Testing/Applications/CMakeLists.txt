@@ -179,6 +179,48 @@ add_test(NAME Angiograms.SamplesAreReproducible
     $<TARGET_FILE:vdrr-angiogram> ${OUT}/sample-lca.scene.json --views ${V}/lca-clinical.views.json --seed 1
       --no-labels -o ${OUT}/sample-lca)
 set_tests_properties(Angiograms.SamplesAreReproducible PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree)
+# vdrr-register: the sample LCA (the fixture's tree, where the bundled frames were rendered) started
+# from a known offset (Data/Registration/lca-start.pose.json: 7 degrees, 11 mm) comes back to
+# where the frames see it (within 1 degree and 1 mm per axis); what it writes reads back: the pose
+# as --initial, the moved tree as a tree.
+set(REGISTER_FRAMES ${A}/lca-rao28-cau18.png;${A}/lca-lao42-cau42.png)
+add_test(NAME Register.BundledFrames
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/register
+    "-DCOMMAND=$<TARGET_FILE:vdrr-register>;${OUT}/sample-lca.scene.json;--views;${V}/lca-clinical.views.json;--images;${REGISTER_FRAMES};--initial;${PROJECT_SOURCE_DIR}/Data/Registration/lca-start.pose.json;-o;${OUT}/register"
+    "-DEXPECT_FILES=pose.json;report.json;tree.scene.json;overlay-RAO28_CAU18.png;overlay-LAO42_CAU42.png"
+    "-DEXPECT_STDOUT=rotation 0\\.[0-9]+ deg, translation -?0\\.[0-9]+ -?0\\.[0-9]+ -?0\\.[0-9]+ mm"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Register.BundledFrames PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree
+  FIXTURES_SETUP registered-pose)
+add_test(NAME Register.ItsPoseReadsBack
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/register-pose-again
+    "-DCOMMAND=$<TARGET_FILE:vdrr-register>;${OUT}/sample-lca.scene.json;--views;${V}/lca-clinical.views.json;--images;${REGISTER_FRAMES};--initial;${OUT}/register/pose.json;--search-mm;0;-o;${OUT}/register-pose-again"
+    "-DEXPECT_STDOUT=rotation 0\\.[0-9]+ deg, translation -?0\\.[0-9]+ -?0\\.[0-9]+ -?0\\.[0-9]+ mm"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+add_test(NAME Register.ItsTreeReadsBack
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OUT}/register-tree-again
+    "-DCOMMAND=$<TARGET_FILE:vdrr-register>;${OUT}/register/tree.scene.json;--views;${V}/lca-clinical.views.json;--images;${REGISTER_FRAMES};--vessel-maps;-o;${OUT}/register-tree-again"
+    "-DEXPECT_FILES=vessels-RAO28_CAU18.png;vessels-LAO42_CAU42.png"
+    "-DEXPECT_STDOUT=rotation 0\\.[0-9]+ deg, translation -?0\\.[0-9]+ -?0\\.[0-9]+ -?0\\.[0-9]+ mm"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRun.cmake)
+set_tests_properties(Register.ItsPoseReadsBack Register.ItsTreeReadsBack PROPERTIES LABELS app
+  FIXTURES_REQUIRED "sample-tree;registered-pose")
+vdrr_add_failure_test(RegisterImageSize "lca-rao28-cau18.png: image size: 512x512 does not match view 'RAO30_CAU25', whose detector is 1024x1024"
+  $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-biplane.views.json --images ${REGISTER_FRAMES}
+    -o ${OUT}/failure-RegisterImageSize)
+vdrr_add_failure_test(RegisterImageCount "images: 1 frames for 2 views"
+  $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${A}/lca-rao28-cau18.png
+    -o ${OUT}/failure-RegisterImageCount)
+vdrr_add_failure_test(RegisterTreeOutOfView "lca.scene.json: pose: no view sees any point of the tree"
+  $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${REGISTER_FRAMES}
+    --initial ${T}/far-away.pose.json -o ${OUT}/failure-RegisterTreeOutOfView)
+vdrr_add_failure_test(RegisterShearPose "shear.pose.json: matrix: not a rotation with one positive scale"
+  $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${REGISTER_FRAMES}
+    --initial ${T}/shear.pose.json -o ${OUT}/failure-RegisterShearPose)
+vdrr_add_failure_test(RegisterNegativeSearch "--search-mm"
+  $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${REGISTER_FRAMES}
+    --search-mm -1 -o ${OUT}/failure-RegisterNegativeSearch)
+
 # A real tree as it comes: a centreline table with CRLF line ends, 180 mm from the isocentre. No
 # view sees it where it is (0 samples accepted); --centre brings it into every view.
 add_test(NAME Import.OffCentreTreeIsOutOfView

@@ -25,6 +25,18 @@ struct VesselnessResult
   double c = 0;      ///< the c that was used
 };
 
+/** Sampled Gaussian g and its derivatives as correlation kernels (cv::sepFilter2D correlates, so
+ * the odd first-derivative kernel is g'(−t)); radius ⌈4σ⌉, CV_64F columns. g sums to 1 and g'' to 0
+ * exactly, so that a constant image has no response and a linear ramp no second derivative. The
+ * vesselness's Hessians are made with them, and so is registration's sub-pixel ridge. */
+struct GaussianKernels
+{
+  cv::Mat g;
+  cv::Mat g1;
+  cv::Mat g2;
+};
+GaussianKernels MakeGaussianKernels(double sigma);
+
 /** Frangi's vesselness of a gray image (any depth, one channel; intensities as given, so pass
  * NormalizedGray() for a response independent of bit depth). The Hessian comes from Gaussian
  * derivative kernels at each σ, scale-normalised by σ²; with |λ1| ≤ |λ2|,

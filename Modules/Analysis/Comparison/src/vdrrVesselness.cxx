@@ -9,18 +9,6 @@
 namespace vdrr
 {
 
-namespace
-{
-/** Sampled Gaussian g and its derivatives as correlation kernels (cv::sepFilter2D correlates, so
- * the odd first-derivative kernel is g'(−t)). g sums to 1 and g'' to 0 exactly, so that a
- * constant image has no response and a linear ramp no second derivative. */
-struct GaussianKernels
-{
-  cv::Mat g;
-  cv::Mat g1;
-  cv::Mat g2;
-};
-
 GaussianKernels
 MakeGaussianKernels(double sigma)
 {
@@ -47,7 +35,6 @@ MakeGaussianKernels(double sigma)
   k.g2 -= sum2 * k.g; // Σg = 1, so this makes Σg'' = 0 and keeps the kernel even
   return k;
 }
-} // namespace
 
 VesselnessResult
 ComputeVesselness(const cv::Mat & image, const VesselnessOptions & options)

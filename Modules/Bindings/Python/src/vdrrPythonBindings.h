@@ -53,6 +53,8 @@ void BindRender(pybind11::module_ & m);
 void BindAngiogram(pybind11::module_ & m);
 /** Dataset: a manifest rendered on the fly, tree by tree (DatasetTree). */
 void BindDataset(pybind11::module_ & m);
+/** _register: 2-D/3-D registration of a scene to frames (RegisterPose). */
+void BindRegister(pybind11::module_ & m);
 
 } // namespace vdrr::python
 

@@ -35,4 +35,5 @@ PYBIND11_MODULE(_vesseldrr, m)
   vdrr::python::BindRender(m);
   vdrr::python::BindAngiogram(m);
   vdrr::python::BindDataset(m);
+  vdrr::python::BindRegister(m);
 }

@@ -196,6 +196,29 @@ BindScene(py::module_ & m)
       py::arg("offset"),
       "The scene moved by offset (mm); its own views stay where they are")
     .def(
+      "transformed",
+      [](const PyScene & s, const py::array_t<double, py::array::c_style | py::array::forcecast> & matrix)
+      {
+        if (matrix.ndim() != 2 || matrix.shape(0) != 4 || matrix.shape(1) != 4)
+        {
+          throw std::invalid_argument("matrix: expected a 4x4 array");
+        }
+        Eigen::Matrix4d m;
+        for (int r = 0; r < 4; ++r)
+        {
+          for (int c = 0; c < 4; ++c)
+          {
+            m(r, c) = matrix.at(r, c);
+          }
+        }
+        SceneFile moved = *s.file;
+        moved.scene = SimilarityTransformedScene(moved.scene, m);
+        return Wrap(std::move(moved));
+      },
+      py::arg("matrix"),
+      "The scene moved by the similarity x -> matrix @ x (a rotation with one positive scale and a "
+      "translation, as vdrr-register's pose.json holds it); its own views stay where they are")
+    .def(
       "write",
       [](const PyScene & s, const std::filesystem::path & path) { WriteVesselFile(*s.file, path.string()); },
       py::arg("path"),

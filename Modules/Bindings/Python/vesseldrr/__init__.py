@@ -2,7 +2,8 @@
 
 The C++ library through NumPy: scenes (read_scene, generate_tree, scene_from_centrelines), views
 (read_views, carm_views, views_from_matrices, views_from_camera, and the DiffDRR and DeepDRR
-conventions in vesseldrr.interop) and render(). Errors raise
+conventions in vesseldrr.interop), render(), angiogram(), the datasets, and register() (the
+pose of a tree from angiogram frames). Errors raise
 InputError (a ValueError) for bad files and values, ValueError for other refusals, with the same
 one-line messages as the command-line applications.
 
@@ -19,6 +20,7 @@ from ._vesseldrr import (  # noqa: F401  (the module's public names)
     InputError,
     Scene,
     _angiogram,
+    _register,
     Views,
     carm_views,
     generate_tree,
@@ -45,6 +47,7 @@ __all__ = [
     "generate_tree",
     "read_scene",
     "read_views",
+    "register",
     "render",
     "scene_from_centrelines",
     "views_from_camera",
@@ -68,6 +71,23 @@ def angiogram(scene, views, settings=None):
     'settings' used, complete.
     """
     return _angiogram(scene, views, "" if settings is None else _json.dumps(settings))
+
+
+def register(scene, views, images, *, scale=False, initial=None, search_mm=24.0, point_step=1.0):
+    """The pose of `scene` that lays its centrelines onto the vessels of `images`, as vdrr-register finds it.
+
+    `images` holds one 2-D uint8 or uint16 frame per view of `views`, in order, each the size of the
+    views' detector (angiogram()["images"][0][v] is one). `initial` (a 4x4 array) is the pose to
+    start from, applied to the scene first; `scale` also finds an isotropic scale; `search_mm` is
+    the translation searched exhaustively at the coarsest level (0: none); `point_step` the
+    centreline point spacing (mm). Returns a dict: 'matrix' (4x4, x -> matrix @ x takes the scene
+    as given to where the frames see it), 'scene' (the scene moved by it), 'pose' and 'report'
+    (dicts, as pose.json and report.json), 'seconds'.
+    """
+    result = _register(scene, views, list(images), scale, initial, float(search_mm), float(point_step))
+    result["pose"] = _json.loads(result["pose"])
+    result["report"] = _json.loads(result["report"])
+    return result
 
 
 def iterate_dataset(manifest, worker=0, workers=1):

@@ -435,3 +435,69 @@ TEST(SceneTransform, TranslatingMovesEveryPointAndCentringTheBoundingBox)
   EXPECT_NEAR(box.min().x(), -box.max().x(), 1e-6);
   EXPECT_THROW(vdrr::SceneCentre(vdrr::Scene()), std::invalid_argument);
 }
+
+TEST(SceneTransform, ASimilarityMovesPointsTurnsTangentsScalesRadiiAndKeepsEllipsesOnTheCurve)
+{
+  vdrr::Scene scene;
+  vdrr::SceneObject object;
+  object.mu = 0.1;
+  vdrr::CylinderSpec hermite;
+  hermite.name = "h";
+  hermite.trajectory.p0 = Eigen::Vector3d(10, 0, 0);
+  hermite.trajectory.p1 = Eigen::Vector3d(30, 5, 0);
+  hermite.trajectory.t0 = Eigen::Vector3d(20, 0, 0);
+  hermite.trajectory.t1 = Eigen::Vector3d(10, 10, 0);
+  hermite.radius = vdrr::RadiusProfile({ { 0, 2 }, { 1, 1 } }, vdrr::ProfileParameter::Distance);
+  hermite.section.shape = vdrr::CrossSectionSpec::Shape::Ellipse;
+  hermite.section.ratio = 0.5;
+  hermite.section.angleDeg = 30;
+  vdrr::CylinderSpec line;
+  line.name = "c";
+  line.trajectory.type = vdrr::TrajectorySpec::Type::Centreline;
+  line.trajectory.points = { { 20, 0, 0 }, { 20, 10, 0 }, { 20, 20, 5 } };
+  line.trajectory.pointRadii = { 1.5, 1.2, 1.0 };
+  line.radiusFromPoints = true;
+  object.cylinders = { hermite, line };
+  scene.objects.push_back(object);
+
+  const double s = 1.25;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+  M.topLeftCorner<3, 3>() = s * R;
+  M.topRightCorner<3, 1>() = Eigen::Vector3d(-4, 9, 2);
+  const vdrr::Scene moved = vdrr::SimilarityTransformedScene(scene, M);
+  EXPECT_EQ(moved.objects[0].cylinders[1].trajectory.points.size(), 3u); // the points' order is kept
+  EXPECT_NEAR(moved.objects[0].cylinders[1].trajectory.pointRadii[0], 1.5 * s, 1e-12);
+
+  // Every section of the compiled scene is where M puts it: ends, radii, and the ellipse's axes
+  // (the moved scene sliced at s times the section length, so that the sections correspond).
+  const vdrr::SceneGeometryOptions options;
+  vdrr::SceneGeometryOptions scaled;
+  scaled.sectionLength = s * options.sectionLength;
+  const vdrr::CompiledScene before(scene, options);
+  const vdrr::CompiledScene after(moved, scaled);
+  ASSERT_EQ(before.Sections().size(), after.Sections().size());
+  for (std::size_t i = 0; i < before.Sections().size(); ++i)
+  {
+    const vdrr::Section & a = before.Sections()[i];
+    const vdrr::Section & b = after.Sections()[i];
+    EXPECT_LT((b.p1 - (s * R * a.p1 + M.topRightCorner<3, 1>())).norm(), 1e-6) << i;
+    EXPECT_NEAR(b.r1, s * a.r1, 1e-9) << i;
+    // The ellipse's major axis turns with the curve (either sign: an ellipse has no direction; a
+    // circle's "major" axis is the frame's and means nothing).
+    if (static_cast<int>(i) < before.CylinderSections(0).second)
+    {
+      EXPECT_GT(std::abs(b.major.dot(R * a.major)), 1 - 1e-6) << i;
+    }
+  }
+  // Only similarities are taken.
+  Eigen::Matrix4d shear = Eigen::Matrix4d::Identity();
+  shear(0, 1) = 0.2;
+  EXPECT_THROW(vdrr::SimilarityTransformedScene(scene, shear), std::invalid_argument);
+  Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
+  mirror(0, 0) = -1;
+  EXPECT_THROW(vdrr::SimilarityTransformedScene(scene, mirror), std::invalid_argument);
+  Eigen::Matrix4d projective = Eigen::Matrix4d::Identity();
+  projective(3, 0) = 0.01;
+  EXPECT_THROW(vdrr::SimilarityTransformedScene(scene, projective), std::invalid_argument);
+}

@@ -1,5 +1,7 @@
 #include "vdrrDataset.h"
 
+#include "vdrrAngiogramRevision.h"
+
 #include "vdrrDatasetTree.h"
 
 #include "vdrrAngiogramOutputs.h"
@@ -46,6 +48,7 @@ ItemFingerprint(const DatasetManifest & m,
                 std::size_t v)
 {
   nlohmann::json j;
+  j["renderer_revision"] = AngiogramRendererRevision;
   j["tree"] = { { "source", treeSource }, { "seed", treeSeed } };
   ProjectionGeometry one;
   one.AddView(view);

@@ -1,0 +1,134 @@
+#ifndef vdrrPoseRegistration_h
+#define vdrrPoseRegistration_h
+
+// Finding a vessel tree's pose in the C-arm frame from one or more angiogram frames
+// (vdrr-register, vesseldrr.register): the rigid (or similarity) transform that lays the tree's
+// projected centrelines onto the frames' vessels. Built on ITK's v4 registration framework: an
+// Euler3DTransform (or Similarity3DTransform) about the tree's centre, the CentrelineDistanceMetric,
+// an ExhaustiveOptimizerv4 over the translation for capture range, then a
+// RegularStepGradientDescentOptimizerv4 at each level of a detector-resolution pyramid, the
+// metric's robust width narrowing from level to level.
+
+#include "vdrrGeneralizedCylinder.h"
+#include "vdrrProjectionGeometry.h"
+#include "vdrrVesselDistanceMap.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace vdrr
+{
+
+/** One level of the pyramid. */
+struct PoseRegistrationLevel
+{
+  unsigned factor = 1;          ///< detector downsampling
+  double robustWidthPixels = 4; ///< the metric's c, in full-resolution pixels
+  double stepMm = 0.5;          ///< the optimiser's first step, mm of point motion
+  unsigned iterations = 100;    ///< at most
+};
+
+struct PoseRegistrationOptions
+{
+  /** Also find an isotropic scale (Similarity3DTransform), for a tree whose size is not known (a
+   * generated tree, an atlas). */
+  bool scale = false;
+  /** Coarse to fine. The defaults suit 512² to 1024² frames of a heart-sized tree. */
+  std::vector<PoseRegistrationLevel> levels { { 4, 40, 3.0, 150 }, { 2, 12, 1.0, 150 }, { 1, 3, 0.3, 150 } };
+  /** The translation searched exhaustively (±searchMm along each world axis, steps of
+   * searchStepMm) at the coarsest level before the first descent; 0 turns the search off. */
+  double searchMm = 24;
+  double searchStepMm = 2;
+  /** The search's best local minima each descend through every level; the lowest final value wins. */
+  unsigned searchStarts = 8;
+  /** The final derivative-free polish (AmoebaOptimizerv4, with restarts) at the finest level, of the
+   * `polishStarts` best descents; 0 iterations: none. */
+  unsigned polishIterations = 1500;
+  unsigned polishStarts = 2;
+  /** Spacing of the centreline points, mm of arc length. */
+  double pointStepMm = 1.0;
+  VesselDistanceMapOptions vessels;
+  /** The pose to start from, applied to the tree first (identity: the tree as given). */
+  Eigen::Matrix4d initial = Eigen::Matrix4d::Identity();
+};
+
+/** What one level of the registration did. */
+struct PoseRegistrationLevelReport
+{
+  PoseRegistrationLevel level;
+  std::vector<double> values; ///< metric value after each iteration
+  std::string stop;           ///< the optimiser's stop condition
+};
+
+struct PoseRegistrationResult
+{
+  /** x ↦ matrix·x takes the tree as given to where the frames see it (the initial pose included). */
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+  /** The ITK transform's parameters and their names (Euler3DTransform: angles about x, y, z in
+   * radians, then the translation in mm; Similarity3DTransform: versor, translation, scale), about
+   * `centre`, the tree's centreline centroid after the initial pose. They move the tree after the
+   * initial pose. */
+  std::string transform;
+  std::vector<double> parameters;
+  std::vector<std::string> parameterNames;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double initialValue = 0;                                     ///< the metric at the start, at the finest level's width
+  double finalValue = 0;                                       ///< and at the end
+  Eigen::Vector3d searchTranslation = Eigen::Vector3d::Zero(); ///< what the exhaustive search chose
+  /** The winning start's levels. */
+  std::vector<PoseRegistrationLevelReport> levels;
+  /** Per start, best first: its value in the search and its final value. */
+  std::vector<std::array<double, 2>> startValues;
+  double seconds = 0;     ///< the whole registration, vessel maps included
+  double mapSeconds = 0;  ///< of which the frames' vessel maps
+  std::size_t points = 0; ///< centreline points used
+};
+
+/** The tree's centreline points every `step` mm (both ends included) and each one's weight, the arc
+ * length it stands for. Order: cylinder by cylinder, along each. */
+void SampleCentrelinePoints(const CompiledScene & tree,
+                            double step,
+                            std::vector<Eigen::Vector3d> & points,
+                            std::vector<double> & weights);
+
+/** Register `tree` to `frames` (one per view of `views`, in order; one channel, 8 or 16 bits, each
+ * the size of its view's detector; `frameNames` name them in messages, `treeName` the tree). Throws
+ * vdrr::InputError with one line naming the frame or the tree: a count or size that does not match
+ * the views, a tree none of whose points any view sees (at the initial pose), a frame with no
+ * vessel found in it; std::invalid_argument for options out of range. */
+PoseRegistrationResult RegisterPose(const CompiledScene & tree,
+                                    const ProjectionGeometry & views,
+                                    const std::vector<cv::Mat> & frames,
+                                    const std::vector<std::string> & frameNames,
+                                    const PoseRegistrationOptions & options = {},
+                                    const std::string & treeName = "tree");
+
+/** The mean distance between the points moved by `estimated` and by `truth` (the mean target
+ * registration error when the points are the tree's centreline). */
+double MeanPointDistance(const std::vector<Eigen::Vector3d> & points,
+                         const Eigen::Matrix4d & estimated,
+                         const Eigen::Matrix4d & truth);
+
+/** The same, counting only each error's component across `view`'s ray through the true point (what
+ * the view sees of it: in-plane, at the point's depth). */
+double MeanInPlaneDistance(const std::vector<Eigen::Vector3d> & points,
+                           const Eigen::Matrix4d & estimated,
+                           const Eigen::Matrix4d & truth,
+                           const ProjectionView & view);
+
+/** `vesseldrr-pose/1`: the matrix, the transform's parameters and names, the centre. */
+nlohmann::ordered_json PoseToJson(const PoseRegistrationResult & result);
+/** `vesseldrr-registration-report/1`: options, metric values per iteration per level, times. */
+nlohmann::ordered_json RegistrationReportToJson(const PoseRegistrationResult & result,
+                                                const PoseRegistrationOptions & options);
+/** The matrix of a pose file (PoseToJson's), checked to be a similarity; InputError naming the
+ * file and field otherwise. */
+Eigen::Matrix4d ReadPoseMatrix(const std::string & file);
+
+} // namespace vdrr
+
+#endif

@@ -1,0 +1,693 @@
+#include "vdrrPoseRegistration.h"
+
+#include "vdrrCentrelineDistanceMetric.h"
+#include "vdrrInputError.h"
+#include "vdrrJsonParser.h"
+
+#include "itkAmoebaOptimizerv4.h"
+#include "itkCommand.h"
+#include "itkEuler3DTransform.h"
+#include "itkExhaustiveOptimizerv4.h"
+#include "itkRegularStepGradientDescentOptimizerv4.h"
+#include "itkSimilarity3DTransform.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+namespace vdrr
+{
+
+void
+SampleCentrelinePoints(const CompiledScene & tree,
+                       double step,
+                       std::vector<Eigen::Vector3d> & points,
+                       std::vector<double> & weights)
+{
+  points.clear();
+  weights.clear();
+  for (const GeneralizedCylinder & cylinder : tree.Cylinders())
+  {
+    const double length = cylinder.Length();
+    const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
+    for (std::size_t k = 0; k <= n; ++k)
+    {
+      const double z = length * static_cast<double>(k) / static_cast<double>(n);
+      points.push_back(cylinder.GetTrajectory().Evaluate(cylinder.Table().ParameterAtDistance(z)));
+      // The ends stand for half a step each.
+      weights.push_back((k == 0 || k == n ? 0.5 : 1.0) * length / static_cast<double>(n));
+    }
+  }
+}
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double
+Seconds(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+Eigen::Vector3d
+Moved(const Eigen::Matrix4d & m, const Eigen::Vector3d & x)
+{
+  return m.topLeftCorner<3, 3>() * x + m.topRightCorner<3, 1>();
+}
+
+/** The frames' count and sizes against the views, and the tree against the views' fields. */
+void
+CheckInputs(const std::vector<Eigen::Vector3d> & points,
+            const ProjectionGeometry & views,
+            const std::vector<cv::Mat> & frames,
+            const std::vector<std::string> & names,
+            const std::string & treeName)
+{
+  if (frames.size() != views.NumberOfViews())
+  {
+    throw InputError(names.empty() ? std::string("images") : names.front(),
+                     "images",
+                     std::to_string(frames.size()) + " frames for " + std::to_string(views.NumberOfViews()) +
+                       " views: give one frame per view, in the views' order");
+  }
+  bool seen = false;
+  for (std::size_t v = 0; v < frames.size(); ++v)
+  {
+    const ProjectionView & view = views.View(v);
+    const std::string name = v < names.size() ? names[v] : "frame " + std::to_string(v);
+    const cv::Mat & frame = frames[v];
+    if (frame.empty() || frame.channels() != 1 || (frame.depth() != CV_8U && frame.depth() != CV_16U))
+    {
+      throw InputError(name, "image", "expected one channel of 8 or 16 bits");
+    }
+    const auto & size = view.Detector().size;
+    if (static_cast<unsigned>(frame.cols) != size[0] || static_cast<unsigned>(frame.rows) != size[1])
+    {
+      throw InputError(name,
+                       "image size",
+                       std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " does not match view '" +
+                         view.Name() + "', whose detector is " + std::to_string(size[0]) + "x" +
+                         std::to_string(size[1]));
+    }
+    const Matrix34d P = view.ProjectionMatrix();
+    for (const Eigen::Vector3d & x : points)
+    {
+      const Eigen::Vector3d h = P * x.homogeneous();
+      if (h.z() > 0 && h.x() / h.z() >= -0.5 && h.x() / h.z() <= size[0] - 0.5 && h.y() / h.z() >= -0.5 &&
+          h.y() / h.z() <= size[1] - 0.5)
+      {
+        seen = true;
+        break;
+      }
+    }
+  }
+  if (!seen)
+  {
+    throw InputError(
+      treeName, "pose", "no view sees any point of the tree's centrelines (move it into the views, or give --initial)");
+  }
+}
+
+/** Record the metric value after every iteration. */
+class IterationRecorder : public itk::Command
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(IterationRecorder);
+  using Self = IterationRecorder;
+  using Pointer = itk::SmartPointer<Self>;
+  itkNewMacro(Self)
+
+    std::vector<double> * values = nullptr;
+
+  void Execute(itk::Object * caller, const itk::EventObject & event) override
+  {
+    Execute(static_cast<const itk::Object *>(caller), event);
+  }
+  void Execute(const itk::Object * caller, const itk::EventObject & event) override
+  {
+    if (itk::IterationEvent().CheckEvent(&event) && values != nullptr)
+    {
+      const auto * optimizer = dynamic_cast<const itk::ObjectToObjectOptimizerBase *>(caller);
+      if (optimizer != nullptr)
+      {
+        values->push_back(optimizer->GetCurrentMetricValue());
+      }
+    }
+  }
+
+protected:
+  IterationRecorder() = default;
+};
+
+/** Record the exhaustive search's value at every grid point of the translation (parameters 3–5). */
+class GridRecorder : public itk::Command
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(GridRecorder);
+  using Self = GridRecorder;
+  using Pointer = itk::SmartPointer<Self>;
+  itkNewMacro(Self)
+
+    std::vector<double> * grid = nullptr;
+  int side = 0;
+
+  void Execute(itk::Object * caller, const itk::EventObject & event) override
+  {
+    Execute(static_cast<const itk::Object *>(caller), event);
+  }
+  void Execute(const itk::Object * caller, const itk::EventObject & event) override
+  {
+    const auto * search = dynamic_cast<const itk::ExhaustiveOptimizerv4<double> *>(caller);
+    if (itk::IterationEvent().CheckEvent(&event) && search != nullptr && grid != nullptr)
+    {
+      const auto & index = search->GetCurrentIndex();
+      const auto at = static_cast<std::size_t>((index[5] * side + index[4]) * side + index[3]);
+      (*grid)[at] = search->GetCurrentValue();
+    }
+  }
+
+protected:
+  GridRecorder() = default;
+};
+
+/** The `count` lowest local minima (no lower value among the 26 neighbours) of a side³ grid
+ * (x fastest), with their indices (x, y, z). */
+std::vector<std::pair<double, std::array<int, 3>>>
+GridMinima(const std::vector<double> & grid, int side, unsigned count)
+{
+  std::vector<std::pair<double, std::array<int, 3>>> minima;
+  const auto at = [&](int x, int y, int z) { return grid[static_cast<std::size_t>((z * side + y) * side + x)]; };
+  for (int z = 0; z < side; ++z)
+  {
+    for (int y = 0; y < side; ++y)
+    {
+      for (int x = 0; x < side; ++x)
+      {
+        const double value = at(x, y, z);
+        bool lowest = true;
+        for (int dz = -1; dz <= 1 && lowest; ++dz)
+        {
+          for (int dy = -1; dy <= 1 && lowest; ++dy)
+          {
+            for (int dx = -1; dx <= 1 && lowest; ++dx)
+            {
+              const int nx = x + dx;
+              const int ny = y + dy;
+              const int nz = z + dz;
+              if ((dx || dy || dz) && nx >= 0 && ny >= 0 && nz >= 0 && nx < side && ny < side && nz < side)
+              {
+                // Ties go to the earlier point, so a flat valley gives one minimum.
+                const double other = at(nx, ny, nz);
+                const bool earlier = (nz * side + ny) * side + nx < (z * side + y) * side + x;
+                lowest = other > value || (other == value && !earlier);
+              }
+            }
+          }
+        }
+        if (lowest)
+        {
+          minima.push_back({ value, { x, y, z } });
+        }
+      }
+    }
+  }
+  std::sort(minima.begin(), minima.end(), [](const auto & a, const auto & b) { return a.first < b.first; });
+  if (minima.size() > count)
+  {
+    minima.resize(count);
+  }
+  return minima;
+}
+
+/** Every `stride`-th point, for the exhaustive search. */
+void
+Thinned(const std::vector<Eigen::Vector3d> & points,
+        const std::vector<double> & weights,
+        std::size_t stride,
+        std::vector<Eigen::Vector3d> & thinPoints,
+        std::vector<double> & thinWeights)
+{
+  thinPoints.clear();
+  thinWeights.clear();
+  for (std::size_t i = 0; i < points.size(); i += stride)
+  {
+    thinPoints.push_back(points[i]);
+    thinWeights.push_back(weights[i]);
+  }
+}
+
+} // namespace
+
+PoseRegistrationResult
+RegisterPose(const CompiledScene & tree,
+             const ProjectionGeometry & views,
+             const std::vector<cv::Mat> & frames,
+             const std::vector<std::string> & frameNames,
+             const PoseRegistrationOptions & options,
+             const std::string & treeName)
+{
+  const auto start = Clock::now();
+  if (options.levels.empty())
+  {
+    throw std::invalid_argument("RegisterPose: no pyramid levels");
+  }
+  for (const PoseRegistrationLevel & level : options.levels)
+  {
+    if (level.factor == 0 || !(level.robustWidthPixels > 0) || !(level.stepMm > 0))
+    {
+      throw std::invalid_argument("RegisterPose: a level needs a factor >= 1, a robust width > 0 and a step > 0");
+    }
+  }
+  if (!(options.pointStepMm > 0) || !(options.searchMm >= 0) || !(options.searchStepMm > 0) ||
+      !options.initial.allFinite())
+  {
+    throw std::invalid_argument(
+      "RegisterPose: expected a point step > 0, a search range >= 0, a search step > 0 and a finite initial pose");
+  }
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> weights;
+  SampleCentrelinePoints(tree, options.pointStepMm, points, weights);
+  for (Eigen::Vector3d & x : points)
+  {
+    x = Moved(options.initial, x);
+  }
+  CheckInputs(points, views, frames, frameNames, treeName);
+
+  PoseRegistrationResult result;
+  result.points = points.size();
+  double totalWeight = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    result.centre += weights[i] * points[i];
+    totalWeight += weights[i];
+  }
+  result.centre /= totalWeight;
+  double spread = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    spread += weights[i] * (points[i] - result.centre).squaredNorm();
+  }
+  // The points' RMS distance from the centre: a rotation of θ moves them by about L·θ.
+  const double L = std::max(1.0, std::sqrt(spread / totalWeight));
+
+  // The frames' vessel maps, level by level; views in parallel (one thread each).
+  const auto mapStart = Clock::now();
+  std::vector<std::vector<std::shared_ptr<const VesselDistanceMap>>> maps(options.levels.size());
+  {
+    std::vector<std::future<std::vector<std::shared_ptr<const VesselDistanceMap>>>> perView;
+    for (std::size_t v = 0; v < frames.size(); ++v)
+    {
+      perView.push_back(std::async(std::launch::async,
+                                   [&, v]
+                                   {
+                                     std::vector<std::shared_ptr<const VesselDistanceMap>> levels;
+                                     for (const PoseRegistrationLevel & level : options.levels)
+                                     {
+                                       levels.push_back(
+                                         std::make_shared<VesselDistanceMap>(frames[v], level.factor, options.vessels));
+                                     }
+                                     return levels;
+                                   }));
+    }
+    for (std::size_t v = 0; v < frames.size(); ++v)
+    {
+      const auto levels = perView[v].get();
+      for (std::size_t l = 0; l < levels.size(); ++l)
+      {
+        if (levels[l]->Empty())
+        {
+          throw InputError(v < frameNames.size() ? frameNames[v] : "frame " + std::to_string(v),
+                           "image",
+                           "no vessel found in it at 1/" + std::to_string(options.levels[l].factor) + " resolution");
+        }
+        maps[l].push_back(levels[l]);
+      }
+    }
+  }
+  result.mapSeconds = Seconds(mapStart);
+
+  using ParametersType = itk::OptimizerParameters<double>;
+  using Euler = itk::Euler3DTransform<double>;
+  using Similarity = itk::Similarity3DTransform<double>;
+  itk::Transform<double, 3, 3>::Pointer transform;
+  itk::Point<double, 3> centre;
+  for (int k = 0; k < 3; ++k)
+  {
+    centre[k] = result.centre[k];
+  }
+  itk::OptimizerParameters<double> scales;
+  if (options.scale)
+  {
+    auto similarity = Similarity::New();
+    similarity->SetCenter(centre);
+    transform = similarity;
+    result.transform = "Similarity3DTransform";
+    result.parameterNames = { "versor_x",         "versor_y",         "versor_z", "translation_x_mm",
+                              "translation_y_mm", "translation_z_mm", "scale" };
+    scales.SetSize(7);
+    // A versor component of q moves points by about 2·L·q, a scale change of σ by L·σ.
+    for (unsigned k = 0; k < 3; ++k)
+    {
+      scales[k] = 4 * L * L;
+    }
+    scales[6] = L * L;
+  }
+  else
+  {
+    auto euler = Euler::New();
+    euler->SetCenter(centre);
+    transform = euler;
+    result.transform = "Euler3DTransform";
+    result.parameterNames = { "angle_x_rad",      "angle_y_rad",      "angle_z_rad",
+                              "translation_x_mm", "translation_y_mm", "translation_z_mm" };
+    scales.SetSize(6);
+    for (unsigned k = 0; k < 3; ++k)
+    {
+      scales[k] = L * L;
+    }
+  }
+  for (unsigned k = 3; k < 6; ++k)
+  {
+    scales[k] = 1;
+  }
+
+  auto metric = CentrelineDistanceMetric::New();
+  metric->SetTransform(transform);
+  const auto useLevel = [&](std::size_t l, bool thin)
+  {
+    metric->ClearViews();
+    for (std::size_t v = 0; v < frames.size(); ++v)
+    {
+      metric->AddView(views.View(v).ProjectionMatrix(), maps[l][v]);
+    }
+    metric->SetRobustWidth(options.levels[l].robustWidthPixels);
+    if (thin)
+    {
+      std::vector<Eigen::Vector3d> thinPoints;
+      std::vector<double> thinWeights;
+      Thinned(points, weights, 4, thinPoints, thinWeights);
+      metric->SetPoints(thinPoints, thinWeights);
+    }
+    else
+    {
+      metric->SetPoints(points, weights);
+    }
+    metric->Initialize();
+  };
+  const std::size_t finest = options.levels.size() - 1;
+  useLevel(finest, false);
+  result.initialValue = metric->GetValue();
+
+  // Where the descents start: the exhaustive search's best local minima over the translation grid
+  // (a tree can fit a neighbouring vessel, or the catheter, nearly as well as its own), or the
+  // initial pose alone without a search.
+  const ParametersType initialParameters = transform->GetParameters();
+  std::vector<std::pair<double, ParametersType>> starts;
+  if (options.searchMm > 0 && options.searchStepMm > 0)
+  {
+    useLevel(0, true);
+    auto search = itk::ExhaustiveOptimizerv4<double>::New();
+    search->SetMetric(metric);
+    itk::ExhaustiveOptimizerv4<double>::StepsType steps(transform->GetNumberOfParameters());
+    steps.Fill(0);
+    const auto n = static_cast<int>(std::floor(options.searchMm / options.searchStepMm));
+    steps[3] = steps[4] = steps[5] = static_cast<itk::SizeValueType>(n);
+    search->SetNumberOfSteps(steps);
+    search->SetStepLength(options.searchStepMm);
+    ParametersType ones(transform->GetNumberOfParameters());
+    ones.Fill(1.0);
+    search->SetScales(ones);
+    const int side = 2 * n + 1;
+    std::vector<double> grid(static_cast<std::size_t>(side) * side * side, 1.0);
+    auto recorder = GridRecorder::New();
+    recorder->grid = &grid;
+    recorder->side = side;
+    search->AddObserver(itk::IterationEvent(), recorder);
+    search->StartOptimization();
+    const ParametersType best = search->GetMinimumMetricValuePosition();
+    for (int k = 0; k < 3; ++k)
+    {
+      result.searchTranslation[k] = best[3 + k];
+    }
+    for (const auto & [value, index] : GridMinima(grid, side, options.searchStarts))
+    {
+      ParametersType position = initialParameters;
+      for (int k = 0; k < 3; ++k)
+      {
+        position[3 + k] = initialParameters[3 + k] + (index[k] - n) * options.searchStepMm;
+      }
+      starts.emplace_back(value, position);
+    }
+  }
+  // The pose as given is always a start too: a good initial pose must not be lost to the search.
+  starts.emplace_back(0.0, initialParameters);
+
+  // Each start descends through every level; the lowest value at the finest level wins.
+  struct Descent
+  {
+    double value = 0;
+    double searchValue = 0;
+    ParametersType parameters;
+    std::vector<PoseRegistrationLevelReport> reports;
+  };
+  std::vector<Descent> descended;
+  for (auto & [searchValue, position] : starts)
+  {
+    transform->SetParameters(position);
+    std::vector<PoseRegistrationLevelReport> reports;
+    for (std::size_t l = 0; l < options.levels.size(); ++l)
+    {
+      const PoseRegistrationLevel & level = options.levels[l];
+      useLevel(l, false);
+      auto optimizer = itk::RegularStepGradientDescentOptimizerv4<double>::New();
+      optimizer->SetMetric(metric);
+      optimizer->SetScales(scales);
+      optimizer->SetLearningRate(level.stepMm);
+      optimizer->SetMinimumStepLength(level.stepMm * 0.01);
+      optimizer->SetRelaxationFactor(0.6);
+      optimizer->SetGradientMagnitudeTolerance(1e-12);
+      optimizer->SetNumberOfIterations(level.iterations);
+      optimizer->SetDoEstimateLearningRateAtEachIteration(false);
+      optimizer->SetDoEstimateLearningRateOnce(false);
+      optimizer->SetReturnBestParametersAndValue(true);
+      PoseRegistrationLevelReport report;
+      report.level = level;
+      auto recorder = IterationRecorder::New();
+      recorder->values = &report.values;
+      optimizer->AddObserver(itk::IterationEvent(), recorder);
+      optimizer->StartOptimization();
+      report.stop = optimizer->GetStopConditionDescription();
+      reports.push_back(std::move(report));
+    }
+    descended.push_back({ metric->GetValue(), searchValue, transform->GetParameters(), std::move(reports) });
+  }
+
+  // The best descents are polished at the finest level, derivative-free: along a single view's depth
+  // the robust kernel's valley is flat and narrow, where a gradient step zig-zags and stops short.
+  std::sort(descended.begin(), descended.end(), [](const auto & a, const auto & b) { return a.value < b.value; });
+  useLevel(finest, false);
+  double bestValue = std::numeric_limits<double>::infinity();
+  ParametersType bestParameters = initialParameters;
+  for (std::size_t k = 0; k < descended.size(); ++k)
+  {
+    Descent & d = descended[k];
+    transform->SetParameters(d.parameters);
+    if (k < options.polishStarts && options.polishIterations > 0)
+    {
+      auto polish = itk::AmoebaOptimizerv4::New();
+      polish->SetMetric(metric);
+      ParametersType delta(transform->GetNumberOfParameters());
+      for (unsigned i = 0; i < delta.Size(); ++i)
+      {
+        delta[i] = 0.3 / std::sqrt(scales[i]);
+      }
+      polish->SetInitialSimplexDelta(delta);
+      polish->SetParametersConvergenceTolerance(1e-4);
+      polish->SetFunctionConvergenceTolerance(1e-8);
+      polish->SetNumberOfIterations(options.polishIterations);
+      polish->SetOptimizeWithRestarts(true);
+      polish->StartOptimization();
+      d.value = metric->GetValue();
+      d.parameters = transform->GetParameters();
+    }
+    result.startValues.push_back({ d.searchValue, d.value });
+    if (d.value < bestValue)
+    {
+      bestValue = d.value;
+      bestParameters = d.parameters;
+      result.levels = d.reports;
+    }
+  }
+  transform->SetParameters(bestParameters);
+  useLevel(finest, false);
+  result.finalValue = metric->GetValue();
+
+  const auto & p = transform->GetParameters();
+  result.parameters.assign(p.begin(), p.end());
+  Eigen::Matrix4d moved = Eigen::Matrix4d::Identity();
+  const auto * matrixOffset =
+    dynamic_cast<const itk::MatrixOffsetTransformBase<double, 3, 3> *>(transform.GetPointer());
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      moved(r, c) = matrixOffset->GetMatrix()(r, c);
+    }
+    moved(r, 3) = matrixOffset->GetOffset()[r];
+  }
+  result.matrix = moved * options.initial;
+  result.seconds = Seconds(start);
+  return result;
+}
+
+double
+MeanPointDistance(const std::vector<Eigen::Vector3d> & points,
+                  const Eigen::Matrix4d & estimated,
+                  const Eigen::Matrix4d & truth)
+{
+  double sum = 0;
+  for (const Eigen::Vector3d & x : points)
+  {
+    sum += (Moved(estimated, x) - Moved(truth, x)).norm();
+  }
+  return points.empty() ? 0.0 : sum / static_cast<double>(points.size());
+}
+
+double
+MeanInPlaneDistance(const std::vector<Eigen::Vector3d> & points,
+                    const Eigen::Matrix4d & estimated,
+                    const Eigen::Matrix4d & truth,
+                    const ProjectionView & view)
+{
+  double sum = 0;
+  for (const Eigen::Vector3d & x : points)
+  {
+    const Eigen::Vector3d t = Moved(truth, x);
+    const Eigen::Vector3d e = Moved(estimated, x) - t;
+    const Eigen::Vector3d ray =
+      view.IsParallel() ? view.RayDirection() : Eigen::Vector3d((t - view.Source()).normalized());
+    sum += (e - e.dot(ray) * ray).norm();
+  }
+  return points.empty() ? 0.0 : sum / static_cast<double>(points.size());
+}
+
+namespace
+{
+
+nlohmann::ordered_json
+MatrixJson(const Eigen::Matrix4d & m)
+{
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int r = 0; r < 4; ++r)
+  {
+    rows.push_back({ m(r, 0), m(r, 1), m(r, 2), m(r, 3) });
+  }
+  return rows;
+}
+
+} // namespace
+
+nlohmann::ordered_json
+PoseToJson(const PoseRegistrationResult & result)
+{
+  nlohmann::ordered_json j;
+  j["format"] = "vesseldrr-pose/1";
+  j["matrix"] = MatrixJson(result.matrix);
+  j["transform"] = result.transform;
+  j["centre_mm"] = { result.centre.x(), result.centre.y(), result.centre.z() };
+  nlohmann::ordered_json parameters;
+  for (std::size_t k = 0; k < result.parameters.size(); ++k)
+  {
+    parameters[result.parameterNames.at(k)] = result.parameters[k];
+  }
+  j["parameters"] = parameters;
+  const Eigen::Matrix3d A = result.matrix.topLeftCorner<3, 3>();
+  const double s = std::cbrt(A.determinant());
+  const Eigen::AngleAxisd turn(A / s);
+  j["rotation_deg"] = turn.angle() * 180.0 / 3.14159265358979323846;
+  j["scale"] = s;
+  return j;
+}
+
+nlohmann::ordered_json
+RegistrationReportToJson(const PoseRegistrationResult & result, const PoseRegistrationOptions & options)
+{
+  nlohmann::ordered_json j;
+  j["format"] = "vesseldrr-registration-report/1";
+  j["transform"] = result.transform;
+  j["points"] = result.points;
+  j["point_step_mm"] = options.pointStepMm;
+  j["search"] = { { "range_mm", options.searchMm },
+                  { "step_mm", options.searchStepMm },
+                  { "translation_mm",
+                    { result.searchTranslation.x(), result.searchTranslation.y(), result.searchTranslation.z() } } };
+  j["starts"] = nlohmann::ordered_json::array();
+  for (const auto & start : result.startValues)
+  {
+    j["starts"].push_back({ { "search_value", start[0] }, { "final_value", start[1] } });
+  }
+  j["initial_value"] = result.initialValue;
+  j["final_value"] = result.finalValue;
+  j["levels"] = nlohmann::ordered_json::array();
+  for (const PoseRegistrationLevelReport & level : result.levels)
+  {
+    j["levels"].push_back({ { "factor", level.level.factor },
+                            { "robust_width_px", level.level.robustWidthPixels },
+                            { "first_step_mm", level.level.stepMm },
+                            { "iterations", level.values.size() },
+                            { "stop", level.stop },
+                            { "values", level.values } });
+  }
+  j["seconds"] = result.seconds;
+  j["vessel_map_seconds"] = result.mapSeconds;
+  return j;
+}
+
+Eigen::Matrix4d
+ReadPoseMatrix(const std::string & file)
+{
+  const nlohmann::json j = ReadJsonFile(file);
+  if (!j.is_object() || !j.contains("matrix"))
+  {
+    throw InputError(file, "matrix", "missing: expected a pose file (vdrr-register's pose.json)");
+  }
+  const nlohmann::json & rows = j["matrix"];
+  Eigen::Matrix4d m;
+  if (!rows.is_array() || rows.size() != 4)
+  {
+    throw InputError(file, "matrix", "expected 4 rows of 4 numbers");
+  }
+  for (int r = 0; r < 4; ++r)
+  {
+    if (!rows[r].is_array() || rows[r].size() != 4)
+    {
+      throw InputError(file, "matrix[" + std::to_string(r) + "]", "expected 4 numbers");
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      if (!rows[r][c].is_number() || !std::isfinite(rows[r][c].get<double>()))
+      {
+        throw InputError(
+          file, "matrix[" + std::to_string(r) + "][" + std::to_string(c) + "]", "expected a finite number");
+      }
+      m(r, c) = rows[r][c].get<double>();
+    }
+  }
+  const Eigen::Matrix3d A = m.topLeftCorner<3, 3>();
+  const double s = std::cbrt(A.determinant());
+  if (m.row(3) != Eigen::RowVector4d(0, 0, 0, 1) || !(s > 0) ||
+      !(A.transpose() * A).isApprox(s * s * Eigen::Matrix3d::Identity(), 1e-6))
+  {
+    throw InputError(file, "matrix", "not a rotation with one positive scale and a translation (last row 0 0 0 1)");
+  }
+  return m;
+}
+
+} // namespace vdrr

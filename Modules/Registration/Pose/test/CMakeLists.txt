@@ -1,0 +1,3 @@
+vdrr_add_gtest(NAME VesselDRRRegistrationTests
+  SOURCES vdrrVesselDistanceMapTest.cxx vdrrCentrelineDistanceMetricTest.cxx vdrrPoseRegistrationTest.cxx
+  LIBS VesselDRRRegistration)

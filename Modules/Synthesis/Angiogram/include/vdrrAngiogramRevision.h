@@ -1,0 +1,17 @@
+#pragma once
+
+/** The revision of what the angiogram renderer makes of unchanged settings.
+ *
+ * A dataset's `done` markers record it, so a rerun after a change to the renderer's output (a new
+ * phantom, a different noise model, a fixed bug that moves pixels) renders its items again instead
+ * of keeping images that the current code would not make. Raise it in the commit that changes the
+ * images of existing settings; a change that only adds settings (whose defaults keep the old images)
+ * leaves it alone. The sample angiograms of Data/Angiograms are regenerated in the same commit.
+ */
+namespace vdrr
+{
+
+/** 1: the renderer as of the dataset runs' first release (the thorax texture on its coarse grid). */
+constexpr int AngiogramRendererRevision = 1;
+
+} // namespace vdrr
