@@ -9,7 +9,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,12 +50,19 @@ struct Row
 int
 RunRegistrationBench(const RegistrationBenchOptions & options)
 {
+  for (const unsigned viewCount : options.viewCounts)
+  {
+    if (viewCount != 1 && viewCount != 2)
+    {
+      throw std::invalid_argument("--view-counts: expected 1 or 2, got " + std::to_string(viewCount));
+    }
+  }
   std::filesystem::create_directories(options.output);
   std::ofstream csv(std::filesystem::path(options.output) / "registration.csv");
   csv << "case,views,start_mtre_mm,mtre_mm,in_plane_mm,seconds,vessel_map_seconds,final_value,value_at_truth\n";
   std::ostringstream md;
-  md << "| views | cases | goal | success | mTRE median | mTRE 90th pct. | in-plane median | start mTRE median | "
-        "time median (s) | time max (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| views | cases | goal | success | mTRE median | mTRE 90th pct. | max | in-plane median | start mTRE median | "
+        "time median (max) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const unsigned viewCount : options.viewCounts)
   {
     vdrr::RegistrationCaseOptions caseOptions;
@@ -149,19 +155,21 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
       successes += row.error < goal ? 1 : 0;
     }
     char line[512];
-    std::snprintf(line,
-                  sizeof(line),
-                  "| %u | %zu | mTRE < %.0f mm | %.0f%% | %.2f mm | %.2f mm | %.2f mm | %.1f mm | %.2f | %.2f |\n",
-                  viewCount,
-                  rows.size(),
-                  goal,
-                  100.0 * static_cast<double>(successes) / static_cast<double>(std::max<std::size_t>(1, rows.size())),
-                  Quantile(errors, 0.5),
-                  Quantile(errors, 0.9),
-                  Quantile(inPlane, 0.5),
-                  Quantile(starts, 0.5),
-                  Quantile(seconds, 0.5),
-                  Quantile(seconds, 1.0));
+    std::snprintf(
+      line,
+      sizeof(line),
+      "| %u | %zu | mTRE < %.0f mm | %.0f%% | %.2f mm | %.2f mm | %.2f mm | %.2f mm | %.1f mm | %.2f s (%.2f s) |\n",
+      viewCount,
+      rows.size(),
+      goal,
+      100.0 * static_cast<double>(successes) / static_cast<double>(std::max<std::size_t>(1, rows.size())),
+      Quantile(errors, 0.5),
+      Quantile(errors, 0.9),
+      Quantile(errors, 1.0),
+      Quantile(inPlane, 0.5),
+      Quantile(starts, 0.5),
+      Quantile(seconds, 0.5),
+      Quantile(seconds, 1.0));
     md << line;
   }
   std::ofstream(std::filesystem::path(options.output) / "registration.md") << md.str();

@@ -3,6 +3,7 @@
 // all together or none.
 #include "vdrrApplication.h"
 #include "vdrrAtomicFile.h"
+#include "vdrrComparisonPanel.h"
 #include "vdrrGrayImage.h"
 #include "vdrrJsonWriter.h"
 #include "vdrrPoseOverlay.h"
@@ -13,10 +14,9 @@
 #include "vdrrVesselDistanceMap.h"
 
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
-
+#include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <map>
 
 namespace
 {
@@ -35,15 +35,6 @@ struct Options
   bool vesselMaps = false;
 };
 
-void
-WritePng(const cv::Mat & image, const std::string & path)
-{
-  if (!cv::imwrite(path, image))
-  {
-    throw std::runtime_error(path + ": cannot write the PNG");
-  }
-}
-
 /** A view's name as a file name: anything but letters, digits, '-', '_' and '.' becomes '_'. */
 std::string
 FileStem(const std::string & name)
@@ -61,11 +52,27 @@ FileStem(const std::string & name)
 int
 Register(const Options & options)
 {
-  vdrr::RequireOption("--search-mm", options.searchMm, vdrr::ValueRange::Closed(0, 200), "search range", "mm");
-  vdrr::RequireOption("--point-step", options.pointStepMm, vdrr::ValueRange::Closed(0.05, 20), "point spacing", "mm");
+  vdrr::RequireOption(
+    "--search-mm", options.searchMm, vdrr::PoseRegistrationOptions::SearchRangeMm(), "a search range", "mm");
+  vdrr::RequireOption(
+    "--point-step", options.pointStepMm, vdrr::PoseRegistrationOptions::PointStepMm(), "a point spacing", "mm");
   const vdrr::SceneFile scene = vdrr::LoadScene(options.tree, options.import);
   const vdrr::ProjectionGeometry views = vdrr::LoadGeometry(options.views, scene, options.tree);
   const auto tree = vdrr::CompileScene(scene.scene, options.tree, vdrr::SceneGeometryOptions());
+  // One overlay file per view: views whose names make the same file name are refused.
+  std::map<std::string, std::string> stems;
+  for (std::size_t v = 0; v < views.NumberOfViews(); ++v)
+  {
+    const std::string & name = views.View(v).Name();
+    const auto [at, inserted] = stems.emplace(FileStem(name), name);
+    if (!inserted)
+    {
+      throw vdrr::InputError(options.views.views.empty() ? options.tree : options.views.views,
+                             "views[" + std::to_string(v) + "].name",
+                             "'" + name + "' and '" + at->second + "' both make overlay-" + at->first +
+                               ".png: give the views distinct names");
+    }
+  }
   std::vector<cv::Mat> frames;
   for (const std::string & file : options.images)
   {
@@ -93,18 +100,18 @@ Register(const Options & options)
   vdrr::StagedOutputs outputs;
   outputs.StageText(out / "pose.json", vdrr::JsonText(vdrr::PoseToJson(result)));
   outputs.StageText(out / "report.json", vdrr::JsonText(vdrr::RegistrationReportToJson(result, registration)));
-  outputs.StageText(out / "tree.scene.json", vdrr::SceneText(moved));
+  outputs.StageText(out / "tree.scene.json", vdrr::SceneText(moved, scene.views));
   for (std::size_t v = 0; v < views.NumberOfViews(); ++v)
   {
     const vdrr::ProjectionView & view = views.View(v);
     const cv::Mat overlay = vdrr::DrawPoseOverlay(frames[v], view, &startTree, movedTree);
     outputs.Stage(out / ("overlay-" + FileStem(view.Name()) + ".png"),
-                  [&](const std::string & path) { WritePng(overlay, path); });
+                  [&](const std::string & path) { vdrr::WriteImageFile(path, overlay); });
     if (options.vesselMaps)
     {
       const vdrr::VesselDistanceMap map(frames[v], 1, registration.vessels);
       outputs.Stage(out / ("vessels-" + FileStem(view.Name()) + ".png"),
-                    [&](const std::string & path) { WritePng(map.Centrelines(), path); });
+                    [&](const std::string & path) { vdrr::WriteImageFile(path, map.Centrelines()); });
     }
   }
   outputs.Commit();

@@ -179,6 +179,12 @@ add_test(NAME Angiograms.SamplesAreReproducible
     $<TARGET_FILE:vdrr-angiogram> ${OUT}/sample-lca.scene.json --views ${V}/lca-clinical.views.json --seed 1
       --no-labels -o ${OUT}/sample-lca)
 set_tests_properties(Angiograms.SamplesAreReproducible PROPERTIES LABELS app FIXTURES_REQUIRED sample-tree)
+# A run streams its frames to disk; a rerun with fewer frames (or a still) leaves one run behind.
+add_test(NAME Angiogram.FewerFramesRemoveTheOldOnes
+  COMMAND ${CMAKE_COMMAND} -DANGIOGRAM=$<TARGET_FILE:vdrr-angiogram> -DSCENE=${S}/lca.scene.json
+    -DVIEWS=${V}/lca-small.views.json -DOUT=${OUT}/fewer-frames -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckFewerFrames.cmake)
+set_tests_properties(Angiogram.FewerFramesRemoveTheOldOnes PROPERTIES LABELS app)
+
 # vdrr-register: the sample LCA (the fixture's tree, where the bundled frames were rendered) started
 # from a known offset (Data/Registration/lca-start.pose.json: 7 degrees, 11 mm) comes back to
 # where the frames see it (within 1 degree and 1 mm per axis); what it writes reads back: the pose
@@ -214,9 +220,12 @@ vdrr_add_failure_test(RegisterImageCount "images: 1 frames for 2 views"
 vdrr_add_failure_test(RegisterTreeOutOfView "lca.scene.json: pose: no view sees any point of the tree"
   $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${REGISTER_FRAMES}
     --initial ${T}/far-away.pose.json -o ${OUT}/failure-RegisterTreeOutOfView)
-vdrr_add_failure_test(RegisterShearPose "shear.pose.json: matrix: not a rotation with one positive scale"
+vdrr_add_failure_test(RegisterShearPose "shear.pose.json: matrix: the transform is not a rotation with one positive scale"
   $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${REGISTER_FRAMES}
     --initial ${T}/shear.pose.json -o ${OUT}/failure-RegisterShearPose)
+vdrr_add_failure_test(RegisterCollidingViewNames "colliding-names.views.json: views\\[1\\].name: 'RAO_28' and 'RAO 28' both make overlay-RAO_28.png"
+  $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${T}/colliding-names.views.json --images ${REGISTER_FRAMES}
+    -o ${OUT}/failure-RegisterCollidingViewNames)
 vdrr_add_failure_test(RegisterNegativeSearch "--search-mm"
   $<TARGET_FILE:vdrr-register> ${S}/lca.scene.json --views ${V}/lca-clinical.views.json --images ${REGISTER_FRAMES}
     --search-mm -1 -o ${OUT}/failure-RegisterNegativeSearch)

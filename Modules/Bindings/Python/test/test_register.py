@@ -60,3 +60,17 @@ def test_frames_that_do_not_fit_the_views_are_refused(source_dir):
     far[0, 3] = 5000.0
     with pytest.raises(vesseldrr.InputError, match="scene: pose: no view sees any point"):
         vesseldrr.register(scene, views, [frame, frame], initial=far)
+
+
+def test_options_out_of_range_are_refused_before_any_work(source_dir):
+    scene = vesseldrr.generate_tree("lca", 1)
+    views = vesseldrr.read_views(source_dir / "Data/Views/lca-clinical.views.json")
+    frame = read_png(source_dir / "Data/Angiograms/lca-rao28-cau18.png")
+    shear = np.eye(4)
+    shear[0, 1] = 0.2
+    with pytest.raises(vesseldrr.InputError, match="initial: the transform is not a rotation"):
+        vesseldrr.register(scene, views, [frame, frame], initial=shear)
+    with pytest.raises(vesseldrr.InputError, match="search_mm: expected a search range in"):
+        vesseldrr.register(scene, views, [frame, frame], search_mm=float("inf"))
+    with pytest.raises(vesseldrr.InputError, match="point_step_mm"):
+        vesseldrr.register(scene, views, [frame, frame], point_step=0.0)

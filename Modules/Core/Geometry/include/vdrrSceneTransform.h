@@ -16,6 +16,11 @@ namespace vdrr
  * shifted; tangents, radii, sections and μ unchanged. */
 Scene TranslatedScene(const Scene & scene, const Eigen::Vector3d & offset);
 
+/** The scale s of a similarity M (upper 3×3 block s·R, R a rotation, s > 0, within 1e-6; last row
+ * 0 0 0 1; finite entries): the one check of what a pose may be, for moving scenes, reading and
+ * writing poses. Throws std::invalid_argument saying what is wrong otherwise. */
+double SimilarityScale(const Eigen::Matrix4d & similarity);
+
 /** The scene moved by the similarity x ↦ M·x (M's upper 3×3 block s·R, R a rotation, s > 0; last
  * row 0 0 0 1): trajectory points moved, Hermite tangents turned and scaled by s, radii (profile
  * knots and per-point radii) scaled by s; μ, sections' ratios and the order of every point as they

@@ -62,16 +62,16 @@ MovedSectionAngleDeg(const TrajectorySpec & before,
 
 } // namespace
 
-Scene
-SimilarityTransformedScene(const Scene & scene, const Eigen::Matrix4d & similarity)
+double
+SimilarityScale(const Eigen::Matrix4d & similarity)
 {
   if (!similarity.allFinite())
   {
-    throw std::invalid_argument("the similarity transform has a non-finite entry");
+    throw std::invalid_argument("the transform has a non-finite entry");
   }
   if (similarity.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
   {
-    throw std::invalid_argument("the similarity transform's last row is not 0 0 0 1");
+    throw std::invalid_argument("the transform's last row is not 0 0 0 1");
   }
   const Eigen::Matrix3d A = similarity.topLeftCorner<3, 3>();
   const double s = std::cbrt(A.determinant());
@@ -79,6 +79,14 @@ SimilarityTransformedScene(const Scene & scene, const Eigen::Matrix4d & similari
   {
     throw std::invalid_argument("the transform is not a rotation with one positive scale (a similarity)");
   }
+  return s;
+}
+
+Scene
+SimilarityTransformedScene(const Scene & scene, const Eigen::Matrix4d & similarity)
+{
+  const double s = SimilarityScale(similarity);
+  const Eigen::Matrix3d A = similarity.topLeftCorner<3, 3>();
   const Eigen::Vector3d t = similarity.topRightCorner<3, 1>();
   Scene moved = scene;
   for (SceneObject & object : moved.objects)

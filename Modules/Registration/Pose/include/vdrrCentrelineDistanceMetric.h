@@ -55,6 +55,12 @@ public:
   /** One view: its projection matrix (ProjectionView::ProjectionMatrix) and the frame's map. */
   void AddView(const Matrix34d & projection, std::shared_ptr<const VesselDistanceMap> map);
   void ClearViews() { m_Views.clear(); }
+  /** The parameters as the optimisers see them: transform parameter k times units[k], the mm of
+   * point motion one unit makes (a rotation of θ moves points by about L·θ), so that one step
+   * length and unit optimiser scales suit every parameter. `versor`: the first three are versor
+   * components (VersorRigid3D, Similarity3D), whose increments the transform applies as rotation
+   * angles, twice the component; UpdateTransformParameters converts. Default: all 1. */
+  void SetParameterUnits(std::vector<double> units, bool versor);
   /** The kernel's width c, in full-resolution pixels. */
   void SetRobustWidth(double pixels) { m_RobustWidth = pixels; }
   double GetRobustWidth() const { return m_RobustWidth; }
@@ -87,6 +93,9 @@ private:
   std::vector<double> m_Weights;
   std::vector<View> m_Views;
   double m_RobustWidth = 8;
+  std::vector<double> m_Units;
+  bool m_Versor = false;
+  mutable ParametersType m_OptimizerParameters;
 };
 
 } // namespace vdrr

@@ -11,6 +11,7 @@
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
+#include "vdrrValueRange.h"
 #include "vdrrVesselDistanceMap.h"
 
 #include <nlohmann/json.hpp>
@@ -54,13 +55,20 @@ struct PoseRegistrationOptions
   VesselDistanceMapOptions vessels;
   /** The pose to start from, applied to the tree first (identity: the tree as given). */
   Eigen::Matrix4d initial = Eigen::Matrix4d::Identity();
+
+  /** Throws vdrr::InputError (no file; the field named as in the report, `search_mm`,
+   * `levels[1].factor`, `initial`) unless every option is in its range and `initial` is a
+   * similarity. RegisterPose calls it; vdrr-register checks its options against the same ranges. */
+  void Validate() const;
+  static ValueRange SearchRangeMm();
+  static ValueRange PointStepMm();
 };
 
 /** What one level of the registration did. */
 struct PoseRegistrationLevelReport
 {
   PoseRegistrationLevel level;
-  std::vector<double> values; ///< metric value after each iteration
+  std::vector<double> values; ///< the metric's value at each iteration
   std::string stop;           ///< the optimiser's stop condition
 };
 
@@ -81,7 +89,8 @@ struct PoseRegistrationResult
   Eigen::Vector3d searchTranslation = Eigen::Vector3d::Zero(); ///< what the exhaustive search chose
   /** The winning start's levels. */
   std::vector<PoseRegistrationLevelReport> levels;
-  /** Per start, best first: its value in the search and its final value. */
+  /** Per start, in the order of their values after the descent (before the polish): its value in
+   * the search (NaN for the pose as given) and its final value. */
   std::vector<std::array<double, 2>> startValues;
   double seconds = 0;     ///< the whole registration, vessel maps included
   double mapSeconds = 0;  ///< of which the frames' vessel maps
@@ -99,7 +108,8 @@ void SampleCentrelinePoints(const CompiledScene & tree,
  * the size of its view's detector; `frameNames` name them in messages, `treeName` the tree). Throws
  * vdrr::InputError with one line naming the frame or the tree: a count or size that does not match
  * the views, a tree none of whose points any view sees (at the initial pose), a frame with no
- * vessel found in it; std::invalid_argument for options out of range. */
+ * vessel found in it, a frame too small for the pyramid, a tree without centrelines; and options
+ * out of range (PoseRegistrationOptions::Validate). */
 PoseRegistrationResult RegisterPose(const CompiledScene & tree,
                                     const ProjectionGeometry & views,
                                     const std::vector<cv::Mat> & frames,

@@ -86,8 +86,6 @@ public:
   const cv::Mat & Centrelines() const { return m_Centrelines; }
   /** Whether the frame showed any vessel at all. */
   bool Empty() const { return m_Empty; }
-  /** The full-resolution frame's size (columns, rows). */
-  cv::Size FrameSize() const { return m_FrameSize; }
 
   /** A sub-pixel ridge point (level pixels) and the unit normal across its vessel. */
   struct Ridge
@@ -100,7 +98,6 @@ public:
 
 private:
   unsigned m_Factor = 1;
-  cv::Size m_FrameSize;
   cv::Mat m_Centrelines;
   cv::Mat m_Distance; ///< CV_32F, level pixels
   bool m_Empty = true;

@@ -1,5 +1,6 @@
 #include "vdrrCentrelineDistanceMetric.h"
 
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -34,6 +35,21 @@ CentrelineDistanceMetric::AddView(const Matrix34d & projection, std::shared_ptr<
 }
 
 void
+CentrelineDistanceMetric::SetParameterUnits(std::vector<double> units, bool versor)
+{
+  for (const double u : units)
+  {
+    if (!(u > 0) || !std::isfinite(u))
+    {
+      throw std::invalid_argument("CentrelineDistanceMetric: parameter units must be finite and > 0");
+    }
+  }
+  m_Units = std::move(units);
+  m_Versor = versor;
+  this->Modified();
+}
+
+void
 CentrelineDistanceMetric::Initialize()
 {
   if (m_Transform.IsNull())
@@ -47,6 +63,15 @@ CentrelineDistanceMetric::Initialize()
   if (!(m_RobustWidth > 0))
   {
     itkExceptionMacro("the robust width must be > 0, got " << m_RobustWidth);
+  }
+  if (m_Units.empty())
+  {
+    m_Units.assign(m_Transform->GetNumberOfParameters(), 1.0);
+  }
+  if (m_Units.size() != m_Transform->GetNumberOfParameters())
+  {
+    itkExceptionMacro("" << m_Units.size() << " parameter units for " << m_Transform->GetNumberOfParameters()
+                         << " parameters");
   }
 }
 
@@ -109,6 +134,11 @@ CentrelineDistanceMetric::Evaluate(DerivativeType * derivative) const
   if (derivative != nullptr)
   {
     *derivative /= total;
+    // d/dq = d/dp / units: the optimisers' parameters are q = p · units.
+    for (unsigned k = 0; k < n && k < m_Units.size(); ++k)
+    {
+      (*derivative)[k] /= m_Units[k];
+    }
   }
   return sum / total;
 }
@@ -142,19 +172,42 @@ CentrelineDistanceMetric::GetNumberOfParameters() const
 void
 CentrelineDistanceMetric::SetParameters(ParametersType & parameters)
 {
-  m_Transform->SetParameters(parameters);
+  ParametersType p = parameters;
+  for (unsigned k = 0; k < p.Size() && k < m_Units.size(); ++k)
+  {
+    p[k] /= m_Units[k];
+  }
+  m_Transform->SetParameters(p);
 }
 
 const CentrelineDistanceMetric::ParametersType &
 CentrelineDistanceMetric::GetParameters() const
 {
-  return m_Transform->GetParameters();
+  m_OptimizerParameters = m_Transform->GetParameters();
+  for (unsigned k = 0; k < m_OptimizerParameters.Size() && k < m_Units.size(); ++k)
+  {
+    m_OptimizerParameters[k] *= m_Units[k];
+  }
+  return m_OptimizerParameters;
 }
 
 void
 CentrelineDistanceMetric::UpdateTransformParameters(const DerivativeType & derivative, ParametersValueType factor)
 {
-  m_Transform->UpdateTransformParameters(derivative, factor);
+  DerivativeType update = derivative;
+  for (unsigned k = 0; k < update.Size() && k < m_Units.size(); ++k)
+  {
+    update[k] /= m_Units[k];
+  }
+  if (m_Versor)
+  {
+    // A versor component's increment δ turns by about 2δ; the transform takes the angle.
+    for (unsigned k = 0; k < 3 && k < update.Size(); ++k)
+    {
+      update[k] *= 2;
+    }
+  }
+  m_Transform->UpdateTransformParameters(update, factor);
 }
 
 } // namespace vdrr

@@ -3,6 +3,8 @@
 #include "vdrrCentrelineDistanceMetric.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonParser.h"
+#include "vdrrSceneTransform.h"
+#include "vdrrValueRange.h"
 
 #include "itkAmoebaOptimizerv4.h"
 #include "itkCommand.h"
@@ -18,10 +20,51 @@
 #include <future>
 #include <limits>
 #include <memory>
-#include <sstream>
+#include <numeric>
 
 namespace vdrr
 {
+
+ValueRange
+PoseRegistrationOptions::SearchRangeMm()
+{
+  return ValueRange::Closed(0, 200);
+}
+
+ValueRange
+PoseRegistrationOptions::PointStepMm()
+{
+  return ValueRange::Closed(0.05, 20);
+}
+
+void
+PoseRegistrationOptions::Validate() const
+{
+  if (levels.empty() || levels.size() > 8)
+  {
+    throw InputError("", "levels", "expected 1 to 8 pyramid levels, got " + std::to_string(levels.size()));
+  }
+  for (std::size_t l = 0; l < levels.size(); ++l)
+  {
+    const std::string field = "levels[" + std::to_string(l) + "]";
+    RequireInRange(field + ".factor", levels[l].factor, ValueRange::Closed(1, 64).Integers(), "a downsampling factor");
+    RequireInRange(
+      field + ".robust_width_px", levels[l].robustWidthPixels, ValueRange::LeftOpen(0, 1000), "a width", "pixels");
+    RequireInRange(field + ".step_mm", levels[l].stepMm, ValueRange::LeftOpen(0, 100), "a step", "mm");
+    RequireInRange(field + ".iterations", levels[l].iterations, ValueRange::Closed(0, 100000).Integers(), "a count");
+  }
+  RequireInRange("search_mm", searchMm, SearchRangeMm(), "a search range", "mm");
+  RequireInRange("search_step_mm", searchStepMm, ValueRange::Closed(0.1, 50), "a search step", "mm");
+  RequireInRange("point_step_mm", pointStepMm, PointStepMm(), "a point spacing", "mm");
+  try
+  {
+    SimilarityScale(initial);
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw InputError("", "initial", e.what());
+  }
+}
 
 void
 SampleCentrelinePoints(const CompiledScene & tree,
@@ -68,8 +111,14 @@ CheckInputs(const std::vector<Eigen::Vector3d> & points,
             const ProjectionGeometry & views,
             const std::vector<cv::Mat> & frames,
             const std::vector<std::string> & names,
-            const std::string & treeName)
+            const std::string & treeName,
+            const PoseRegistrationOptions & options)
 {
+  unsigned coarsest = 1;
+  for (const PoseRegistrationLevel & level : options.levels)
+  {
+    coarsest = std::max(coarsest, level.factor);
+  }
   if (frames.size() != views.NumberOfViews())
   {
     throw InputError(names.empty() ? std::string("images") : names.front(),
@@ -96,12 +145,23 @@ CheckInputs(const std::vector<Eigen::Vector3d> & points,
                          view.Name() + "', whose detector is " + std::to_string(size[0]) + "x" +
                          std::to_string(size[1]));
     }
+    if (size[0] / coarsest < 16 || size[1] / coarsest < 16)
+    {
+      throw InputError(name,
+                       "image size",
+                       std::to_string(size[0]) + "x" + std::to_string(size[1]) + " is too small for the pyramid's 1/" +
+                         std::to_string(coarsest) + " level (at least " + std::to_string(16 * coarsest) +
+                         " pixels a side)");
+    }
+    // Seen: inside the field the vessel maps cover (the frame less its border band).
+    const double band = options.vessels.borderFraction * std::min(size[0], size[1]);
     const Matrix34d P = view.ProjectionMatrix();
     for (const Eigen::Vector3d & x : points)
     {
       const Eigen::Vector3d h = P * x.homogeneous();
-      if (h.z() > 0 && h.x() / h.z() >= -0.5 && h.x() / h.z() <= size[0] - 0.5 && h.y() / h.z() >= -0.5 &&
-          h.y() / h.z() <= size[1] - 0.5)
+      const double u = h.x() / h.z();
+      const double v = h.y() / h.z();
+      if (h.z() > 0 && u >= band - 0.5 && u <= size[0] - band - 0.5 && v >= band - 0.5 && v <= size[1] - band - 0.5)
       {
         seen = true;
         break;
@@ -254,31 +314,19 @@ RegisterPose(const CompiledScene & tree,
              const std::string & treeName)
 {
   const auto start = Clock::now();
-  if (options.levels.empty())
-  {
-    throw std::invalid_argument("RegisterPose: no pyramid levels");
-  }
-  for (const PoseRegistrationLevel & level : options.levels)
-  {
-    if (level.factor == 0 || !(level.robustWidthPixels > 0) || !(level.stepMm > 0))
-    {
-      throw std::invalid_argument("RegisterPose: a level needs a factor >= 1, a robust width > 0 and a step > 0");
-    }
-  }
-  if (!(options.pointStepMm > 0) || !(options.searchMm >= 0) || !(options.searchStepMm > 0) ||
-      !options.initial.allFinite())
-  {
-    throw std::invalid_argument(
-      "RegisterPose: expected a point step > 0, a search range >= 0, a search step > 0 and a finite initial pose");
-  }
+  options.Validate();
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;
   SampleCentrelinePoints(tree, options.pointStepMm, points, weights);
+  if (points.empty() || std::accumulate(weights.begin(), weights.end(), 0.0) <= 0)
+  {
+    throw InputError(treeName, "cylinders", "no centreline to register (the tree has no cylinder of any length)");
+  }
   for (Eigen::Vector3d & x : points)
   {
     x = Moved(options.initial, x);
   }
-  CheckInputs(points, views, frames, frameNames, treeName);
+  CheckInputs(points, views, frames, frameNames, treeName, options);
 
   PoseRegistrationResult result;
   result.points = points.size();
@@ -342,7 +390,10 @@ RegisterPose(const CompiledScene & tree,
   {
     centre[k] = result.centre[k];
   }
-  itk::OptimizerParameters<double> scales;
+  // The optimisers' parameters are in mm of point motion (CentrelineDistanceMetric::SetParameterUnits):
+  // a rotation of θ moves points by about L·θ, a versor component q by about 2·L·q, a scale change
+  // σ by L·σ.
+  std::vector<double> units;
   if (options.scale)
   {
     auto similarity = Similarity::New();
@@ -351,13 +402,7 @@ RegisterPose(const CompiledScene & tree,
     result.transform = "Similarity3DTransform";
     result.parameterNames = { "versor_x",         "versor_y",         "versor_z", "translation_x_mm",
                               "translation_y_mm", "translation_z_mm", "scale" };
-    scales.SetSize(7);
-    // A versor component of q moves points by about 2·L·q, a scale change of σ by L·σ.
-    for (unsigned k = 0; k < 3; ++k)
-    {
-      scales[k] = 4 * L * L;
-    }
-    scales[6] = L * L;
+    units = { 2 * L, 2 * L, 2 * L, 1, 1, 1, L };
   }
   else
   {
@@ -367,19 +412,14 @@ RegisterPose(const CompiledScene & tree,
     result.transform = "Euler3DTransform";
     result.parameterNames = { "angle_x_rad",      "angle_y_rad",      "angle_z_rad",
                               "translation_x_mm", "translation_y_mm", "translation_z_mm" };
-    scales.SetSize(6);
-    for (unsigned k = 0; k < 3; ++k)
-    {
-      scales[k] = L * L;
-    }
+    units = { L, L, L, 1, 1, 1 };
   }
-  for (unsigned k = 3; k < 6; ++k)
-  {
-    scales[k] = 1;
-  }
+  ParametersType scales(transform->GetNumberOfParameters());
+  scales.Fill(1.0);
 
   auto metric = CentrelineDistanceMetric::New();
   metric->SetTransform(transform);
+  metric->SetParameterUnits(units, options.scale);
   const auto useLevel = [&](std::size_t l, bool thin)
   {
     metric->ClearViews();
@@ -421,9 +461,7 @@ RegisterPose(const CompiledScene & tree,
     steps[3] = steps[4] = steps[5] = static_cast<itk::SizeValueType>(n);
     search->SetNumberOfSteps(steps);
     search->SetStepLength(options.searchStepMm);
-    ParametersType ones(transform->GetNumberOfParameters());
-    ones.Fill(1.0);
-    search->SetScales(ones);
+    search->SetScales(scales);
     const int side = 2 * n + 1;
     std::vector<double> grid(static_cast<std::size_t>(side) * side * side, 1.0);
     auto recorder = GridRecorder::New();
@@ -447,7 +485,8 @@ RegisterPose(const CompiledScene & tree,
     }
   }
   // The pose as given is always a start too: a good initial pose must not be lost to the search.
-  starts.emplace_back(0.0, initialParameters);
+  // It has no search value (NaN, null in the report).
+  starts.emplace_back(std::numeric_limits<double>::quiet_NaN(), initialParameters);
 
   // Each start descends through every level; the lowest value at the finest level wins.
   struct Descent
@@ -504,10 +543,7 @@ RegisterPose(const CompiledScene & tree,
       auto polish = itk::AmoebaOptimizerv4::New();
       polish->SetMetric(metric);
       ParametersType delta(transform->GetNumberOfParameters());
-      for (unsigned i = 0; i < delta.Size(); ++i)
-      {
-        delta[i] = 0.3 / std::sqrt(scales[i]);
-      }
+      delta.Fill(0.3); // mm of point motion along every parameter
       polish->SetInitialSimplexDelta(delta);
       polish->SetParametersConvergenceTolerance(1e-4);
       polish->SetFunctionConvergenceTolerance(1e-8);
@@ -608,9 +644,8 @@ PoseToJson(const PoseRegistrationResult & result)
     parameters[result.parameterNames.at(k)] = result.parameters[k];
   }
   j["parameters"] = parameters;
-  const Eigen::Matrix3d A = result.matrix.topLeftCorner<3, 3>();
-  const double s = std::cbrt(A.determinant());
-  const Eigen::AngleAxisd turn(A / s);
+  const double s = SimilarityScale(result.matrix);
+  const Eigen::AngleAxisd turn(Eigen::Matrix3d(result.matrix.topLeftCorner<3, 3>() / s));
   j["rotation_deg"] = turn.angle() * 180.0 / 3.14159265358979323846;
   j["scale"] = s;
   return j;
@@ -624,10 +659,14 @@ RegistrationReportToJson(const PoseRegistrationResult & result, const PoseRegist
   j["transform"] = result.transform;
   j["points"] = result.points;
   j["point_step_mm"] = options.pointStepMm;
+  nlohmann::ordered_json searched; // null without a search
+  if (options.searchMm > 0)
+  {
+    searched = { result.searchTranslation.x(), result.searchTranslation.y(), result.searchTranslation.z() };
+  }
   j["search"] = { { "range_mm", options.searchMm },
                   { "step_mm", options.searchStepMm },
-                  { "translation_mm",
-                    { result.searchTranslation.x(), result.searchTranslation.y(), result.searchTranslation.z() } } };
+                  { "translation_mm", searched } };
   j["starts"] = nlohmann::ordered_json::array();
   for (const auto & start : result.startValues)
   {
@@ -680,12 +719,13 @@ ReadPoseMatrix(const std::string & file)
       m(r, c) = rows[r][c].get<double>();
     }
   }
-  const Eigen::Matrix3d A = m.topLeftCorner<3, 3>();
-  const double s = std::cbrt(A.determinant());
-  if (m.row(3) != Eigen::RowVector4d(0, 0, 0, 1) || !(s > 0) ||
-      !(A.transpose() * A).isApprox(s * s * Eigen::Matrix3d::Identity(), 1e-6))
+  try
   {
-    throw InputError(file, "matrix", "not a rotation with one positive scale and a translation (last row 0 0 0 1)");
+    SimilarityScale(m);
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw InputError(file, "matrix", e.what());
   }
   return m;
 }

@@ -134,7 +134,6 @@ RidgeAt(const cv::Mat & gray, int c, int r, const GaussianKernels & k)
 
 VesselDistanceMap::VesselDistanceMap(const cv::Mat & frame, unsigned factor, const VesselDistanceMapOptions & options)
   : m_Factor(factor)
-  , m_FrameSize(frame.size())
 {
   if (frame.empty())
   {

@@ -47,46 +47,81 @@ TEST(CentrelineDistanceMetric, DerivativeIsTheNegativeGradientOfTheValue)
   {
     for (const bool similarity : { false, true })
     {
-      auto metric = vdrr::CentrelineDistanceMetric::New();
-      itk::Transform<double, 3, 3>::Pointer transform;
-      if (similarity)
+      for (const bool mm : { false, true })
       {
-        transform = itk::Similarity3DTransform<double>::New();
-      }
-      else
-      {
-        transform = itk::Euler3DTransform<double>::New();
-      }
-      auto parameters = transform->GetParameters();
-      parameters[0] = 0.02;
-      parameters[1] = -0.03;
-      parameters[3] = 1.5;
-      parameters[5] = -2.0;
-      transform->SetParameters(parameters);
-      metric->SetTransform(transform);
-      metric->SetPoints(points, weights);
-      metric->AddView(view.ProjectionMatrix(), std::make_shared<vdrr::VesselDistanceMap>(CurvesFrame(), factor));
-      metric->SetRobustWidth(12);
-      metric->Initialize();
-      vdrr::CentrelineDistanceMetric::DerivativeType derivative;
-      double value = 0;
-      metric->GetValueAndDerivative(value, derivative);
-      EXPECT_GT(value, 0);
-      EXPECT_LT(value, 1);
-      const double steps[] = { 1e-5, 1e-5, 1e-5, 1e-4, 1e-4, 1e-4, 1e-5 };
-      for (unsigned k = 0; k < transform->GetNumberOfParameters(); ++k)
-      {
-        auto p = parameters;
-        p[k] += steps[k];
-        metric->SetParameters(p);
-        const double up = metric->GetValue();
-        p[k] -= 2 * steps[k];
-        metric->SetParameters(p);
-        const double down = metric->GetValue();
-        metric->SetParameters(parameters);
-        const double numeric = (up - down) / (2 * steps[k]);
-        EXPECT_NEAR(-derivative[k], numeric, 1e-3 * std::max(1.0, std::abs(numeric)))
-          << "parameter " << k << ", factor " << factor << (similarity ? ", similarity" : ", euler");
+        auto metric = vdrr::CentrelineDistanceMetric::New();
+        itk::Transform<double, 3, 3>::Pointer transform;
+        if (similarity)
+        {
+          transform = itk::Similarity3DTransform<double>::New();
+        }
+        else
+        {
+          transform = itk::Euler3DTransform<double>::New();
+        }
+        auto parameters = transform->GetParameters();
+        parameters[0] = 0.02;
+        parameters[1] = -0.03;
+        parameters[3] = 1.5;
+        parameters[5] = -2.0;
+        transform->SetParameters(parameters);
+        metric->SetTransform(transform);
+        if (mm)
+        {
+          // Parameters in mm of point motion, as RegisterPose sets them.
+          std::vector<double> units(transform->GetNumberOfParameters(), 1.0);
+          units[0] = units[1] = units[2] = 35;
+          metric->SetParameterUnits(units, similarity);
+        }
+        metric->SetPoints(points, weights);
+        metric->AddView(view.ProjectionMatrix(), std::make_shared<vdrr::VesselDistanceMap>(CurvesFrame(), factor));
+        metric->SetRobustWidth(12);
+        metric->Initialize();
+        const auto start = metric->GetParameters();
+        vdrr::CentrelineDistanceMetric::DerivativeType derivative;
+        double value = 0;
+        metric->GetValueAndDerivative(value, derivative);
+        EXPECT_GT(value, 0);
+        EXPECT_LT(value, 1);
+        const double steps[] = { 1e-5, 1e-5, 1e-5, 1e-4, 1e-4, 1e-4, 1e-5 };
+        for (unsigned k = 0; k < transform->GetNumberOfParameters(); ++k)
+        {
+          auto p = start;
+          const double step = steps[k] * (mm && k < 3 ? 35 : 1);
+          p[k] += step;
+          metric->SetParameters(p);
+          const double up = metric->GetValue();
+          p[k] -= 2 * step;
+          metric->SetParameters(p);
+          const double down = metric->GetValue();
+          p[k] += step;
+          metric->SetParameters(p);
+          const double numeric = (up - down) / (2 * step);
+          EXPECT_NEAR(-derivative[k], numeric, 1e-3 * std::max(1.0, std::abs(numeric)))
+            << "parameter " << k << ", factor " << factor << (similarity ? ", similarity" : ", euler")
+            << (mm ? ", mm" : "");
+        }
+        if (mm)
+        {
+          // An update in the optimisers' units moves the transform's parameters by update / units
+          // (twice that for a versor's components, which the transform takes as angles).
+          auto update = derivative;
+          update.Fill(0);
+          update[3] = 2.0;
+          update[0] = 0.35;
+          const auto before = transform->GetParameters();
+          metric->UpdateTransformParameters(update);
+          EXPECT_NEAR(transform->GetParameters()[3] - before[3], 2.0, 1e-12);
+          if (!similarity)
+          {
+            EXPECT_NEAR(transform->GetParameters()[0] - before[0], 0.01, 1e-12);
+          }
+          else
+          {
+            // A rotation of 0.02 rad about x: the versor's x component grows by about 0.01.
+            EXPECT_NEAR(transform->GetParameters()[0] - before[0], 0.01, 2e-4);
+          }
+        }
       }
     }
   }

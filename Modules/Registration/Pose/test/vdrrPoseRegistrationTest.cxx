@@ -160,8 +160,9 @@ TEST(PoseRegistration, APoseFileReadsBackAndOnlySimilaritiesAreRead)
   EXPECT_LT((vdrr::ReadPoseMatrix(file) - result.matrix).norm(), 1e-12);
   const std::string shear = (directory / "shear.pose.json").string();
   std::ofstream(shear) << R"({"matrix": [[1, 0.2, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})";
-  EXPECT_NE(ErrorOf([&] { vdrr::ReadPoseMatrix(shear); }).find("shear.pose.json: matrix: not a rotation"),
-            std::string::npos);
+  EXPECT_NE(
+    ErrorOf([&] { vdrr::ReadPoseMatrix(shear); }).find("shear.pose.json: matrix: the transform is not a rotation"),
+    std::string::npos);
   const std::string rows = (directory / "rows.pose.json").string();
   std::ofstream(rows) << R"({"matrix": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]})";
   EXPECT_NE(ErrorOf([&] { vdrr::ReadPoseMatrix(rows); }).find("rows.pose.json: matrix: expected 4 rows"),

@@ -52,13 +52,22 @@ void StageAngiogramViewLabels(StagedOutputs & outputs,
  * (Σ mass thickness × pixel area) and every view's sum of mass thickness. */
 std::string AngiogramFramesCsv(const AngiogramSequence & sequence, const ProjectionGeometry & geometry);
 
-/** Write a rendered still frame or run into `directory`: AngiogramFileNames (a run's frames
- * prefixed `frame-NNN-`), `views.json`, `settings.json` and, for a run, `frames.csv`. All files
- * are staged and appear together; a failure leaves none. */
-void WriteAngiogramSequence(const std::filesystem::path & directory,
-                            const AngiogramSequence & sequence,
-                            const AngiogramSettings & settings,
-                            const ProjectionGeometry & geometry);
+/** The file names of frame `f`: no prefix for a still, `frame-NNN-` in a run. */
+AngiogramFileNames AngiogramFrameFileNames(bool still, unsigned f);
+
+/** Stage what describes a rendered still or run besides its frames: `views.json`, `settings.json`
+ * and, for a run, `frames.csv` (the frames' times, contractions and iodine sums are all it reads,
+ * so a sequence from RenderStreaming, without images, will do). */
+void StageAngiogramSequenceFiles(StagedOutputs & outputs,
+                                 const std::filesystem::path & directory,
+                                 const AngiogramSequence & sequence,
+                                 const AngiogramSettings & settings,
+                                 const ProjectionGeometry & geometry);
+
+/** After a run of `frames` frames (0: a still) is written into `directory`: remove what an earlier,
+ * longer run left there, every `frame-NNN-` file with NNN >= frames (and `frames.csv` after a still),
+ * so that the directory holds one run. Files of other names are left alone. */
+void RemoveStaleAngiogramFrames(const std::filesystem::path & directory, unsigned frames);
 
 } // namespace vdrr
 

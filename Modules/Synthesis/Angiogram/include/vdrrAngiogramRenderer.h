@@ -138,6 +138,12 @@ public:
   /** Photons per pixel without the patient that the exposure control gives view `view`. */
   double PhotonsPerPixel(const Frame & frame, unsigned view) const;
 
+  /** Per view, Σ over its pixels of a stack (g/cm² of iodine for Frame::iodine). */
+  static std::vector<double> SumPerView(const StackType * stack);
+  /** SumPerView of the iodine Render() would give for `vessels`, without the physics, the labels
+   * or the devices: what a run needs of every frame to find the one it holds its window from. */
+  std::vector<double> IodineSums(const CompiledScene & vessels) const;
+
   using DisplaySettings = AngiogramDisplaySettings;
 
   /** The frame as displayed: `image` (8-bit) or, with displayBits 16, `image16`. */

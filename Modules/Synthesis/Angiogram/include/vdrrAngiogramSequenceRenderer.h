@@ -113,7 +113,29 @@ public:
    * ignored: the contrast sets it. */
   AngiogramSequence Render(const Scene & vessels, const Progress & progress = {}) const;
 
+  /** A finished frame, handed over in order: its index and the frame, displayed, with labels. */
+  using FrameSink = std::function<void(unsigned frame, AngiogramSequenceFrame && finished)>;
+
+  /** Render() for long runs: each frame goes to `sink` as soon as it is displayed and is not kept,
+   * so memory is a few frames' whatever the run's length, and the frames are Render()'s bit for
+   * bit. The held window needs the frame of most iodine first: every frame's iodine is projected
+   * once beforehand (IodineSums, no physics), that frame and the first (whose exposure is held) are
+   * rendered and kept until their turn, the others rendered in turn. Returns the sequence without
+   * its frames' images, labels and stacks: times, contractions, iodine sums and the held settings
+   * (what frames.csv needs). */
+  AngiogramSequence RenderStreaming(const Scene & vessels,
+                                    const FrameSink & sink,
+                                    const Progress & progress = {}) const;
+
 private:
+  /** Frame f of a run: the bolus at its time, the heart contracted when motion is on. */
+  AngiogramFrameScene RunFrameScene(unsigned f,
+                                    const Scene & filled,
+                                    const Scene & vessels,
+                                    const VesselTree & tree,
+                                    double & time,
+                                    double & contraction) const;
+
   AngiogramSettings m_Settings;
   AngiogramRenderer m_Renderer;
 };

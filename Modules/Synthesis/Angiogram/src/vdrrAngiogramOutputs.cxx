@@ -139,31 +139,64 @@ AngiogramFramesCsv(const AngiogramSequence & sequence, const ProjectionGeometry 
   return csv.str();
 }
 
-void
-WriteAngiogramSequence(const std::filesystem::path & directory,
-                       const AngiogramSequence & sequence,
-                       const AngiogramSettings & settings,
-                       const ProjectionGeometry & geometry)
+AngiogramFileNames
+AngiogramFrameFileNames(bool still, unsigned f)
 {
-  StagedOutputs outputs;
-  for (unsigned f = 0; f < sequence.frames.size(); ++f)
+  AngiogramFileNames names;
+  if (!still)
   {
-    AngiogramFileNames names;
-    if (!sequence.still)
-    {
-      char prefix[32];
-      std::snprintf(prefix, sizeof(prefix), "frame-%03u-", f);
-      names.prefix = prefix;
-    }
-    StageAngiogramFrame(outputs, directory, names, sequence.frames[f], geometry);
+    char prefix[32];
+    std::snprintf(prefix, sizeof(prefix), "frame-%03u-", f);
+    names.prefix = prefix;
   }
+  return names;
+}
+
+void
+StageAngiogramSequenceFiles(StagedOutputs & outputs,
+                            const std::filesystem::path & directory,
+                            const AngiogramSequence & sequence,
+                            const AngiogramSettings & settings,
+                            const ProjectionGeometry & geometry)
+{
   if (!sequence.still)
   {
     outputs.StageText(directory / "frames.csv", AngiogramFramesCsv(sequence, geometry));
   }
   outputs.StageText(directory / "views.json", JsonText(ViewsToJson(geometry)));
   outputs.StageText(directory / "settings.json", JsonText(AngiogramSettingsToJson(settings)));
-  outputs.Commit();
+}
+
+void
+RemoveStaleAngiogramFrames(const std::filesystem::path & directory, unsigned frames)
+{
+  std::error_code error;
+  if (frames == 0)
+  {
+    std::filesystem::remove(directory / "frames.csv", error);
+  }
+  for (const auto & entry : std::filesystem::directory_iterator(directory, error))
+  {
+    // frame-NNN-..., NNN three or more digits (AngiogramFrameFileNames).
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frame-", 0) != 0)
+    {
+      continue;
+    }
+    std::size_t end = 6;
+    while (end < name.size() && name[end] >= '0' && name[end] <= '9')
+    {
+      ++end;
+    }
+    if (end < 9 || end >= name.size() || name[end] != '-')
+    {
+      continue;
+    }
+    if (std::stoul(name.substr(6, end - 6)) >= frames)
+    {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
 }
 
 } // namespace vdrr

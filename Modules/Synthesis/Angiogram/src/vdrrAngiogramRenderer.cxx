@@ -10,6 +10,7 @@
 #include "itkImageRegionConstIterator.h"
 
 #include <algorithm>
+#include <numeric>
 
 #include <cmath>
 #include <sstream>
@@ -166,27 +167,56 @@ Project(const CompiledScene & scene,
   return pass;
 }
 
+/** The vessels' iodine of a pass: objects of the scene that name a material have their own stacks,
+ * so the iodine is what the objects without one give, the total less every material's share. */
+itk::Image<float, 3>::Pointer
+VesselIodine(const ScenePass & pass)
+{
+  itk::Image<float, 3>::Pointer iodine = pass.filter->GetOutput();
+  iodine->DisconnectPipeline();
+  const std::size_t n = iodine->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (const itk::Image<float, 3>::Pointer & stack : pass.stacks)
+  {
+    float * total = iodine->GetBufferPointer();
+    const float * share = stack->GetBufferPointer();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      total[i] = std::max(0.0f, total[i] - share[i]);
+    }
+  }
+  return iodine;
+}
+
 } // namespace
+
+std::vector<double>
+AngiogramRenderer::SumPerView(const StackType * stack)
+{
+  const auto size = stack->GetLargestPossibleRegion().GetSize();
+  const std::size_t n = size[0] * size[1];
+  std::vector<double> sums;
+  for (std::size_t v = 0; v < size[2]; ++v)
+  {
+    const float * p = stack->GetBufferPointer() + v * n;
+    sums.push_back(std::accumulate(p, p + n, 0.0));
+  }
+  return sums;
+}
+
+std::vector<double>
+AngiogramRenderer::IodineSums(const CompiledScene & vessels) const
+{
+  const ScenePass pass = Project(vessels, m_Geometry, m_Projector, false, m_Parameters.workUnits);
+  return SumPerView(VesselIodine(pass));
+}
 
 AngiogramRenderer::Frame
 AngiogramRenderer::Render(const CompiledScene & vessels, bool labels, const CompiledScene * devices) const
 {
   const ScenePass pass = Project(vessels, m_Geometry, m_Projector, labels, m_Parameters.workUnits);
   Frame frame;
-  frame.iodine = pass.filter->GetOutput();
-  frame.iodine->DisconnectPipeline();
+  frame.iodine = VesselIodine(pass);
   const std::size_t n = frame.iodine->GetLargestPossibleRegion().GetNumberOfPixels();
-  // Objects of the scene that name a material have their own stacks: the vessels' iodine is what
-  // the objects without one give, the total less every material's share.
-  for (const StackType::Pointer & stack : pass.stacks)
-  {
-    float * iodine = frame.iodine->GetBufferPointer();
-    const float * share = stack->GetBufferPointer();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      iodine[i] = std::max(0.0f, iodine[i] - share[i]);
-    }
-  }
   std::vector<std::pair<std::string, StackType::Pointer>> inputs;
   for (unsigned m = 0; m < pass.stacks.size(); ++m)
   {

@@ -5,6 +5,7 @@
 #include "vdrrVesselTree.h"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <optional>
 
@@ -145,6 +146,21 @@ ViewLabels(const AngiogramRenderer::Frame & frame,
   return out;
 }
 
+/** The frame whose view `v` holds the most iodine (the first of equals): a run's window is its. */
+std::size_t
+FullestFrame(const std::vector<std::vector<double>> & iodineSums, unsigned v)
+{
+  std::size_t fullest = 0;
+  for (std::size_t f = 1; f < iodineSums.size(); ++f)
+  {
+    if (iodineSums[f][v] > iodineSums[fullest][v])
+    {
+      fullest = f;
+    }
+  }
+  return fullest;
+}
+
 } // namespace
 
 AngiogramSequenceRenderer::AngiogramSequenceRenderer(const AngiogramSettings & settings,
@@ -175,12 +191,9 @@ AngiogramSequenceRenderer::RenderFrame(const AngiogramFrameScene & scene, double
   frame.contraction = contraction;
   frame.rendered = m_Renderer.Render(scene.vessels, m_Settings.labels, scene.devices ? &*scene.devices : nullptr);
   const ProjectionGeometry & geometry = Geometry();
-  const auto size = frame.rendered.iodine->GetLargestPossibleRegion().GetSize();
-  const std::size_t n = size[0] * size[1];
+  frame.iodineSum = AngiogramRenderer::SumPerView(frame.rendered.iodine);
   for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
   {
-    const float * p = frame.rendered.iodine->GetBufferPointer() + v * n;
-    frame.iodineSum.push_back(std::accumulate(p, p + n, 0.0));
     if (m_Settings.labels)
     {
       frame.labels.push_back(ViewLabels(frame.rendered, v, scene.vessels, geometry));
@@ -227,35 +240,26 @@ AngiogramSequenceRenderer::Render(const Scene & vessels, const Progress & progre
     sequence.frames.push_back(std::move(frame));
     return sequence;
   }
-  const SceneGeometryOptions options = GeometryOptions(m_Settings);
   const Scene filled = ContrastFilled(vessels);
-  const VesselTree tree { CompiledScene(filled, options) };
+  const VesselTree tree { CompiledScene(filled, GeometryOptions(m_Settings)) };
   for (unsigned f = 0; f < run.frames; ++f)
   {
-    const double time = run.startTime + f / run.frameRate;
-    Scene scene = ApplyBolus(filled, tree, run.bolus, time, m_Settings.imaging.sectionLength);
+    double time = 0;
     double contraction = 0;
-    if (run.motion)
-    {
-      contraction = CardiacContraction(run.cardiac, time);
-      scene = DeformScene(scene, contraction, run.heart, run.cardiac);
-    }
-    sequence.frames.push_back(RenderFrame(
-      FrameScene(std::move(scene), vessels, m_Settings, &tree, run.bolus.peakConcentration), time, contraction));
+    const AngiogramFrameScene scene = RunFrameScene(f, filled, vessels, tree, time, contraction);
+    sequence.frames.push_back(RenderFrame(scene, time, contraction));
     report(0.8 * (f + 1.0) / run.frames);
   }
   for (unsigned v = 0; v < views; ++v)
   {
     AngiogramDisplaySettings held;
     held.photonsPerPixel = m_Renderer.PhotonsPerPixel(sequence.frames.front().rendered, v);
-    std::size_t fullest = 0;
-    for (std::size_t f = 1; f < sequence.frames.size(); ++f)
+    std::vector<std::vector<double>> sums;
+    for (const AngiogramSequenceFrame & frame : sequence.frames)
     {
-      if (sequence.frames[f].iodineSum[v] > sequence.frames[fullest].iodineSum[v])
-      {
-        fullest = f;
-      }
+      sums.push_back(frame.iodineSum);
     }
+    const std::size_t fullest = FullestFrame(sums, v);
     held.window = Display(sequence.frames[fullest], v, m_Settings.seed + 1000 * fullest + v, held).window;
     for (std::size_t f = 0; f < sequence.frames.size(); ++f)
     {
@@ -263,6 +267,98 @@ AngiogramSequenceRenderer::Render(const Scene & vessels, const Progress & progre
     }
     sequence.held.push_back(held);
     report(0.8 + 0.2 * (v + 1.0) / views);
+  }
+  return sequence;
+}
+
+AngiogramFrameScene
+AngiogramSequenceRenderer::RunFrameScene(unsigned f,
+                                         const Scene & filled,
+                                         const Scene & vessels,
+                                         const VesselTree & tree,
+                                         double & time,
+                                         double & contraction) const
+{
+  const SequenceParameters & run = m_Settings.sequence;
+  time = run.startTime + f / run.frameRate;
+  Scene scene = ApplyBolus(filled, tree, run.bolus, time, m_Settings.imaging.sectionLength);
+  contraction = 0;
+  if (run.motion)
+  {
+    contraction = CardiacContraction(run.cardiac, time);
+    scene = DeformScene(scene, contraction, run.heart, run.cardiac);
+  }
+  return FrameScene(std::move(scene), vessels, m_Settings, &tree, run.bolus.peakConcentration);
+}
+
+AngiogramSequence
+AngiogramSequenceRenderer::RenderStreaming(const Scene & vessels,
+                                           const FrameSink & sink,
+                                           const Progress & progress) const
+{
+  const auto report = [&](double f)
+  {
+    if (progress)
+    {
+      progress(f);
+    }
+  };
+  const SequenceParameters & run = m_Settings.sequence;
+  const unsigned views = static_cast<unsigned>(Geometry().NumberOfViews());
+  if (run.frames == 0)
+  {
+    AngiogramSequence still = Render(vessels, progress);
+    AngiogramSequenceFrame frame = std::move(still.frames.front());
+    still.frames.front() = AngiogramSequenceFrame { frame.time, frame.contraction, {}, frame.iodineSum, {}, {} };
+    sink(0, std::move(frame));
+    return still;
+  }
+  const Scene filled = ContrastFilled(vessels);
+  const VesselTree tree { CompiledScene(filled, GeometryOptions(m_Settings)) };
+  AngiogramSequence sequence;
+  sequence.still = false;
+  // Every frame's iodine first, and where each view's window comes from.
+  std::vector<std::vector<double>> sums;
+  for (unsigned f = 0; f < run.frames; ++f)
+  {
+    double time = 0;
+    double contraction = 0;
+    const AngiogramFrameScene scene = RunFrameScene(f, filled, vessels, tree, time, contraction);
+    sums.push_back(m_Renderer.IodineSums(scene.vessels));
+    sequence.frames.push_back(AngiogramSequenceFrame { time, contraction, {}, sums.back(), {}, {} });
+    report(0.1 * (f + 1.0) / run.frames);
+  }
+  std::map<unsigned, AngiogramSequenceFrame> kept;
+  const auto rendered = [&](unsigned f) -> AngiogramSequenceFrame &
+  {
+    auto found = kept.find(f);
+    if (found == kept.end())
+    {
+      double time = 0;
+      double contraction = 0;
+      const AngiogramFrameScene scene = RunFrameScene(f, filled, vessels, tree, time, contraction);
+      found = kept.emplace(f, RenderFrame(scene, time, contraction)).first;
+    }
+    return found->second;
+  };
+  for (unsigned v = 0; v < views; ++v)
+  {
+    AngiogramDisplaySettings held;
+    held.photonsPerPixel = m_Renderer.PhotonsPerPixel(rendered(0).rendered, v);
+    const auto fullest = static_cast<unsigned>(FullestFrame(sums, v));
+    held.window = Display(rendered(fullest), v, m_Settings.seed + 1000 * fullest + v, held).window;
+    sequence.held.push_back(held);
+  }
+  for (unsigned f = 0; f < run.frames; ++f)
+  {
+    AngiogramSequenceFrame frame = std::move(rendered(f));
+    kept.erase(f);
+    for (unsigned v = 0; v < views; ++v)
+    {
+      frame.images.push_back(Display(frame, v, m_Settings.seed + 1000 * f + v, sequence.held[v]));
+    }
+    sink(f, std::move(frame));
+    report(0.1 + 0.9 * (f + 1.0) / run.frames);
   }
   return sequence;
 }

@@ -71,6 +71,50 @@ TEST(AngiogramSequenceRenderer, ARunHoldsTheFirstFramesExposureAndTheFullestFram
   EXPECT_GT(sequence.frames[2].iodineSum[0], sequence.frames[0].iodineSum[0]);
 }
 
+// A streamed run is the held run, frame for frame and pixel for pixel, and keeps no frame.
+TEST(AngiogramSequenceRenderer, AStreamedRunIsTheHeldRunBitForBit)
+{
+  const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
+  const vdrr::AngiogramSequenceRenderer pipeline(SmallRun(4), geometry);
+  const vdrr::AngiogramSequence held = pipeline.Render(vdrr::test::Coronaries());
+  std::vector<unsigned> order;
+  const vdrr::AngiogramSequence streamed = pipeline.RenderStreaming(
+    vdrr::test::Coronaries(),
+    [&](unsigned f, vdrr::AngiogramSequenceFrame && frame)
+    {
+      order.push_back(f);
+      ASSERT_LT(f, held.frames.size());
+      const auto & expected = held.frames[f];
+      EXPECT_EQ(frame.time, expected.time);
+      EXPECT_EQ(frame.iodineSum, expected.iodineSum);
+      ASSERT_EQ(frame.images.size(), expected.images.size());
+      ASSERT_EQ(frame.labels.size(), expected.labels.size());
+      for (std::size_t v = 0; v < frame.images.size(); ++v)
+      {
+        EXPECT_TRUE(SamePixels(frame.images[v].image.GetPointer(), expected.images[v].image.GetPointer()))
+          << f << " " << v;
+        EXPECT_TRUE(SamePixels(frame.labels[v].labels.GetPointer(), expected.labels[v].labels.GetPointer())) << f;
+      }
+      EXPECT_TRUE(SamePixels(frame.rendered.iodine.GetPointer(), expected.rendered.iodine.GetPointer())) << f;
+    });
+  EXPECT_EQ(order, (std::vector<unsigned> { 0, 1, 2, 3 }));
+  ASSERT_EQ(streamed.held.size(), held.held.size());
+  for (std::size_t v = 0; v < held.held.size(); ++v)
+  {
+    EXPECT_EQ(streamed.held[v].photonsPerPixel, held.held[v].photonsPerPixel);
+    EXPECT_EQ(*streamed.held[v].window, *held.held[v].window);
+  }
+  // What is returned is the summary frames.csv needs, without images.
+  ASSERT_EQ(streamed.frames.size(), 4u);
+  for (std::size_t f = 0; f < 4; ++f)
+  {
+    EXPECT_TRUE(streamed.frames[f].images.empty());
+    EXPECT_FALSE(streamed.frames[f].rendered.iodine);
+    EXPECT_EQ(streamed.frames[f].iodineSum, held.frames[f].iodineSum);
+    EXPECT_EQ(streamed.frames[f].contraction, held.frames[f].contraction);
+  }
+}
+
 TEST(AngiogramSequenceRenderer, ARunOfBlankFramesRendersAsABlankStillFrameDoes)
 {
   // Hardly a quantum per pixel: every frame is blank, so the window held from the fullest frame is
