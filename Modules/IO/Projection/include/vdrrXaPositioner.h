@@ -2,6 +2,7 @@
 #define vdrrXaPositioner_h
 
 #include "vdrrProjectionGeometry.h"
+#include "vdrrWarning.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,13 @@ namespace vdrr
  * source-to-isocentre distance (the C-arm's sod), DistanceSourceToDetector the source-to-image
  * distance (sid). ImagerPixelSpacing is the spacing at the detector (not at the isocentre, which
  * PixelSpacing may give), row spacing first, as DICOM orders it. The table position is not used:
- * the view is about the isocentre, where the tree is placed (--centre, --translate).
+ * the view is about the isocentre, where the tree is placed (--centre, --translate). The XA
+ * modules hold no absolute table position: Table Vertical/Lateral/Longitudinal Increment
+ * (0018,1135–1137) are each frame's change relative to the first frame of a multi-frame image,
+ * present when Table Motion (0018,1134) is DYNAMIC, as Positioner Primary/Secondary Angle Increment
+ * (0018,1520–1521) are the C-arm's when Positioner Motion (0018,1500) is DYNAMIC (a rotational run).
+ * A view is the first frame's; a header whose table or C-arm moves during the run says so in a
+ * warning line instead of being read silently as a still.
  */
 struct XaPositioner
 {
@@ -45,8 +52,11 @@ ProjectionView ViewFromXaPositioner(const std::string & name, const XaPositioner
 XaPositioner ParseXaPositionerJson(const nlohmann::json & value, const std::string & file, const std::string & path);
 
 /** The attributes from an XA DICOM file's header, read with ITK's GDCM image IO (the pixels are not
- * read). Throws vdrr::InputError naming the file and the missing or malformed attribute. */
-XaPositioner ReadXaPositionerDicom(const std::string & file);
+ * read): the first frame's. Throws vdrr::InputError naming the file and the missing or malformed
+ * attribute. When the table or the C-arm moves during a multi-frame run (Table Motion or Positioner
+ * Motion DYNAMIC with a non-zero increment), one line to `warn` says by how much, and that the view
+ * is the first frame's. */
+XaPositioner ReadXaPositionerDicom(const std::string & file, const WarningSink & warn = {});
 
 } // namespace vdrr
 

@@ -7,6 +7,7 @@
 #include "itkGDCMImageIO.h"
 #include "itkMetaDataObject.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -97,7 +98,7 @@ ParseXaPositionerJson(const nlohmann::json & value, const std::string & file, co
 }
 
 XaPositioner
-ReadXaPositionerDicom(const std::string & file)
+ReadXaPositionerDicom(const std::string & file, const WarningSink & warn)
 {
   auto io = itk::GDCMImageIO::New();
   if (!io->CanReadFile(file.c_str()))
@@ -154,6 +155,51 @@ ReadXaPositionerDicom(const std::string & file)
   xa.imagerPixelSpacing = { spacing[0], spacing[1] };
   xa.rows = static_cast<unsigned>(io->GetDimensions(1));
   xa.columns = static_cast<unsigned>(io->GetDimensions(0));
+
+  // Motion during a run: the largest per-frame increment (relative to the first frame) of the
+  // attributes a DYNAMIC motion brings, where present and numeric.
+  const auto optional = [&](const char * tag)
+  {
+    std::string value;
+    itk::ExposeMetaData<std::string>(dictionary, tag, value);
+    return value;
+  };
+  const auto largest = [&](const char * tag)
+  {
+    std::string value = optional(tag);
+    std::replace(value.begin(), value.end(), '\\', ' ');
+    std::istringstream in(value);
+    double x = 0;
+    double most = 0;
+    while (in >> x)
+    {
+      most = std::max(most, std::abs(x));
+    }
+    return most;
+  };
+  const auto dynamic = [&](const char * tag) { return optional(tag).find("DYNAMIC") != std::string::npos; };
+  if (dynamic("0018|1134"))
+  {
+    const double table = std::max({ largest("0018|1135"), largest("0018|1136"), largest("0018|1137") });
+    if (table > 0)
+    {
+      std::ostringstream line;
+      line << file << ": the table moves during the run (Table Motion DYNAMIC, increments up to " << table
+           << " mm); the view is the first frame's";
+      Warn(warn, line.str());
+    }
+  }
+  if (dynamic("0018|1500"))
+  {
+    const double turn = std::max(largest("0018|1520"), largest("0018|1521"));
+    if (turn > 0)
+    {
+      std::ostringstream line;
+      line << file << ": the C-arm turns during the run (Positioner Motion DYNAMIC, increments up to " << turn
+           << " degrees); the view is the first frame's";
+      Warn(warn, line.str());
+    }
+  }
   return xa;
 }
 

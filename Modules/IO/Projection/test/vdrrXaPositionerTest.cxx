@@ -143,3 +143,44 @@ TEST_F(XaPositioner, DicomWithoutPositionerIsRefusedByKeyword)
   const std::string text = WriteText("not.dcm", "hello");
   EXPECT_NE(Error([&] { vdrr::ReadXaPositionerDicom(text); }).find("not a DICOM file"), std::string::npos);
 }
+
+// A run whose table or C-arm moves: one warning line each, naming the file and the largest
+// increment; a still (or STATIC motion, or zero increments) none. The view is the first frame's.
+TEST_F(XaPositioner, AMovingTableOrCArmIsSaidInOneLine)
+{
+  const std::vector<std::pair<std::string, std::string>> positioner { { "0018|1510", "-28.5" },
+                                                                       { "0018|1511", "18" },
+                                                                       { "0018|1110", "1040" },
+                                                                       { "0018|1111", "765" },
+                                                                       { "0018|1164", "0.308\\0.300" } };
+  std::vector<std::string> lines;
+  const vdrr::WarningSink sink = [&](const std::string & line) { lines.push_back(line); };
+  auto tags = positioner;
+  tags.push_back({ "0018|1134", "DYNAMIC" });
+  tags.push_back({ "0018|1135", "0\\0\\0" });
+  tags.push_back({ "0018|1137", "0\\-12.5\\-25" });
+  const vdrr::XaPositioner moving = vdrr::ReadXaPositionerDicom(WriteDicom(tags), sink);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find("frame.dcm: the table moves during the run (Table Motion DYNAMIC, increments up to 25 mm)"),
+            std::string::npos)
+    << lines[0];
+  EXPECT_EQ(moving.primaryDeg, -28.5);
+
+  lines.clear();
+  tags = positioner;
+  tags.push_back({ "0018|1500", "DYNAMIC" });
+  tags.push_back({ "0018|1520", "0\\1.5\\3" });
+  vdrr::ReadXaPositionerDicom(WriteDicom(tags), sink);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find("the C-arm turns during the run (Positioner Motion DYNAMIC, increments up to 3 degrees)"),
+            std::string::npos)
+    << lines[0];
+
+  lines.clear();
+  tags = positioner;
+  tags.push_back({ "0018|1134", "STATIC" });
+  tags.push_back({ "0018|1137", "0\\-12.5" });
+  vdrr::ReadXaPositionerDicom(WriteDicom(tags), sink);
+  vdrr::ReadXaPositionerDicom(WriteDicom(positioner), sink);
+  EXPECT_TRUE(lines.empty());
+}
