@@ -149,10 +149,10 @@ TEST_F(XaPositioner, DicomWithoutPositionerIsRefusedByKeyword)
 TEST_F(XaPositioner, AMovingTableOrCArmIsSaidInOneLine)
 {
   const std::vector<std::pair<std::string, std::string>> positioner { { "0018|1510", "-28.5" },
-                                                                       { "0018|1511", "18" },
-                                                                       { "0018|1110", "1040" },
-                                                                       { "0018|1111", "765" },
-                                                                       { "0018|1164", "0.308\\0.300" } };
+                                                                      { "0018|1511", "18" },
+                                                                      { "0018|1110", "1040" },
+                                                                      { "0018|1111", "765" },
+                                                                      { "0018|1164", "0.308\\0.300" } };
   std::vector<std::string> lines;
   const vdrr::WarningSink sink = [&](const std::string & line) { lines.push_back(line); };
   auto tags = positioner;
