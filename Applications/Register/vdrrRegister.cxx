@@ -11,7 +11,6 @@
 #include "vdrrSceneJson.h"
 #include "vdrrSceneTransform.h"
 #include "vdrrValueRange.h"
-#include "vdrrVesselDistanceMap.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -109,9 +108,8 @@ Register(const Options & options)
                   [&](const std::string & path) { vdrr::WriteImageFile(path, overlay); });
     if (options.vesselMaps)
     {
-      const vdrr::VesselDistanceMap map(frames[v], 1, registration.vessels);
       outputs.Stage(out / ("vessels-" + FileStem(view.Name()) + ".png"),
-                    [&](const std::string & path) { vdrr::WriteImageFile(path, map.Centrelines()); });
+                    [&](const std::string & path) { vdrr::WriteImageFile(path, result.vesselCentrelines[v]); });
     }
   }
   outputs.Commit();

@@ -92,6 +92,9 @@ struct PoseRegistrationResult
   /** Per start, in the order of their values after the descent (before the polish): its value in
    * the search (NaN for the pose as given) and its final value. */
   std::vector<std::array<double, 2>> startValues;
+  /** Per view, the vessel centrelines found in its frame at the last (finest) level (CV_8U, 255 on
+   * them), what the metric measured distances to (vdrr-register --vessel-maps writes them). */
+  std::vector<cv::Mat> vesselCentrelines;
   double seconds = 0;     ///< the whole registration, vessel maps included
   double mapSeconds = 0;  ///< of which the frames' vessel maps
   std::size_t points = 0; ///< centreline points used

@@ -380,6 +380,10 @@ RegisterPose(const CompiledScene & tree,
     }
   }
   result.mapSeconds = Seconds(mapStart);
+  for (const auto & map : maps.back())
+  {
+    result.vesselCentrelines.push_back(map->Centrelines());
+  }
 
   using ParametersType = itk::OptimizerParameters<double>;
   using Euler = itk::Euler3DTransform<double>;
