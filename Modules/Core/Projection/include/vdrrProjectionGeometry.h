@@ -216,6 +216,11 @@ private:
  * files and RTK XML, vdrr-views and the Python module all number views this way. */
 std::string DefaultViewName(std::size_t index);
 
+/** A C-arm view's clinical name from its angles, rounded to whole degrees: `LAO30_CRA20`,
+ * `RAO28_CAU18` (0° counts as LAO and CRA). Random dataset views and registration cases are named
+ * this way. */
+std::string CArmViewName(const CArmAngles & angles);
+
 /** RTK's own 3×4 matrix for these parameters, as rtk::ThreeDCircularProjectionGeometry builds it and
  * its XML files store it (`<Matrix>`): it maps world points to detector coordinates in mm, with the
  * origin of those coordinates at the detector-frame origin and RTK's signs (the homogeneous coordinate

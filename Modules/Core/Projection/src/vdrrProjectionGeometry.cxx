@@ -440,6 +440,20 @@ DefaultViewName(std::size_t index)
   return name;
 }
 
+std::string
+CArmViewName(const CArmAngles & angles)
+{
+  char name[64];
+  std::snprintf(name,
+                sizeof(name),
+                "%s%.0f_%s%.0f",
+                angles.primaryDeg >= 0 ? "LAO" : "RAO",
+                std::abs(angles.primaryDeg),
+                angles.secondaryDeg >= 0 ? "CRA" : "CAU",
+                std::abs(angles.secondaryDeg));
+  return name;
+}
+
 Matrix34d
 RtkProjectionMatrix(const RtkParameters & parameters)
 {

@@ -626,3 +626,10 @@ TEST(ProjectionGeometry, OneDetectorForEveryView)
 }
 
 } // namespace
+
+TEST(CArmViewName, NamesTheClinicalAnglesInWholeDegrees)
+{
+  EXPECT_EQ(vdrr::CArmViewName(vdrr::CArmAngles { 30.2, 19.6, 1000, 750 }), "LAO30_CRA20");
+  EXPECT_EQ(vdrr::CArmViewName(vdrr::CArmAngles { -27.7, -18.1, 1009, 720 }), "RAO28_CAU18");
+  EXPECT_EQ(vdrr::CArmViewName(vdrr::CArmAngles { 0, 0, 1200, 800 }), "LAO0_CRA0");
+}

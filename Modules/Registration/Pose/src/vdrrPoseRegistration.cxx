@@ -17,6 +17,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <limits>
 #include <memory>
@@ -175,16 +176,17 @@ CheckInputs(const std::vector<Eigen::Vector3d> & points,
   }
 }
 
-/** Record the metric value after every iteration. */
-class IterationRecorder : public itk::Command
+/** Calls `onIteration` with the optimiser at each of its IterationEvents: what the descents record
+ * of their values and the exhaustive search of its grid. */
+class IterationObserver : public itk::Command
 {
 public:
-  ITK_DISALLOW_COPY_AND_MOVE(IterationRecorder);
-  using Self = IterationRecorder;
+  ITK_DISALLOW_COPY_AND_MOVE(IterationObserver);
+  using Self = IterationObserver;
   using Pointer = itk::SmartPointer<Self>;
   itkNewMacro(Self)
 
-    std::vector<double> * values = nullptr;
+    std::function<void(const itk::Object &)> onIteration;
 
   void Execute(itk::Object * caller, const itk::EventObject & event) override
   {
@@ -192,49 +194,14 @@ public:
   }
   void Execute(const itk::Object * caller, const itk::EventObject & event) override
   {
-    if (itk::IterationEvent().CheckEvent(&event) && values != nullptr)
+    if (itk::IterationEvent().CheckEvent(&event) && caller != nullptr && onIteration)
     {
-      const auto * optimizer = dynamic_cast<const itk::ObjectToObjectOptimizerBase *>(caller);
-      if (optimizer != nullptr)
-      {
-        values->push_back(optimizer->GetCurrentMetricValue());
-      }
+      onIteration(*caller);
     }
   }
 
 protected:
-  IterationRecorder() = default;
-};
-
-/** Record the exhaustive search's value at every grid point of the translation (parameters 3–5). */
-class GridRecorder : public itk::Command
-{
-public:
-  ITK_DISALLOW_COPY_AND_MOVE(GridRecorder);
-  using Self = GridRecorder;
-  using Pointer = itk::SmartPointer<Self>;
-  itkNewMacro(Self)
-
-    std::vector<double> * grid = nullptr;
-  int side = 0;
-
-  void Execute(itk::Object * caller, const itk::EventObject & event) override
-  {
-    Execute(static_cast<const itk::Object *>(caller), event);
-  }
-  void Execute(const itk::Object * caller, const itk::EventObject & event) override
-  {
-    const auto * search = dynamic_cast<const itk::ExhaustiveOptimizerv4<double> *>(caller);
-    if (itk::IterationEvent().CheckEvent(&event) && search != nullptr && grid != nullptr)
-    {
-      const auto & index = search->GetCurrentIndex();
-      const auto at = static_cast<std::size_t>((index[5] * side + index[4]) * side + index[3]);
-      (*grid)[at] = search->GetCurrentValue();
-    }
-  }
-
-protected:
-  GridRecorder() = default;
+  IterationObserver() = default;
 };
 
 /** The `count` lowest local minima (no lower value among the 26 neighbours) of a side³ grid
@@ -468,9 +435,13 @@ RegisterPose(const CompiledScene & tree,
     search->SetScales(scales);
     const int side = 2 * n + 1;
     std::vector<double> grid(static_cast<std::size_t>(side) * side * side, 1.0);
-    auto recorder = GridRecorder::New();
-    recorder->grid = &grid;
-    recorder->side = side;
+    // The value at every grid point of the translation (parameters 3–5), x fastest.
+    auto recorder = IterationObserver::New();
+    recorder->onIteration = [&](const itk::Object &)
+    {
+      const auto & index = search->GetCurrentIndex();
+      grid[static_cast<std::size_t>((index[5] * side + index[4]) * side + index[3])] = search->GetCurrentValue();
+    };
     search->AddObserver(itk::IterationEvent(), recorder);
     search->StartOptimization();
     const ParametersType best = search->GetMinimumMetricValuePosition();
@@ -522,8 +493,8 @@ RegisterPose(const CompiledScene & tree,
       optimizer->SetReturnBestParametersAndValue(true);
       PoseRegistrationLevelReport report;
       report.level = level;
-      auto recorder = IterationRecorder::New();
-      recorder->values = &report.values;
+      auto recorder = IterationObserver::New();
+      recorder->onIteration = [&](const itk::Object &) { report.values.push_back(optimizer->GetCurrentMetricValue()); };
       optimizer->AddObserver(itk::IterationEvent(), recorder);
       optimizer->StartOptimization();
       report.stop = optimizer->GetStopConditionDescription();

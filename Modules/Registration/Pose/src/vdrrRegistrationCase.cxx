@@ -6,7 +6,6 @@
 #include "vdrrTreeGenerator.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace vdrr
 {
@@ -24,15 +23,7 @@ RandomView(PortableRandom & random, double primaryDeg, const DetectorSpec & dete
   angles.secondaryDeg = random.Uniform(-35, 35);
   angles.sid = random.Uniform(950, 1200);
   angles.sod = random.Uniform(700, 800);
-  char name[64];
-  std::snprintf(name,
-                sizeof(name),
-                "%s%.0f_%s%.0f",
-                angles.primaryDeg >= 0 ? "LAO" : "RAO",
-                std::abs(angles.primaryDeg),
-                angles.secondaryDeg >= 0 ? "CRA" : "CAU",
-                std::abs(angles.secondaryDeg));
-  return ProjectionView::FromCArm(name, angles, detector);
+  return ProjectionView::FromCArm(CArmViewName(angles), angles, detector);
 }
 
 Eigen::Vector3d

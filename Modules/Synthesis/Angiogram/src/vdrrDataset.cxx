@@ -340,15 +340,7 @@ DatasetViews(const DatasetManifest & m)
     angles.secondaryDeg = draw(r.secondaryDeg);
     angles.sid = draw(r.sid);
     angles.sod = draw(r.sod);
-    char name[64];
-    std::snprintf(name,
-                  sizeof(name),
-                  "%s%.0f_%s%.0f",
-                  angles.primaryDeg >= 0 ? "LAO" : "RAO",
-                  std::abs(angles.primaryDeg),
-                  angles.secondaryDeg >= 0 ? "CRA" : "CAU",
-                  std::abs(angles.secondaryDeg));
-    geometry.AddView(ProjectionView::FromCArm(name, angles, r.detector));
+    geometry.AddView(ProjectionView::FromCArm(CArmViewName(angles), angles, r.detector));
   }
   geometry.Validate();
   return geometry;
