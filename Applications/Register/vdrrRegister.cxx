@@ -97,7 +97,8 @@ Register(const Options & options)
   const std::filesystem::path out(options.output);
   std::filesystem::create_directories(out);
   vdrr::StagedOutputs outputs;
-  outputs.StageText(out / "pose.json", vdrr::JsonText(vdrr::PoseToJson(result)));
+  const nlohmann::ordered_json pose = vdrr::PoseToJson(result);
+  outputs.StageText(out / "pose.json", vdrr::JsonText(pose));
   outputs.StageText(out / "report.json", vdrr::JsonText(vdrr::RegistrationReportToJson(result, registration)));
   outputs.StageText(out / "tree.scene.json", vdrr::SceneText(moved, scene.views));
   for (std::size_t v = 0; v < views.NumberOfViews(); ++v)
@@ -119,7 +120,7 @@ Register(const Options & options)
     options.tree.c_str(),
     views.NumberOfViews(),
     result.seconds,
-    vdrr::PoseToJson(result)["rotation_deg"].get<double>(),
+    pose["rotation_deg"].get<double>(),
     result.matrix(0, 3),
     result.matrix(1, 3),
     result.matrix(2, 3),

@@ -37,6 +37,13 @@ public:
   const ArcLengthTable & Table() const { return m_Table; }
   double Length() const { return m_Table.Length(); }
 
+  /** The centreline point at arc length z. */
+  Eigen::Vector3d PointAtDistance(double z) const { return m_Trajectory->Evaluate(m_Table.ParameterAtDistance(z)); }
+
+  /** Arc lengths every `step` mm or a little less, both ends included: L·k/n for k = 0…n with
+   * n = max(1, ⌈L/step⌉). How the projected centrelines and registration's points sample a cylinder. */
+  std::vector<double> CentrelineDistances(double step) const;
+
   /** Radius (semi-major) at distance z, interpolated along distance or parameter as the profile says. */
   double RadiusAtDistance(double z) const;
 

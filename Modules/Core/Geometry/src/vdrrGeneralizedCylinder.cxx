@@ -114,6 +114,20 @@ GeneralizedCylinder::GeneralizedCylinder(const CylinderSpec & spec, double mu, d
   }
 }
 
+std::vector<double>
+GeneralizedCylinder::CentrelineDistances(double step) const
+{
+  const double length = Length();
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
+  std::vector<double> z;
+  z.reserve(n + 1);
+  for (std::size_t k = 0; k <= n; ++k)
+  {
+    z.push_back(length * static_cast<double>(k) / static_cast<double>(n));
+  }
+  return z;
+}
+
 double
 GeneralizedCylinder::RadiusAtDistance(double z) const
 {

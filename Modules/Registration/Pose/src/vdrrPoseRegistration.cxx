@@ -77,14 +77,13 @@ SampleCentrelinePoints(const CompiledScene & tree,
   weights.clear();
   for (const GeneralizedCylinder & cylinder : tree.Cylinders())
   {
-    const double length = cylinder.Length();
-    const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
-    for (std::size_t k = 0; k <= n; ++k)
+    const std::vector<double> z = cylinder.CentrelineDistances(step);
+    const double spacing = cylinder.Length() / static_cast<double>(z.size() - 1);
+    for (std::size_t k = 0; k < z.size(); ++k)
     {
-      const double z = length * static_cast<double>(k) / static_cast<double>(n);
-      points.push_back(cylinder.GetTrajectory().Evaluate(cylinder.Table().ParameterAtDistance(z)));
+      points.push_back(cylinder.PointAtDistance(z[k]));
       // The ends stand for half a step each.
-      weights.push_back((k == 0 || k == n ? 0.5 : 1.0) * length / static_cast<double>(n));
+      weights.push_back((k == 0 || k + 1 == z.size() ? 0.5 : 1.0) * spacing);
     }
   }
 }

@@ -214,20 +214,16 @@ VesselDistanceMap::VesselDistanceMap(const cv::Mat & frame, unsigned factor, con
     m_Distance = cv::Mat(m_Centrelines.size(), CV_32F, cv::Scalar(static_cast<float>(gray.cols + gray.rows)));
     return;
   }
-  cv::distanceTransform(background, m_Distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  if (options.subPixel && factor == 1)
+  if (!(options.subPixel && factor == 1))
   {
-    cv::Mat unused;
-    cv::distanceTransform(background, unused, m_Labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-    int labels = 0;
-    for (int r = 0; r < m_Centrelines.rows; ++r)
-    {
-      const unsigned char * on = m_Centrelines.ptr<unsigned char>(r);
-      for (int c = 0; c < m_Centrelines.cols; ++c)
-      {
-        labels += on[c] != 0 ? 1 : 0;
-      }
-    }
+    cv::distanceTransform(background, m_Distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  }
+  else
+  {
+    // The sub-pixel ridge measures from the nearest centreline pixel's ridge point, so what it
+    // needs is which pixel is nearest (the labels); the distances are a by-product, unused.
+    cv::distanceTransform(background, m_Distance, m_Labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+    const int labels = cv::countNonZero(m_Centrelines);
     m_Ridge.assign(static_cast<std::size_t>(labels), Ridge {});
     std::map<double, GaussianKernels> kernels;
     for (int r = 0; r < m_Centrelines.rows; ++r)
@@ -272,6 +268,9 @@ VesselDistanceMap::Sample(double u, double v, double * du, double * dv) const
   x -= outX;
   y -= outY;
   const double outside = std::hypot(outX, outY);
+  double inside = 0;
+  double gx = 0;
+  double gy = 0;
   if (!m_Ridge.empty())
   {
     const int xi = std::clamp(static_cast<int>(std::lround(x)), 0, m_Labels.cols - 1);
@@ -282,43 +281,33 @@ VesselDistanceMap::Sample(double u, double v, double * du, double * dv) const
     const double across = ex * ridge.nx + ey * ridge.ny;
     const double along = -ex * ridge.ny + ey * ridge.nx;
     const double beyond = std::max(0.0, std::abs(along) - 1.0);
-    const double d = std::hypot(across, beyond);
-    if (du != nullptr && dv != nullptr)
+    inside = std::hypot(across, beyond);
+    if (inside > 1e-12)
     {
-      double gx = 0;
-      double gy = 0;
-      if (d > 1e-12)
-      {
-        const double s = along < 0 ? -1.0 : 1.0;
-        gx = (across * ridge.nx - beyond * s * ridge.ny) / d;
-        gy = (across * ridge.ny + beyond * s * ridge.nx) / d;
-      }
-      if (outside > 0)
-      {
-        gx = outX != 0 ? outX / outside : gx;
-        gy = outY != 0 ? outY / outside : gy;
-      }
-      *du = gx;
-      *dv = gy;
+      const double s = along < 0 ? -1.0 : 1.0;
+      gx = (across * ridge.nx - beyond * s * ridge.ny) / inside;
+      gy = (across * ridge.ny + beyond * s * ridge.nx) / inside;
     }
-    return f * (d + outside);
   }
-  const int x0 = std::min(static_cast<int>(std::floor(x)), m_Distance.cols - 2);
-  const int y0 = std::min(static_cast<int>(std::floor(y)), m_Distance.rows - 2);
-  const double fx = x - x0;
-  const double fy = y - y0;
-  const float * r0 = m_Distance.ptr<float>(y0);
-  const float * r1 = m_Distance.ptr<float>(y0 + 1);
-  const double d00 = r0[x0];
-  const double d10 = r0[x0 + 1];
-  const double d01 = r1[x0];
-  const double d11 = r1[x0 + 1];
-  const double inside = (1 - fy) * ((1 - fx) * d00 + fx * d10) + fy * ((1 - fx) * d01 + fx * d11);
+  else
+  {
+    const int x0 = std::min(static_cast<int>(std::floor(x)), m_Distance.cols - 2);
+    const int y0 = std::min(static_cast<int>(std::floor(y)), m_Distance.rows - 2);
+    const double fx = x - x0;
+    const double fy = y - y0;
+    const float * r0 = m_Distance.ptr<float>(y0);
+    const float * r1 = m_Distance.ptr<float>(y0 + 1);
+    const double d00 = r0[x0];
+    const double d10 = r0[x0 + 1];
+    const double d01 = r1[x0];
+    const double d11 = r1[x0 + 1];
+    inside = (1 - fy) * ((1 - fx) * d00 + fx * d10) + fy * ((1 - fx) * d01 + fx * d11);
+    gx = (1 - fy) * (d10 - d00) + fy * (d11 - d01);
+    gy = (1 - fx) * (d01 - d00) + fx * (d11 - d10);
+  }
   // Level pixels to full-resolution pixels: distances scale by f, derivatives do not.
   if (du != nullptr && dv != nullptr)
   {
-    double gx = (1 - fy) * (d10 - d00) + fy * (d11 - d01);
-    double gy = (1 - fx) * (d01 - d00) + fx * (d11 - d10);
     if (outside > 0)
     {
       gx = outX != 0 ? outX / outside : gx;

@@ -148,12 +148,12 @@ ViewLabels(const AngiogramRenderer::Frame & frame,
 
 /** The frame whose view `v` holds the most iodine (the first of equals): a run's window is its. */
 std::size_t
-FullestFrame(const std::vector<std::vector<double>> & iodineSums, unsigned v)
+FullestFrame(const std::vector<AngiogramSequenceFrame> & frames, unsigned v)
 {
   std::size_t fullest = 0;
-  for (std::size_t f = 1; f < iodineSums.size(); ++f)
+  for (std::size_t f = 1; f < frames.size(); ++f)
   {
-    if (iodineSums[f][v] > iodineSums[fullest][v])
+    if (frames[f].iodineSum[v] > frames[fullest].iodineSum[v])
     {
       fullest = f;
     }
@@ -254,12 +254,7 @@ AngiogramSequenceRenderer::Render(const Scene & vessels, const Progress & progre
   {
     AngiogramDisplaySettings held;
     held.photonsPerPixel = m_Renderer.PhotonsPerPixel(sequence.frames.front().rendered, v);
-    std::vector<std::vector<double>> sums;
-    for (const AngiogramSequenceFrame & frame : sequence.frames)
-    {
-      sums.push_back(frame.iodineSum);
-    }
-    const std::size_t fullest = FullestFrame(sums, v);
+    const std::size_t fullest = FullestFrame(sequence.frames, v);
     held.window = Display(sequence.frames[fullest], v, m_Settings.seed + 1000 * fullest + v, held).window;
     for (std::size_t f = 0; f < sequence.frames.size(); ++f)
     {
@@ -317,15 +312,14 @@ AngiogramSequenceRenderer::RenderStreaming(const Scene & vessels,
   const VesselTree tree { CompiledScene(filled, GeometryOptions(m_Settings)) };
   AngiogramSequence sequence;
   sequence.still = false;
-  // Every frame's iodine first, and where each view's window comes from.
-  std::vector<std::vector<double>> sums;
+  // Every frame's iodine first (the summary frames returned), and where each view's window comes from.
   for (unsigned f = 0; f < run.frames; ++f)
   {
     double time = 0;
     double contraction = 0;
     const AngiogramFrameScene scene = RunFrameScene(f, filled, vessels, tree, time, contraction);
-    sums.push_back(m_Renderer.IodineSums(scene.vessels));
-    sequence.frames.push_back(AngiogramSequenceFrame { time, contraction, {}, sums.back(), {}, {} });
+    sequence.frames.push_back(
+      AngiogramSequenceFrame { time, contraction, {}, m_Renderer.IodineSums(scene.vessels), {}, {} });
     report(0.1 * (f + 1.0) / run.frames);
   }
   std::map<unsigned, AngiogramSequenceFrame> kept;
@@ -345,7 +339,7 @@ AngiogramSequenceRenderer::RenderStreaming(const Scene & vessels,
   {
     AngiogramDisplaySettings held;
     held.photonsPerPixel = m_Renderer.PhotonsPerPixel(rendered(0).rendered, v);
-    const auto fullest = static_cast<unsigned>(FullestFrame(sums, v));
+    const auto fullest = static_cast<unsigned>(FullestFrame(sequence.frames, v));
     held.window = Display(rendered(fullest), v, m_Settings.seed + 1000 * fullest + v, held).window;
     sequence.held.push_back(held);
   }

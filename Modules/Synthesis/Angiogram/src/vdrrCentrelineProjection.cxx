@@ -21,12 +21,9 @@ ProjectCentrelines(const CompiledScene & scene, const ProjectionView & view, dou
     ProjectedCentreline line;
     line.cylinder = static_cast<int>(c);
     line.name = cylinder.Name();
-    const double length = cylinder.Length();
-    const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
-    for (std::size_t k = 0; k <= n; ++k)
+    for (const double z : cylinder.CentrelineDistances(step))
     {
-      const double z = length * static_cast<double>(k) / static_cast<double>(n);
-      const Eigen::Vector3d x = cylinder.GetTrajectory().Evaluate(cylinder.Table().ParameterAtDistance(z));
+      const Eigen::Vector3d x = cylinder.PointAtDistance(z);
       const Eigen::Vector3d h = P * x.homogeneous();
       const double r = cylinder.RadiusAtDistance(z);
       line.pixels.emplace_back(h.x() / h.z(), h.y() / h.z());
