@@ -64,23 +64,47 @@ private:
   /** Droplets seen under a half-angle below asin(SmallAngle) use the per-view footprint bound. */
   static constexpr double SmallAngle = 0.02;
 
-  /** Add the footprint of one projected droplet (the pixel part of Splat): t, its pixel position
-   * (ci, cj), the block's projected radius, |w|² and w·n (w = x − S), and the quadratic form
-   * (a, b, c) of b² on the detector, all computed by SplatBlock. */
+  /** What SplatBlock computes for each droplet of a block before any pixel: t (the magnification
+   * at x), the pixel position (ci, cj) of its projection, the conservative projected radius, |w|²
+   * and w·n (w = x − S), and the quadratic form (qa, qb, qc) of b² on the detector. */
+  struct ProjectedBlock
+  {
+    double t[BlockSize], ci[BlockSize], cj[BlockSize], radius[BlockSize], w2[BlockSize], wn[BlockSize], qa[BlockSize],
+      qb[BlockSize], qc[BlockSize];
+  };
+
+  /** Add the footprint of droplet k of the block, any size, one pixel at a time. */
   void SplatPixels(const ViewData & d,
-                   double t,
-                   double ci,
-                   double cj,
-                   double radius,
-                   double w2,
-                   double wn,
-                   double a,
-                   double b,
-                   double c,
+                   const ProjectedBlock & p,
+                   std::size_t k,
                    double mu,
                    float * image,
                    unsigned rowBegin,
                    unsigned rowEnd) const;
+  /** Add the footprints of the block's droplets, four droplets at a time, where they fit in a
+   * window of 4 × 4 pixels; SplatPixels does the others. Needs 4 columns and 4 rows in
+   * [rowBegin, rowEnd). */
+  void SplatWindowed(const ViewData & d,
+                     const ProjectedBlock & p,
+                     std::size_t count,
+                     const float * mus,
+                     std::size_t muStride,
+                     float * image,
+                     unsigned rowBegin,
+                     unsigned rowEnd) const;
+  /** Four droplets' windows (SplatWindowed): boxes, windows, where each window starts in the
+   * image, μ and scale, and which droplets SplatPixels does (−1). Vector types where GCC or Clang
+   * has them. */
+  struct GroupWindows;
+  /** SplatWindowed for droplets k … k + 3, with windows of Rows × Columns pixels. */
+  template<int Rows, int Columns>
+  void SplatGroupWindows(const ViewData & d,
+                         const GroupWindows & g,
+                         const ProjectedBlock & p,
+                         std::size_t k,
+                         float * image) const;
+  /** √(ρ² − b²) for b < ρ, else 0: half the path length s(b) (the caller's scale has the 2). */
+  float PathLength(double b2) const;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

@@ -1,5 +1,5 @@
 vdrr_add_gtest(NAME VesselDRRProjectorsTests
-  SOURCES vdrrPointSamplingProjectorTest.cxx vdrrVesselProjectionImageFilterTest.cxx
+  SOURCES vdrrPointSamplingProjectorTest.cxx vdrrSplatterTest.cxx vdrrVesselProjectionImageFilterTest.cxx
     vdrrVoxelProjectorTest.cxx
     vdrrExactProjectorTest.cxx
     vdrrBolusAndLabelsTest.cxx

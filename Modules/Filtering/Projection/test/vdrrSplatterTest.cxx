@@ -1,0 +1,162 @@
+// The splatter has two ways of adding a droplet's footprint to an image: four droplets at a time
+// in small windows (SplatWindowed), and pixel by pixel (SplatPixels) for the droplets the windows
+// do not take. Which one a droplet takes depends on the rows of the task that splats it: a band
+// of fewer than four rows has no room for a window. The projector's images must not depend on
+// how its rows are split between tasks (the thread count), so the two ways must agree to the last
+// bit, which these tests check on droplets of every kind: footprints of less than a pixel to
+// several pixels, droplets near the source (which take the exact footprint bound), behind it,
+// off the detector, on the image's edges, and blocks of every length.
+#include "vdrrSplatter.h"
+
+#include <algorithm>
+#include <cstring>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace vdrr;
+
+namespace
+{
+
+struct Droplets
+{
+  std::vector<double> x, y, z;
+  std::vector<float> mu;
+
+  void Add(const Eigen::Vector3d & p, float m)
+  {
+    x.push_back(p.x());
+    y.push_back(p.y());
+    z.push_back(p.z());
+    mu.push_back(m);
+  }
+};
+
+ProjectionGeometry
+Views(unsigned columns, unsigned rows, double spacing)
+{
+  DetectorSpec detector;
+  detector.size = { columns, rows };
+  detector.spacing = { spacing, spacing * 1.25 };
+  ProjectionGeometry geometry;
+  CArmAngles pa;
+  geometry.AddView(ProjectionView::FromCArm("PA", pa, detector));
+  CArmAngles oblique;
+  oblique.primaryDeg = 37;
+  oblique.secondaryDeg = -21;
+  oblique.sid = 1000;
+  oblique.sod = 700;
+  geometry.AddView(ProjectionView::FromCArm("LAO37_CAU21", oblique, detector));
+  return geometry;
+}
+
+/** Droplets around the isocentre, most of them seen by the detector, and a few of each special
+ * kind, in a shuffled order (so that the groups of four mix the kinds). */
+Droplets
+MixedDroplets(const ProjectionGeometry & geometry, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> around(-12, 12);
+  std::uniform_real_distribution<float> mu(0.01f, 0.05f);
+  Droplets d;
+  for (int n = 0; n < 3000; ++n)
+    d.Add({ around(random), around(random), around(random) }, mu(random));
+  for (const ProjectionView & view : geometry.Views())
+  {
+    const Eigen::Vector3d source = view.Source();
+    const Eigen::Vector3d towards = (-source).normalized();
+    for (double distance : { 0.5, 2.0, 5.0, 30.0 }) // near the source: the exact footprint bound
+      d.Add(source + distance * towards + Eigen::Vector3d(around(random), around(random), 0) * 0.01, mu(random));
+    d.Add(source - 10 * towards, mu(random));                                                 // behind the source
+    d.Add(Eigen::Vector3d(400, 0, 0), mu(random));                                            // far off the detector
+    d.Add(view.PixelCentre(0, 0) * 0.7 + source * 0.3, mu(random));                           // on the first pixel
+    d.Add(view.PixelCentre(view.Detector().size[0] - 1, 5) * 0.7 + source * 0.3, mu(random)); // last column
+  }
+  std::vector<std::size_t> order(d.x.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::shuffle(order.begin(), order.end(), random);
+  Droplets shuffled;
+  for (std::size_t i : order)
+    shuffled.Add({ d.x[i], d.y[i], d.z[i] }, d.mu[i]);
+  return shuffled;
+}
+
+/** Every view, splatted in blocks of `block` droplets and bands of `bandRows` rows. */
+std::vector<float>
+Splat(const Splatter & splatter,
+      const ProjectionGeometry & geometry,
+      const Droplets & d,
+      std::size_t block,
+      unsigned bandRows)
+{
+  const unsigned rows = geometry.View(0).Detector().size[1];
+  std::vector<float> image(splatter.PixelsPerView() * geometry.NumberOfViews(), 0.0f);
+  for (std::size_t v = 0; v < geometry.NumberOfViews(); ++v)
+  {
+    for (unsigned begin = 0; begin < rows; begin += bandRows)
+    {
+      const unsigned end = std::min(rows, begin + bandRows);
+      for (std::size_t first = 0; first < d.x.size(); first += block)
+      {
+        const std::size_t n = std::min(block, d.x.size() - first);
+        splatter.SplatBlock(v,
+                            d.x.data() + first,
+                            d.y.data() + first,
+                            d.z.data() + first,
+                            d.mu.data() + first,
+                            n,
+                            image.data() + v * splatter.PixelsPerView(),
+                            begin,
+                            end);
+      }
+    }
+  }
+  return image;
+}
+
+bool
+BitIdentical(const std::vector<float> & a, const std::vector<float> & b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+} // namespace
+
+TEST(Splatter, WindowsAndPixelByPixelAgreeToTheLastBit)
+{
+  const ProjectionGeometry geometry = Views(97, 83, 0.3);
+  const Droplets droplets = MixedDroplets(geometry, 7);
+  // Droplet radii from a fifth of a pixel to about three pixels (at a magnification of 1.5):
+  // windows of every size, and footprints too large for one.
+  for (double rho : { 0.04, 0.1, 0.2, 0.35, 0.6 })
+  {
+    const Splatter splatter(geometry, rho, 0.7);
+    // Bands of 3 rows leave no room for a window: every droplet pixel by pixel.
+    const std::vector<float> pixelByPixel = Splat(splatter, geometry, droplets, Splatter::BlockSize, 3);
+    double total = 0;
+    for (float value : pixelByPixel)
+      total += value;
+    EXPECT_GT(total, 0) << "rho " << rho;
+    // One band, and bands of 4 and 10 rows (windows clipped at their edges); blocks of every
+    // length, down to single droplets (groups of four padded past the end).
+    for (unsigned bandRows : { 83u, 4u, 10u })
+    {
+      for (std::size_t block : { Splatter::BlockSize, std::size_t(5), std::size_t(1) })
+      {
+        EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, block, bandRows), pixelByPixel))
+          << "rho " << rho << ", bands of " << bandRows << " rows, blocks of " << block;
+      }
+    }
+  }
+}
+
+// A detector narrower than a window (fewer than four columns) also takes the pixel-by-pixel way.
+TEST(Splatter, NarrowDetectorsAgreeToo)
+{
+  const ProjectionGeometry geometry = Views(3, 40, 0.3);
+  const Droplets droplets = MixedDroplets(geometry, 11);
+  const Splatter splatter(geometry, 0.1, 0.7);
+  EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, Splatter::BlockSize, 40),
+                           Splat(splatter, geometry, droplets, Splatter::BlockSize, 2)));
+}
