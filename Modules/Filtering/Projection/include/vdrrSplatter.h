@@ -34,7 +34,8 @@ public:
 
   /** Splat n droplets (positions xs, ys, zs; absorption mus) in order, as n calls of Splat would,
    * with the same result to the last bit. The projection of the whole block is computed first, in a
-   * loop the compiler vectorises; the pixels then follow droplet by droplet. */
+   * loop the compiler vectorises; the pixels then follow, four droplets at a time where their
+   * footprints are small (Documentation/Method.md §7). */
   void SplatBlock(std::size_t view,
                   const double * xs,
                   const double * ys,
@@ -103,8 +104,6 @@ private:
                          const ProjectedBlock & p,
                          std::size_t k,
                          float * image) const;
-  /** √(ρ² − b²) for b < ρ, else 0: half the path length s(b) (the caller's scale has the 2). */
-  float PathLength(double b2) const;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

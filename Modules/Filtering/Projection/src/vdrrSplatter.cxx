@@ -205,36 +205,55 @@ Splatter::Splat(std::size_t view,
 // With Δ = du·u + dv·v the numerator is the quadratic form qa·du² + 2qc·du·dv + qb·dv² (nothing
 // cancels: everything is in terms of the small offset Δ), and 1/|P − S|² comes from a per-view
 // table, so a pixel costs a handful of multiplications and no division. Both ways of visiting the
-// pixels (SplatPixels, SplatWindowed) compute each pixel with these same operations, in the same
-// order, so they agree to the last bit.
+// pixels (SplatPixels, SplatWindowed) compute each pixel with these functions, one droplet at a time
+// (Real = double) or four (Real = Double4), so they agree to the last bit.
 namespace
 {
+template<class Real>
 struct FootprintRow
 {
-  double linear, constant; // 2qc·dv and qb·dv², the parts of the form fixed along a row
+  Real linear, constant; // 2qc·dv and qb·dv², the parts of the form fixed along a row
 };
 
-VDRR_INLINE FootprintRow
-RowTerms(double qb, double qc, double dv)
+template<class Real>
+VDRR_INLINE FootprintRow<Real>
+RowTerms(Real qb, Real qc, Real dv)
 {
   return { 2 * qc * dv, qb * dv * dv };
 }
 
-VDRR_INLINE double
-SquaredDistance(double qa, const FootprintRow & row, double du, float inverseRayLength2)
+template<class Real>
+VDRR_INLINE Real
+SquaredDistance(Real qa, const FootprintRow<Real> & row, Real du, Real inverseRayLength2)
 {
   return ((qa * du + row.linear) * du + row.constant) * inverseRayLength2;
 }
-} // namespace
 
+/** √(ρ² − b²) for b < ρ, else 0: half the path length s(b) = 2√(ρ² − b²) (the caller's scale has
+ * the 2). Branch-free (adding an exact 0 outside the droplet changes nothing): whether a pixel of
+ * the footprint box falls inside the droplet is too irregular for a branch predictor. Single
+ * precision is what the image stores anyway. */
 VDRR_INLINE float
-Splatter::PathLength(double b2) const
+PathLength(double b2, double rho2)
 {
-  // s(b) = 2√(ρ² − b²) for b < ρ, else 0. Branch-free (adding an exact 0 outside the droplet
-  // changes nothing): whether a pixel of the footprint box falls inside the droplet is too
-  // irregular for a branch predictor. Single precision is what the image stores anyway.
-  return std::sqrt(static_cast<float>(std::max(m_Rho2 - b2, 0.0)));
+  return std::sqrt(static_cast<float>(std::max(rho2 - b2, 0.0)));
 }
+
+#if VDRR_WINDOWED_SPLAT
+/** PathLength lane by lane (std::max(x, 0) is x < 0 ? 0 : x). */
+VDRR_INLINE Float4
+PathLength(Double4 b2, double rho2)
+{
+  Double4 inside = rho2 - b2;
+  inside = inside < 0 ? Broadcast(0) : inside;
+  const Float4 insideF = __builtin_convertvector(inside, Float4);
+  Float4 s;
+  for (std::size_t l = 0; l < Lanes; ++l)
+    s[l] = std::sqrt(insideF[l]);
+  return s;
+}
+#endif
+} // namespace
 
 #if VDRR_WINDOWED_SPLAT
 template<int Rows, int Columns>
@@ -245,8 +264,8 @@ Splatter::SplatGroupWindows(const ViewData & d,
                             std::size_t k,
                             float * image) const
 {
-  // The Rows × Columns pixels of each of the four windows, lane by lane: RowTerms, SquaredDistance
-  // and PathLength with the same operations in the same order as SplatPixels.
+  // The Rows × Columns pixels of each of the four windows, lane by lane, as SplatPixels computes
+  // them.
   const Double4 ci = LoadLanes<Double4>(p.ci + k);
   const Double4 cj = LoadLanes<Double4>(p.cj + k);
   const Double4 qa = LoadLanes<Double4>(p.qa + k);
@@ -264,9 +283,7 @@ Splatter::SplatGroupWindows(const ViewData & d,
   for (int r = 0; r < Rows; ++r)
   {
     const Int4 j = g.windowJ + r;
-    const Double4 dv = (__builtin_convertvector(j, Double4) - cj) * d.sv;
-    const Double4 rowLinear = 2 * qc * dv;
-    const Double4 rowConstant = qb * dv * dv;
+    const FootprintRow<Double4> row = RowTerms(qb, qc, (__builtin_convertvector(j, Double4) - cj) * d.sv);
     const Int4 inRows = (j >= g.j0) & (j <= g.j1);
     for (int c = 0; c < Columns; ++c)
     {
@@ -275,13 +292,7 @@ Splatter::SplatGroupWindows(const ViewData & d,
       for (std::size_t l = 0; l < Lanes; ++l)
         inverse[l] = inverseRayLength2[static_cast<std::ptrdiff_t>(g.offset[l]) + r * columns + c];
       const Double4 du = (__builtin_convertvector(i, Double4) - ci) * d.su;
-      const Double4 b2 = ((qa * du + rowLinear) * du + rowConstant) * __builtin_convertvector(inverse, Double4);
-      Double4 inside = m_Rho2 - b2;
-      inside = inside > 0 ? inside : Broadcast(0);
-      const Float4 insideF = __builtin_convertvector(inside, Float4);
-      Float4 s;
-      for (std::size_t l = 0; l < Lanes; ++l)
-        s[l] = std::sqrt(insideF[l]);
+      const Float4 s = PathLength(SquaredDistance(qa, row, du, __builtin_convertvector(inverse, Double4)), m_Rho2);
       const Float4 contribution = (inRows & inColumns[c]) ? g.scale * s : Float4 {};
       std::memcpy(value[r * Columns + c], &contribution, sizeof contribution);
     }
@@ -365,24 +376,23 @@ Splatter::SplatWindowed(const ViewData & d,
     const Int4 fits = __builtin_convertvector(valid, Int4) & (g.i1 - g.i0 < Window) & (g.j1 - g.j0 < Window);
     const Int4 windowed = fits & (g.i0 <= g.i1) & (g.j0 <= g.j1);
     g.general = ~fits;
-    const Int4 widths = windowed ? g.i1 - g.i0 + 1 : Int4 {};
-    const Int4 heights = windowed ? g.j1 - g.j0 + 1 : Int4 {};
-    const int nc = std::max(std::max(widths[0], widths[1]), std::max(widths[2], widths[3]));
-    const int nr = std::max(std::max(heights[0], heights[1]), std::max(heights[2], heights[3]));
-    if (nc == 0 && !(g.general[0] | g.general[1] | g.general[2] | g.general[3]))
+    // Square windows (rectangular ones, with sixteen kinds of window, measured no faster) of the
+    // largest side of the windowed boxes, at least one pixel, in the image and in [rowBegin, rowEnd).
+    const Int4 sides = windowed ? Max(g.i1 - g.i0, g.j1 - g.j0) + 1 : Int4 {};
+    const int side = std::max(std::max(sides[0], sides[1]), std::max(sides[2], sides[3]));
+    const bool anyGeneral = g.general[0] | g.general[1] | g.general[2] | g.general[3];
+    if (side == 0 && !anyGeneral)
     {
       continue; // all four boxes empty (the droplets of a block are near each other: often)
     }
-    // Square windows of the larger side (at least one pixel), in the image and in
-    // [rowBegin, rowEnd): rectangular ones, with sixteen kinds of window, measured no faster.
-    const int n = std::max(std::max(nr, nc), 1);
+    const int n = std::max(side, 1);
     g.windowI = Min(g.i0, Int4 {} + (d.columns - n));
     g.windowJ = Min(g.j0, Int4 {} + static_cast<std::int32_t>(rowEnd - n));
     g.offset = g.windowJ * d.columns + g.windowI;
     g.scale = LoadLanes<Float4>(scale + k);
     g.mu = mus + k * muStride;
     g.droplets = std::min(Lanes, count - k);
-    g.allWindowed = g.droplets == Lanes && !(g.general[0] | g.general[1] | g.general[2] | g.general[3]);
+    g.allWindowed = g.droplets == Lanes && !anyGeneral;
     // (Only droplets for SplatPixels gives an empty 1 × 1 window to the others: it adds nothing.)
     switch (n)
     {
@@ -458,13 +468,14 @@ Splatter::SplatPixels(const ViewData & d,
   const float scale = static_cast<float>(mu * m_Weight * 2);
   for (int j = j0; j <= j1; ++j)
   {
-    const FootprintRow row = RowTerms(p.qb[k], p.qc[k], (j - cj) * d.sv);
+    const FootprintRow<double> row = RowTerms(p.qb[k], p.qc[k], (j - cj) * d.sv);
     const std::size_t rowStart = static_cast<std::size_t>(j) * static_cast<std::size_t>(d.columns);
     float * pixels = image + rowStart;
     const float * inverseRow = d.inverseRayLength2.data() + rowStart;
     for (int i = i0; i <= i1; ++i)
     {
-      pixels[i] += scale * PathLength(SquaredDistance(p.qa[k], row, (i - ci) * d.su, inverseRow[i]));
+      pixels[i] +=
+        scale * PathLength(SquaredDistance(p.qa[k], row, (i - ci) * d.su, static_cast<double>(inverseRow[i])), m_Rho2);
     }
   }
 }
