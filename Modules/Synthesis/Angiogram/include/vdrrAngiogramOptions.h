@@ -36,6 +36,11 @@ struct AngiogramSettings
   GuidewireParameters guidewire; ///< a coronary guidewire down the longest path (off by default)
   double concentration = 300;    ///< mg iodine / ml in the vessels of a still frame
   bool labels = true;
+  /** mg/cm²: the vessel mask (and the segment map) only where the view's projected iodine reaches
+   * this mass thickness; 0 marks every pixel whose ray meets a lumen. Annotators of real frames
+   * mark the vessels they see, not sub-millimetre branches or a lumen's grazing edge: 30 mg/cm² is
+   * 1 mm of lumen at 300 mg/ml (Data/Realism/README.md, sim-to-real). */
+  double maskMinIodine = 0;
   std::uint32_t seed = 1; ///< noise of the first frame; frame f, view v: seed + 1000·f + v
 };
 

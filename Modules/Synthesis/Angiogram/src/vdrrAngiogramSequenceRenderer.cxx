@@ -1,5 +1,6 @@
 #include "vdrrAngiogramSequenceRenderer.h"
 
+#include "vdrrAngiogramSettingsKeys.h"
 #include "vdrrCoronarySegments.h"
 #include "vdrrGuidewire.h"
 #include "vdrrGuidingCatheter.h"
@@ -29,6 +30,7 @@ const AngiogramSettings &
 ValidatedSequence(const AngiogramSettings & settings)
 {
   settings.sequence.Validate();
+  RequireAngiogramSetting("mask_min_iodine_mg_per_cm2", settings.maskMinIodine);
   return settings;
 }
 
@@ -110,12 +112,14 @@ FrameScene(Scene vessels,
   return scene;
 }
 
-/** View `v`'s labels from the first-hit stacks: mask, label map, depth and projected centrelines. */
+/** View `v`'s labels from the first-hit stacks: mask, label map, depth and projected centrelines.
+ * The mask and the segment map keep the pixels whose iodine reaches `minIodine` (g/cm²). */
 AngiogramViewLabels
 ViewLabels(const AngiogramRenderer::Frame & frame,
            unsigned v,
            const CompiledScene & vessels,
-           const ProjectionGeometry & geometry)
+           const ProjectionGeometry & geometry,
+           double minIodine)
 {
   using MaskType = itk::Image<unsigned char, 2>;
   using LabelType = itk::Image<unsigned short, 2>;
@@ -145,16 +149,18 @@ ViewLabels(const AngiogramRenderer::Frame & frame,
   const std::int32_t * c = cylinders->GetBufferPointer();
   const auto vesselHits = ExtractView<std::int32_t>(frame.vesselLabels.GetPointer(), v);
   const std::int32_t * h = vesselHits->GetBufferPointer();
+  const float * iodine = frame.iodine->GetBufferPointer() + static_cast<std::size_t>(v) * n;
   for (std::size_t i = 0; i < n; ++i)
   {
+    const bool seen = minIodine <= 0 || iodine[i] >= minIodine;
     // The mask is the vessels', whatever device lies in front (a device's pixels carry its own
     // label); objects of the scene's own with a material are not vessel either.
-    out.mask->GetBufferPointer()[i] = h[i] >= 0 && vessels.CylinderMaterial()[h[i]] < 0 ? 255 : 0;
+    out.mask->GetBufferPointer()[i] = seen && h[i] >= 0 && vessels.CylinderMaterial()[h[i]] < 0 ? 255 : 0;
     // Cylinder index + 1; a 16-bit PNG holds 65534 cylinders, far more than any tree has.
     out.labels->GetBufferPointer()[i] =
       static_cast<unsigned short>(c[i] >= 0 ? std::min<std::int32_t>(c[i] + 1, 65535) : 0);
     out.segments->GetBufferPointer()[i] =
-      c[i] >= 0 && static_cast<std::size_t>(c[i]) < segmentOf.size() ? segmentOf[c[i]] : 0;
+      seen && c[i] >= 0 && static_cast<std::size_t>(c[i]) < segmentOf.size() ? segmentOf[c[i]] : 0;
   }
   out.depth = ExtractView<float>(frame.depth.GetPointer(), v);
   out.centrelines = ProjectCentrelines(vessels, geometry.View(v));
@@ -212,7 +218,7 @@ AngiogramSequenceRenderer::RenderFrame(const AngiogramFrameScene & scene, double
   {
     if (m_Settings.labels)
     {
-      frame.labels.push_back(ViewLabels(frame.rendered, v, scene.vessels, geometry));
+      frame.labels.push_back(ViewLabels(frame.rendered, v, scene.vessels, geometry, m_Settings.maskMinIodine * 1e-3));
       // What the export's mask hides carries no label either (the depth map and the centrelines
       // stay the geometry's).
       const ExportMaskParameters & mask = m_Settings.imaging.exportMask;

@@ -238,6 +238,41 @@ TEST(AngiogramSequenceRenderer, TheExportMaskBlackensTheFrameAndItsLabels)
   EXPECT_THROW(vdrr::AngiogramSequenceRenderer(settings, geometry), vdrr::InputError);
 }
 
+TEST(AngiogramSequenceRenderer, TheMaskKeepsThePixelsWithEnoughIodine)
+{
+  vdrr::AngiogramSettings settings = SmallRun(0);
+  const auto geometry = vdrr::test::CoronaryViews(48, 3.0);
+  const auto scene = vdrr::test::Coronaries();
+  const vdrr::AngiogramSequence all = vdrr::AngiogramSequenceRenderer(settings, geometry).Render(scene);
+  settings.maskMinIodine = 30; // mg/cm²: 1 mm of lumen at 300 mg/ml
+  const vdrr::AngiogramSequence seen = vdrr::AngiogramSequenceRenderer(settings, geometry).Render(scene);
+  std::size_t kept = 0;
+  std::size_t dropped = 0;
+  for (unsigned v = 0; v < 2; ++v)
+  {
+    const auto & a = all.frames[0];
+    const auto & b = seen.frames[0];
+    const float * iodine = a.rendered.iodine->GetBufferPointer() + v * 48 * 48;
+    EXPECT_TRUE(SamePixels(a.images[v].image.GetPointer(), b.images[v].image.GetPointer()));
+    EXPECT_TRUE(SamePixels(a.labels[v].labels.GetPointer(), b.labels[v].labels.GetPointer()));
+    for (std::size_t k = 0; k < 48 * 48; ++k)
+    {
+      const bool lumen = a.labels[v].mask->GetBufferPointer()[k] == 255;
+      const bool enough = iodine[k] >= 0.03f;
+      EXPECT_EQ(b.labels[v].mask->GetBufferPointer()[k], lumen && enough ? 255 : 0) << k;
+      EXPECT_EQ(b.labels[v].segments->GetBufferPointer()[k], enough ? a.labels[v].segments->GetBufferPointer()[k] : 0);
+      kept += lumen && enough ? 1 : 0;
+      dropped += lumen && !enough ? 1 : 0;
+    }
+  }
+  EXPECT_GT(kept, 20u);
+  EXPECT_GT(dropped, 5u);
+  settings.maskMinIodine = -1;
+  EXPECT_THROW(vdrr::AngiogramSequenceRenderer(settings, geometry), vdrr::InputError);
+  settings.maskMinIodine = std::nan("");
+  EXPECT_THROW(vdrr::AngiogramSequenceRenderer(settings, geometry), vdrr::InputError);
+}
+
 TEST(AngiogramSequenceRenderer, WithoutLabelsGivesNone)
 {
   vdrr::AngiogramSettings settings = SmallRun(0);
