@@ -2,21 +2,23 @@
 """Sim-to-real: does a segmentation network trained only on our angiograms segment real ones?
 
     PYTHONPATH=build/python /usr/bin/python3 Modules/Bindings/Python/benchmark/sim_to_real.py \
-        --real REAL_DIR [--exclude ../shared/calibration-angiograms/README.md] [MANIFEST ...]
+        --real REAL_DIR [--exclude ../shared/calibration-angiograms] [--max-real N] [MANIFEST ...]
 
-REAL_DIR holds real angiograms with expert vessel masks as pairs NAME.png and NAME_gt.png (the
-layout of the CIMAT coronary set, `Angios_40_training/` and `Angios_40_testing/` of the public
-repository fercer/Coronary; subfolders are searched). Frames named in an --exclude file (a
-README whose table gives each calibration frame's source path, as ../shared's does) are dropped,
+REAL_DIR holds real angiograms with expert vessel masks (subfolders are searched), in either of
+two layouts: NAME.png beside NAME_gt.png (the CIMAT coronary set, `Angios_40_training/` and
+`Angios_40_testing/` of the public repository fercer/Coronary), or images/NAME.png with
+labels/NAME.txt, YOLO segmentation polygons (ARCADE's `syntax` task as public copies hold it).
+Any real frame whose pixels equal a frame of the --exclude folder is dropped, whatever its name,
 so that no frame the realism settings were tuned on is tested on.
 
 The same small U-Net (about 0.5 M parameters) is trained, with one training budget (steps, batch,
 crop, augmentation, optimiser), in two ways for every seed:
 
-- **ours**: on the synthetic images and masks of the manifests, rendered once, in memory (default:
-  Data/Datasets/sim-to-real-{lca,rca}.dataset.json, the realism set's 200 images with two
-  changes: 300² pixels over the same field, which puts the vessels at the test frames' width in
-  pixels, and the mask of what an annotator sees, `mask_min_iodine_mg_per_cm2` 30);
+- **ours**: on the synthetic images and masks of the manifests, rendered once, in memory: the
+  realism set's 200 images with the mask of what an annotator sees (`mask_min_iodine_mg_per_cm2`
+  30), at the test frames' vessel width in pixels: Data/Datasets/sim-to-real-300px-{lca,rca}
+  (the default; 300² over the same field, for CIMAT's cut-outs) or sim-to-real-512px-{lca,rca}
+  (the realism set's 512², for full frames such as ARCADE's);
 - **real**: on one half of the real frames (the seed picks the split),
 
 and both are tested on the other half of the real frames. The report gives the mean Dice over the
@@ -28,10 +30,10 @@ takes about 10 minutes on 2 cores.
 """
 
 import argparse
+import hashlib
 import json
 import os
 import pathlib
-import re
 import sys
 import time
 
@@ -59,22 +61,75 @@ def standardised(image):
     return (image - image.mean()) / max(float(image.std()), 1e-6)
 
 
-def excluded_sources(readme):
-    """The source paths (`folder/NAME.png`) a calibration README's table names."""
-    return set(re.findall(r"`((?:[^`/]+/)*[^`/]+\.png)`", pathlib.Path(readme).read_text()))
+def pixel_key(pixels):
+    return hashlib.sha1(str(pixels.shape).encode() + np.ascontiguousarray(pixels).tobytes()).hexdigest()
 
 
-def real_pairs(folder, excluded):
-    pairs, dropped = [], 0
-    for mask in sorted(pathlib.Path(folder).rglob("*_gt.png")):
-        image = mask.with_name(mask.name[:-len("_gt.png")] + ".png")
-        if not image.exists():
+def calibration_keys(folder):
+    """The pixel keys of every PNG in a folder of calibration frames: a real frame with the same
+    pixels is one the settings may have been tuned on, whatever its name in its own data set."""
+    return {pixel_key(read_png(path)) for path in sorted(pathlib.Path(folder).glob("*.png"))}
+
+
+def fill_polygon(mask, xs, ys):
+    """Fill one polygon (pixel coordinates, even-odd rule, pixel centres) into a boolean mask."""
+    rows, columns = mask.shape
+    x1, y1 = np.roll(xs, -1), np.roll(ys, -1)
+    inside = np.zeros_like(mask)
+    for j in range(max(0, int(np.floor(ys.min()))), min(rows, int(np.ceil(ys.max())) + 1)):
+        y = j + 0.5
+        spans = ((ys <= y) & (y < y1)) | ((y1 <= y) & (y < ys))
+        t = (y - ys[spans]) / (y1[spans] - ys[spans])
+        crossings = np.sort(xs[spans] + t * (x1[spans] - xs[spans]))
+        for a, b in zip(crossings[0::2], crossings[1::2]):
+            first, last = max(0, int(np.ceil(a - 0.5))), min(columns - 1, int(np.floor(b - 0.5)))
+            inside[j, first:last + 1] = last >= first
+    mask |= inside
+
+
+def polygon_mask(path, shape):
+    """A mask from a YOLO segmentation label file: one polygon a line, `class x y x y ...`,
+    coordinates as fractions of the width and height (ARCADE's layout in public copies)."""
+    mask = np.zeros(shape, bool)
+    for number, line in enumerate(pathlib.Path(path).read_text().splitlines(), 1):
+        values = line.split()
+        if not values:
             continue
-        relative = f"{image.parent.name}/{image.name}"
-        if relative in excluded:
+        if len(values) < 7 or len(values) % 2 == 0:
+            raise ValueError(f"{path}:{number}: expected a class and at least three x y pairs, got {len(values)} numbers")
+        xy = np.array(values[1:], float).reshape(-1, 2)
+        fill_polygon(mask, xy[:, 0] * shape[1], xy[:, 1] * shape[0])
+    return mask
+
+
+def real_candidates(folder):
+    """(name, image, mask reader) of every frame with an expert mask under `folder`, by name:
+    NAME.png beside NAME_gt.png (CIMAT), or images/NAME.png with labels/NAME.txt (YOLO polygons)."""
+    folder = pathlib.Path(folder)
+    found = []
+    for mask in folder.rglob("*_gt.png"):
+        image = mask.with_name(mask.name[:-len("_gt.png")] + ".png")
+        if image.exists():
+            found.append((image, lambda pixels, mask=mask: read_grey(mask) > 0.5))
+    for label in folder.rglob("labels/*.txt"):
+        image = label.parent.parent / "images" / (label.stem + ".png")
+        if image.exists():
+            found.append((image, lambda pixels, label=label: polygon_mask(label, pixels.shape)))
+    return sorted((str(image.relative_to(folder)), image, mask) for image, mask in found)
+
+
+def real_pairs(folder, excluded, limit=0):
+    """The real frames and their masks, calibration frames (by pixels) left out, the first `limit`
+    (0: all) by name. Returns the pairs and how many calibration frames were left out."""
+    pairs, dropped = [], 0
+    for name, image, mask in real_candidates(folder):
+        pixels = read_png(image)
+        if pixel_key(pixels) in excluded:
             dropped += 1
             continue
-        pairs.append((relative, standardised(read_grey(image)), (read_grey(mask) > 0.5).astype(np.float32)))
+        pairs.append((name, standardised(unit(pixels)), mask(pixels).astype(np.float32)))
+        if len(pairs) == limit:
+            break
     return pairs, dropped
 
 
@@ -168,9 +223,11 @@ def test(model, pairs):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("manifests", nargs="*", type=pathlib.Path,
-                        default=[ROOT / "Data/Datasets/sim-to-real-lca.dataset.json", ROOT / "Data/Datasets/sim-to-real-rca.dataset.json"])
-    parser.add_argument("--real", required=True, type=pathlib.Path, help="folder of NAME.png / NAME_gt.png pairs")
-    parser.add_argument("--exclude", type=pathlib.Path, help="calibration README whose table names frames to leave out")
+                        default=[ROOT / f"Data/Datasets/sim-to-real-300px-{preset}.dataset.json" for preset in ("lca", "rca")])
+    parser.add_argument("--real", required=True, type=pathlib.Path,
+                        help="folder of NAME.png with NAME_gt.png, or of images/NAME.png with labels/NAME.txt")
+    parser.add_argument("--exclude", type=pathlib.Path, help="folder of calibration frames: real frames with their pixels are left out")
+    parser.add_argument("--max-real", type=int, default=0, help="use the first N real frames by name (0: all)")
     parser.add_argument("--steps", type=int, default=700)
     parser.add_argument("--batch", type=int, default=4)
     parser.add_argument("--crop", type=int, default=128)
@@ -182,10 +239,14 @@ def main():
             sys.exit(f"--{name}: expected a positive number, got {getattr(args, name)}")
     if not args.real.is_dir():
         sys.exit(f"--real: no such folder: {args.real}")
-    excluded = excluded_sources(args.exclude) if args.exclude else set()
-    real, dropped = real_pairs(args.real, excluded)
+    if args.max_real < 0:
+        sys.exit(f"--max-real: expected 0 (all) or a positive number, got {args.max_real}")
+    if args.exclude and not args.exclude.is_dir():
+        sys.exit(f"--exclude: no such folder: {args.exclude}")
+    excluded = calibration_keys(args.exclude) if args.exclude else set()
+    real, dropped = real_pairs(args.real, excluded, args.max_real)
     if len(real) < 4:
-        sys.exit(f"--real: {args.real} holds {len(real)} image/mask pairs (NAME.png, NAME_gt.png); at least 4 are needed")
+        sys.exit(f"--real: {args.real} holds {len(real)} frames with masks (NAME.png with NAME_gt.png, or images/ with labels/); at least 4 are needed")
     start = time.perf_counter()
     synthetic = synthetic_pairs(args.manifests)
     print(f"{len(synthetic)} synthetic images rendered in {time.perf_counter() - start:.0f} s; "
