@@ -46,15 +46,13 @@ ROOT = pathlib.Path(__file__).resolve().parents[4]
 sys.path.insert(0, str(ROOT / "Testing" / "Python"))
 from vdrr_png import read_png  # noqa: E402  (the one PNG reader of the repository's Python)
 
-
-def unit(pixels):
-    """8- or 16-bit grey levels as float32 in [0, 1]."""
-    return pixels.astype(np.float32) / (65535.0 if pixels.dtype == np.uint16 else 255.0)
+import vesseldrr  # noqa: E402
+from vesseldrr.torch import grey_levels, image_and_mask  # noqa: E402  (the data-loader adapter's rules)
 
 
 def read_grey(path):
     """A grey PNG (the suites' one reader, Testing/Python/vdrr_png.py) in [0, 1]."""
-    return unit(read_png(path))
+    return grey_levels(read_png(path))
 
 
 def standardised(image):
@@ -127,19 +125,18 @@ def real_pairs(folder, excluded, limit=0):
         if pixel_key(pixels) in excluded:
             dropped += 1
             continue
-        pairs.append((name, standardised(unit(pixels)), mask(pixels).astype(np.float32)))
+        pairs.append((name, standardised(grey_levels(pixels)), mask(pixels).astype(np.float32)))
         if len(pairs) == limit:
             break
     return pairs, dropped
 
 
 def synthetic_pairs(manifests):
-    import vesseldrr
-
     pairs = []
     for manifest in manifests:
         for sample in vesseldrr.iterate_dataset(str(manifest)):
-            pairs.append((sample["path"], standardised(unit(sample["image"])), (sample["mask"] > 0).astype(np.float32)))
+            image, mask = image_and_mask(sample)
+            pairs.append((sample["path"], standardised(image[0].numpy()), mask[0].numpy()))
     return pairs
 
 

@@ -16,11 +16,14 @@ from torch.utils.data import IterableDataset, get_worker_info
 from . import Dataset, iterate_dataset
 
 
+def grey_levels(pixels):
+    """8- or 16-bit grey levels (a displayed image, or a real frame read from PNG) as float32 in [0, 1]."""
+    return pixels.astype(np.float32) / (65535.0 if pixels.dtype == np.uint16 else 255.0)
+
+
 def image_and_mask(sample):
-    image = sample["image"].astype(np.float32)
-    image /= 65535.0 if sample["image"].dtype == np.uint16 else 255.0
     mask = (sample["mask"] > 0).astype(np.float32)
-    return torch.from_numpy(image)[None], torch.from_numpy(mask)[None]
+    return torch.from_numpy(grey_levels(sample["image"]))[None], torch.from_numpy(mask)[None]
 
 
 class AngiogramDataset(IterableDataset):
