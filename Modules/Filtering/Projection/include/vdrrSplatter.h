@@ -4,7 +4,7 @@
 #include "vdrrProjectionGeometry.h"
 
 #include <cmath>
-#include <functional>
+#include <cstdint>
 #include <vector>
 
 namespace vdrr
@@ -21,10 +21,7 @@ namespace vdrr
 class Splatter
 {
 public:
-  /** \param parallelFor  runs body(i) for i in [0, n), possibly in parallel: used to build the
-   * per-view tables (one task per band of rows); empty means serially. */
-  using ParallelFor = std::function<void(std::size_t n, const std::function<void(std::size_t)> & body)>;
-  Splatter(const ProjectionGeometry & geometry, double rho, double weight, const ParallelFor & parallelFor = {});
+  Splatter(const ProjectionGeometry & geometry, double rho, double weight);
 
   std::size_t PixelsPerView() const { return m_PixelsPerView; }
 
@@ -33,9 +30,10 @@ public:
     const;
 
   /** Splat n droplets (positions xs, ys, zs; absorption mus) in order, as n calls of Splat would,
-   * with the same result to the last bit. The projection of the whole block is computed first, in a
-   * loop the compiler vectorises; the pixels then follow, four droplets at a time where their
-   * footprints are small (Documentation/Method.md §7). */
+   * with the same result to the last bit. The projection of the whole block is computed first,
+   * eight droplets at once; each droplet whose footprint fits in 2 × 2 or 4 × 4 pixels then takes a
+   * window of those pixels: one vector for 4 × 4, and runs of 2 × 2 windows eight or four droplets
+   * at once (Documentation/Method.md §7). */
   void SplatBlock(std::size_t view,
                   const double * xs,
                   const double * ys,
@@ -46,7 +44,8 @@ public:
                   unsigned rowBegin,
                   unsigned rowEnd) const;
 
-  /** Droplets per SplatBlock call that the projector should use (its scratch arrays' size). */
+  /** Droplets per SplatBlock call that the projector should use (its scratch arrays' size); a
+   * multiple of the eight droplets SplatBlock projects at once. */
   static constexpr std::size_t BlockSize = 64;
 
 private:
@@ -55,8 +54,7 @@ private:
     Eigen::Vector3d source, origin, u, v, normal;
     double su, sv;
     double inverseSu, inverseSv;
-    std::vector<float> inverseRayLength2; ///< 1/|P − S|² for every pixel centre P
-    double planeDistance;                 ///< (origin − source)·normal
+    double planeDistance; ///< (origin − source)·normal
     double inversePlaneDistance;
     double originU, originV; ///< (origin − source)·u and ·v
     int columns, rows;
@@ -66,44 +64,37 @@ private:
   static constexpr double SmallAngle = 0.02;
 
   /** What SplatBlock computes for each droplet of a block before any pixel: t (the magnification
-   * at x), the pixel position (ci, cj) of its projection, the conservative projected radius, |w|²
-   * and w·n (w = x − S), and the quadratic form (qa, qb, qc) of b² on the detector. */
+   * at x), |w|² and w·n (w = x − S), the projection (ci, cj) in pixels, the footprint box
+   * [i0, i1] × [j0, j1] in the task's rows (from the conservative projected radius), the pixel
+   * (baseI, baseJ) below the projection and the projection's offset (fu, fv) from it, what b²
+   * needs (vdrrSplatter.cxx, SquaredDistance), and how the droplet is splatted (kind). */
   struct ProjectedBlock
   {
-    double t[BlockSize], ci[BlockSize], cj[BlockSize], radius[BlockSize], w2[BlockSize], wn[BlockSize], qa[BlockSize],
-      qb[BlockSize], qc[BlockSize];
+    double t[BlockSize], w2[BlockSize], wn[BlockSize], ci[BlockSize], cj[BlockSize];
+    std::int32_t i0[BlockSize], i1[BlockSize], j0[BlockSize], j1[BlockSize], baseI[BlockSize], baseJ[BlockSize];
+    float fu[BlockSize], fv[BlockSize], qa[BlockSize], qb[BlockSize], qc2[BlockSize], hu2[BlockSize], hv2[BlockSize],
+      h2[BlockSize];
+    std::int32_t kind[BlockSize]; ///< how it is splatted (vdrrSplatter.cxx: Kind)
   };
 
   /** Add the footprint of droplet k of the block, any size, one pixel at a time. */
   void SplatPixels(const ViewData & d,
                    const ProjectedBlock & p,
                    std::size_t k,
-                   double mu,
+                   float mu,
                    float * image,
                    unsigned rowBegin,
                    unsigned rowEnd) const;
-  /** Add the footprints of the block's droplets, four droplets at a time, where they fit in a
-   * window of 4 × 4 pixels; SplatPixels does the others. Needs 4 columns and 4 rows in
-   * [rowBegin, rowEnd). */
-  void SplatWindowed(const ViewData & d,
-                     const ProjectedBlock & p,
-                     std::size_t count,
-                     const float * mus,
-                     std::size_t muStride,
-                     float * image,
-                     unsigned rowBegin,
-                     unsigned rowEnd) const;
-  /** Four droplets' windows (SplatWindowed): boxes, windows, where each window starts in the
-   * image, μ and scale, and which droplets SplatPixels does (−1). Vector types where GCC or Clang
-   * has them. */
-  struct GroupWindows;
-  /** SplatWindowed for droplets k … k + 3, with windows of Rows × Columns pixels. */
-  template<int Rows, int Columns>
-  void SplatGroupWindows(const ViewData & d,
-                         const GroupWindows & g,
-                         const ProjectedBlock & p,
-                         std::size_t k,
-                         float * image) const;
+  /** Add the 2 × 2 windows of droplets k … k + Group − 1 of the block (all of that kind, or to be
+   * skipped), in their order. */
+  template<std::size_t Group>
+  void SplatGroup(const ViewData & d,
+                  const ProjectedBlock & p,
+                  std::size_t k,
+                  const float * mus,
+                  std::size_t muStride,
+                  float * image,
+                  int endRow) const;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

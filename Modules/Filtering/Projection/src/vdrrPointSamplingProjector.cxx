@@ -218,7 +218,7 @@ PointSamplingProjector::Project(const CompiledScene & scene,
         body(i);
     }
   };
-  const Splatter splatter(geometry, rho, weight, parallel);
+  const Splatter splatter(geometry, rho, weight);
   const unsigned threads =
     threader ? std::max(1u, std::min(threader->GetNumberOfWorkUnits(), threader->GetMaximumNumberOfThreads())) : 1u;
   const std::size_t views = geometry.NumberOfViews();

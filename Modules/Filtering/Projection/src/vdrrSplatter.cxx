@@ -1,121 +1,233 @@
 #include "vdrrSplatter.h"
 
-#include <algorithm>
-#include <cstdint>
-#include <cstring>
-#include <stdexcept>
-
+#include "vdrrSplatVectors.h"
 #include "vdrrTargetClones.h"
-
-// The pixel loops are inlined into each instruction-set clone of SplatBlock; left to itself, the
-// compiler calls them as functions of the baseline instruction set.
-#if defined(__GNUC__)
-#define VDRR_INLINE [[gnu::always_inline]] inline
-#else
-#define VDRR_INLINE inline
-#endif
 
 namespace vdrr
 {
 
 namespace
 {
-// std::floor and std::ceil are library calls on baseline x86-64 (no SSE4.1 rounding instruction);
-// these are the same for the values in question (|x| < 2^31) and inline to a conversion.
-inline int
-FloorToInt(double x)
+using namespace splat;
+
+/** Droplets SplatBlock projects at once, one in each lane. */
+constexpr std::size_t Lanes = 8;
+
+/** The pixels within `ri` columns and `rj` rows of the projection (ci, cj), in the image's columns
+ * and in the rows [firstRow, endRow) of a task: [i0, i1] × [j0, j1], empty where i0 > i1 or
+ * j0 > j1; and the pixel (baseI, baseJ) below the projection. One droplet (Real = double) or eight
+ * (Real = Double8) at a time: the same rule either way. Clamping first keeps the conversions
+ * defined (a NaN becomes the bound) and changes no box; the clamp of the base changes none of a
+ * droplet whose box is not empty. */
+template<class Int>
+struct FootprintBox
 {
-  const int i = static_cast<int>(x);
-  return i - (x < i);
+  Int i0, i1, j0, j1, baseI, baseJ;
+};
+
+template<class Real, class Int = decltype(FloorToInt(Real {}))>
+VDRR_INLINE FootprintBox<Int>
+BoxOf(const Real & ci, const Real & cj, const Real & ri, const Real & rj, int columns, int firstRow, int endRow)
+{
+  const Real left = Real {} - 1.0;
+  const Real right = Real {} + columns;
+  const Real top = Real {} + (firstRow - 1.0);
+  const Real bottom = Real {} + static_cast<double>(endRow);
+  FootprintBox<Int> b;
+  b.i0 = Max(Int {} + 0, CeilToInt(Clamp(ci - ri, left, right)));
+  b.i1 = Min(Int {} + (columns - 1), FloorToInt(Clamp(ci + ri, left, right)));
+  b.j0 = Max(Int {} + firstRow, CeilToInt(Clamp(cj - rj, top, bottom)));
+  b.j1 = Min(Int {} + (endRow - 1), FloorToInt(Clamp(cj + rj, top, bottom)));
+  b.baseI = FloorToInt(Clamp(ci, left - ri, right + ri));
+  b.baseJ = FloorToInt(Clamp(cj, top - rj, bottom + rj));
+  return b;
 }
 
-inline int
-CeilToInt(double x)
+/** How SplatBlock treats a droplet of a view. */
+enum Kind : std::int32_t
 {
-  const int i = static_cast<int>(x);
-  return i + (x > i);
+  Skip = 0,    ///< no pixel of the task's rows: behind the source, off the detector, empty box
+  ByPixel = 1, ///< near the source (exact footprint bound) or a box too large: pixel by pixel
+  Window2 = 2, ///< a box of at most 2 × 2 pixels: one vector of 4 pixels
+  Window4 = 3  ///< a box of at most 4 × 4 pixels: one vector of 16 pixels
+};
+/** The largest window (and the rows and columns a task needs for windows). */
+constexpr int Window = 4;
+
+// Documentation/Method.md §7, b from the detector plane. With h = H − S (H the central projection
+// of x, t the magnification at x) and Δ = P − H = du·u + dv·v for a pixel P,
+// (P − S) × (x − S) = Δ × h / t, so
+//
+//   b² = (|Δ|²|h|² − (Δ·h)²) / (t²·|P − S|²),   |P − S|² = |h|² + 2Δ·h + |Δ|².
+//
+// The numerator is the quadratic form qa·du² + 2qc·du·dv + qb·dv² (qa, qb, qc with the 1/t²), the
+// denominator is linear and quadratic in (du, dv): everything is in terms of the small offset Δ,
+// so nothing cancels, and single precision (what the image stores) is enough. du and dv are taken
+// from the pixel (baseI, baseJ) below the projection: du = (i − baseI − fu)·su, with the integer
+// i − baseI exact in a float. The pixel-by-pixel way (one pixel: Real = Term = float) and the
+// windowed ways (a window of one droplet: Real a vector, Term = float; four droplets' windows:
+// Term a vector too) compute each pixel with the same numbers in the same order, so they agree to
+// the last bit; every operation is a correctly rounded IEEE one, so every instruction set too.
+template<class Real, class Term>
+VDRR_INLINE Real
+SquaredDistance(const Real & du,
+                const Real & dv,
+                const Term & qa,
+                const Term & qb,
+                const Term & qc2,
+                const Term & hu2,
+                const Term & hv2,
+                const Term & h2)
+{
+  const Real numerator = (qa * du + qc2 * dv) * du + qb * dv * dv;
+  const Real denominator = ((hu2 * du + hv2 * dv) + h2) + (du * du + dv * dv);
+  return numerator / denominator;
 }
 
-#if defined(__GNUC__)
-// Four droplets at once (Splatter::SplatWindowed), as GCC and Clang vector types: one instruction
-// per operation with AVX, two on baseline x86-64. Comparisons give masks of −1 (true) and 0.
-#define VDRR_WINDOWED_SPLAT 1
-// These helpers are always inlined, so no vector is ever passed by the baseline ABI.
-#pragma GCC diagnostic ignored "-Wpsabi"
-using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
-using Float4 = float __attribute__((vector_size(4 * sizeof(float))));
-using Int4 = std::int32_t __attribute__((vector_size(4 * sizeof(std::int32_t))));
-constexpr std::size_t Lanes = 4;
+/** μ·w·s(b) = scale·√(ρ² − b²) for b < ρ, else an exact 0 (scale = 2μw); one pixel, or a window
+ * of them lane by lane (std::max(x, 0) is x < 0 ? 0 : x). */
+VDRR_INLINE float
+PixelValue(float b2, float rho2, float scale)
+{
+  return scale * std::sqrt(std::max(rho2 - b2, 0.0f));
+}
 
-template<class Vector, class T>
+template<class Vector, class Scale>
 VDRR_INLINE Vector
-LoadLanes(const T * p)
+PixelValues(const Vector & b2, float rho2, const Scale & scale)
 {
-  Vector v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+  Vector inside = rho2 - b2;
+  inside = inside < 0 ? Vector {} : inside;
+  Vector root;
+  for (std::size_t l = 0; l < sizeof(Vector) / sizeof(float); ++l)
+    root[l] = std::sqrt(inside[l]);
+  return scale * root;
 }
 
-VDRR_INLINE Double4
-Broadcast(double x)
+/** A window of N × N pixels as one vector, row-major (lane N·r + c is pixel (c, r) of the
+ * window): its vector types, and the column and row of each lane. */
+template<int N>
+struct WindowOf;
+
+template<>
+struct WindowOf<2>
 {
-  return Double4 {} + x;
+  using Floats = Float4;
+  using Ints = Int4;
+  static constexpr Ints column = { 0, 1, 0, 1 };
+  static constexpr Ints row = { 0, 0, 1, 1 };
+};
+
+template<>
+struct WindowOf<4>
+{
+  using Floats = Float16;
+  using Ints = Int16;
+  static constexpr Ints column = { 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3 };
+  static constexpr Ints row = { 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3 };
+};
+
+/** The lanes of a window inside the box [first, last] × [top, bottom] (window coordinates). */
+template<int N>
+VDRR_INLINE typename WindowOf<N>::Ints
+BoxMask(int first, int last, int top, int bottom)
+{
+  return InsideMask(WindowOf<N>::column, WindowOf<N>::row, first, last, top, bottom);
 }
 
-/** max(lo, min(x, hi)) lane by lane; a NaN lane gives lo. */
-VDRR_INLINE Double4
-Clamp(Double4 x, double lo, double hi)
+/** Add row r of the window `values` to the N pixels at `pixels`, one vector. */
+VDRR_INLINE void
+AddRow(float * pixels, Float4 values, int r)
 {
-  x = x > lo ? x : Broadcast(lo);
-  return x < hi ? x : Broadcast(hi);
+  using Float2 = float __attribute__((vector_size(2 * sizeof(float))));
+  const Float2 row =
+    r == 0 ? __builtin_shufflevector(values, values, 0, 1) : __builtin_shufflevector(values, values, 2, 3);
+  StoreLanes(pixels, LoadLanes<Float2>(pixels) + row);
 }
 
-/** FloorToInt and CeilToInt lane by lane (a true mask is −1). */
-VDRR_INLINE Int4
-FloorToInt(Double4 x)
+VDRR_INLINE void
+AddRow(float * pixels, const Float16 & values, int r)
 {
-  const Int4 i = __builtin_convertvector(x, Int4);
-  return i + __builtin_convertvector(x < __builtin_convertvector(i, Double4), Int4);
+  const Float4 row = r == 0   ? __builtin_shufflevector(values, values, 0, 1, 2, 3)
+                     : r == 1 ? __builtin_shufflevector(values, values, 4, 5, 6, 7)
+                     : r == 2 ? __builtin_shufflevector(values, values, 8, 9, 10, 11)
+                              : __builtin_shufflevector(values, values, 12, 13, 14, 15);
+  StoreLanes(pixels, LoadLanes<Float4>(pixels) + row);
 }
 
-VDRR_INLINE Int4
-CeilToInt(Double4 x)
+/** One droplet as its pixels need it (the numbers of SplatPixels's loop). */
+struct PixelTerms
 {
-  const Int4 i = __builtin_convertvector(x, Int4);
-  return i - __builtin_convertvector(x > __builtin_convertvector(i, Double4), Int4);
+  int i0, i1, j0, j1, baseI, baseJ;
+  float fu, fv, su, sv, qa, qb, qc2, hu2, hv2, h2, rho2, scale;
+};
+
+/** PixelTerms of droplet k of a projected block (Splatter::ProjectedBlock, of view d). */
+template<class View, class Block>
+VDRR_INLINE PixelTerms
+TermsOf(const View & d, const Block & p, std::size_t k, float mu, double rho2, double weight)
+{
+  PixelTerms w;
+  w.i0 = p.i0[k];
+  w.i1 = p.i1[k];
+  w.j0 = p.j0[k];
+  w.j1 = p.j1[k];
+  w.baseI = p.baseI[k];
+  w.baseJ = p.baseJ[k];
+  w.fu = p.fu[k];
+  w.fv = p.fv[k];
+  w.su = static_cast<float>(d.su);
+  w.sv = static_cast<float>(d.sv);
+  w.qa = p.qa[k];
+  w.qb = p.qb[k];
+  w.qc2 = p.qc2[k];
+  w.hu2 = p.hu2[k];
+  w.hv2 = p.hv2[k];
+  w.h2 = p.h2[k];
+  w.rho2 = static_cast<float>(rho2);
+  w.scale = static_cast<float>(mu * weight * 2);
+  return w;
 }
 
-VDRR_INLINE Int4
-Max(Int4 a, Int4 b)
+/** One droplet's window of N × N pixels whose first pixel is (windowI, windowJ): the pixels of
+ * its box as SplatPixels computes them, exact zeros elsewhere, added to the image row by row. */
+template<int N>
+VDRR_INLINE void
+SplatWindow(float * image, std::ptrdiff_t columns, int windowI, int windowJ, const PixelTerms & w)
 {
-  return a > b ? a : b;
+  using Floats = typename WindowOf<N>::Floats;
+  using Ints = typename WindowOf<N>::Ints;
+  const Floats du = (__builtin_convertvector(WindowOf<N>::column + (windowI - w.baseI), Floats) - w.fu) * w.su;
+  const Floats dv = (__builtin_convertvector(WindowOf<N>::row + (windowJ - w.baseJ), Floats) - w.fv) * w.sv;
+  const Floats value = PixelValues(SquaredDistance(du, dv, w.qa, w.qb, w.qc2, w.hu2, w.hv2, w.h2), w.rho2, w.scale);
+  const Ints inBox = BoxMask<N>(w.i0 - windowI, w.i1 - windowI, w.j0 - windowJ, w.j1 - windowJ);
+  const Floats masked = reinterpret_cast<Floats>(reinterpret_cast<Ints>(value) & inBox);
+  float * window = image + static_cast<std::ptrdiff_t>(windowJ) * columns + windowI;
+  for (int r = 0; r < N; ++r)
+    AddRow(window + r * columns, masked, r);
 }
+/** What N consecutive droplets of a block are to SplatBlock: a run to take together (SplatGroup:
+ * 2 × 2 windows and droplets to skip, at least one window), a run to skip, or neither. */
+enum class Run
+{
+  Neither,
+  Skip,
+  Windows2
+};
 
-VDRR_INLINE Int4
-Min(Int4 a, Int4 b)
+template<std::size_t N>
+VDRR_INLINE Run
+RunOf(const std::int32_t * kinds)
 {
-  return a < b ? a : b;
+  static_assert(Skip == 0 && ByPixel == 1 && Window2 == 2 && Window4 == 3, "the bits of the kinds");
+  std::int32_t any = 0;
+  for (std::size_t m = 0; m < N; ++m)
+    any |= kinds[m];
+  return (any & 1) ? Run::Neither : any == 0 ? Run::Skip : Run::Windows2;
 }
-#endif
 } // namespace
 
-#if VDRR_WINDOWED_SPLAT
-struct Splatter::GroupWindows
-{
-  Int4 i0, i1, j0, j1;   // the footprint boxes, as SplatPixels computes them
-  Int4 windowI, windowJ; // each window's first column and row
-  Int4 general;          // −1: SplatPixels does this droplet
-  Int4 offset;           // windowJ · columns + windowI (a view has fewer than 2³¹ pixels)
-  Float4 scale;          // 2μw
-  const float * mu;      // the four droplets' μ, every muStride
-  std::size_t muStride;
-  std::size_t droplets; // of the four that are in the block
-  bool allWindowed;     // four droplets, none for SplatPixels
-  unsigned rowBegin, rowEnd;
-};
-#endif
-
-Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weight, const ParallelFor & parallelFor)
+Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weight)
   : m_Rho(rho)
   , m_Rho2(rho * rho)
   , m_Weight(weight)
@@ -153,38 +265,8 @@ Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weigh
     const double alpha = std::asin(SmallAngle);
     const double cosTilted = std::max(1e-3, std::cos(std::min(phi + alpha, 0.5 * M_PI)));
     d.footprintFactor = 1 / (std::cos(alpha) * cosTilted * cosTilted);
-    d.inverseRayLength2.resize(static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows));
     m_PixelsPerView = static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows);
-    m_Views.push_back(std::move(d));
-  }
-  // 1/|P − S|² for every pixel centre P of every view, one task per (view, band of 64 rows).
-  constexpr int bandRows = 64;
-  const int bands = m_Views.empty() ? 0 : (m_Views.front().rows + bandRows - 1) / bandRows;
-  const auto fill = [this, bands](std::size_t task)
-  {
-    ViewData & d = m_Views[task / bands];
-    const int band = static_cast<int>(task % bands);
-    const Eigen::Vector3d toOrigin = d.origin - d.source;
-    const Eigen::Vector3d stepU = d.su * d.u;
-    for (int j = band * bandRows; j < std::min(d.rows, (band + 1) * bandRows); ++j)
-    {
-      const Eigen::Vector3d rowStart = toOrigin + (j * d.sv) * d.v;
-      float * out = d.inverseRayLength2.data() + static_cast<std::size_t>(j) * d.columns;
-      for (int i = 0; i < d.columns; ++i)
-      {
-        out[i] = static_cast<float>(1 / (rowStart + i * stepU).squaredNorm());
-      }
-    }
-  };
-  const std::size_t tasks = m_Views.size() * static_cast<std::size_t>(bands);
-  if (parallelFor)
-  {
-    parallelFor(tasks, fill);
-  }
-  else
-  {
-    for (std::size_t task = 0; task < tasks; ++task)
-      fill(task);
+    m_Views.push_back(d);
   }
 }
 
@@ -200,241 +282,21 @@ Splatter::Splat(std::size_t view,
   SplatBlock(view, &x.x(), &x.y(), &x.z(), &m, 1, image, rowBegin, rowEnd);
 }
 
-// Documentation/Method.md §7, b from the detector plane: with h = H − S (H the projection of x) and
-// Δ = P − H for a pixel P, (P − S) × (x − S) = Δ × h / t, so b² = (|Δ|²|h|² − (Δ·h)²) / (t²·|P − S|²).
-// With Δ = du·u + dv·v the numerator is the quadratic form qa·du² + 2qc·du·dv + qb·dv² (nothing
-// cancels: everything is in terms of the small offset Δ), and 1/|P − S|² comes from a per-view
-// table, so a pixel costs a handful of multiplications and no division. Both ways of visiting the
-// pixels (SplatPixels, SplatWindowed) compute each pixel with these functions, one droplet at a time
-// (Real = double) or four (Real = Double4), so they agree to the last bit.
-namespace
-{
-template<class Real>
-struct FootprintRow
-{
-  Real linear, constant; // 2qc·dv and qb·dv², the parts of the form fixed along a row
-};
-
-template<class Real>
-VDRR_INLINE FootprintRow<Real>
-RowTerms(Real qb, Real qc, Real dv)
-{
-  return { 2 * qc * dv, qb * dv * dv };
-}
-
-template<class Real>
-VDRR_INLINE Real
-SquaredDistance(Real qa, const FootprintRow<Real> & row, Real du, Real inverseRayLength2)
-{
-  return ((qa * du + row.linear) * du + row.constant) * inverseRayLength2;
-}
-
-/** √(ρ² − b²) for b < ρ, else 0: half the path length s(b) = 2√(ρ² − b²) (the caller's scale has
- * the 2). Branch-free (adding an exact 0 outside the droplet changes nothing): whether a pixel of
- * the footprint box falls inside the droplet is too irregular for a branch predictor. Single
- * precision is what the image stores anyway. */
-VDRR_INLINE float
-PathLength(double b2, double rho2)
-{
-  return std::sqrt(static_cast<float>(std::max(rho2 - b2, 0.0)));
-}
-
-#if VDRR_WINDOWED_SPLAT
-/** PathLength lane by lane (std::max(x, 0) is x < 0 ? 0 : x). */
-VDRR_INLINE Float4
-PathLength(Double4 b2, double rho2)
-{
-  Double4 inside = rho2 - b2;
-  inside = inside < 0 ? Broadcast(0) : inside;
-  const Float4 insideF = __builtin_convertvector(inside, Float4);
-  Float4 s;
-  for (std::size_t l = 0; l < Lanes; ++l)
-    s[l] = std::sqrt(insideF[l]);
-  return s;
-}
-#endif
-} // namespace
-
-#if VDRR_WINDOWED_SPLAT
-template<int Rows, int Columns>
-VDRR_INLINE void
-Splatter::SplatGroupWindows(const ViewData & d,
-                            const GroupWindows & g,
-                            const ProjectedBlock & p,
-                            std::size_t k,
-                            float * image) const
-{
-  // The Rows × Columns pixels of each of the four windows, lane by lane, as SplatPixels computes
-  // them.
-  const Double4 ci = LoadLanes<Double4>(p.ci + k);
-  const Double4 cj = LoadLanes<Double4>(p.cj + k);
-  const Double4 qa = LoadLanes<Double4>(p.qa + k);
-  const Double4 qb = LoadLanes<Double4>(p.qb + k);
-  const Double4 qc = LoadLanes<Double4>(p.qc + k);
-  const float * inverseRayLength2 = d.inverseRayLength2.data();
-  const std::ptrdiff_t columns = d.columns;
-  float value[Rows * Columns][Lanes];
-  Int4 inColumns[Columns];
-  for (int c = 0; c < Columns; ++c)
-  {
-    const Int4 i = g.windowI + c;
-    inColumns[c] = (i >= g.i0) & (i <= g.i1);
-  }
-  for (int r = 0; r < Rows; ++r)
-  {
-    const Int4 j = g.windowJ + r;
-    const FootprintRow<Double4> row = RowTerms(qb, qc, (__builtin_convertvector(j, Double4) - cj) * d.sv);
-    const Int4 inRows = (j >= g.j0) & (j <= g.j1);
-    for (int c = 0; c < Columns; ++c)
-    {
-      const Int4 i = g.windowI + c;
-      Float4 inverse;
-      for (std::size_t l = 0; l < Lanes; ++l)
-        inverse[l] = inverseRayLength2[static_cast<std::ptrdiff_t>(g.offset[l]) + r * columns + c];
-      const Double4 du = (__builtin_convertvector(i, Double4) - ci) * d.su;
-      const Float4 s = PathLength(SquaredDistance(qa, row, du, __builtin_convertvector(inverse, Double4)), m_Rho2);
-      const Float4 contribution = (inRows & inColumns[c]) ? g.scale * s : Float4 {};
-      std::memcpy(value[r * Columns + c], &contribution, sizeof contribution);
-    }
-  }
-  // The droplets add their windows in their order (SplatPixels for those it must do).
-  const auto add = [&](std::size_t l)
-  {
-    float * window = image + g.offset[l];
-    for (int r = 0; r < Rows; ++r)
-      for (int c = 0; c < Columns; ++c)
-        window[r * columns + c] += value[r * Columns + c][l];
-  };
-  if (g.allWindowed)
-  {
-    add(0);
-    add(1);
-    add(2);
-    add(3);
-    return;
-  }
-  for (std::size_t l = 0; l < g.droplets; ++l)
-  {
-    if (g.general[l])
-      SplatPixels(d, p, k + l, g.mu[l * g.muStride], image, g.rowBegin, g.rowEnd);
-    else
-      add(l);
-  }
-}
-
-VDRR_INLINE void
-Splatter::SplatWindowed(const ViewData & d,
-                        const ProjectedBlock & p,
-                        std::size_t count,
-                        const float * mus,
-                        std::size_t muStride,
-                        float * image,
-                        unsigned rowBegin,
-                        unsigned rowEnd) const
-{
-  // A footprint is usually one to three pixels on a side: a loop over so few pixels, droplet by
-  // droplet, costs more in branches (its trip counts) than in arithmetic. Here four droplets are
-  // done at once, one in each lane: each gets a window of N × N pixels, N the largest side of the
-  // four footprint boxes [i0, i1] × [j0, j1] (at most 4), placed to contain its box and to lie in
-  // the image and in the rows this task owns; the window's pixels outside the box, and all of a
-  // window whose box is empty, add an exact 0. The droplets then add their windows to the image in
-  // their order, so that each pixel sums the same terms in the same order as SplatPixels would
-  // give it. Droplets that SplatPixels would skip or treat specially, or whose box is larger, go
-  // to it instead. p holds valid numbers up to count rounded up to Lanes (SplatBlock pads it).
-  constexpr int Window = 4;
-  const double columns = d.columns;
-  const double firstRow = rowBegin;
-  const double endRow = rowEnd;
-  const double nearLimit = m_Rho / SmallAngle;
-  alignas(16) float scale[BlockSize];
-  for (std::size_t k = 0; k < count; ++k)
-    scale[k] = static_cast<float>(mus[k * muStride] * m_Weight * 2);
-  for (std::size_t k = count; k % Lanes != 0; ++k)
-    scale[k] = 0;
-  GroupWindows g;
-  g.muStride = muStride;
-  g.rowBegin = rowBegin;
-  g.rowEnd = rowEnd;
-  for (std::size_t k = 0; k < count; k += Lanes)
-  {
-    const Double4 t = LoadLanes<Double4>(p.t + k);
-    const Double4 wn = LoadLanes<Double4>(p.wn + k);
-    const Double4 ci = LoadLanes<Double4>(p.ci + k);
-    const Double4 cj = LoadLanes<Double4>(p.cj + k);
-    const Double4 radius = LoadLanes<Double4>(p.radius + k);
-    // The box of SplatPixels. Clamping first keeps the conversions defined (a NaN becomes the
-    // bound) and changes no box.
-    const Double4 ri = radius * d.inverseSu;
-    const Double4 rj = radius * d.inverseSv;
-    g.i0 = Max(Int4 {} + 0, CeilToInt(Clamp(ci - ri, -1.0, columns)));
-    g.i1 = Min(Int4 {} + (d.columns - 1), FloorToInt(Clamp(ci + ri, -1.0, columns)));
-    g.j0 = Max(Int4 {} + static_cast<std::int32_t>(rowBegin), CeilToInt(Clamp(cj - rj, firstRow - 1, endRow)));
-    g.j1 = Min(Int4 {} + static_cast<std::int32_t>(rowEnd - 1), FloorToInt(Clamp(cj + rj, firstRow - 1, endRow)));
-    // SplatPixels's early returns (t ≤ 1, a near droplet, far off the detector) as a mask.
-    const auto valid =
-      (t > 1) & ((wn > nearLimit) | (wn < -nearLimit)) & (ci < 1.0e9) & (ci > -1.0e9) & (cj < 1.0e9) & (cj > -1.0e9);
-    const Int4 fits = __builtin_convertvector(valid, Int4) & (g.i1 - g.i0 < Window) & (g.j1 - g.j0 < Window);
-    const Int4 windowed = fits & (g.i0 <= g.i1) & (g.j0 <= g.j1);
-    g.general = ~fits;
-    // Square windows (rectangular ones, with sixteen kinds of window, measured no faster) of the
-    // largest side of the windowed boxes, at least one pixel, in the image and in [rowBegin, rowEnd).
-    const Int4 sides = windowed ? Max(g.i1 - g.i0, g.j1 - g.j0) + 1 : Int4 {};
-    const int side = std::max(std::max(sides[0], sides[1]), std::max(sides[2], sides[3]));
-    const bool anyGeneral = g.general[0] | g.general[1] | g.general[2] | g.general[3];
-    if (side == 0 && !anyGeneral)
-    {
-      continue; // all four boxes empty (the droplets of a block are near each other: often)
-    }
-    const int n = std::max(side, 1);
-    g.windowI = Min(g.i0, Int4 {} + (d.columns - n));
-    g.windowJ = Min(g.j0, Int4 {} + static_cast<std::int32_t>(rowEnd - n));
-    g.offset = g.windowJ * d.columns + g.windowI;
-    g.scale = LoadLanes<Float4>(scale + k);
-    g.mu = mus + k * muStride;
-    g.droplets = std::min(Lanes, count - k);
-    g.allWindowed = g.droplets == Lanes && !anyGeneral;
-    // (Only droplets for SplatPixels gives an empty 1 × 1 window to the others: it adds nothing.)
-    switch (n)
-    {
-      case 1:
-        SplatGroupWindows<1, 1>(d, g, p, k, image);
-        break;
-      case 2:
-        SplatGroupWindows<2, 2>(d, g, p, k, image);
-        break;
-      case 3:
-        SplatGroupWindows<3, 3>(d, g, p, k, image);
-        break;
-      default:
-        SplatGroupWindows<4, 4>(d, g, p, k, image);
-        break;
-    }
-  }
-}
-#endif
-
 VDRR_INLINE void
 Splatter::SplatPixels(const ViewData & d,
                       const ProjectedBlock & p,
                       std::size_t k,
-                      double mu,
+                      float mu,
                       float * image,
                       unsigned rowBegin,
                       unsigned rowEnd) const
 {
-  const double t = p.t[k];
-  const double ci = p.ci[k];
-  const double cj = p.cj[k];
-  double radius = p.radius[k];
-  if (!(t > 1))
-  {
-    return; // behind the source, or beyond the detector (or wn = 0): no ray from source to pixel reaches it
-  }
+  PixelTerms w = TermsOf(d, p, k, mu, m_Rho2, m_Weight);
   // The droplet subtends a half-angle α = asin(ρ/|w|); a ray inside that cone meets the plane within
   // |H − S|·tan α / cos²(φ + α) = t·ρ / (cos α·cos²(φ + α)) of H, φ the ray's obliquity. The block
   // used the view's bound on 1/(cos α·cos²(φ + α)) over the whole detector, valid while α is below
   // asin(SmallAngle) (|w| ≥ |w·n|); closer droplets get the exact value here.
-  if (!(m_Rho < SmallAngle * std::abs(p.wn[k])))
+  if (!(static_cast<float>(m_Rho) < static_cast<float>(SmallAngle * std::abs(p.wn[k])))) // as SplatBlock decides it
   {
     const double distance = std::sqrt(p.w2[k]);
     if (distance <= m_Rho)
@@ -446,37 +308,94 @@ Splatter::SplatPixels(const ViewData & d,
     const double cosPhi = std::abs(p.wn[k]) / distance;
     const double sinPhi = std::sqrt(std::max(0.0, 1 - cosPhi * cosPhi));
     const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
-    radius = t * m_Rho / (cosAlpha * cosTilted * cosTilted);
+    const double radius = p.t[k] * m_Rho / (cosAlpha * cosTilted * cosTilted);
+    const FootprintBox<int> box = BoxOf(p.ci[k],
+                                        p.cj[k],
+                                        radius * d.inverseSu,
+                                        radius * d.inverseSv,
+                                        d.columns,
+                                        static_cast<int>(rowBegin),
+                                        static_cast<int>(rowEnd));
+    w.i0 = box.i0;
+    w.i1 = box.i1;
+    w.j0 = box.j0;
+    w.j1 = box.j1;
+    w.baseI = box.baseI;
+    w.baseJ = box.baseJ;
+    w.fu = static_cast<float>(p.ci[k] - box.baseI);
+    w.fv = static_cast<float>(p.cj[k] - box.baseJ);
   }
-  if (!(std::abs(cj) < 1.0e9 && std::abs(ci) < 1.0e9))
+  for (int j = w.j0; j <= w.j1; ++j)
   {
-    return; // projects far off the detector (also keeps the integer conversions defined)
-  }
-  // Rows first: a task that owns a band of rows rejects most droplets here, cheaply.
-  const int j0 = std::max(static_cast<int>(rowBegin), CeilToInt(cj - radius * d.inverseSv));
-  const int j1 = std::min(static_cast<int>(rowEnd) - 1, FloorToInt(cj + radius * d.inverseSv));
-  if (j0 > j1)
-  {
-    return;
-  }
-  const int i0 = std::max(0, CeilToInt(ci - radius * d.inverseSu));
-  const int i1 = std::min(d.columns - 1, FloorToInt(ci + radius * d.inverseSu));
-  if (i0 > i1)
-  {
-    return;
-  }
-  const float scale = static_cast<float>(mu * m_Weight * 2);
-  for (int j = j0; j <= j1; ++j)
-  {
-    const FootprintRow<double> row = RowTerms(p.qb[k], p.qc[k], (j - cj) * d.sv);
-    const std::size_t rowStart = static_cast<std::size_t>(j) * static_cast<std::size_t>(d.columns);
-    float * pixels = image + rowStart;
-    const float * inverseRow = d.inverseRayLength2.data() + rowStart;
-    for (int i = i0; i <= i1; ++i)
+    const float dv = (static_cast<float>(j - w.baseJ) - w.fv) * w.sv;
+    float * pixels = image + static_cast<std::size_t>(j) * static_cast<std::size_t>(d.columns);
+    for (int i = w.i0; i <= w.i1; ++i)
     {
-      pixels[i] +=
-        scale * PathLength(SquaredDistance(p.qa[k], row, (i - ci) * d.su, static_cast<double>(inverseRow[i])), m_Rho2);
+      const float du = (static_cast<float>(i - w.baseI) - w.fu) * w.su;
+      pixels[i] += PixelValue(SquaredDistance(du, dv, w.qa, w.qb, w.qc2, w.hu2, w.hv2, w.h2), w.rho2, w.scale);
     }
+  }
+}
+
+template<std::size_t Group>
+VDRR_INLINE void
+Splatter::SplatGroup(const ViewData & d,
+                     const ProjectedBlock & p,
+                     std::size_t k,
+                     const float * mus,
+                     std::size_t muStride,
+                     float * image,
+                     int endRow) const
+{
+  // Group consecutive droplets of 2 × 2 windows (or to skip), one droplet in each lane of a vector,
+  // one pixel of the windows at a time: the windows are placed as SplatWindow<2> places them, each pixel is
+  // computed as there, and the droplets add their windows in their order.
+  using Floats = typename VectorsOf<Group>::Floats;
+  using Ints = typename VectorsOf<Group>::Ints;
+  using Doubles = typename VectorsOf<Group>::Doubles;
+  const Ints i0 = LoadLanes<Ints>(p.i0 + k), i1 = LoadLanes<Ints>(p.i1 + k);
+  const Ints j0 = LoadLanes<Ints>(p.j0 + k), j1 = LoadLanes<Ints>(p.j1 + k);
+  // −1 in the lanes of droplets with a window, 0 in those of droplets to skip, which add an exact
+  // 0 (their boxes, clamped to the image and the task's rows, place their windows there too).
+  const Ints windowed = ((LoadLanes<Ints>(p.kind + k) ^ int(Window2)) - 1) >> 31;
+  // min(i0, columns − 2) and min(j0, endRow − 2), by arithmetic (InsideMask).
+  const Ints overI = i0 - (d.columns - 2), overJ = j0 - (endRow - 2);
+  const Ints windowI = i0 - (overI & ~(overI >> 31));
+  const Ints windowJ = j0 - (overJ & ~(overJ >> 31));
+  const float su = static_cast<float>(d.su);
+  const float sv = static_cast<float>(d.sv);
+  const Ints fromBaseI = windowI - LoadLanes<Ints>(p.baseI + k);
+  const Ints fromBaseJ = windowJ - LoadLanes<Ints>(p.baseJ + k);
+  const Floats fu = LoadLanes<Floats>(p.fu + k), fv = LoadLanes<Floats>(p.fv + k);
+  const Floats qa = LoadLanes<Floats>(p.qa + k), qb = LoadLanes<Floats>(p.qb + k);
+  const Floats qc2 = LoadLanes<Floats>(p.qc2 + k), hu2 = LoadLanes<Floats>(p.hu2 + k);
+  const Floats hv2 = LoadLanes<Floats>(p.hv2 + k), h2 = LoadLanes<Floats>(p.h2 + k);
+  Floats mu;
+  for (std::size_t m = 0; m < Group; ++m)
+    mu[m] = mus[m * muStride];
+  const Floats scale = __builtin_convertvector(__builtin_convertvector(mu, Doubles) * m_Weight * 2, Floats);
+  const float rho2 = static_cast<float>(m_Rho2);
+  Floats value[2][2];
+  for (int r = 0; r < 2; ++r)
+  {
+    const Floats dv = (__builtin_convertvector(fromBaseJ + r, Floats) - fv) * sv;
+    for (int c = 0; c < 2; ++c)
+    {
+      const Floats du = (__builtin_convertvector(fromBaseI + c, Floats) - fu) * su;
+      const Floats v = PixelValues(SquaredDistance(du, dv, qa, qb, qc2, hu2, hv2, h2), rho2, scale);
+      const Ints inBox =
+        InsideMask(Ints {} + c, Ints {} + r, i0 - windowI, i1 - windowI, j0 - windowJ, j1 - windowJ) & windowed;
+      value[r][c] = reinterpret_cast<Floats>(reinterpret_cast<Ints>(v) & inBox);
+    }
+  }
+  const std::ptrdiff_t columns = d.columns;
+  for (std::size_t m = 0; m < Group; ++m)
+  {
+    float * window = image + static_cast<std::ptrdiff_t>(windowJ[m]) * columns + windowI[m];
+    window[0] += value[0][0][m];
+    window[1] += value[0][1][m];
+    window[columns] += value[1][0][m];
+    window[columns + 1] += value[1][1][m];
   }
 }
 
@@ -496,54 +415,146 @@ Splatter::SplatBlock(std::size_t view,
 {
   const ViewData & d = m_Views[view];
   const std::size_t stride = (n == 1) ? 0 : 1; // Splat passes the three coordinates of one vector
+  // A footprint is usually one to three pixels on a side: a loop over so few pixels costs more in
+  // branches (its trip counts) than in arithmetic. So a droplet whose box fits takes a window of
+  // 2 × 2 or 4 × 4 pixels, placed to contain its box, inside the image and inside the rows this task
+  // owns (which needs 4 of them, and 4 columns); the window's pixels outside the box add an exact 0.
+  // A window of 4 × 4 is one vector (SplatWindow); runs of 2 × 2 windows go eight or four droplets
+  // at a time, one in each lane (SplatGroup). Droplets add their pixels to the image in their
+  // order, so that each pixel sums the same terms in the same order whichever way its droplets take.
+  const bool windows = rowEnd >= rowBegin + Window && d.columns >= Window;
+  const int firstRow = static_cast<int>(rowBegin);
+  const int endRow = static_cast<int>(rowEnd);
+  const Int8 windowed = Int8 {} - static_cast<int>(windows);
+  const std::ptrdiff_t columns = d.columns;
+  const float rho = static_cast<float>(m_Rho);
   ProjectedBlock p;
   for (std::size_t first = 0; first < n; first += BlockSize)
   {
     const std::size_t count = std::min(BlockSize, n - first);
-    // Everything of every droplet of the block that does not depend on its pixels, in one loop
-    // without branches that the compiler vectorises: the central projection H = S + t·w onto the
-    // detector plane (t the magnification at x), the conservative projected radius, and the
-    // quadratic form of b² (SplatPixels).
-    for (std::size_t k = 0; k < count; ++k)
+    // Everything of every droplet of the block that does not depend on its pixels, eight droplets
+    // at a time, without branches: the central projection H = S + t·w onto the detector plane (t
+    // the magnification at x), the conservative projected radius and the box it gives, the terms
+    // of b² (SquaredDistance), and how the droplet is splatted.
+    for (std::size_t g = 0; g < count; g += Lanes)
     {
-      const std::size_t e = (first + k) * stride;
-      const double x = xs[e] - d.source.x();
-      const double y = ys[e] - d.source.y();
-      const double z = zs[e] - d.source.z();
-      p.wn[k] = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
-      p.t[k] = d.planeDistance / p.wn[k];
-      const double wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
-      const double wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
-      p.w2[k] = x * x + y * y + z * z;
-      p.ci[k] = (wu * p.t[k] - d.originU) * d.inverseSu;
-      p.cj[k] = (wv * p.t[k] - d.originV) * d.inverseSv;
+      Double8 x, y, z;
+      Int8 present;
+      if (stride == 1 && g + Lanes <= count)
+      {
+        x = LoadLanes<Double8>(xs + first + g);
+        y = LoadLanes<Double8>(ys + first + g);
+        z = LoadLanes<Double8>(zs + first + g);
+        present = Int8 {} - 1;
+      }
+      else
+      {
+        for (std::size_t l = 0; l < Lanes; ++l)
+        {
+          const bool in = g + l < count;
+          const std::size_t e = in ? (first + g + l) * stride : 0;
+          x[l] = xs[e];
+          y[l] = ys[e];
+          z[l] = zs[e];
+          present[l] = in ? -1 : 0;
+        }
+      }
+      x -= d.source.x();
+      y -= d.source.y();
+      z -= d.source.z();
+      const Double8 wn = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
+      const Double8 t = d.planeDistance / wn;
+      const Double8 wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
+      const Double8 wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
+      const Double8 w2 = x * x + y * y + z * z;
+      const Double8 hu = t * wu;
+      const Double8 hv = t * wv;
+      const Double8 h2 = t * t * w2;
+      const Double8 inverseT = wn * d.inversePlaneDistance; // 1/t without a second division
+      const Double8 inverseT2 = inverseT * inverseT;
+      const Double8 ci = (hu - d.originU) * d.inverseSu;
+      const Double8 cj = (hv - d.originV) * d.inverseSv;
       // Conservative projected radius: see SplatPixels for the case this bound does not cover.
-      p.radius[k] = p.t[k] * m_Rho * d.footprintFactor;
-      const double hu = p.t[k] * wu;
-      const double hv = p.t[k] * wv;
-      const double h2 = p.t[k] * p.t[k] * p.w2[k];
-      const double inverseT = p.wn[k] * d.inversePlaneDistance; // 1/t without a second division
-      const double inverseT2 = inverseT * inverseT;
-      p.qa[k] = (h2 - hu * hu) * inverseT2;
-      p.qb[k] = (h2 - hv * hv) * inverseT2;
-      p.qc[k] = -hu * hv * inverseT2;
+      const Double8 radius = t * m_Rho * d.footprintFactor;
+      const FootprintBox<Int8> box =
+        BoxOf(ci, cj, radius * d.inverseSu, radius * d.inverseSv, d.columns, firstRow, endRow);
+      // Skip a droplet behind the source or beyond the detector (t ≤ 1, or wn = 0: no ray from
+      // the source to a pixel reaches it), far off the detector, or with no pixel in the task's
+      // rows; near the source it goes pixel by pixel, with the exact bound (as SplatPixels decides).
+      // (Compared as floats, whose masks are integers of the same width: GCC makes one scalar
+      // comparison per lane of a comparison of doubles used as integers.)
+      const Int8 seen = (__builtin_convertvector(t, Float8) > 1) & (__builtin_convertvector(Abs(ci), Float8) < 1.0e9f) &
+                        (__builtin_convertvector(Abs(cj), Float8) < 1.0e9f);
+      const Int8 near = ~(rho < __builtin_convertvector(SmallAngle * Abs(wn), Float8));
+      const Int8 filled = (box.i0 <= box.i1) & (box.j0 <= box.j1);
+      const Int8 width = box.i1 - box.i0;
+      const Int8 height = box.j1 - box.j0;
+      const Int8 fits4 = windowed & (width < 4) & (height < 4) & ~near;
+      const Int8 fits2 = fits4 & (width < 2) & (height < 2);
+      // ByPixel + 2 where the box fits in 4 × 4, − 1 where it fits in 2 × 2.
+      const Int8 kind = (present & seen & (near | filled)) & ((fits4 & (Window4 - ByPixel)) + fits2 + int(ByPixel));
+      StoreLanes(p.t + g, t);
+      StoreLanes(p.w2 + g, w2);
+      StoreLanes(p.wn + g, wn);
+      StoreLanes(p.ci + g, ci);
+      StoreLanes(p.cj + g, cj);
+      StoreLanes(p.i0 + g, box.i0);
+      StoreLanes(p.i1 + g, box.i1);
+      StoreLanes(p.j0 + g, box.j0);
+      StoreLanes(p.j1 + g, box.j1);
+      StoreLanes(p.baseI + g, box.baseI);
+      StoreLanes(p.baseJ + g, box.baseJ);
+      StoreLanes(p.fu + g, __builtin_convertvector(ci - __builtin_convertvector(box.baseI, Double8), Float8));
+      StoreLanes(p.fv + g, __builtin_convertvector(cj - __builtin_convertvector(box.baseJ, Double8), Float8));
+      StoreLanes(p.qa + g, __builtin_convertvector((h2 - hu * hu) * inverseT2, Float8));
+      StoreLanes(p.qb + g, __builtin_convertvector((h2 - hv * hv) * inverseT2, Float8));
+      StoreLanes(p.qc2 + g, __builtin_convertvector(-2 * hu * hv * inverseT2, Float8));
+      StoreLanes(p.hu2 + g, __builtin_convertvector(2 * hu, Float8));
+      StoreLanes(p.hv2 + g, __builtin_convertvector(2 * hv, Float8));
+      StoreLanes(p.h2 + g, __builtin_convertvector(h2, Float8));
+      StoreLanes(p.kind + g, kind);
     }
     const float * mu = mus + first * stride;
-#if VDRR_WINDOWED_SPLAT
-    // SplatWindowed reads whole groups of Lanes droplets: the lanes past the block's end get t = 0
-    // (behind the source, so skipped) and finite values.
-    for (std::size_t k = count; k % Lanes != 0; ++k)
-    {
-      p.t[k] = p.ci[k] = p.cj[k] = p.radius[k] = p.w2[k] = p.wn[k] = p.qa[k] = p.qb[k] = p.qc[k] = 0;
-    }
-    if (rowEnd >= rowBegin + 4 && d.columns >= 4 && m_PixelsPerView < (std::size_t(1) << 31))
-    {
-      SplatWindowed(d, p, count, mu, stride, image, rowBegin, rowEnd);
-      continue;
-    }
-#endif
     for (std::size_t k = 0; k < count; ++k)
-      SplatPixels(d, p, k, mu[k * stride], image, rowBegin, rowEnd);
+    {
+      // Runs of droplets of 2 × 2 windows, eight or four at a time (SplatGroup).
+      if (k + 8 <= count)
+      {
+        const Run run = RunOf<8>(p.kind + k);
+        if (run != Run::Neither)
+        {
+          if (run == Run::Windows2)
+            SplatGroup<8>(d, p, k, mu + k * stride, stride, image, endRow);
+          k += 7;
+          continue;
+        }
+      }
+      if (k + 4 <= count && RunOf<4>(p.kind + k) == Run::Windows2)
+      {
+        SplatGroup<4>(d, p, k, mu + k * stride, stride, image, endRow);
+        k += 3;
+        continue;
+      }
+      const std::int32_t kind = p.kind[k];
+      if (kind == Skip)
+      {
+        continue;
+      }
+      if (kind == ByPixel)
+      {
+        SplatPixels(d, p, k, mu[k * stride], image, rowBegin, rowEnd);
+        continue;
+      }
+      const PixelTerms w = TermsOf(d, p, k, mu[k * stride], m_Rho2, m_Weight);
+      if (kind == Window2)
+      {
+        SplatWindow<2>(image, columns, std::min(w.i0, d.columns - 2), std::min(w.j0, endRow - 2), w);
+      }
+      else
+      {
+        SplatWindow<4>(image, columns, std::min(w.i0, d.columns - 4), std::min(w.j0, endRow - 4), w);
+      }
+    }
   }
 }
 

@@ -5,10 +5,13 @@
 // how its rows are split between tasks (the thread count), so the two ways must agree to the last
 // bit, which these tests check on droplets of every kind: footprints of less than a pixel to
 // several pixels, droplets near the source (which take the exact footprint bound), behind it,
-// off the detector, on the image's edges, and blocks of every length.
+// off the detector, on the image's edges, and blocks of every length; and on droplets in the
+// projector's own order (rows of a lattice), whose runs of small footprints the windows take
+// eight or four at a time.
 #include "vdrrSplatter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
@@ -146,6 +149,50 @@ TEST(Splatter, WindowsAndPixelByPixelAgreeToTheLastBit)
       {
         EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, block, bandRows), pixelByPixel))
           << "rho " << rho << ", bands of " << bandRows << " rows, blocks of " << block;
+      }
+    }
+  }
+}
+
+/** Droplets on a lattice of step `delta` in a cube of `side` lattice steps centred on `centre`, in
+ * the projector's scan order (x fastest, then y, then z). */
+Droplets
+LatticeDroplets(const Eigen::Vector3d & centre, double delta, int side)
+{
+  Droplets d;
+  for (int k = 0; k < side; ++k)
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i)
+        d.Add(centre + delta * Eigen::Vector3d(i - side / 2, j - side / 2, k - side / 2), 0.02f + 0.001f * (i % 7));
+  return d;
+}
+
+TEST(Splatter, LatticeRunsAgreeToo)
+{
+  const ProjectionGeometry geometry = Views(97, 83, 0.3);
+  const ProjectionView & view = geometry.View(0);
+  // At the isocentre, and where the windows meet the image's last columns and rows.
+  const Eigen::Vector3d corner =
+    view.PixelCentre(view.Detector().size[0] - 1, view.Detector().size[1] - 1) * 0.6 + view.Source() * 0.4;
+  for (const Eigen::Vector3d & centre : { Eigen::Vector3d(0, 0, 0), corner })
+  {
+    const Droplets droplets = LatticeDroplets(centre, 0.05, 14);
+    // Footprints of one or two pixels (2 × 2 windows, in runs), and of two to four.
+    for (double rho : { std::sqrt(3.0) * 0.05, 0.2 })
+    {
+      const Splatter splatter(geometry, rho, 0.7);
+      const std::vector<float> pixelByPixel = Splat(splatter, geometry, droplets, Splatter::BlockSize, 3);
+      double total = 0;
+      for (float value : pixelByPixel)
+        total += value;
+      EXPECT_GT(total, 0) << "rho " << rho;
+      for (unsigned bandRows : { 83u, 4u, 10u })
+      {
+        for (std::size_t block : { Splatter::BlockSize, std::size_t(13), std::size_t(5) })
+        {
+          EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, block, bandRows), pixelByPixel))
+            << "rho " << rho << ", bands of " << bandRows << " rows, blocks of " << block;
+        }
       }
     }
   }

@@ -1,0 +1,173 @@
+#ifndef vdrrSplatVectors_h
+#define vdrrSplatVectors_h
+
+// The vector types and lane helpers the splat is written with (vdrrSplatter.cxx), as GCC and Clang
+// vector extensions (the compilers this project builds with): one operation on a vector is one
+// instruction of the widest instruction set the running clone of Splatter::SplatBlock has
+// (AVX-512, AVX2; baseline x86-64 takes two or four). Only vdrrSplatter.cxx includes this file:
+// the helpers are always inlined into each clone (left to itself, the compiler calls them as
+// functions of the baseline instruction set), so no vector is ever passed by the baseline ABI.
+//
+// Several helpers are written as they are to keep GCC 12 from splitting a vector operation into
+// one scalar operation per lane, which it does for comparisons of doubles used as integer masks and
+// for some comparisons of integer vectors: see FloorToInt and InsideMask.
+
+#if !defined(__GNUC__)
+#error "vdrrSplatVectors.h needs the GCC or Clang vector extensions"
+#endif
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#define VDRR_INLINE [[gnu::always_inline]] inline
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace vdrr
+{
+namespace splat
+{
+using Double8 = double __attribute__((vector_size(8 * sizeof(double))));
+using Int8 = std::int32_t __attribute__((vector_size(8 * sizeof(std::int32_t))));
+using Float8 = float __attribute__((vector_size(8 * sizeof(float))));
+using Float16 = float __attribute__((vector_size(16 * sizeof(float))));
+using Int16 = std::int32_t __attribute__((vector_size(16 * sizeof(std::int32_t))));
+using Float4 = float __attribute__((vector_size(4 * sizeof(float))));
+using Int4 = std::int32_t __attribute__((vector_size(4 * sizeof(std::int32_t))));
+// (Comparisons of vectors give masks of −1 for true and 0.)
+
+template<class Vector, class T>
+VDRR_INLINE Vector
+LoadLanes(const T * p)
+{
+  Vector v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template<class T, class Vector>
+VDRR_INLINE void
+StoreLanes(T * p, const Vector & v)
+{
+  std::memcpy(p, &v, sizeof v);
+}
+
+// std::floor and std::ceil are library calls on baseline x86-64 (no SSE4.1 rounding instruction);
+// these are the same for the values in question (|x| < 2^31) and inline to a conversion.
+VDRR_INLINE int
+FloorToInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+
+VDRR_INLINE int
+CeilToInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
+// The same for eight values. Written as selects between doubles: GCC turns a comparison of doubles
+// that is used as a vector of integers into one scalar comparison per lane.
+VDRR_INLINE Int8
+FloorToInt(const Double8 & x)
+{
+  Double8 f = __builtin_convertvector(__builtin_convertvector(x, Int8), Double8);
+  f = x < f ? f - 1 : f;
+  return __builtin_convertvector(f, Int8);
+}
+
+VDRR_INLINE Int8
+CeilToInt(const Double8 & x)
+{
+  Double8 f = __builtin_convertvector(__builtin_convertvector(x, Int8), Double8);
+  f = x > f ? f + 1 : f;
+  return __builtin_convertvector(f, Int8);
+}
+
+/** max(lo, min(x, hi)); a NaN gives lo. */
+VDRR_INLINE double
+Clamp(double x, double lo, double hi)
+{
+  x = x > lo ? x : lo;
+  return x < hi ? x : hi;
+}
+
+VDRR_INLINE Double8
+Clamp(const Double8 & x, const Double8 & lo, const Double8 & hi)
+{
+  const Double8 above = x > lo ? x : lo;
+  return above < hi ? above : hi;
+}
+
+VDRR_INLINE int
+Max(int a, int b)
+{
+  return std::max(a, b);
+}
+
+VDRR_INLINE int
+Min(int a, int b)
+{
+  return std::min(a, b);
+}
+
+VDRR_INLINE Int8
+Max(const Int8 & a, const Int8 & b)
+{
+  return a > b ? a : b;
+}
+
+VDRR_INLINE Int8
+Min(const Int8 & a, const Int8 & b)
+{
+  return a < b ? a : b;
+}
+
+VDRR_INLINE Double8
+Abs(const Double8 & x)
+{
+  return x < 0 ? -x : x;
+}
+
+/** −1 in the lanes where first ≤ column ≤ last and top ≤ row ≤ bottom, 0 elsewhere (small
+ * integers). By arithmetic, not comparisons: GCC makes one scalar comparison per lane of some
+ * comparisons of integer vectors (AVX-512 compares into mask registers). */
+template<class Ints, class Bound>
+VDRR_INLINE Ints
+InsideMask(const Ints & column,
+           const Ints & row,
+           const Bound & first,
+           const Bound & last,
+           const Bound & top,
+           const Bound & bottom)
+{
+  return ~(((column - first) | (last - column) | (row - top) | (bottom - row)) >> 31);
+}
+
+/** The vector types of N lanes (GCC ignores a vector_size that depends on a template parameter). */
+template<std::size_t N>
+struct VectorsOf;
+
+template<>
+struct VectorsOf<4>
+{
+  using Floats = Float4;
+  using Ints = Int4;
+  using Doubles = double __attribute__((vector_size(4 * sizeof(double))));
+};
+
+template<>
+struct VectorsOf<8>
+{
+  using Floats = Float8;
+  using Ints = Int8;
+  using Doubles = Double8;
+};
+
+} // namespace splat
+} // namespace vdrr
+
+#endif
