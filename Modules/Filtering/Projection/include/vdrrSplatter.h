@@ -63,25 +63,26 @@ private:
   /** Droplets seen under a half-angle below asin(SmallAngle) use the per-view footprint bound. */
   static constexpr double SmallAngle = 0.02;
 
-  /** What SplatBlock computes for each droplet of a block before any pixel: t (the magnification
-   * at x), |w|² and w·n (w = x − S), the projection (ci, cj) in pixels, the footprint box
+  /** What SplatBlock computes for each droplet of a block before any pixel: the footprint box
    * [i0, i1] × [j0, j1] in the task's rows (from the conservative projected radius), the pixel
    * (baseI, baseJ) below the projection and the projection's offset (fu, fv) from it, what b²
    * needs (vdrrSplatter.cxx, SquaredDistance), and how the droplet is splatted (kind). */
   struct ProjectedBlock
   {
-    double t[BlockSize], w2[BlockSize], wn[BlockSize], ci[BlockSize], cj[BlockSize];
     std::int32_t i0[BlockSize], i1[BlockSize], j0[BlockSize], j1[BlockSize], baseI[BlockSize], baseJ[BlockSize];
     float fu[BlockSize], fv[BlockSize], qa[BlockSize], qb[BlockSize], qc2[BlockSize], hu2[BlockSize], hv2[BlockSize],
       h2[BlockSize];
     std::int32_t kind[BlockSize]; ///< how it is splatted (vdrrSplatter.cxx: Kind)
   };
 
-  /** Add the footprint of droplet k of the block, any size, one pixel at a time. */
+  /** Add the footprint of droplet k of the block (at `position`; `near` the source, or not), any
+   * size, one pixel at a time. */
   void SplatPixels(const ViewData & d,
                    const ProjectedBlock & p,
                    std::size_t k,
                    float mu,
+                   const double * position,
+                   bool near,
                    float * image,
                    unsigned rowBegin,
                    unsigned rowEnd) const;

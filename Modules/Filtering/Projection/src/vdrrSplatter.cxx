@@ -47,9 +47,10 @@ BoxOf(const Real & ci, const Real & cj, const Real & ri, const Real & rj, int co
 enum Kind : std::int32_t
 {
   Skip = 0,    ///< no pixel of the task's rows: behind the source, off the detector, empty box
-  ByPixel = 1, ///< near the source (exact footprint bound) or a box too large: pixel by pixel
+  ByPixel = 1, ///< a box too large for a window (or a band too thin): pixel by pixel
   Window2 = 2, ///< a box of at most 2 × 2 pixels: one vector of 4 pixels
-  Window4 = 3  ///< a box of at most 4 × 4 pixels: one vector of 16 pixels
+  Window4 = 3, ///< a box of at most 4 × 4 pixels: one vector of 16 pixels
+  Near = 5     ///< near the source: pixel by pixel, with the exact footprint bound
 };
 /** The largest window (and the rows and columns a task needs for windows). */
 constexpr int Window = 4;
@@ -219,7 +220,7 @@ template<std::size_t N>
 VDRR_INLINE Run
 RunOf(const std::int32_t * kinds)
 {
-  static_assert(Skip == 0 && ByPixel == 1 && Window2 == 2 && Window4 == 3, "the bits of the kinds");
+  static_assert(Skip == 0 && ByPixel == 1 && Window2 == 2 && Window4 == 3 && Near == 5, "the kinds' bits");
   std::int32_t any = 0;
   for (std::size_t m = 0; m < N; ++m)
     any |= kinds[m];
@@ -287,6 +288,8 @@ Splatter::SplatPixels(const ViewData & d,
                       const ProjectedBlock & p,
                       std::size_t k,
                       float mu,
+                      const double * position,
+                      bool near,
                       float * image,
                       unsigned rowBegin,
                       unsigned rowEnd) const
@@ -295,22 +298,33 @@ Splatter::SplatPixels(const ViewData & d,
   // The droplet subtends a half-angle α = asin(ρ/|w|); a ray inside that cone meets the plane within
   // |H − S|·tan α / cos²(φ + α) = t·ρ / (cos α·cos²(φ + α)) of H, φ the ray's obliquity. The block
   // used the view's bound on 1/(cos α·cos²(φ + α)) over the whole detector, valid while α is below
-  // asin(SmallAngle) (|w| ≥ |w·n|); closer droplets get the exact value here.
-  if (!(static_cast<float>(m_Rho) < static_cast<float>(SmallAngle * std::abs(p.wn[k])))) // as SplatBlock decides it
+  // asin(SmallAngle) (|w| ≥ |w·n|); closer droplets get the exact value here, from the projection
+  // computed again as SplatBlock computes it.
+  if (near)
   {
-    const double distance = std::sqrt(p.w2[k]);
+    const double x = position[0] - d.source.x();
+    const double y = position[1] - d.source.y();
+    const double z = position[2] - d.source.z();
+    const double wn = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
+    const double t = d.planeDistance / wn;
+    const double wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
+    const double wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
+    const double w2 = x * x + y * y + z * z;
+    const double ci = (t * wu - d.originU) * d.inverseSu;
+    const double cj = (t * wv - d.originV) * d.inverseSv;
+    const double distance = std::sqrt(w2);
     if (distance <= m_Rho)
     {
       return; // the source inside the droplet: a degenerate, unphysical configuration
     }
     const double sinAlpha = m_Rho / distance;
     const double cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
-    const double cosPhi = std::abs(p.wn[k]) / distance;
+    const double cosPhi = std::abs(wn) / distance;
     const double sinPhi = std::sqrt(std::max(0.0, 1 - cosPhi * cosPhi));
     const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
-    const double radius = p.t[k] * m_Rho / (cosAlpha * cosTilted * cosTilted);
-    const FootprintBox<int> box = BoxOf(p.ci[k],
-                                        p.cj[k],
+    const double radius = t * m_Rho / (cosAlpha * cosTilted * cosTilted);
+    const FootprintBox<int> box = BoxOf(ci,
+                                        cj,
                                         radius * d.inverseSu,
                                         radius * d.inverseSv,
                                         d.columns,
@@ -322,8 +336,8 @@ Splatter::SplatPixels(const ViewData & d,
     w.j1 = box.j1;
     w.baseI = box.baseI;
     w.baseJ = box.baseJ;
-    w.fu = static_cast<float>(p.ci[k] - box.baseI);
-    w.fv = static_cast<float>(p.cj[k] - box.baseJ);
+    w.fu = static_cast<float>(ci - box.baseI);
+    w.fv = static_cast<float>(cj - box.baseJ);
   }
   for (int j = w.j0; j <= w.j1; ++j)
   {
@@ -492,12 +506,8 @@ Splatter::SplatBlock(std::size_t view,
       const Int8 fits4 = windowed & (width < 4) & (height < 4) & ~near;
       const Int8 fits2 = fits4 & (width < 2) & (height < 2);
       // ByPixel + 2 where the box fits in 4 × 4, − 1 where it fits in 2 × 2.
-      const Int8 kind = (present & seen & (near | filled)) & ((fits4 & (Window4 - ByPixel)) + fits2 + int(ByPixel));
-      StoreLanes(p.t + g, t);
-      StoreLanes(p.w2 + g, w2);
-      StoreLanes(p.wn + g, wn);
-      StoreLanes(p.ci + g, ci);
-      StoreLanes(p.cj + g, cj);
+      const Int8 kind = ((present & seen & (near | filled)) & ((fits4 & (Window4 - ByPixel)) + fits2 + int(ByPixel))) |
+                        (present & seen & near & (Near - ByPixel));
       StoreLanes(p.i0 + g, box.i0);
       StoreLanes(p.i1 + g, box.i1);
       StoreLanes(p.j0 + g, box.j0);
@@ -540,9 +550,11 @@ Splatter::SplatBlock(std::size_t view,
       {
         continue;
       }
-      if (kind == ByPixel)
+      if (kind == ByPixel || kind == Near)
       {
-        SplatPixels(d, p, k, mu[k * stride], image, rowBegin, rowEnd);
+        const std::size_t e = (first + k) * stride;
+        const double position[3] = { xs[e], ys[e], zs[e] };
+        SplatPixels(d, p, k, mu[k * stride], position, kind == Near, image, rowBegin, rowEnd);
         continue;
       }
       const PixelTerms w = TermsOf(d, p, k, mu[k * stride], m_Rho2, m_Weight);
