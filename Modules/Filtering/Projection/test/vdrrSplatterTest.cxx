@@ -15,6 +15,7 @@
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
+#include <string>
 
 using namespace vdrr;
 
@@ -124,36 +125,6 @@ BitIdentical(const std::vector<float> & a, const std::vector<float> & b)
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
-} // namespace
-
-TEST(Splatter, WindowsAndPixelByPixelAgreeToTheLastBit)
-{
-  const ProjectionGeometry geometry = Views(97, 83, 0.3);
-  const Droplets droplets = MixedDroplets(geometry, 7);
-  // Droplet radii from a fifth of a pixel to about three pixels (at a magnification of 1.5):
-  // windows of every size, and footprints too large for one.
-  for (double rho : { 0.04, 0.1, 0.2, 0.35, 0.6 })
-  {
-    const Splatter splatter(geometry, rho, 0.7);
-    // Bands of 3 rows leave no room for a window: every droplet pixel by pixel.
-    const std::vector<float> pixelByPixel = Splat(splatter, geometry, droplets, Splatter::BlockSize, 3);
-    double total = 0;
-    for (float value : pixelByPixel)
-      total += value;
-    EXPECT_GT(total, 0) << "rho " << rho;
-    // One band, and bands of 4 and 10 rows (windows clipped at their edges); blocks of every
-    // length, down to single droplets (groups of four padded past the end).
-    for (unsigned bandRows : { 83u, 4u, 10u })
-    {
-      for (std::size_t block : { Splatter::BlockSize, std::size_t(5), std::size_t(1) })
-      {
-        EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, block, bandRows), pixelByPixel))
-          << "rho " << rho << ", bands of " << bandRows << " rows, blocks of " << block;
-      }
-    }
-  }
-}
-
 /** Droplets on a lattice of step `delta` in a cube of `side` lattice steps centred on `centre`, in
  * the projector's scan order (x fastest, then y, then z). */
 Droplets
@@ -165,6 +136,50 @@ LatticeDroplets(const Eigen::Vector3d & centre, double delta, int side)
       for (int i = 0; i < side; ++i)
         d.Add(centre + delta * Eigen::Vector3d(i - side / 2, j - side / 2, k - side / 2), 0.02f + 0.001f * (i % 7));
   return d;
+}
+
+/** Splat the droplets pixel by pixel (bands of 3 rows leave no room for a window), check that the
+ * image is not empty, and that one band, and bands of 4 and 10 rows (windows clipped at their
+ * edges), in blocks of each given length, give it to the last bit. */
+void
+ExpectEveryWayAgrees(const Splatter & splatter,
+                     const ProjectionGeometry & geometry,
+                     const Droplets & droplets,
+                     std::initializer_list<std::size_t> blocks,
+                     const std::string & what)
+{
+  const std::vector<float> pixelByPixel = Splat(splatter, geometry, droplets, Splatter::BlockSize, 3);
+  double total = 0;
+  for (float value : pixelByPixel)
+    total += value;
+  EXPECT_GT(total, 0) << what;
+  for (unsigned bandRows : { geometry.View(0).Detector().size[1], 4u, 10u })
+  {
+    for (std::size_t block : blocks)
+    {
+      EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, block, bandRows), pixelByPixel))
+        << what << ", bands of " << bandRows << " rows, blocks of " << block;
+    }
+  }
+}
+
+} // namespace
+
+TEST(Splatter, WindowsAndPixelByPixelAgreeToTheLastBit)
+{
+  const ProjectionGeometry geometry = Views(97, 83, 0.3);
+  const Droplets droplets = MixedDroplets(geometry, 7);
+  // Droplet radii from a fifth of a pixel to about three pixels (at a magnification of 1.5):
+  // windows of every size, and footprints too large for one.
+  for (double rho : { 0.04, 0.1, 0.2, 0.35, 0.6 })
+  {
+    // Blocks of every length, down to single droplets (groups padded past the end).
+    ExpectEveryWayAgrees(Splatter(geometry, rho, 0.7),
+                         geometry,
+                         droplets,
+                         { Splatter::BlockSize, std::size_t(5), std::size_t(1) },
+                         "rho " + std::to_string(rho));
+  }
 }
 
 TEST(Splatter, LatticeRunsAgreeToo)
@@ -180,20 +195,11 @@ TEST(Splatter, LatticeRunsAgreeToo)
     // Footprints of one or two pixels (2 × 2 windows, in runs), and of two to four.
     for (double rho : { std::sqrt(3.0) * 0.05, 0.2 })
     {
-      const Splatter splatter(geometry, rho, 0.7);
-      const std::vector<float> pixelByPixel = Splat(splatter, geometry, droplets, Splatter::BlockSize, 3);
-      double total = 0;
-      for (float value : pixelByPixel)
-        total += value;
-      EXPECT_GT(total, 0) << "rho " << rho;
-      for (unsigned bandRows : { 83u, 4u, 10u })
-      {
-        for (std::size_t block : { Splatter::BlockSize, std::size_t(13), std::size_t(5) })
-        {
-          EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, block, bandRows), pixelByPixel))
-            << "rho " << rho << ", bands of " << bandRows << " rows, blocks of " << block;
-        }
-      }
+      ExpectEveryWayAgrees(Splatter(geometry, rho, 0.7),
+                           geometry,
+                           droplets,
+                           { Splatter::BlockSize, std::size_t(13), std::size_t(5) },
+                           "rho " + std::to_string(rho));
     }
   }
 }
