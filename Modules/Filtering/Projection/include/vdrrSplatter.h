@@ -93,7 +93,6 @@ private:
                   const ProjectedBlock & p,
                   std::size_t k,
                   const float * mus,
-                  std::size_t muStride,
                   float * image,
                   int endRow) const;
   std::vector<ViewData> m_Views;

@@ -357,13 +357,12 @@ Splatter::SplatGroup(const ViewData & d,
                      const ProjectedBlock & p,
                      std::size_t k,
                      const float * mus,
-                     std::size_t muStride,
                      float * image,
                      int endRow) const
 {
   // Group consecutive droplets of 2 × 2 windows (or to skip), one droplet in each lane of a vector,
-  // one pixel of the windows at a time: the windows are placed as SplatWindow<2> places them, each pixel is
-  // computed as there, and the droplets add their windows in their order.
+  // one pixel of the windows at a time: the windows are placed as SplatWindow<2> places them, each
+  // pixel is computed as there, and the droplets add their windows in their order.
   using Floats = typename VectorsOf<Group>::Floats;
   using Ints = typename VectorsOf<Group>::Ints;
   using Doubles = typename VectorsOf<Group>::Doubles;
@@ -384,11 +383,13 @@ Splatter::SplatGroup(const ViewData & d,
   const Floats qa = LoadLanes<Floats>(p.qa + k), qb = LoadLanes<Floats>(p.qb + k);
   const Floats qc2 = LoadLanes<Floats>(p.qc2 + k), hu2 = LoadLanes<Floats>(p.hu2 + k);
   const Floats hv2 = LoadLanes<Floats>(p.hv2 + k), h2 = LoadLanes<Floats>(p.h2 + k);
-  Floats mu;
-  for (std::size_t m = 0; m < Group; ++m)
-    mu[m] = mus[m * muStride];
+  const Floats mu = LoadLanes<Floats>(mus); // a run is of a block of several droplets: stride 1
   const Floats scale = __builtin_convertvector(__builtin_convertvector(mu, Doubles) * m_Weight * 2, Floats);
   const float rho2 = static_cast<float>(m_Rho2);
+  // The windows' columns and rows inside the boxes (InsideMask, one dimension at a time).
+  const Ints first = i0 - windowI, last = i1 - windowI, top = j0 - windowJ, bottom = j1 - windowJ;
+  const Ints inColumn[2] = { ~((-first | last) >> 31), ~(((1 - first) | (last - 1)) >> 31) };
+  const Ints inRow[2] = { ~((-top | bottom) >> 31) & windowed, ~(((1 - top) | (bottom - 1)) >> 31) & windowed };
   Floats value[2][2];
   for (int r = 0; r < 2; ++r)
   {
@@ -397,9 +398,7 @@ Splatter::SplatGroup(const ViewData & d,
     {
       const Floats du = (__builtin_convertvector(fromBaseI + c, Floats) - fu) * su;
       const Floats v = PixelValues(SquaredDistance(du, dv, qa, qb, qc2, hu2, hv2, h2), rho2, scale);
-      const Ints inBox =
-        InsideMask(Ints {} + c, Ints {} + r, i0 - windowI, i1 - windowI, j0 - windowJ, j1 - windowJ) & windowed;
-      value[r][c] = reinterpret_cast<Floats>(reinterpret_cast<Ints>(v) & inBox);
+      value[r][c] = reinterpret_cast<Floats>(reinterpret_cast<Ints>(v) & inColumn[c] & inRow[r]);
     }
   }
   const std::ptrdiff_t columns = d.columns;
@@ -534,14 +533,14 @@ Splatter::SplatBlock(std::size_t view,
         if (run != Run::Neither)
         {
           if (run == Run::Windows2)
-            SplatGroup<8>(d, p, k, mu + k * stride, stride, image, endRow);
+            SplatGroup<8>(d, p, k, mu + k, image, endRow);
           k += 7;
           continue;
         }
       }
       if (k + 4 <= count && RunOf<4>(p.kind + k) == Run::Windows2)
       {
-        SplatGroup<4>(d, p, k, mu + k * stride, stride, image, endRow);
+        SplatGroup<4>(d, p, k, mu + k, image, endRow);
         k += 3;
         continue;
       }
