@@ -18,7 +18,7 @@ constexpr std::size_t Lanes = 8;
  * j0 > j1; and the pixel (baseI, baseJ) below the projection. One droplet (Real = double) or eight
  * (Real = Double8) at a time: the same rule either way. Clamping first keeps the conversions
  * defined (a NaN becomes the bound) and changes no box; the clamp of the base changes none of a
- * droplet whose box is not empty. */
+ * droplet whose box is not empty and which is on the detector (|ci|, |cj| < 10⁹). */
 template<class Int>
 struct FootprintBox
 {
@@ -38,8 +38,9 @@ BoxOf(const Real & ci, const Real & cj, const Real & ri, const Real & rj, int co
   b.i1 = Min(Int {} + (columns - 1), FloorToInt(Clamp(ci + ri, left, right)));
   b.j0 = Max(Int {} + firstRow, CeilToInt(Clamp(cj - rj, top, bottom)));
   b.j1 = Min(Int {} + (endRow - 1), FloorToInt(Clamp(cj + rj, top, bottom)));
-  b.baseI = FloorToInt(Clamp(ci, left - ri, right + ri));
-  b.baseJ = FloorToInt(Clamp(cj, top - rj, bottom + rj));
+  const Real far = Real {} + 1.0e9; // (left − ri may be −∞, and ci a NaN)
+  b.baseI = FloorToInt(Clamp(Clamp(ci, left - ri, right + ri), -far, far));
+  b.baseJ = FloorToInt(Clamp(Clamp(cj, top - rj, bottom + rj), -far, far));
   return b;
 }
 
