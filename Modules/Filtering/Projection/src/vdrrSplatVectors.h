@@ -10,7 +10,7 @@
 //
 // Several helpers are written as they are to keep GCC 12 from splitting a vector operation into
 // one scalar operation per lane, which it does for comparisons of doubles used as integer masks and
-// for some comparisons of integer vectors: see FloorToInt and InsideMask.
+// for some comparisons of integer vectors: see FloorToInt and InsideRange.
 
 #if !defined(__GNUC__)
 #error "vdrrSplatVectors.h needs the GCC or Clang vector extensions"
@@ -132,9 +132,17 @@ Abs(const Double8 & x)
   return x < 0 ? -x : x;
 }
 
-/** −1 in the lanes where first ≤ column ≤ last and top ≤ row ≤ bottom, 0 elsewhere (small
- * integers). By arithmetic, not comparisons: GCC makes one scalar comparison per lane of some
- * comparisons of integer vectors (AVX-512 compares into mask registers). */
+/** −1 in the lanes where first ≤ x ≤ last, 0 elsewhere (small integers); and the same for a
+ * box, first ≤ column ≤ last and top ≤ row ≤ bottom. By arithmetic, not comparisons: GCC makes one
+ * scalar comparison per lane of some comparisons of integer vectors (AVX-512 compares into mask
+ * registers). */
+template<class Ints, class Bound>
+VDRR_INLINE Ints
+InsideRange(const Ints & x, const Bound & first, const Bound & last)
+{
+  return ~(((x - first) | (last - x)) >> 31);
+}
+
 template<class Ints, class Bound>
 VDRR_INLINE Ints
 InsideMask(const Ints & column,
@@ -144,7 +152,17 @@ InsideMask(const Ints & column,
            const Bound & top,
            const Bound & bottom)
 {
-  return ~(((column - first) | (last - column) | (row - top) | (bottom - row)) >> 31);
+  return InsideRange(column, first, last) & InsideRange(row, top, bottom);
+}
+
+/** min(first, end − side), by arithmetic (InsideRange): where a window of `side` pixels that
+ * should start at `first` starts so as to end by `end`. One number or a vector of them. */
+template<class Int>
+VDRR_INLINE Int
+WindowStart(const Int & first, int end, int side)
+{
+  const Int over = first - (end - side);
+  return first - (over & ~(over >> 31));
 }
 
 /** The vector types of N lanes (GCC ignores a vector_size that depends on a template parameter). */

@@ -44,6 +44,32 @@ BoxOf(const Real & ci, const Real & cj, const Real & ri, const Real & rj, int co
   return b;
 }
 
+/** The central projection of a droplet onto a view's detector plane, one droplet (Real = double)
+ * or eight (Real = Double8), by the same operations: w = x − S, w·n, the magnification t at x, w·u,
+ * w·v, |w|², h = t·w on the detector's axes (hu, hv), and the pixel coordinates (ci, cj) of H. */
+template<class Real>
+struct Projection
+{
+  Real wn, t, w2, hu, hv, ci, cj;
+
+  template<class View>
+  VDRR_INLINE Projection(const View & d, const Real & px, const Real & py, const Real & pz)
+  {
+    const Real x = px - d.source.x();
+    const Real y = py - d.source.y();
+    const Real z = pz - d.source.z();
+    wn = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
+    t = d.planeDistance / wn;
+    const Real wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
+    const Real wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
+    w2 = x * x + y * y + z * z;
+    hu = t * wu;
+    hv = t * wv;
+    ci = (hu - d.originU) * d.inverseSu;
+    cj = (hv - d.originV) * d.inverseSv;
+  }
+};
+
 /** How SplatBlock treats a droplet of a view. */
 enum Kind : std::int32_t
 {
@@ -67,7 +93,7 @@ constexpr int Window = 4;
 // so nothing cancels, and single precision (what the image stores) is enough. du and dv are taken
 // from the pixel (baseI, baseJ) below the projection: du = (i − baseI − fu)·su, with the integer
 // i − baseI exact in a float. The pixel-by-pixel way (one pixel: Real = Term = float) and the
-// windowed ways (a window of one droplet: Real a vector, Term = float; four droplets' windows:
+// windowed ways (a window of one droplet: Real a vector, Term = float; a run of droplets' windows:
 // Term a vector too) compute each pixel with the same numbers in the same order, so they agree to
 // the last bit; every operation is a correctly rounded IEEE one, so every instruction set too.
 template<class Real, class Term>
@@ -303,29 +329,20 @@ Splatter::SplatPixels(const ViewData & d,
   // computed again as SplatBlock computes it.
   if (near)
   {
-    const double x = position[0] - d.source.x();
-    const double y = position[1] - d.source.y();
-    const double z = position[2] - d.source.z();
-    const double wn = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
-    const double t = d.planeDistance / wn;
-    const double wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
-    const double wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
-    const double w2 = x * x + y * y + z * z;
-    const double ci = (t * wu - d.originU) * d.inverseSu;
-    const double cj = (t * wv - d.originV) * d.inverseSv;
-    const double distance = std::sqrt(w2);
+    const Projection<double> h(d, position[0], position[1], position[2]);
+    const double distance = std::sqrt(h.w2);
     if (distance <= m_Rho)
     {
       return; // the source inside the droplet: a degenerate, unphysical configuration
     }
     const double sinAlpha = m_Rho / distance;
     const double cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
-    const double cosPhi = std::abs(wn) / distance;
+    const double cosPhi = std::abs(h.wn) / distance;
     const double sinPhi = std::sqrt(std::max(0.0, 1 - cosPhi * cosPhi));
     const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
-    const double radius = t * m_Rho / (cosAlpha * cosTilted * cosTilted);
-    const FootprintBox<int> box = BoxOf(ci,
-                                        cj,
+    const double radius = h.t * m_Rho / (cosAlpha * cosTilted * cosTilted);
+    const FootprintBox<int> box = BoxOf(h.ci,
+                                        h.cj,
                                         radius * d.inverseSu,
                                         radius * d.inverseSv,
                                         d.columns,
@@ -337,8 +354,8 @@ Splatter::SplatPixels(const ViewData & d,
     w.j1 = box.j1;
     w.baseI = box.baseI;
     w.baseJ = box.baseJ;
-    w.fu = static_cast<float>(ci - box.baseI);
-    w.fv = static_cast<float>(cj - box.baseJ);
+    w.fu = static_cast<float>(h.ci - box.baseI);
+    w.fv = static_cast<float>(h.cj - box.baseJ);
   }
   for (int j = w.j0; j <= w.j1; ++j)
   {
@@ -372,10 +389,7 @@ Splatter::SplatGroup(const ViewData & d,
   // −1 in the lanes of droplets with a window, 0 in those of droplets to skip, which add an exact
   // 0 (their boxes, clamped to the image and the task's rows, place their windows there too).
   const Ints windowed = ((LoadLanes<Ints>(p.kind + k) ^ int(Window2)) - 1) >> 31;
-  // min(i0, columns − 2) and min(j0, endRow − 2), by arithmetic (InsideMask).
-  const Ints overI = i0 - (d.columns - 2), overJ = j0 - (endRow - 2);
-  const Ints windowI = i0 - (overI & ~(overI >> 31));
-  const Ints windowJ = j0 - (overJ & ~(overJ >> 31));
+  const Ints windowI = WindowStart(i0, d.columns, 2), windowJ = WindowStart(j0, endRow, 2);
   const float su = static_cast<float>(d.su);
   const float sv = static_cast<float>(d.sv);
   const Ints fromBaseI = windowI - LoadLanes<Ints>(p.baseI + k);
@@ -387,10 +401,11 @@ Splatter::SplatGroup(const ViewData & d,
   const Floats mu = LoadLanes<Floats>(mus); // a run is of a block of several droplets: stride 1
   const Floats scale = __builtin_convertvector(__builtin_convertvector(mu, Doubles) * m_Weight * 2, Floats);
   const float rho2 = static_cast<float>(m_Rho2);
-  // The windows' columns and rows inside the boxes (InsideMask, one dimension at a time).
+  // The windows' columns and rows inside the boxes (BoxMask, one dimension at a time).
   const Ints first = i0 - windowI, last = i1 - windowI, top = j0 - windowJ, bottom = j1 - windowJ;
-  const Ints inColumn[2] = { ~((-first | last) >> 31), ~(((1 - first) | (last - 1)) >> 31) };
-  const Ints inRow[2] = { ~((-top | bottom) >> 31) & windowed, ~(((1 - top) | (bottom - 1)) >> 31) & windowed };
+  const Ints inColumn[2] = { InsideRange(Ints {}, first, last), InsideRange(Ints {} + 1, first, last) };
+  const Ints inRow[2] = { InsideRange(Ints {}, top, bottom) & windowed,
+                          InsideRange(Ints {} + 1, top, bottom) & windowed };
   Floats value[2][2];
   for (int r = 0; r < 2; ++r)
   {
@@ -473,21 +488,11 @@ Splatter::SplatBlock(std::size_t view,
           present[l] = in ? -1 : 0;
         }
       }
-      x -= d.source.x();
-      y -= d.source.y();
-      z -= d.source.z();
-      const Double8 wn = x * d.normal.x() + y * d.normal.y() + z * d.normal.z();
-      const Double8 t = d.planeDistance / wn;
-      const Double8 wu = x * d.u.x() + y * d.u.y() + z * d.u.z();
-      const Double8 wv = x * d.v.x() + y * d.v.y() + z * d.v.z();
-      const Double8 w2 = x * x + y * y + z * z;
-      const Double8 hu = t * wu;
-      const Double8 hv = t * wv;
-      const Double8 h2 = t * t * w2;
+      const Projection<Double8> h(d, x, y, z);
+      const Double8 &wn = h.wn, &t = h.t, &hu = h.hu, &hv = h.hv, &ci = h.ci, &cj = h.cj;
+      const Double8 h2 = t * t * h.w2;
       const Double8 inverseT = wn * d.inversePlaneDistance; // 1/t without a second division
       const Double8 inverseT2 = inverseT * inverseT;
-      const Double8 ci = (hu - d.originU) * d.inverseSu;
-      const Double8 cj = (hv - d.originV) * d.inverseSv;
       // Conservative projected radius: see SplatPixels for the case this bound does not cover.
       const Double8 radius = t * m_Rho * d.footprintFactor;
       const FootprintBox<Int8> box =
@@ -560,11 +565,11 @@ Splatter::SplatBlock(std::size_t view,
       const PixelTerms w = TermsOf(d, p, k, mu[k * stride], m_Rho2, m_Weight);
       if (kind == Window2)
       {
-        SplatWindow<2>(image, columns, std::min(w.i0, d.columns - 2), std::min(w.j0, endRow - 2), w);
+        SplatWindow<2>(image, columns, WindowStart(w.i0, d.columns, 2), WindowStart(w.j0, endRow, 2), w);
       }
       else
       {
-        SplatWindow<4>(image, columns, std::min(w.i0, d.columns - 4), std::min(w.j0, endRow - 4), w);
+        SplatWindow<4>(image, columns, WindowStart(w.i0, d.columns, 4), WindowStart(w.j0, endRow, 4), w);
       }
     }
   }
