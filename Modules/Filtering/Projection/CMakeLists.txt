@@ -28,8 +28,13 @@ vdrr_add_module(NAME VesselDRRProjectors
 # image does not depend on which instruction set the machine has.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/vdrrRaySection.cxx src/vdrrExactProjector.cxx src/vdrrRayIntegrator.cxx
-    src/vdrrDetectorTiles.cxx src/vdrrSplatter.cxx
+    src/vdrrDetectorTiles.cxx
     PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+  # The splat also floors eight doubles at once: GCC makes one rounding instruction of the lanes'
+  # std::floor only where it need not keep the inexact flag (nothing here reads the flags; the
+  # results are the same IEEE ones).
+  set_source_files_properties(src/vdrrSplatter.cxx
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 endif()
 if(VesselDRR_BUILD_TESTING)
   add_subdirectory(test)

@@ -44,8 +44,27 @@ public:
                   unsigned rowBegin,
                   unsigned rowEnd) const;
 
-  /** Droplets per SplatBlock call that the projector should use (its scratch arrays' size); a
-   * multiple of the eight droplets SplatBlock projects at once. */
+  /** A droplet of the lattice of step δ, at (i, j, k)·δ, with absorption mu: the point-sampling
+   * projector's droplets as it keeps them. */
+  struct LatticeDroplet
+  {
+    std::int32_t i, j, k;
+    float mu;
+  };
+
+  /** SplatBlock of n droplets of the lattice of step delta, to the last bit as SplatBlock of their
+   * positions (i·δ, j·δ, k·δ) would: read eight at a time from the array itself, so that the
+   * views of a multi-view render do not each copy the droplets into coordinates first. */
+  void SplatLattice(std::size_t view,
+                    const LatticeDroplet * droplets,
+                    std::size_t n,
+                    double delta,
+                    float * image,
+                    unsigned rowBegin,
+                    unsigned rowEnd) const;
+
+  /** Droplets the block projection takes at once (its scratch arrays' size); a multiple of the
+   * eight droplets it projects at a time. */
   static constexpr std::size_t BlockSize = 64;
 
 private:
@@ -66,21 +85,29 @@ private:
   /** What SplatBlock computes for each droplet of a block before any pixel: the footprint box
    * [i0, i1] × [j0, j1] in the task's rows (from the conservative projected radius), the pixel
    * (baseI, baseJ) below the projection and the projection's offset (fu, fv) from it, what b²
-   * needs (vdrrSplatter.cxx, SquaredDistance), and how the droplet is splatted (kind). */
+   * needs (vdrrSplatter.cxx, SquaredDistance), the scale 2μw of its path length, and how the
+   * droplet is splatted (kind). */
   struct ProjectedBlock
   {
     std::int32_t i0[BlockSize], i1[BlockSize], j0[BlockSize], j1[BlockSize], baseI[BlockSize], baseJ[BlockSize];
     float fu[BlockSize], fv[BlockSize], qa[BlockSize], qb[BlockSize], qc2[BlockSize], hu2[BlockSize], hv2[BlockSize],
-      h2[BlockSize];
+      h2[BlockSize], scale[BlockSize];
     std::int32_t kind[BlockSize]; ///< how it is splatted (vdrrSplatter.cxx: Kind)
   };
 
+  /** SplatBlock and SplatLattice: the droplets from either kind of array (vdrrSplatter.cxx). */
+  template<class Droplets>
+  void SplatDroplets(std::size_t view,
+                     const Droplets & droplets,
+                     std::size_t n,
+                     float * image,
+                     unsigned rowBegin,
+                     unsigned rowEnd) const;
   /** Add the footprint of droplet k of the block (at `position`; `near` the source, or not), any
    * size, one pixel at a time. */
   void SplatPixels(const ViewData & d,
                    const ProjectedBlock & p,
                    std::size_t k,
-                   float mu,
                    const double * position,
                    bool near,
                    float * image,
@@ -89,12 +116,7 @@ private:
   /** Add the 2 × 2 windows of droplets k … k + Group − 1 of the block (all of that kind, or to be
    * skipped), in their order. */
   template<std::size_t Group>
-  void SplatGroup(const ViewData & d,
-                  const ProjectedBlock & p,
-                  std::size_t k,
-                  const float * mus,
-                  float * image,
-                  int endRow) const;
+  void SplatGroup(const ViewData & d, const ProjectedBlock & p, std::size_t k, float * image, int endRow) const;
   std::vector<ViewData> m_Views;
   double m_Rho;
   double m_Rho2;

@@ -16,11 +16,8 @@ namespace vdrr
 namespace
 {
 /** A rendered lattice point: its integer lattice coordinates and μ. */
-struct Droplet
-{
-  std::int32_t i, j, k;
-  float mu;
-};
+/** A droplet the sampling accepted: its lattice point and μ (what the splatter reads). */
+using Droplet = Splatter::LatticeDroplet;
 
 struct LatticeBox
 {
@@ -301,8 +298,6 @@ PointSamplingProjector::Project(const CompiledScene & scene,
                const unsigned rowEnd =
                  static_cast<unsigned>(static_cast<std::uint64_t>(rows) * (band + 1) / bandsPerView);
                float * image = target.lineIntegrals + v * splatter.PixelsPerView();
-               double xs[Splatter::BlockSize], ys[Splatter::BlockSize], zs[Splatter::BlockSize];
-               float mus[Splatter::BlockSize];
                for (std::size_t b = 0; b < batch; ++b)
                {
                  const std::vector<Droplet> & droplets = accepted[b];
@@ -312,22 +307,10 @@ PointSamplingProjector::Project(const CompiledScene & scene,
                                         : scene.CylinderMaterial()[sections[order[next + b]].cylinder];
                  float * materialImage =
                    material >= 0 ? target.materialLineIntegrals[material] + v * splatter.PixelsPerView() : nullptr;
-                 for (std::size_t first = 0; first < droplets.size(); first += Splatter::BlockSize)
+                 splatter.SplatLattice(v, droplets.data(), droplets.size(), m_Delta, image, rowBegin, rowEnd);
+                 if (materialImage != nullptr)
                  {
-                   const std::size_t count = std::min(Splatter::BlockSize, droplets.size() - first);
-                   for (std::size_t k = 0; k < count; ++k)
-                   {
-                     const Droplet & d = droplets[first + k];
-                     xs[k] = d.i * m_Delta;
-                     ys[k] = d.j * m_Delta;
-                     zs[k] = d.k * m_Delta;
-                     mus[k] = d.mu;
-                   }
-                   splatter.SplatBlock(v, xs, ys, zs, mus, count, image, rowBegin, rowEnd);
-                   if (materialImage != nullptr)
-                   {
-                     splatter.SplatBlock(v, xs, ys, zs, mus, count, materialImage, rowBegin, rowEnd);
-                   }
+                   splatter.SplatLattice(v, droplets.data(), droplets.size(), m_Delta, materialImage, rowBegin, rowEnd);
                  }
                }
              });

@@ -10,7 +10,7 @@
 //
 // Several helpers are written as they are to keep GCC 12 from splitting a vector operation into
 // one scalar operation per lane, which it does for comparisons of doubles used as integer masks and
-// for some comparisons of integer vectors: see FloorToInt and InsideRange.
+// for some comparisons of integer vectors: see InsideRange (and the kinds in SplatBlock).
 
 #if !defined(__GNUC__)
 #error "vdrrSplatVectors.h needs the GCC or Clang vector extensions"
@@ -69,22 +69,45 @@ CeilToInt(double x)
   return i + (x > i);
 }
 
-// The same for eight values. Written as selects between doubles: GCC turns a comparison of doubles
-// that is used as a vector of integers into one scalar comparison per lane.
+VDRR_INLINE double
+Floor(double x)
+{
+  return FloorToInt(x);
+}
+
+// The same for eight values, exactly: the lanes' std::floor and std::ceil, which GCC makes one
+// rounding instruction of the vector (vrndscalepd on AVX-512, vroundpd on AVX2; an exact inline
+// sequence on baseline x86-64) where it need not keep the inexact flag, as in vdrrSplatter.cxx
+// (-fno-trapping-math). (A truncation corrected by a comparison, as above, costs eight
+// instructions: GCC splits the conversions back to doubles into halves.)
+VDRR_INLINE Double8
+Floor(const Double8 & x)
+{
+  Double8 f;
+  for (std::size_t l = 0; l < 8; ++l)
+    f[l] = __builtin_floor(x[l]);
+  return f;
+}
+
+VDRR_INLINE Double8
+Ceil(const Double8 & x)
+{
+  Double8 c;
+  for (std::size_t l = 0; l < 8; ++l)
+    c[l] = __builtin_ceil(x[l]);
+  return c;
+}
+
 VDRR_INLINE Int8
 FloorToInt(const Double8 & x)
 {
-  Double8 f = __builtin_convertvector(__builtin_convertvector(x, Int8), Double8);
-  f = x < f ? f - 1 : f;
-  return __builtin_convertvector(f, Int8);
+  return __builtin_convertvector(Floor(x), Int8);
 }
 
 VDRR_INLINE Int8
 CeilToInt(const Double8 & x)
 {
-  Double8 f = __builtin_convertvector(__builtin_convertvector(x, Int8), Double8);
-  f = x > f ? f + 1 : f;
-  return __builtin_convertvector(f, Int8);
+  return __builtin_convertvector(Ceil(x), Int8);
 }
 
 /** max(lo, min(x, hi)); a NaN gives lo. */
@@ -174,7 +197,6 @@ struct VectorsOf<4>
 {
   using Floats = Float4;
   using Ints = Int4;
-  using Doubles = double __attribute__((vector_size(4 * sizeof(double))));
 };
 
 template<>
@@ -182,7 +204,6 @@ struct VectorsOf<8>
 {
   using Floats = Float8;
   using Ints = Int8;
-  using Doubles = Double8;
 };
 
 } // namespace splat

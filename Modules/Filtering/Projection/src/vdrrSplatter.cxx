@@ -15,32 +15,38 @@ constexpr std::size_t Lanes = 8;
 
 /** The pixels within `ri` columns and `rj` rows of the projection (ci, cj), in the image's columns
  * and in the rows [firstRow, endRow) of a task: [i0, i1] × [j0, j1], empty where i0 > i1 or
- * j0 > j1; and the pixel (baseI, baseJ) below the projection. One droplet (Real = double) or eight
- * (Real = Double8) at a time: the same rule either way. Clamping first keeps the conversions
- * defined (a NaN becomes the bound) and changes no box; the clamp of the base changes none of a
- * droplet whose box is not empty and which is on the detector (|ci|, |cj| < 10⁹). */
-template<class Int>
+ * j0 > j1; the pixel (baseI, baseJ) below the projection, and the projection's offset from it
+ * (fu, fv) = (ci − baseI, cj − baseJ). One droplet (Real = double) or eight (Real = Double8) at a
+ * time: the same rule either way. Clamping first keeps the conversions defined (a NaN becomes the
+ * bound) and changes no box; the clamp of the base changes none of a droplet whose box is not empty
+ * and which is on the detector (|ci|, |cj| < 10⁹). */
+template<class Real, class Int>
 struct FootprintBox
 {
   Int i0, i1, j0, j1, baseI, baseJ;
+  Real fu, fv;
 };
 
 template<class Real, class Int = decltype(FloorToInt(Real {}))>
-VDRR_INLINE FootprintBox<Int>
+VDRR_INLINE FootprintBox<Real, Int>
 BoxOf(const Real & ci, const Real & cj, const Real & ri, const Real & rj, int columns, int firstRow, int endRow)
 {
   const Real left = Real {} - 1.0;
   const Real right = Real {} + columns;
   const Real top = Real {} + (firstRow - 1.0);
   const Real bottom = Real {} + static_cast<double>(endRow);
-  FootprintBox<Int> b;
+  FootprintBox<Real, Int> b;
   b.i0 = Max(Int {} + 0, CeilToInt(Clamp(ci - ri, left, right)));
   b.i1 = Min(Int {} + (columns - 1), FloorToInt(Clamp(ci + ri, left, right)));
   b.j0 = Max(Int {} + firstRow, CeilToInt(Clamp(cj - rj, top, bottom)));
   b.j1 = Min(Int {} + (endRow - 1), FloorToInt(Clamp(cj + rj, top, bottom)));
   const Real far = Real {} + 1.0e9; // (left − ri may be −∞, and ci a NaN)
-  b.baseI = FloorToInt(Clamp(Clamp(ci, left - ri, right + ri), -far, far));
-  b.baseJ = FloorToInt(Clamp(Clamp(cj, top - rj, bottom + rj), -far, far));
+  const Real baseU = Clamp(Clamp(ci, left - ri, right + ri), -far, far);
+  const Real baseV = Clamp(Clamp(cj, top - rj, bottom + rj), -far, far);
+  b.baseI = FloorToInt(baseU);
+  b.baseJ = FloorToInt(baseV);
+  b.fu = ci - Floor(baseU);
+  b.fv = cj - Floor(baseV);
   return b;
 }
 
@@ -193,7 +199,7 @@ struct PixelTerms
 /** PixelTerms of droplet k of a projected block (Splatter::ProjectedBlock, of view d). */
 template<class View, class Block>
 VDRR_INLINE PixelTerms
-TermsOf(const View & d, const Block & p, std::size_t k, float mu, double rho2, double weight)
+TermsOf(const View & d, const Block & p, std::size_t k, double rho2)
 {
   PixelTerms w;
   w.i0 = p.i0[k];
@@ -213,7 +219,7 @@ TermsOf(const View & d, const Block & p, std::size_t k, float mu, double rho2, d
   w.hv2 = p.hv2[k];
   w.h2 = p.h2[k];
   w.rho2 = static_cast<float>(rho2);
-  w.scale = static_cast<float>(mu * weight * 2);
+  w.scale = p.scale[k];
   return w;
 }
 
@@ -253,6 +259,98 @@ RunOf(const std::int32_t * kinds)
     any |= kinds[m];
   return (any & 1) ? Run::Neither : any == 0 ? Run::Skip : Run::Windows2;
 }
+
+/** Where SplatDroplets reads its droplets, eight at a time (Load) or one (Position): arrays of
+ * coordinates (SplatBlock; stride 0 for the one droplet of Splat), or lattice droplets
+ * (LatticeArray). Load gives droplets first … first + 7, those from `count` on absent (their
+ * lanes repeat the array's first droplet). */
+struct CoordinateArrays
+{
+  const double *xs, *ys, *zs;
+  const float * mus;
+  std::size_t stride;
+
+  VDRR_INLINE void
+  Load(std::size_t first, std::size_t count, Double8 & x, Double8 & y, Double8 & z, Float8 & mu, Int8 & present) const
+  {
+    if (stride == 1 && count >= Lanes)
+    {
+      x = LoadLanes<Double8>(xs + first);
+      y = LoadLanes<Double8>(ys + first);
+      z = LoadLanes<Double8>(zs + first);
+      mu = LoadLanes<Float8>(mus + first);
+      present = Int8 {} - 1;
+      return;
+    }
+    for (std::size_t l = 0; l < Lanes; ++l)
+    {
+      const bool in = l < count;
+      const std::size_t e = in ? (first + l) * stride : 0;
+      x[l] = xs[e];
+      y[l] = ys[e];
+      z[l] = zs[e];
+      mu[l] = mus[e];
+      present[l] = in ? -1 : 0;
+    }
+  }
+
+  VDRR_INLINE void Position(std::size_t e, double * position) const
+  {
+    position[0] = xs[e * stride];
+    position[1] = ys[e * stride];
+    position[2] = zs[e * stride];
+  }
+};
+
+/** Lattice droplets (SplatLattice), at i·δ, j·δ, k·δ: the same doubles as the projector's. */
+struct LatticeArray
+{
+  const Splatter::LatticeDroplet * droplets;
+  double delta;
+  static_assert(sizeof(Splatter::LatticeDroplet) == 4 * sizeof(std::int32_t), "four lanes a droplet");
+
+  VDRR_INLINE void
+  Load(std::size_t first, std::size_t count, Double8 & x, Double8 & y, Double8 & z, Float8 & mu, Int8 & present) const
+  {
+    static_assert(Lanes == 8, "two vectors of sixteen lanes");
+    Int8 i, j, k, m;
+    if (count >= Lanes)
+    {
+      // Eight droplets are two vectors of sixteen lanes, (i, j, k, μ) four times each.
+      const Int16 a = LoadLanes<Int16>(droplets + first);
+      const Int16 b = LoadLanes<Int16>(droplets + first + 4);
+      i = __builtin_shufflevector(a, b, 0, 4, 8, 12, 16, 20, 24, 28);
+      j = __builtin_shufflevector(a, b, 1, 5, 9, 13, 17, 21, 25, 29);
+      k = __builtin_shufflevector(a, b, 2, 6, 10, 14, 18, 22, 26, 30);
+      m = __builtin_shufflevector(a, b, 3, 7, 11, 15, 19, 23, 27, 31);
+      present = Int8 {} - 1;
+    }
+    else
+    {
+      for (std::size_t l = 0; l < Lanes; ++l)
+      {
+        const bool in = l < count;
+        const Splatter::LatticeDroplet & d = droplets[in ? first + l : 0];
+        i[l] = d.i;
+        j[l] = d.j;
+        k[l] = d.k;
+        std::memcpy(&m[l], &d.mu, sizeof(float));
+        present[l] = in ? -1 : 0;
+      }
+    }
+    x = __builtin_convertvector(i, Double8) * delta;
+    y = __builtin_convertvector(j, Double8) * delta;
+    z = __builtin_convertvector(k, Double8) * delta;
+    mu = reinterpret_cast<Float8>(m);
+  }
+
+  VDRR_INLINE void Position(std::size_t e, double * position) const
+  {
+    position[0] = droplets[e].i * delta;
+    position[1] = droplets[e].j * delta;
+    position[2] = droplets[e].k * delta;
+  }
+};
 } // namespace
 
 Splatter::Splatter(const ProjectionGeometry & geometry, double rho, double weight)
@@ -314,14 +412,13 @@ VDRR_INLINE void
 Splatter::SplatPixels(const ViewData & d,
                       const ProjectedBlock & p,
                       std::size_t k,
-                      float mu,
                       const double * position,
                       bool near,
                       float * image,
                       unsigned rowBegin,
                       unsigned rowEnd) const
 {
-  PixelTerms w = TermsOf(d, p, k, mu, m_Rho2, m_Weight);
+  PixelTerms w = TermsOf(d, p, k, m_Rho2);
   // The droplet subtends a half-angle α = asin(ρ/|w|); a ray inside that cone meets the plane within
   // |H − S|·tan α / cos²(φ + α) = t·ρ / (cos α·cos²(φ + α)) of H, φ the ray's obliquity. The block
   // used the view's bound on 1/(cos α·cos²(φ + α)) over the whole detector, valid while α is below
@@ -341,21 +438,21 @@ Splatter::SplatPixels(const ViewData & d,
     const double sinPhi = std::sqrt(std::max(0.0, 1 - cosPhi * cosPhi));
     const double cosTilted = std::max(1e-3, cosPhi * cosAlpha - sinPhi * sinAlpha);
     const double radius = h.t * m_Rho / (cosAlpha * cosTilted * cosTilted);
-    const FootprintBox<int> box = BoxOf(h.ci,
-                                        h.cj,
-                                        radius * d.inverseSu,
-                                        radius * d.inverseSv,
-                                        d.columns,
-                                        static_cast<int>(rowBegin),
-                                        static_cast<int>(rowEnd));
+    const FootprintBox<double, int> box = BoxOf(h.ci,
+                                                h.cj,
+                                                radius * d.inverseSu,
+                                                radius * d.inverseSv,
+                                                d.columns,
+                                                static_cast<int>(rowBegin),
+                                                static_cast<int>(rowEnd));
     w.i0 = box.i0;
     w.i1 = box.i1;
     w.j0 = box.j0;
     w.j1 = box.j1;
     w.baseI = box.baseI;
     w.baseJ = box.baseJ;
-    w.fu = static_cast<float>(h.ci - box.baseI);
-    w.fv = static_cast<float>(h.cj - box.baseJ);
+    w.fu = static_cast<float>(box.fu);
+    w.fv = static_cast<float>(box.fv);
   }
   for (int j = w.j0; j <= w.j1; ++j)
   {
@@ -371,19 +468,13 @@ Splatter::SplatPixels(const ViewData & d,
 
 template<std::size_t Group>
 VDRR_INLINE void
-Splatter::SplatGroup(const ViewData & d,
-                     const ProjectedBlock & p,
-                     std::size_t k,
-                     const float * mus,
-                     float * image,
-                     int endRow) const
+Splatter::SplatGroup(const ViewData & d, const ProjectedBlock & p, std::size_t k, float * image, int endRow) const
 {
   // Group consecutive droplets of 2 × 2 windows (or to skip), one droplet in each lane of a vector,
   // one pixel of the windows at a time: the windows are placed as SplatWindow<2> places them, each
   // pixel is computed as there, and the droplets add their windows in their order.
   using Floats = typename VectorsOf<Group>::Floats;
   using Ints = typename VectorsOf<Group>::Ints;
-  using Doubles = typename VectorsOf<Group>::Doubles;
   const Ints i0 = LoadLanes<Ints>(p.i0 + k), i1 = LoadLanes<Ints>(p.i1 + k);
   const Ints j0 = LoadLanes<Ints>(p.j0 + k), j1 = LoadLanes<Ints>(p.j1 + k);
   // −1 in the lanes of droplets with a window, 0 in those of droplets to skip, which add an exact
@@ -398,8 +489,7 @@ Splatter::SplatGroup(const ViewData & d,
   const Floats qa = LoadLanes<Floats>(p.qa + k), qb = LoadLanes<Floats>(p.qb + k);
   const Floats qc2 = LoadLanes<Floats>(p.qc2 + k), hu2 = LoadLanes<Floats>(p.hu2 + k);
   const Floats hv2 = LoadLanes<Floats>(p.hv2 + k), h2 = LoadLanes<Floats>(p.h2 + k);
-  const Floats mu = LoadLanes<Floats>(mus); // a run is of a block of several droplets: stride 1
-  const Floats scale = __builtin_convertvector(__builtin_convertvector(mu, Doubles) * m_Weight * 2, Floats);
+  const Floats scale = LoadLanes<Floats>(p.scale + k);
   const float rho2 = static_cast<float>(m_Rho2);
   // The windows' columns and rows inside the boxes (BoxMask, one dimension at a time).
   const Ints first = i0 - windowI, last = i1 - windowI, top = j0 - windowJ, bottom = j1 - windowJ;
@@ -428,22 +518,16 @@ Splatter::SplatGroup(const ViewData & d,
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
-VDRR_TARGET_CLONES
-#endif
-void
-Splatter::SplatBlock(std::size_t view,
-                     const double * xs,
-                     const double * ys,
-                     const double * zs,
-                     const float * mus,
-                     std::size_t n,
-                     float * image,
-                     unsigned rowBegin,
-                     unsigned rowEnd) const
+template<class Droplets>
+VDRR_INLINE void
+Splatter::SplatDroplets(std::size_t view,
+                        const Droplets & droplets,
+                        std::size_t n,
+                        float * image,
+                        unsigned rowBegin,
+                        unsigned rowEnd) const
 {
   const ViewData & d = m_Views[view];
-  const std::size_t stride = (n == 1) ? 0 : 1; // Splat passes the three coordinates of one vector
   // A footprint is usually one to three pixels on a side: a loop over so few pixels costs more in
   // branches (its trip counts) than in arithmetic. So a droplet whose box fits takes a window of
   // 2 × 2 or 4 × 4 pixels, placed to contain its box, inside the image and inside the rows this task
@@ -468,26 +552,9 @@ Splatter::SplatBlock(std::size_t view,
     for (std::size_t g = 0; g < count; g += Lanes)
     {
       Double8 x, y, z;
+      Float8 mu;
       Int8 present;
-      if (stride == 1 && g + Lanes <= count)
-      {
-        x = LoadLanes<Double8>(xs + first + g);
-        y = LoadLanes<Double8>(ys + first + g);
-        z = LoadLanes<Double8>(zs + first + g);
-        present = Int8 {} - 1;
-      }
-      else
-      {
-        for (std::size_t l = 0; l < Lanes; ++l)
-        {
-          const bool in = g + l < count;
-          const std::size_t e = in ? (first + g + l) * stride : 0;
-          x[l] = xs[e];
-          y[l] = ys[e];
-          z[l] = zs[e];
-          present[l] = in ? -1 : 0;
-        }
-      }
+      droplets.Load(first + g, count - g, x, y, z, mu, present);
       const Projection<Double8> h(d, x, y, z);
       const Double8 &wn = h.wn, &t = h.t, &hu = h.hu, &hv = h.hv, &ci = h.ci, &cj = h.cj;
       const Double8 h2 = t * t * h.w2;
@@ -495,7 +562,7 @@ Splatter::SplatBlock(std::size_t view,
       const Double8 inverseT2 = inverseT * inverseT;
       // Conservative projected radius: see SplatPixels for the case this bound does not cover.
       const Double8 radius = t * m_Rho * d.footprintFactor;
-      const FootprintBox<Int8> box =
+      const FootprintBox<Double8, Int8> box =
         BoxOf(ci, cj, radius * d.inverseSu, radius * d.inverseSv, d.columns, firstRow, endRow);
       // Skip a droplet behind the source or beyond the detector (t ≤ 1, or wn = 0: no ray from
       // the source to a pixel reaches it), far off the detector, or with no pixel in the task's
@@ -519,17 +586,17 @@ Splatter::SplatBlock(std::size_t view,
       StoreLanes(p.j1 + g, box.j1);
       StoreLanes(p.baseI + g, box.baseI);
       StoreLanes(p.baseJ + g, box.baseJ);
-      StoreLanes(p.fu + g, __builtin_convertvector(ci - __builtin_convertvector(box.baseI, Double8), Float8));
-      StoreLanes(p.fv + g, __builtin_convertvector(cj - __builtin_convertvector(box.baseJ, Double8), Float8));
+      StoreLanes(p.fu + g, __builtin_convertvector(box.fu, Float8));
+      StoreLanes(p.fv + g, __builtin_convertvector(box.fv, Float8));
       StoreLanes(p.qa + g, __builtin_convertvector((h2 - hu * hu) * inverseT2, Float8));
       StoreLanes(p.qb + g, __builtin_convertvector((h2 - hv * hv) * inverseT2, Float8));
       StoreLanes(p.qc2 + g, __builtin_convertvector(-2 * hu * hv * inverseT2, Float8));
       StoreLanes(p.hu2 + g, __builtin_convertvector(2 * hu, Float8));
       StoreLanes(p.hv2 + g, __builtin_convertvector(2 * hv, Float8));
       StoreLanes(p.h2 + g, __builtin_convertvector(h2, Float8));
+      StoreLanes(p.scale + g, __builtin_convertvector(__builtin_convertvector(mu, Double8) * m_Weight * 2, Float8));
       StoreLanes(p.kind + g, kind);
     }
-    const float * mu = mus + first * stride;
     for (std::size_t k = 0; k < count; ++k)
     {
       // Runs of droplets of 2 × 2 windows, eight or four at a time (SplatGroup).
@@ -539,14 +606,14 @@ Splatter::SplatBlock(std::size_t view,
         if (run != Run::Neither)
         {
           if (run == Run::Windows2)
-            SplatGroup<8>(d, p, k, mu + k, image, endRow);
+            SplatGroup<8>(d, p, k, image, endRow);
           k += 7;
           continue;
         }
       }
       if (k + 4 <= count && RunOf<4>(p.kind + k) == Run::Windows2)
       {
-        SplatGroup<4>(d, p, k, mu + k, image, endRow);
+        SplatGroup<4>(d, p, k, image, endRow);
         k += 3;
         continue;
       }
@@ -557,12 +624,12 @@ Splatter::SplatBlock(std::size_t view,
       }
       if (kind == ByPixel || kind == Near)
       {
-        const std::size_t e = (first + k) * stride;
-        const double position[3] = { xs[e], ys[e], zs[e] };
-        SplatPixels(d, p, k, mu[k * stride], position, kind == Near, image, rowBegin, rowEnd);
+        double position[3];
+        droplets.Position(first + k, position);
+        SplatPixels(d, p, k, position, kind == Near, image, rowBegin, rowEnd);
         continue;
       }
-      const PixelTerms w = TermsOf(d, p, k, mu[k * stride], m_Rho2, m_Weight);
+      const PixelTerms w = TermsOf(d, p, k, m_Rho2);
       if (kind == Window2)
       {
         SplatWindow<2>(image, columns, WindowStart(w.i0, d.columns, 2), WindowStart(w.j0, endRow, 2), w);
@@ -573,6 +640,38 @@ Splatter::SplatBlock(std::size_t view,
       }
     }
   }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
+VDRR_TARGET_CLONES
+#endif
+void
+Splatter::SplatBlock(std::size_t view,
+                     const double * xs,
+                     const double * ys,
+                     const double * zs,
+                     const float * mus,
+                     std::size_t n,
+                     float * image,
+                     unsigned rowBegin,
+                     unsigned rowEnd) const
+{
+  SplatDroplets(view, CoordinateArrays { xs, ys, zs, mus, n == 1 ? 0u : 1u }, n, image, rowBegin, rowEnd);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
+VDRR_TARGET_CLONES
+#endif
+void
+Splatter::SplatLattice(std::size_t view,
+                       const LatticeDroplet * droplets,
+                       std::size_t n,
+                       double delta,
+                       float * image,
+                       unsigned rowBegin,
+                       unsigned rowEnd) const
+{
+  SplatDroplets(view, LatticeArray { droplets, delta }, n, image, rowBegin, rowEnd);
 }
 
 } // namespace vdrr

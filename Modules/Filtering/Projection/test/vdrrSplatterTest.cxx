@@ -213,3 +213,75 @@ TEST(Splatter, NarrowDetectorsAgreeToo)
   EXPECT_TRUE(BitIdentical(Splat(splatter, geometry, droplets, Splatter::BlockSize, 40),
                            Splat(splatter, geometry, droplets, Splatter::BlockSize, 2)));
 }
+
+// The projector hands its droplets over as lattice points (SplatLattice, read eight at a time from
+// the array): the same pixels, to the last bit, as their coordinates i·δ, j·δ, k·δ through
+// SplatBlock; in no particular order, with droplets near the sources (pixel by pixel with the exact
+// bound) among them, and arrays of every length (the last eight droplets incomplete).
+TEST(Splatter, LatticeDropletsAgreeWithTheirCoordinates)
+{
+  const ProjectionGeometry geometry = Views(97, 83, 0.3);
+  const double delta = 0.05;
+  std::vector<Splatter::LatticeDroplet> lattice;
+  for (int k = -7; k < 7; ++k)
+    for (int j = -7; j < 7; ++j)
+      for (int i = -7; i < 7; ++i)
+        lattice.push_back({ i + 3, j - 2, k, 0.02f + 0.001f * static_cast<float>((i + 7) % 5) });
+  // Shuffled, so that each lane of eight reads droplets of every coordinate.
+  std::mt19937 random(5);
+  std::shuffle(lattice.begin(), lattice.end(), random);
+  for (const ProjectionView & view : geometry.Views())
+  {
+    const Eigen::Vector3d towards = (-view.Source()).normalized();
+    for (double distance : { 2.0, 30.0 })
+    {
+      const Eigen::Vector3d x = (view.Source() + distance * towards) / delta;
+      const auto at = [](double c) { return static_cast<std::int32_t>(std::lround(c)); };
+      lattice.insert(lattice.begin() + static_cast<std::ptrdiff_t>(lattice.size() / 3),
+                     { at(x.x()), at(x.y()), at(x.z()), 0.03f });
+    }
+  }
+  Droplets coordinates;
+  for (const Splatter::LatticeDroplet & d : lattice)
+    coordinates.Add(Eigen::Vector3d(d.i * delta, d.j * delta, d.k * delta), d.mu);
+
+  const unsigned rows = geometry.View(0).Detector().size[1];
+  for (double rho : { std::sqrt(3.0) * delta, 0.2 })
+  {
+    const Splatter splatter(geometry, rho, 0.7);
+    const std::vector<float> expected = Splat(splatter, geometry, coordinates, Splatter::BlockSize, 3);
+    for (unsigned bandRows : { rows, 4u, 10u })
+    {
+      for (std::size_t length : { lattice.size(), lattice.size() - 3, std::size_t(5) })
+      {
+        std::vector<float> image(splatter.PixelsPerView() * geometry.NumberOfViews(), 0.0f);
+        std::vector<float> reference(image.size(), 0.0f);
+        for (std::size_t v = 0; v < geometry.NumberOfViews(); ++v)
+        {
+          for (unsigned begin = 0; begin < rows; begin += bandRows)
+          {
+            const unsigned end = std::min(rows, begin + bandRows);
+            splatter.SplatLattice(
+              v, lattice.data(), length, delta, image.data() + v * splatter.PixelsPerView(), begin, end);
+          }
+        }
+        if (length == lattice.size())
+        {
+          EXPECT_TRUE(BitIdentical(image, expected)) << "rho " << rho << ", bands of " << bandRows << " rows";
+        }
+        else
+        {
+          Droplets first;
+          for (std::size_t n = 0; n < length; ++n)
+            first.Add({ coordinates.x[n], coordinates.y[n], coordinates.z[n] }, coordinates.mu[n]);
+          EXPECT_TRUE(BitIdentical(image, Splat(splatter, geometry, first, Splatter::BlockSize, 3)))
+            << "rho " << rho << ", bands of " << bandRows << " rows, " << length << " droplets";
+        }
+        double total = 0;
+        for (float value : image)
+          total += value;
+        EXPECT_GT(total, 0) << "rho " << rho << ", " << length << " droplets";
+      }
+    }
+  }
+}
