@@ -1,13 +1,14 @@
-// The splatter has two ways of adding a droplet's footprint to an image: four droplets at a time
-// in small windows (SplatWindowed), and pixel by pixel (SplatPixels) for the droplets the windows
-// do not take. Which one a droplet takes depends on the rows of the task that splats it: a band
-// of fewer than four rows has no room for a window. The projector's images must not depend on
-// how its rows are split between tasks (the thread count), so the two ways must agree to the last
-// bit, which these tests check on droplets of every kind: footprints of less than a pixel to
-// several pixels, droplets near the source (which take the exact footprint bound), behind it,
-// off the detector, on the image's edges, and blocks of every length; and on droplets in the
-// projector's own order (rows of a lattice), whose runs of small footprints the windows take
-// eight or four at a time.
+// The splatter has several ways of adding a droplet's footprint to an image: windows of 2 × 2 or
+// 4 × 4 pixels (SplatWindow), runs of 2 × 2 windows eight or four droplets at a time (SplatGroup),
+// and pixel by pixel (SplatPixels) for the droplets the windows do not take. Which one a droplet
+// takes depends on the rows of the task that splats it: a band of fewer than four rows has no room
+// for a window. The projector's images must not depend on how its rows are split between tasks
+// (the thread count), so the ways must agree to the last bit, which these tests check on droplets
+// of every kind: footprints of less than a pixel to several pixels, droplets near the source
+// (which take the exact footprint bound), behind it, off the detector, on the image's edges, and
+// blocks of every length; on droplets in the projector's own order (rows of a lattice), whose runs
+// of small footprints the windows take eight or four at a time; and on droplets handed over as
+// lattice points (SplatLattice), as the projector does.
 #include "vdrrSplatter.h"
 
 #include <algorithm>
