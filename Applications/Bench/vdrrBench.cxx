@@ -551,6 +551,11 @@ main(int argc, char ** argv)
       registrationApp->add_flag(
         "--clean", registration.clean, "Frames of the vessels alone (no anatomy, noise, catheter)");
       registrationApp->add_option("--seed", registration.seed, "The cases' stream")->capture_default_str();
+      registrationApp
+        ->add_option("--image-iterations",
+                     registration.imageIterations,
+                     "One view: sweeps of the image stage (the tree rendered against the frame); 0: none")
+        ->capture_default_str();
       registrationApp->add_option("-o,--output", registration.output, "Directory for registration.csv and .md")
         ->required();
 

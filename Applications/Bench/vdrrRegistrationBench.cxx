@@ -43,6 +43,8 @@ struct Row
   double mapSeconds = 0;
   double finalValue = 0;
   double truthValue = 0;
+  double imageValue = 0;      ///< the image stage's final value (VesselImageMetric)
+  double imageTruthValue = 0; ///< and its value at the true pose
 };
 
 } // namespace
@@ -59,7 +61,8 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
   }
   std::filesystem::create_directories(options.output);
   std::ofstream csv(std::filesystem::path(options.output) / "registration.csv");
-  csv << "case,views,start_mtre_mm,mtre_mm,in_plane_mm,seconds,vessel_map_seconds,final_value,value_at_truth\n";
+  csv << "case,views,start_mtre_mm,mtre_mm,in_plane_mm,seconds,vessel_map_seconds,final_value,value_at_truth,"
+         "image_value,image_value_at_truth\n";
   std::ostringstream md;
   md << "| views | cases | goal | success | mTRE median | mTRE 90th pct. | max | in-plane median | start mTRE median | "
         "time median (max) |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -76,6 +79,7 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
     }
     vdrr::PoseRegistrationOptions registration;
     registration.scale = options.scale;
+    registration.imageIterations = options.imageIterations;
     std::vector<Row> rows;
     for (unsigned k = 0; k < options.cases; ++k)
     {
@@ -110,7 +114,11 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
       {
         level.iterations = 0;
       }
-      row.truthValue = vdrr::RegisterPose(start, c.views, c.frames, names, atTruth).initialValue;
+      atTruth.imageIterations = std::min(1u, registration.imageIterations); // its value before any step
+      const vdrr::PoseRegistrationResult truth = vdrr::RegisterPose(start, c.views, c.frames, names, atTruth);
+      row.truthValue = truth.initialValue;
+      row.imageValue = result.imageFinalValue;
+      row.imageTruthValue = truth.imageInitialValue;
       row.finalValue = result.finalValue;
       row.seconds = result.seconds;
       row.mapSeconds = result.mapSeconds;
@@ -118,7 +126,7 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
       char line[512];
       std::snprintf(line,
                     sizeof(line),
-                    "%s,%u,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f\n",
+                    "%s,%u,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f\n",
                     row.name.c_str(),
                     viewCount,
                     row.startError,
@@ -127,7 +135,9 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
                     row.seconds,
                     row.mapSeconds,
                     row.finalValue,
-                    row.truthValue);
+                    row.truthValue,
+                    row.imageValue,
+                    row.imageTruthValue);
       csv << line << std::flush;
       std::cout << viewCount << " view(s) " << k + 1 << "/" << options.cases << " " << line << std::flush;
       if (k < options.overlays)

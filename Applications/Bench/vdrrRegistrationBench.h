@@ -5,6 +5,8 @@
 // the toolkit's own default angiograms, with random start offsets; the success rate, the mTRE
 // distribution and the time per registration, one and two views.
 
+#include "vdrrPoseRegistration.h"
+
 #include <string>
 #include <vector>
 
@@ -18,6 +20,8 @@ struct RegistrationBenchOptions
   /** Frames of the vessels alone: no anatomy, no noise, no catheter (the metric's own floor). */
   bool clean = false;
   unsigned seed = 1;
+  /** PoseRegistrationOptions::imageIterations (0: no image stage, for a comparison). */
+  unsigned imageIterations = vdrr::PoseRegistrationOptions().imageIterations;
 };
 
 int RunRegistrationBench(const RegistrationBenchOptions & options);

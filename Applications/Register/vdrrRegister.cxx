@@ -31,6 +31,7 @@ struct Options
   bool scale = false;
   double searchMm = 24;
   double pointStepMm = 1.0;
+  unsigned imageIterations = vdrr::PoseRegistrationOptions().imageIterations;
   bool vesselMaps = false;
 };
 
@@ -82,6 +83,7 @@ Register(const Options & options)
   registration.scale = options.scale;
   registration.searchMm = options.searchMm;
   registration.pointStepMm = options.pointStepMm;
+  registration.imageIterations = options.imageIterations;
   if (!options.initial.empty())
   {
     registration.initial = vdrr::ReadPoseMatrix(options.initial);
@@ -160,6 +162,12 @@ main(int argc, char ** argv)
       app.add_option("--search-mm", options.searchMm, "Translation searched exhaustively, +- mm per axis (0: none)")
         ->capture_default_str();
       app.add_option("--point-step", options.pointStepMm, "Centreline point spacing, mm")->capture_default_str();
+      app
+        .add_option("--image-iterations",
+                    options.imageIterations,
+                    "One view: sweeps of the last stage, the tree rendered against the frame for the view's depth "
+                    "(0: none)")
+        ->capture_default_str();
       app.add_flag(
         "--vessel-maps", options.vesselMaps, "Also write OUT/vessels-VIEW.png: the vessel centrelines found");
       if (const auto status = vdrr::ParseCommandLine(app, argc, argv))

@@ -4,7 +4,9 @@
 vdrr_add_module(NAME VesselDRRRegistration
   SOURCES
     src/vdrrVesselDistanceMap.cxx
+    src/vdrrPoseMetricBase.cxx
     src/vdrrCentrelineDistanceMetric.cxx
+    src/vdrrVesselImageMetric.cxx
     src/vdrrPoseRegistration.cxx
     src/vdrrPoseOverlay.cxx
     src/vdrrRegistrationCase.cxx

@@ -1,22 +1,22 @@
 #ifndef vdrrCentrelineDistanceMetric_h
 #define vdrrCentrelineDistanceMetric_h
 
-// The metric of 2-D/3-D vessel registration. Why this one and not an image similarity of rendered
-// and observed frames: the tree's centrelines are exactly known, while the frame's grey levels depend
-// on anatomy, noise, display and contrast filling that a rendered tree does not share; and a
-// distance map gives a basin that grows linearly with the offset (a blurred image's basin is only as
-// wide as the blur). So the tree's centreline points are moved by the transform, projected through
-// every view and scored by the distance, in pixels, from where they land to the nearest centreline of
-// the frame's vessels (VesselDistanceMap). The Geman–McClure kernel ρ(d) = d² / (d² + c²) makes the
-// score robust: points of vessels the frame does not show (unfilled, too thin, foreshortened) and
-// frame vessels the tree does not hold (a catheter, another tree) cost at most 1 instead of pulling
+// The metric that captures the pose in 2-D/3-D vessel registration. Why this one and not an image
+// similarity of rendered and observed frames: the tree's centrelines are exactly known, while the
+// frame's grey levels depend on anatomy, noise, display and contrast filling that a rendered tree
+// does not share; and a distance map gives a basin that grows linearly with the offset (a blurred
+// image's basin is only as wide as the blur). (Once the pose is close, one view's depth needs more
+// than detected centrelines tell: VesselImageMetric compares the rendered tree with the frame.) So the tree's
+// centreline points are moved by the transform, projected through every view and scored by the distance, in pixels,
+// from where they land to the nearest centreline of the frame's vessels (VesselDistanceMap). The Geman–McClure kernel
+// ρ(d) = d² / (d² + c²) makes the score robust: points of vessels the frame does not show (unfilled, too thin,
+// foreshortened) and frame vessels the tree does not hold (a catheter, another tree) cost at most 1 instead of pulling
 // the pose. Its width c is what the pyramid narrows, coarse to fine.
 
 #include "vdrrProjectionGeometry.h"
 #include "vdrrVesselDistanceMap.h"
 
-#include "itkObjectToObjectMetricBase.h"
-#include "itkTransform.h"
+#include "vdrrPoseMetricBase.h"
 
 #include <memory>
 #include <vector>
@@ -34,33 +34,23 @@ namespace vdrr
  * A point behind a view's source or outside the field its map covers costs 1 (the most a point
  * can cost) and does not pull: trees run off the frame, and pulling them in would bias the pose.
  */
-class CentrelineDistanceMetric : public itk::ObjectToObjectMetricBase
+class CentrelineDistanceMetric : public PoseMetricBase
 {
 public:
   ITK_DISALLOW_COPY_AND_MOVE(CentrelineDistanceMetric);
 
   using Self = CentrelineDistanceMetric;
-  using Superclass = itk::ObjectToObjectMetricBase;
+  using Superclass = PoseMetricBase;
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
-  using TransformType = itk::Transform<double, 3, 3>;
 
-  itkNewMacro(Self) itkTypeMacro(CentrelineDistanceMetric, ObjectToObjectMetricBase);
+  itkNewMacro(Self) itkTypeMacro(CentrelineDistanceMetric, PoseMetricBase);
 
-  /** The transform that moves the tree (an Euler3DTransform, a Similarity3DTransform). */
-  void SetTransform(TransformType * transform);
-  TransformType * GetTransform() const { return m_Transform.GetPointer(); }
   /** The tree's centreline points (world mm, before the transform) and their weights (> 0). */
   void SetPoints(std::vector<Eigen::Vector3d> points, std::vector<double> weights);
   /** One view: its projection matrix (ProjectionView::ProjectionMatrix) and the frame's map. */
   void AddView(const Matrix34d & projection, std::shared_ptr<const VesselDistanceMap> map);
   void ClearViews() { m_Views.clear(); }
-  /** The parameters as the optimisers see them: transform parameter k times units[k], the mm of
-   * point motion one unit makes (a rotation of θ moves points by about L·θ), so that one step
-   * length and unit optimiser scales suit every parameter. `versor`: the first three are versor
-   * components (VersorRigid3D, Similarity3D), whose increments the transform applies as rotation
-   * angles, twice the component; UpdateTransformParameters converts. Default: all 1. */
-  void SetParameterUnits(std::vector<double> units, bool versor);
   /** The kernel's width c, in full-resolution pixels. */
   void SetRobustWidth(double pixels) { m_RobustWidth = pixels; }
   double GetRobustWidth() const { return m_RobustWidth; }
@@ -69,12 +59,6 @@ public:
   MeasureType GetValue() const override;
   void GetDerivative(DerivativeType & derivative) const override;
   void GetValueAndDerivative(MeasureType & value, DerivativeType & derivative) const override;
-  NumberOfParametersType GetNumberOfParameters() const override;
-  NumberOfParametersType GetNumberOfLocalParameters() const override { return GetNumberOfParameters(); }
-  void SetParameters(ParametersType & parameters) override;
-  const ParametersType & GetParameters() const override;
-  bool HasLocalSupport() const override { return false; }
-  void UpdateTransformParameters(const DerivativeType & derivative, ParametersValueType factor = 1.0) override;
 
 protected:
   CentrelineDistanceMetric() = default;
@@ -88,14 +72,10 @@ private:
   };
   MeasureType Evaluate(DerivativeType * derivative) const;
 
-  TransformType::Pointer m_Transform;
   std::vector<Eigen::Vector3d> m_Points;
   std::vector<double> m_Weights;
   std::vector<View> m_Views;
   double m_RobustWidth = 8;
-  std::vector<double> m_Units;
-  bool m_Versor = false;
-  mutable ParametersType m_OptimizerParameters;
 };
 
 } // namespace vdrr

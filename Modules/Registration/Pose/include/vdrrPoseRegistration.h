@@ -7,7 +7,9 @@
 // Euler3DTransform (or Similarity3DTransform) about the tree's centre, the CentrelineDistanceMetric,
 // an ExhaustiveOptimizerv4 over the translation for capture range, then a
 // RegularStepGradientDescentOptimizerv4 at each level of a detector-resolution pyramid, the
-// metric's robust width narrowing from level to level.
+// metric's robust width narrowing from level to level, and an AmoebaOptimizerv4 polish. Last, the
+// tree rendered by the exact projector against the frames (VesselImageMetric): a search of the first
+// view's depth and PowellOptimizerv4 in coordinates along that view's axes.
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
@@ -50,6 +52,15 @@ struct PoseRegistrationOptions
    * `polishStarts` best descents; 0 iterations: none. */
   unsigned polishIterations = 1500;
   unsigned polishStarts = 2;
+  /** Then the tree itself, rendered by the exact projector, against the frames' vessels
+   * (VesselImageMetric): from the winning descent (and the next `imageStarts` − 1 best whose
+   * centreline value is within 20% of the best), each of N views at 1/(N·imageFactor) of its
+   * detector's resolution, a search of the first view's depth and at most imageIterations sweeps of
+   * Powell's method; the lowest image value whose centreline value stays within 20% wins. 0
+   * iterations: none. Not with `scale`. */
+  unsigned imageIterations = 20;
+  unsigned imageStarts = 1;
+  unsigned imageFactor = 1;
   /** Spacing of the centreline points, mm of arc length. */
   double pointStepMm = 1.0;
   VesselDistanceMapOptions vessels;
@@ -95,6 +106,17 @@ struct PoseRegistrationResult
   /** Per view, the vessel centrelines found in its frame at the last (finest) level (CV_8U, 255 on
    * them), what the metric measured distances to (vdrr-register --vessel-maps writes them). */
   std::vector<cv::Mat> vesselCentrelines;
+  /** The image stage (0 without it): VesselImageMetric's value (1 − the views' mean correlation)
+   * where it started and where it ended, its renders and its time; the views' downsampling in it
+   * (PoseRegistrationOptions::imageFactor × views), and the model's blur σ (in those pixels) and
+   * display response k (VesselImageMetric::SetBlur, SetResponse) that looked most like the frames. */
+  double imageInitialValue = 0;
+  double imageFinalValue = 0;
+  std::size_t imageRenders = 0;
+  double imageSeconds = 0;
+  unsigned imageFactor = 0;
+  double imageBlur = 0;
+  double imageResponse = 0;
   double seconds = 0;     ///< the whole registration, vessel maps included
   double mapSeconds = 0;  ///< of which the frames' vessel maps
   std::size_t points = 0; ///< centreline points used

@@ -8,13 +8,6 @@ namespace vdrr
 {
 
 void
-CentrelineDistanceMetric::SetTransform(TransformType * transform)
-{
-  m_Transform = transform;
-  this->Modified();
-}
-
-void
 CentrelineDistanceMetric::SetPoints(std::vector<Eigen::Vector3d> points, std::vector<double> weights)
 {
   if (points.size() != weights.size())
@@ -35,27 +28,9 @@ CentrelineDistanceMetric::AddView(const Matrix34d & projection, std::shared_ptr<
 }
 
 void
-CentrelineDistanceMetric::SetParameterUnits(std::vector<double> units, bool versor)
-{
-  for (const double u : units)
-  {
-    if (!(u > 0) || !std::isfinite(u))
-    {
-      throw std::invalid_argument("CentrelineDistanceMetric: parameter units must be finite and > 0");
-    }
-  }
-  m_Units = std::move(units);
-  m_Versor = versor;
-  this->Modified();
-}
-
-void
 CentrelineDistanceMetric::Initialize()
 {
-  if (m_Transform.IsNull())
-  {
-    itkExceptionMacro("no transform");
-  }
+  InitializeTransform();
   if (m_Points.empty() || m_Views.empty())
   {
     itkExceptionMacro("no points or no views");
@@ -63,15 +38,6 @@ CentrelineDistanceMetric::Initialize()
   if (!(m_RobustWidth > 0))
   {
     itkExceptionMacro("the robust width must be > 0, got " << m_RobustWidth);
-  }
-  if (m_Units.empty())
-  {
-    m_Units.assign(m_Transform->GetNumberOfParameters(), 1.0);
-  }
-  if (m_Units.size() != m_Transform->GetNumberOfParameters())
-  {
-    itkExceptionMacro("" << m_Units.size() << " parameter units for " << m_Transform->GetNumberOfParameters()
-                         << " parameters");
   }
 }
 
@@ -135,9 +101,9 @@ CentrelineDistanceMetric::Evaluate(DerivativeType * derivative) const
   {
     *derivative /= total;
     // d/dq = d/dp / units: the optimisers' parameters are q = p · units.
-    for (unsigned k = 0; k < n && k < m_Units.size(); ++k)
+    for (unsigned k = 0; k < n && k < Units().size(); ++k)
     {
-      (*derivative)[k] /= m_Units[k];
+      (*derivative)[k] /= Units()[k];
     }
   }
   return sum / total;
@@ -161,53 +127,6 @@ CentrelineDistanceMetric::GetValueAndDerivative(MeasureType & value, DerivativeT
 {
   m_Value = Evaluate(&derivative);
   value = m_Value;
-}
-
-CentrelineDistanceMetric::NumberOfParametersType
-CentrelineDistanceMetric::GetNumberOfParameters() const
-{
-  return m_Transform->GetNumberOfParameters();
-}
-
-void
-CentrelineDistanceMetric::SetParameters(ParametersType & parameters)
-{
-  ParametersType p = parameters;
-  for (unsigned k = 0; k < p.Size() && k < m_Units.size(); ++k)
-  {
-    p[k] /= m_Units[k];
-  }
-  m_Transform->SetParameters(p);
-}
-
-const CentrelineDistanceMetric::ParametersType &
-CentrelineDistanceMetric::GetParameters() const
-{
-  m_OptimizerParameters = m_Transform->GetParameters();
-  for (unsigned k = 0; k < m_OptimizerParameters.Size() && k < m_Units.size(); ++k)
-  {
-    m_OptimizerParameters[k] *= m_Units[k];
-  }
-  return m_OptimizerParameters;
-}
-
-void
-CentrelineDistanceMetric::UpdateTransformParameters(const DerivativeType & derivative, ParametersValueType factor)
-{
-  DerivativeType update = derivative;
-  for (unsigned k = 0; k < update.Size() && k < m_Units.size(); ++k)
-  {
-    update[k] /= m_Units[k];
-  }
-  if (m_Versor)
-  {
-    // A versor component's increment δ turns by about 2δ; the transform takes the angle.
-    for (unsigned k = 0; k < 3 && k < update.Size(); ++k)
-    {
-      update[k] *= 2;
-    }
-  }
-  m_Transform->UpdateTransformParameters(update, factor);
 }
 
 } // namespace vdrr

@@ -5,11 +5,13 @@
 #include "vdrrJsonParser.h"
 #include "vdrrSceneTransform.h"
 #include "vdrrValueRange.h"
+#include "vdrrVesselImageMetric.h"
 
 #include "itkAmoebaOptimizerv4.h"
 #include "itkCommand.h"
 #include "itkEuler3DTransform.h"
 #include "itkExhaustiveOptimizerv4.h"
+#include "itkPowellOptimizerv4.h"
 #include "itkRegularStepGradientDescentOptimizerv4.h"
 #include "itkSimilarity3DTransform.h"
 
@@ -57,6 +59,9 @@ PoseRegistrationOptions::Validate() const
   RequireInRange("search_mm", searchMm, SearchRangeMm(), "a search range", "mm");
   RequireInRange("search_step_mm", searchStepMm, ValueRange::Closed(0.1, 50), "a search step", "mm");
   RequireInRange("point_step_mm", pointStepMm, PointStepMm(), "a point spacing", "mm");
+  RequireInRange("image_iterations", imageIterations, ValueRange::Closed(0, 1000).Integers(), "a count");
+  RequireInRange("image_starts", imageStarts, ValueRange::Closed(1, 64).Integers(), "a count");
+  RequireInRange("image_factor", imageFactor, ValueRange::Closed(1, 16).Integers(), "a downsampling factor");
   try
   {
     SimilarityScale(initial);
@@ -267,6 +272,123 @@ Thinned(const std::vector<Eigen::Vector3d> & points,
     thinPoints.push_back(points[i]);
     thinWeights.push_back(weights[i]);
   }
+}
+
+/** What RefineByImage found. */
+struct ImageStage
+{
+  double initialValue = 0, finalValue = 0, blur = 0, response = 1;
+};
+
+/** The image stage from the transform's pose (VesselImageMetric, one view): the model's blur and
+ * response that look most like the frame there, then the view's depth every millimetre up to
+ * ±10 mm, then Powell's method in coordinates along the view's axes. Leaves the transform at the
+ * pose found. */
+ImageStage
+RefineByImage(VesselImageMetric & image,
+              double L,
+              const Eigen::Vector3d & treeCentre,
+              const ProjectionView & view,
+              unsigned iterations)
+{
+  using ParametersType = itk::OptimizerParameters<double>;
+  ImageStage stage;
+  // How blurred the frame is, and how its grey levels answer the attenuation, as the rendered tree
+  // must be to look like it (a sharper model than the frame rewards a larger magnification, which
+  // widens its vessels): what correlates best where the centrelines put the tree.
+  stage.initialValue = std::numeric_limits<double>::infinity();
+  for (const double response : { 0.0, 0.5, 1.0, 2.0 })
+  {
+    for (const double blur : { 0.0, 0.35, 0.7, 1.0, 1.4, 2.0, 3.0 })
+    {
+      image.SetBlur(blur);
+      image.SetResponse(response);
+      const double value = image.GetValue();
+      if (value < stage.initialValue)
+      {
+        stage.initialValue = value;
+        stage.blur = blur;
+        stage.response = response;
+      }
+    }
+  }
+  image.SetBlur(stage.blur);
+  image.SetResponse(stage.response);
+
+  // The optimiser's coordinates: rotations about, and translations along, the view's axes (across
+  // its ray twice, and its ray through the tree's centre), so that the depth, which the centrelines
+  // barely tell (the projection only scales, by about 0.13% a millimetre), is one coordinate
+  // instead of a narrow diagonal valley. Rotations in mm of point motion (L·θ).
+  auto * euler = dynamic_cast<itk::Euler3DTransform<double> *>(image.GetTransform());
+  const ParametersType p0 = euler->GetParameters();
+  const Eigen::Matrix4d pose = image.TransformMatrix();
+  const Eigen::Vector3d moved = Moved(pose, treeCentre);
+  const Eigen::Vector3d ray =
+    view.IsParallel() ? Eigen::Vector3d(view.RayDirection()) : Eigen::Vector3d((moved - view.Source()).normalized());
+  const Eigen::Vector3d across = (view.UAxis() - view.UAxis().dot(ray) * ray).normalized();
+  const std::array<Eigen::Vector3d, 3> axes { across, ray.cross(across), ray };
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(p0.Size(), 6);
+  auto turned = itk::Euler3DTransform<double>::New();
+  turned->SetCenter(euler->GetCenter());
+  turned->SetParameters(p0);
+  const Eigen::Matrix3d r0 = pose.topLeftCorner<3, 3>();
+  const double epsilon = 1e-5;
+  for (int k = 0; k < 3; ++k)
+  {
+    // A turn about the centre: the matrix changes, the translation (of the centre) stays.
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(epsilon, axes[k]).toRotationMatrix() * r0;
+    itk::Matrix<double, 3, 3> m;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        m(a, b) = r(a, b);
+    turned->SetMatrix(m);
+    const ParametersType q = turned->GetParameters();
+    for (int a = 0; a < 3; ++a)
+    {
+      basis(a, k) = std::remainder(q[a] - p0[a], 2 * M_PI) / (epsilon * L);
+      basis(3 + a, 3 + k) = axes[k][a];
+    }
+  }
+  // Within 20 mm of the start across the ray and in the turns, 30 mm along it (the stage also
+  // rescues poses the centrelines left more than 10 mm off).
+  image.SetBasis(p0, basis, { 20, 20, 20, 20, 20, 30 });
+  // The depth first: a local optimiser does not cross the shallow ridges between depths.
+  ParametersType coordinates(6);
+  coordinates.Fill(0.0);
+  ParametersType best = coordinates;
+  double bestValue = stage.initialValue;
+  for (int d = -10; d <= 10; ++d)
+  {
+    coordinates[5] = d;
+    image.SetParameters(coordinates);
+    const double value = image.GetValue();
+    if (value < bestValue)
+    {
+      bestValue = value;
+      best = coordinates;
+    }
+  }
+  image.SetParameters(best);
+  auto powell = itk::PowellOptimizerv4<double>::New();
+  powell->SetMetric(&image);
+  ParametersType unit(6);
+  unit.Fill(1.0);
+  powell->SetScales(unit);
+  powell->SetStepLength(1.0);
+  powell->SetStepTolerance(0.01);
+  powell->SetValueTolerance(1e-8);
+  powell->SetMaximumIteration(iterations);
+  powell->SetMaximumLineIteration(12);
+  powell->StartOptimization();
+  ParametersType found = powell->GetCurrentPosition();
+  image.SetParameters(found);
+  stage.finalValue = image.GetValue();
+  if (!(stage.finalValue <= bestValue))
+  {
+    image.SetParameters(best);
+    stage.finalValue = bestValue;
+  }
+  return stage;
 }
 
 } // namespace
@@ -536,6 +658,73 @@ RegisterPose(const CompiledScene & tree,
     }
   }
   transform->SetParameters(bestParameters);
+
+  // Last, the tree itself against the frames' vessels (VesselImageMetric), from where the best
+  // descents put it: what a detected centreline's fraction of a pixel hides (one view's depth) is
+  // in the vessels' edges, and a tree laid on the wrong vessels, which the centrelines can score
+  // as well as the right ones, correlates worse. The lowest image value wins, among the poses
+  // whose centreline value stays close to the best.
+  if (options.imageIterations > 0 && !options.scale)
+  {
+    const auto imageStart = Clock::now();
+    auto image = VesselImageMetric::New();
+    image->SetTransform(transform);
+    image->SetParameterUnits(units, options.scale);
+    image->SetTree(&tree, options.initial);
+    // Each of N views at 1/N of the resolution (times imageFactor): the same pixels compared, and
+    // the same time taken, whatever the number of views; one view needs its full resolution for
+    // its depth, which several views see in each other.
+    result.imageFactor = options.imageFactor * static_cast<unsigned>(frames.size());
+    for (std::size_t v = 0; v < frames.size(); ++v)
+    {
+      image->AddView(views.View(v), frames[v], result.imageFactor);
+    }
+    auto threader = itk::MultiThreaderBase::New();
+    image->SetThreader(threader);
+    image->Initialize();
+    const double centrelineBound = 1.2 * bestValue + 0.005;
+    // The winner first, then the next best descents.
+    std::vector<const Descent *> candidates;
+    for (const Descent & d : descended)
+    {
+      if (d.value == bestValue && d.parameters == bestParameters)
+      {
+        candidates.insert(candidates.begin(), &d);
+      }
+      else if (d.value <= centrelineBound)
+      {
+        candidates.push_back(&d);
+      }
+    }
+    const ParametersType centrelineBest = bestParameters;
+    double bestImage = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < candidates.size() && k < options.imageStarts; ++k)
+    {
+      image->SetBasis({}, {});
+      transform->SetParameters(candidates[k]->parameters);
+      const ImageStage stage = RefineByImage(*image, L, result.centre, views.View(0), options.imageIterations);
+      useLevel(finest, false);
+      if (metric->GetValue() <= centrelineBound && stage.finalValue < bestImage)
+      {
+        bestImage = stage.finalValue;
+        bestParameters = transform->GetParameters();
+        result.imageInitialValue = stage.initialValue;
+        result.imageFinalValue = stage.finalValue;
+        result.imageBlur = stage.blur;
+        result.imageResponse = stage.response;
+        result.levels = candidates[k]->reports;
+      }
+    }
+    if (!std::isfinite(bestImage))
+    {
+      bestParameters = centrelineBest; // (no pose the image stage found kept the centrelines)
+    }
+    image->SetBasis({}, {});
+    result.imageRenders = image->GetNumberOfRenders();
+    result.imageSeconds = Seconds(imageStart);
+    transform->SetParameters(bestParameters);
+  }
+
   useLevel(finest, false);
   result.finalValue = metric->GetValue();
 
@@ -658,6 +847,15 @@ RegistrationReportToJson(const PoseRegistrationResult & result, const PoseRegist
                             { "stop", level.stop },
                             { "values", level.values } });
   }
+  nlohmann::ordered_json image; // null where there was no image stage
+  if (result.imageRenders > 0)
+  {
+    image = { { "factor", result.imageFactor },          { "blur_px", result.imageBlur },
+              { "response", result.imageResponse },      { "initial_value", result.imageInitialValue },
+              { "final_value", result.imageFinalValue }, { "renders", result.imageRenders },
+              { "seconds", result.imageSeconds } };
+  }
+  j["image"] = image;
   j["seconds"] = result.seconds;
   j["vessel_map_seconds"] = result.mapSeconds;
   return j;

@@ -71,7 +71,17 @@ TEST(PoseRegistration, AStartAtTheTruthStaysPut)
   options.initial = c.answer;
   const vdrr::PoseRegistrationResult result = vdrr::RegisterPose(start, c.views, c.frames, Names(c), options);
   EXPECT_LT(vdrr::MeanPointDistance(Points(start), result.matrix, c.answer), 0.2);
-  EXPECT_LE(result.finalValue, result.initialValue);
+  // The image stage decides the last fraction of a millimetre: its value does not rise, and the
+  // centrelines' stays within the band it keeps them in.
+  EXPECT_GT(result.imageRenders, 0u);
+  EXPECT_LE(result.imageFinalValue, result.imageInitialValue);
+  EXPECT_LE(result.finalValue, 1.2 * result.initialValue + 0.005);
+  // Without it, the centreline descent alone does not raise its value either.
+  vdrr::PoseRegistrationOptions centrelinesOnly = options;
+  centrelinesOnly.imageIterations = 0;
+  const vdrr::PoseRegistrationResult alone = vdrr::RegisterPose(start, c.views, c.frames, Names(c), centrelinesOnly);
+  EXPECT_LT(vdrr::MeanPointDistance(Points(start), alone.matrix, c.answer), 0.2);
+  EXPECT_LE(alone.finalValue, alone.initialValue);
 }
 
 TEST(PoseRegistration, RecoversAKnownOffsetFromTwoCleanViews)

@@ -1,0 +1,258 @@
+#include "vdrrVesselImageMetric.h"
+
+#include "vdrrExactProjector.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vdrr
+{
+
+void
+VesselImageMetric::SetTree(const CompiledScene * tree, const Eigen::Matrix4d & initial)
+{
+  m_Tree = tree;
+  m_Initial = initial;
+  this->Modified();
+}
+
+cv::Mat
+VesselImageMetric::VesselSignal(const cv::Mat & frame, unsigned factor, double vesselPixels)
+{
+  cv::Mat grey;
+  frame.convertTo(grey, CV_32F, frame.depth() == CV_16U ? 1.0 / 65535 : 1.0 / 255);
+  if (factor > 1)
+  {
+    cv::resize(grey,
+               grey,
+               cv::Size(frame.cols / static_cast<int>(factor), frame.rows / static_cast<int>(factor)),
+               0,
+               0,
+               cv::INTER_AREA);
+  }
+  // The closing fills every dark structure narrower than the element: the background the
+  // vessels darken; less the frame, their darkening.
+  const int side = 2 * static_cast<int>(std::ceil(0.5 * vesselPixels / factor)) + 1;
+  const cv::Mat element = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(side, side));
+  cv::Mat signal;
+  cv::morphologyEx(grey, signal, cv::MORPH_BLACKHAT, element);
+  return signal;
+}
+
+void
+VesselImageMetric::AddView(const ProjectionView & view, const cv::Mat & frame, unsigned factor)
+{
+  DetectorSpec detector = view.Detector();
+  if (factor < 1 || detector.size[0] % factor != 0 || detector.size[1] % factor != 0)
+  {
+    factor = 1; // (a coarse pixel is a whole number of fine ones, or the grids would not align)
+  }
+  detector.size = { detector.size[0] / factor, detector.size[1] / factor };
+  detector.spacing = Eigen::Vector2d(detector.spacing[0] * factor, detector.spacing[1] * factor);
+  View v;
+  // The same plane and centre: a coarse pixel's centre is the centre of the fine pixels it averages.
+  const Eigen::Vector3d centre = view.DetectorCentre();
+  const Eigen::Vector3d origin = centre - 0.5 * (detector.size[0] - 1.0) * detector.spacing[0] * view.UAxis() -
+                                 0.5 * (detector.size[1] - 1.0) * detector.spacing[1] * view.VAxis();
+  v.view = ProjectionView::FromExplicit(view.Name(), view.Source(), origin, view.UAxis(), view.VAxis(), detector);
+  // The vessels of a heart-sized tree are at most about 5 mm wide, magnified 1.5 to 1.8 times.
+  const double widest = 10.0 / view.Detector().spacing[0];
+  const cv::Mat signal = VesselSignal(frame, factor, widest);
+  if (static_cast<unsigned>(signal.cols) != detector.size[0] || static_cast<unsigned>(signal.rows) != detector.size[1])
+  {
+    throw std::invalid_argument("VesselImageMetric: the frame of view " + view.Name() + " is not its detector's size");
+  }
+  // A band along the border is left out: collimator blades, the field's edge and an export's
+  // mask darken it as vessels do (the vessel maps leave it out too).
+  const int band = std::max(2, static_cast<int>(std::lround(0.04 * std::min(signal.cols, signal.rows))));
+  v.roi = cv::Rect(band, band, signal.cols - 2 * band, signal.rows - 2 * band);
+  const cv::Mat inside = signal(v.roi).clone();
+  v.frame.assign(inside.begin<float>(), inside.end<float>());
+  double mean = 0;
+  for (float s : v.frame)
+    mean += s;
+  mean /= static_cast<double>(v.frame.size());
+  double norm = 0;
+  for (float & s : v.frame)
+  {
+    s = static_cast<float>(s - mean);
+    norm += static_cast<double>(s) * s;
+  }
+  norm = std::sqrt(norm);
+  for (float & s : v.frame)
+    s = static_cast<float>(norm > 0 ? s / norm : 0.0);
+  m_Views.push_back(std::move(v));
+  this->Modified();
+}
+
+void
+VesselImageMetric::SetBasis(const ParametersType & origin,
+                            const Eigen::MatrixXd & basis,
+                            const std::vector<double> & bounds)
+{
+  m_Origin = origin;
+  m_Basis = basis;
+  m_Bounds = bounds;
+  m_Coordinates.SetSize(static_cast<unsigned>(basis.cols()));
+  m_Coordinates.Fill(0.0);
+  if (basis.size() > 0)
+  {
+    m_Transform->SetParameters(m_Origin);
+  }
+  this->Modified();
+}
+
+VesselImageMetric::NumberOfParametersType
+VesselImageMetric::GetNumberOfParameters() const
+{
+  return m_Basis.size() > 0 ? static_cast<NumberOfParametersType>(m_Basis.cols()) : Superclass::GetNumberOfParameters();
+}
+
+void
+VesselImageMetric::SetParameters(ParametersType & parameters)
+{
+  if (m_Basis.size() == 0)
+  {
+    Superclass::SetParameters(parameters);
+    return;
+  }
+  m_Coordinates = parameters;
+  ParametersType p = m_Origin;
+  for (Eigen::Index r = 0; r < m_Basis.rows(); ++r)
+  {
+    for (Eigen::Index c = 0; c < m_Basis.cols(); ++c)
+    {
+      p[static_cast<unsigned>(r)] += m_Basis(r, c) * parameters[static_cast<unsigned>(c)];
+    }
+  }
+  m_Transform->SetParameters(p);
+}
+
+const VesselImageMetric::ParametersType &
+VesselImageMetric::GetParameters() const
+{
+  return m_Basis.size() > 0 ? m_Coordinates : Superclass::GetParameters();
+}
+
+void
+VesselImageMetric::Initialize()
+{
+  InitializeTransform();
+  if (m_Tree == nullptr || m_Views.empty())
+  {
+    itkExceptionMacro("no tree or no views");
+  }
+  if (m_Projector.IsNull())
+  {
+    m_Projector = ExactProjector::New();
+  }
+}
+
+double
+VesselImageMetric::Correlation(const View & v, const cv::Mat & lineIntegrals, double blur, double response)
+{
+  // What the frame shows of the tree: (1 − e^(−k·∫μ))/k, between the line integral itself (k → 0,
+  // a logarithmic display) and the attenuation (k = 1, a linear one), blurred as the frame is.
+  cv::Mat model;
+  if (response > 0)
+  {
+    cv::exp(-response * lineIntegrals, model);
+    model = (1 - model) / response;
+  }
+  else
+  {
+    model = lineIntegrals.clone();
+  }
+  if (blur > 0)
+  {
+    cv::GaussianBlur(model, model, cv::Size(0, 0), blur);
+  }
+  const cv::Mat r = model(v.roi);
+  double sum = 0, sum2 = 0, cross = 0;
+  std::size_t i = 0;
+  for (int y = 0; y < r.rows; ++y)
+  {
+    const float * row = r.ptr<float>(y);
+    for (int x = 0; x < r.cols; ++x, ++i)
+    {
+      sum += row[x];
+      sum2 += static_cast<double>(row[x]) * row[x];
+      cross += static_cast<double>(row[x]) * v.frame[i];
+    }
+  }
+  // The frame's signal has mean 0 and norm 1, so Σ(r − r̄)·f = Σ r·f.
+  const double variance = sum2 - sum * sum / static_cast<double>(v.frame.size());
+  return variance > 0 ? cross / std::sqrt(variance) : 0.0;
+}
+
+VesselImageMetric::MeasureType
+VesselImageMetric::GetValue() const
+{
+  for (std::size_t k = 0; k < m_Bounds.size() && k < m_Coordinates.Size() && m_Basis.size() > 0; ++k)
+  {
+    if (!(std::abs(m_Coordinates[static_cast<unsigned>(k)]) <= m_Bounds[k]))
+    {
+      return 2; // outside the trust region
+    }
+  }
+  // The tree at pose M seen by a view is the tree as given seen by the view moved by M⁻¹; M = A·x + t
+  // with A = s·R (a similarity): the source and the detector's origin go to A⁻¹(p − t), its axes to
+  // Rᵀ·u, its pixels shrink by s (and the line integrals by s: a scale near 1 barely changes them).
+  const Eigen::Matrix4d m = TransformMatrix() * m_Initial;
+  const Eigen::Matrix3d a = m.topLeftCorner<3, 3>();
+  const Eigen::Vector3d t = m.topRightCorner<3, 1>();
+  const double s = std::cbrt(a.determinant());
+  if (!(s > 0) || !std::isfinite(s))
+  {
+    return 2; // not a pose
+  }
+  const Eigen::Matrix3d inverse = a.inverse();
+  const Eigen::Matrix3d rotationT = (a / s).transpose();
+  ProjectionGeometry moved;
+  std::size_t pixels = 0;
+  for (const View & v : m_Views)
+  {
+    DetectorSpec detector = v.view.Detector();
+    detector.spacing /= s;
+    moved.AddView(ProjectionView::FromExplicit(v.view.Name(),
+                                               inverse * (v.view.Source() - t),
+                                               inverse * (v.view.DetectorOrigin() - t),
+                                               rotationT * v.view.UAxis(),
+                                               rotationT * v.view.VAxis(),
+                                               detector));
+    pixels += static_cast<std::size_t>(detector.size[0]) * detector.size[1];
+  }
+  m_Rendered.assign(pixels, 0.0f);
+  ProjectionTarget target;
+  target.lineIntegrals = m_Rendered.data();
+  target.threader = m_Threader;
+  m_Projector->Project(*m_Tree, moved, target);
+  ++m_Renders;
+
+  double correlation = 0;
+  std::size_t offset = 0;
+  for (const View & v : m_Views)
+  {
+    const int columns = static_cast<int>(v.view.Detector().size[0]);
+    const int rows = static_cast<int>(v.view.Detector().size[1]);
+    correlation += Correlation(v, cv::Mat(rows, columns, CV_32F, m_Rendered.data() + offset), m_Blur, m_Response);
+    offset += static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
+  }
+  return 1 - correlation / static_cast<double>(m_Views.size());
+}
+
+void
+VesselImageMetric::GetDerivative(DerivativeType &) const
+{
+  itkExceptionMacro("VesselImageMetric has no derivative: use a derivative-free optimiser");
+}
+
+void
+VesselImageMetric::GetValueAndDerivative(MeasureType &, DerivativeType &) const
+{
+  itkExceptionMacro("VesselImageMetric has no derivative: use a derivative-free optimiser");
+}
+
+} // namespace vdrr
