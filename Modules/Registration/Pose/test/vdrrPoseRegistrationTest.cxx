@@ -1,8 +1,8 @@
 #include "vdrrPoseRegistration.h"
 
+#include "vdrrCleanRegistrationCase.h"
 #include "vdrrInputError.h"
 #include "vdrrJsonWriter.h"
-#include "vdrrRegistrationCase.h"
 #include "vdrrSceneTransform.h"
 
 #include <gtest/gtest.h>
@@ -14,18 +14,6 @@
 
 namespace
 {
-
-/** Case `index` with frames of the vessels alone (no anatomy, noise or catheter). */
-vdrr::RegistrationCase
-CleanCase(unsigned index, unsigned views)
-{
-  vdrr::RegistrationCaseOptions options;
-  options.views = views;
-  options.imaging.imaging.anatomy = false;
-  options.imaging.imaging.noise = false;
-  options.imaging.catheter.enabled = false;
-  return vdrr::MakeRegistrationCase(index, options);
-}
 
 std::vector<std::string>
 Names(const vdrr::RegistrationCase & c)
@@ -65,7 +53,7 @@ ErrorOf(const std::function<void()> & f)
 
 TEST(PoseRegistration, AStartAtTheTruthStaysPut)
 {
-  const vdrr::RegistrationCase c = CleanCase(2, 2);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(2, 2);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   vdrr::PoseRegistrationOptions options;
   options.initial = c.answer;
@@ -86,7 +74,7 @@ TEST(PoseRegistration, AStartAtTheTruthStaysPut)
 
 TEST(PoseRegistration, RecoversAKnownOffsetFromTwoCleanViews)
 {
-  const vdrr::RegistrationCase c = CleanCase(1, 2);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(1, 2);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   const std::vector<Eigen::Vector3d> points = Points(start);
   ASSERT_GT(vdrr::MeanPointDistance(points, Eigen::Matrix4d::Identity(), c.answer), 3.0); // a real offset
@@ -101,7 +89,7 @@ TEST(PoseRegistration, RecoversAKnownOffsetFromTwoCleanViews)
 
 TEST(PoseRegistration, OneViewFindsThePoseInThePlaneOfTheView)
 {
-  const vdrr::RegistrationCase c = CleanCase(3, 1);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(3, 1);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   const vdrr::PoseRegistrationResult result = vdrr::RegisterPose(start, c.views, c.frames, Names(c));
   EXPECT_LT(vdrr::MeanInPlaneDistance(Points(start), result.matrix, c.answer, c.views.View(0)), 0.3);
@@ -109,7 +97,7 @@ TEST(PoseRegistration, OneViewFindsThePoseInThePlaneOfTheView)
 
 TEST(PoseRegistration, FindsAScaleWhenAskedTo)
 {
-  vdrr::RegistrationCase c = CleanCase(0, 2);
+  vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(0, 2);
   // The start is also 4% too large, about the tree's centre.
   const Eigen::Vector3d centre = vdrr::SceneCentre(c.start);
   Eigen::Matrix4d grow = Eigen::Matrix4d::Identity();
@@ -128,7 +116,7 @@ TEST(PoseRegistration, FindsAScaleWhenAskedTo)
 
 TEST(PoseRegistration, RefusesFramesAndTreesThatDoNotFitTheViews)
 {
-  const vdrr::RegistrationCase c = CleanCase(4, 2);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(4, 2);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   // A frame of the wrong size.
   std::vector<cv::Mat> small = c.frames;

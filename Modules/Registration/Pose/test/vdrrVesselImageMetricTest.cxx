@@ -5,32 +5,16 @@
 // millimetres off to the true depth.
 #include "vdrrVesselImageMetric.h"
 
+#include "vdrrCleanRegistrationCase.h"
 #include "vdrrPoseRegistration.h"
-#include "vdrrRegistrationCase.h"
 
 #include "itkEuler3DTransform.h"
 
 #include <gtest/gtest.h>
 
-namespace
-{
-
-vdrr::RegistrationCase
-CleanCase(unsigned index, unsigned views)
-{
-  vdrr::RegistrationCaseOptions options;
-  options.views = views;
-  options.imaging.imaging.anatomy = false;
-  options.imaging.imaging.noise = false;
-  options.imaging.catheter.enabled = false;
-  return vdrr::MakeRegistrationCase(index, options);
-}
-
-} // namespace
-
 TEST(VesselImageMetric, IsLowestAtTheTrueDepth)
 {
-  const vdrr::RegistrationCase c = CleanCase(6, 1);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(6, 1);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   auto transform = itk::Euler3DTransform<double>::New();
   auto metric = vdrr::VesselImageMetric::New();
@@ -58,7 +42,7 @@ TEST(VesselImageMetric, IsLowestAtTheTrueDepth)
 
 TEST(VesselImageMetric, CoordinatesAlongABasisGiveTheTransformsParameters)
 {
-  const vdrr::RegistrationCase c = CleanCase(6, 1);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(6, 1);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   auto transform = itk::Euler3DTransform<double>::New();
   auto metric = vdrr::VesselImageMetric::New();
@@ -93,7 +77,7 @@ TEST(VesselImageMetric, CoordinatesAlongABasisGiveTheTransformsParameters)
 TEST(VesselImageMetric, TheImageStageFindsTheDepthOneViewsCentrelinesMiss)
 {
   // Case 6 (an LCA seen from RAO 9 / CAU 7): the centrelines alone leave its depth about 2.5 mm off.
-  const vdrr::RegistrationCase c = CleanCase(6, 1);
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(6, 1);
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;
