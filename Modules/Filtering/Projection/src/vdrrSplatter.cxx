@@ -334,7 +334,9 @@ struct LatticeArray
         i[l] = d.i;
         j[l] = d.j;
         k[l] = d.k;
-        std::memcpy(&m[l], &d.mu, sizeof(float));
+        std::int32_t bits; // (μ's bits: the lanes are read as integers, as the full loads are)
+        std::memcpy(&bits, &d.mu, sizeof bits);
+        m[l] = bits;
         present[l] = in ? -1 : 0;
       }
     }
