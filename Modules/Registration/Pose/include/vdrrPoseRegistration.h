@@ -57,7 +57,8 @@ struct PoseRegistrationOptions
    * centreline value is within 20% of the best), each of N views at 1/(N·imageFactor) of its
    * detector's resolution, a search of the first view's depth and at most imageIterations sweeps of
    * Powell's method; the lowest image value whose centreline value stays within 20% wins. 0
-   * iterations: none. Not with `scale`. */
+   * iterations: none. Not with `scale`, nor with parallel-beam views (the stage moves the views by
+   * their source). */
   unsigned imageIterations = 20;
   unsigned imageStarts = 1;
   unsigned imageFactor = 1;

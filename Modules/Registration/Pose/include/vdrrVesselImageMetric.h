@@ -88,7 +88,7 @@ public:
   void GetDerivative(DerivativeType & derivative) const override;
   void GetValueAndDerivative(MeasureType & value, DerivativeType & derivative) const override;
 
-  /** The renders GetValue has made. */
+  /** The renders GetValue has made (one per pose: the same pose again reuses its render). */
   std::size_t GetNumberOfRenders() const { return m_Renders; }
 
 protected:
@@ -113,7 +113,11 @@ private:
   Eigen::MatrixXd m_Basis;
   std::vector<double> m_Bounds;
   mutable ParametersType m_Coordinates;
+  /** Render the tree at pose m (the transform after the initial pose) into m_Rendered. */
+  void Render(const Eigen::Matrix4d & m) const;
+
   mutable std::vector<float> m_Rendered;
+  mutable Eigen::Matrix4d m_RenderedPose = Eigen::Matrix4d::Identity(); ///< the pose m_Rendered shows
   double m_Blur = 0;     ///< σ of the model's Gaussian blur, in the comparison's pixels
   double m_Response = 1; ///< k of the model's response
   mutable std::size_t m_Renders = 0;

@@ -323,8 +323,7 @@ RefineByImage(VesselImageMetric & image,
   const ParametersType p0 = euler->GetParameters();
   const Eigen::Matrix4d pose = image.TransformMatrix();
   const Eigen::Vector3d moved = Moved(pose, treeCentre);
-  const Eigen::Vector3d ray =
-    view.IsParallel() ? Eigen::Vector3d(view.RayDirection()) : Eigen::Vector3d((moved - view.Source()).normalized());
+  const Eigen::Vector3d ray = (moved - view.Source()).normalized();
   const Eigen::Vector3d across = (view.UAxis() - view.UAxis().dot(ray) * ray).normalized();
   const std::array<Eigen::Vector3d, 3> axes { across, ray.cross(across), ray };
   Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(p0.Size(), 6);
@@ -664,7 +663,9 @@ RegisterPose(const CompiledScene & tree,
   // in the vessels' edges, and a tree laid on the wrong vessels, which the centrelines can score
   // as well as the right ones, correlates worse. The lowest image value wins, among the poses
   // whose centreline value stays close to the best.
-  if (options.imageIterations > 0 && !options.scale)
+  const bool pointSources =
+    std::none_of(views.Views().begin(), views.Views().end(), [](const ProjectionView & v) { return v.IsParallel(); });
+  if (options.imageIterations > 0 && !options.scale && pointSources)
   {
     const auto imageStart = Clock::now();
     auto image = VesselImageMetric::New();
@@ -696,7 +697,6 @@ RegisterPose(const CompiledScene & tree,
         candidates.push_back(&d);
       }
     }
-    const ParametersType centrelineBest = bestParameters;
     double bestImage = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < candidates.size() && k < options.imageStarts; ++k)
     {
@@ -715,10 +715,6 @@ RegisterPose(const CompiledScene & tree,
         result.levels = candidates[k]->reports;
       }
     }
-    if (!std::isfinite(bestImage))
-    {
-      bestParameters = centrelineBest; // (no pose the image stage found kept the centrelines)
-    }
     image->SetBasis({}, {});
     result.imageRenders = image->GetNumberOfRenders();
     result.imageSeconds = Seconds(imageStart);
@@ -730,18 +726,7 @@ RegisterPose(const CompiledScene & tree,
 
   const auto & p = transform->GetParameters();
   result.parameters.assign(p.begin(), p.end());
-  Eigen::Matrix4d moved = Eigen::Matrix4d::Identity();
-  const auto * matrixOffset =
-    dynamic_cast<const itk::MatrixOffsetTransformBase<double, 3, 3> *>(transform.GetPointer());
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      moved(r, c) = matrixOffset->GetMatrix()(r, c);
-    }
-    moved(r, 3) = matrixOffset->GetOffset()[r];
-  }
-  result.matrix = moved * options.initial;
+  result.matrix = metric->TransformMatrix() * options.initial;
   result.seconds = Seconds(start);
   return result;
 }

@@ -187,27 +187,15 @@ VesselImageMetric::Correlation(const View & v, const cv::Mat & lineIntegrals, do
   return variance > 0 ? cross / std::sqrt(variance) : 0.0;
 }
 
-VesselImageMetric::MeasureType
-VesselImageMetric::GetValue() const
+void
+VesselImageMetric::Render(const Eigen::Matrix4d & m) const
 {
-  for (std::size_t k = 0; k < m_Bounds.size() && k < m_Coordinates.Size() && m_Basis.size() > 0; ++k)
-  {
-    if (!(std::abs(m_Coordinates[static_cast<unsigned>(k)]) <= m_Bounds[k]))
-    {
-      return 2; // outside the trust region
-    }
-  }
   // The tree at pose M seen by a view is the tree as given seen by the view moved by M⁻¹; M = A·x + t
   // with A = s·R (a similarity): the source and the detector's origin go to A⁻¹(p − t), its axes to
   // Rᵀ·u, its pixels shrink by s (and the line integrals by s: a scale near 1 barely changes them).
-  const Eigen::Matrix4d m = TransformMatrix() * m_Initial;
   const Eigen::Matrix3d a = m.topLeftCorner<3, 3>();
   const Eigen::Vector3d t = m.topRightCorner<3, 1>();
   const double s = std::cbrt(a.determinant());
-  if (!(s > 0) || !std::isfinite(s))
-  {
-    return 2; // not a pose
-  }
   const Eigen::Matrix3d inverse = a.inverse();
   const Eigen::Matrix3d rotationT = (a / s).transpose();
   ProjectionGeometry moved;
@@ -229,8 +217,32 @@ VesselImageMetric::GetValue() const
   target.lineIntegrals = m_Rendered.data();
   target.threader = m_Threader;
   m_Projector->Project(*m_Tree, moved, target);
+  m_RenderedPose = m;
   ++m_Renders;
+}
 
+VesselImageMetric::MeasureType
+VesselImageMetric::GetValue() const
+{
+  for (std::size_t k = 0; k < m_Bounds.size() && k < m_Coordinates.Size() && m_Basis.size() > 0; ++k)
+  {
+    if (!(std::abs(m_Coordinates[static_cast<unsigned>(k)]) <= m_Bounds[k]))
+    {
+      return 2; // outside the trust region
+    }
+  }
+  const Eigen::Matrix4d m = TransformMatrix() * m_Initial;
+  const double s = std::cbrt(m.topLeftCorner<3, 3>().determinant());
+  if (!(s > 0) || !std::isfinite(s))
+  {
+    return 2; // not a pose
+  }
+  // The same pose as the last render (the model's blur and response tried there, one after the
+  // other): its line integrals stand.
+  if (m_Renders == 0 || m != m_RenderedPose)
+  {
+    Render(m);
+  }
   double correlation = 0;
   std::size_t offset = 0;
   for (const View & v : m_Views)
