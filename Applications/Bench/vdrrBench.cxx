@@ -542,6 +542,10 @@ main(int argc, char ** argv)
       CLI::App * registrationApp = app.add_subcommand(
         "registration", "2-D/3-D registration on known-answer cases of the default angiograms, random start offsets");
       registrationApp->add_option("--cases", registration.cases, "Cases per view count")->capture_default_str();
+      registrationApp
+        ->add_option(
+          "--only", registration.only, "Comma-separated case indices: these cases instead of 0 to --cases - 1")
+        ->delimiter(',');
       registrationApp->add_option("--view-counts", registration.viewCounts, "Comma-separated: 1, 2")
         ->delimiter(',')
         ->capture_default_str();
@@ -554,7 +558,7 @@ main(int argc, char ** argv)
       registrationApp
         ->add_option("--image-iterations",
                      registration.imageIterations,
-                     "One view: sweeps of the image stage (the tree rendered against the frame); 0: none")
+                     "Sweeps of the image stage (the tree rendered against the frames); 0: none")
         ->capture_default_str();
       registrationApp->add_option("-o,--output", registration.output, "Directory for registration.csv and .md")
         ->required();

@@ -80,9 +80,15 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
     vdrr::PoseRegistrationOptions registration;
     registration.scale = options.scale;
     registration.imageIterations = options.imageIterations;
-    std::vector<Row> rows;
-    for (unsigned k = 0; k < options.cases; ++k)
+    std::vector<unsigned> indices = options.only;
+    for (unsigned k = 0; options.only.empty() && k < options.cases; ++k)
     {
+      indices.push_back(k);
+    }
+    std::vector<Row> rows;
+    for (std::size_t n = 0; n < indices.size(); ++n)
+    {
+      const unsigned k = indices[n];
       const vdrr::RegistrationCase c = vdrr::MakeRegistrationCase(k, caseOptions);
       const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
       std::vector<std::string> names;
@@ -139,8 +145,8 @@ RunRegistrationBench(const RegistrationBenchOptions & options)
                     row.imageValue,
                     row.imageTruthValue);
       csv << line << std::flush;
-      std::cout << viewCount << " view(s) " << k + 1 << "/" << options.cases << " " << line << std::flush;
-      if (k < options.overlays)
+      std::cout << viewCount << " view(s) " << n + 1 << "/" << indices.size() << " " << line << std::flush;
+      if (n < options.overlays)
       {
         const vdrr::CompiledScene moved(vdrr::SimilarityTransformedScene(c.start, result.matrix),
                                         vdrr::SceneGeometryOptions());

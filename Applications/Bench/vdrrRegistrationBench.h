@@ -13,6 +13,8 @@
 struct RegistrationBenchOptions
 {
   unsigned cases = 50;
+  /** Case indices to run instead of 0 … cases − 1 (to look again at one case of a run). */
+  std::vector<unsigned> only;
   std::vector<unsigned> viewCounts { 2, 1 };
   std::string output;    ///< directory for registration.csv and registration.md
   unsigned overlays = 2; ///< cases whose before/after overlays are written

@@ -29,7 +29,9 @@ struct Options
   std::string output;
   std::string initial;
   bool scale = false;
-  double searchMm = 24;
+  double searchMm = vdrr::PoseRegistrationOptions().searchMm;
+  double searchDeg = vdrr::PoseRegistrationOptions().searchDeg;
+  double searchTiltDeg = vdrr::PoseRegistrationOptions().searchTiltDeg;
   double pointStepMm = 1.0;
   unsigned imageIterations = vdrr::PoseRegistrationOptions().imageIterations;
   bool vesselMaps = false;
@@ -54,6 +56,13 @@ Register(const Options & options)
 {
   vdrr::RequireOption(
     "--search-mm", options.searchMm, vdrr::PoseRegistrationOptions::SearchRangeMm(), "a search range", "mm");
+  vdrr::RequireOption(
+    "--search-deg", options.searchDeg, vdrr::PoseRegistrationOptions::SearchRangeDeg(), "a search range", "degrees");
+  vdrr::RequireOption("--search-tilt-deg",
+                      options.searchTiltDeg,
+                      vdrr::PoseRegistrationOptions::SearchRangeDeg(),
+                      "a search range",
+                      "degrees");
   vdrr::RequireOption(
     "--point-step", options.pointStepMm, vdrr::PoseRegistrationOptions::PointStepMm(), "a point spacing", "mm");
   const vdrr::SceneFile scene = vdrr::LoadScene(options.tree, options.import);
@@ -82,6 +91,8 @@ Register(const Options & options)
   vdrr::PoseRegistrationOptions registration;
   registration.scale = options.scale;
   registration.searchMm = options.searchMm;
+  registration.searchDeg = options.searchDeg;
+  registration.searchTiltDeg = options.searchTiltDeg;
   registration.pointStepMm = options.pointStepMm;
   registration.imageIterations = options.imageIterations;
   if (!options.initial.empty())
@@ -159,14 +170,23 @@ main(int argc, char ** argv)
       app.add_option("--initial", options.initial, "Start from this pose (a pose.json) instead of the tree as given")
         ->check(CLI::ExistingFile);
       app.add_flag("--scale", options.scale, "Also find an isotropic scale (Similarity3DTransform)");
-      app.add_option("--search-mm", options.searchMm, "Translation searched exhaustively, +- mm per axis (0: none)")
+      app
+        .add_option("--search-mm",
+                    options.searchMm,
+                    "Translation searched exhaustively, +- mm per axis (one view: across its ray; 0: no search)")
+        ->capture_default_str();
+      app.add_option("--search-deg", options.searchDeg, "One view: the turn about its ray also searched, +- degrees")
+        ->capture_default_str();
+      app
+        .add_option("--search-tilt-deg",
+                    options.searchTiltDeg,
+                    "One view: and the tilts about the axes across it, +- degrees in 5 steps (0: none)")
         ->capture_default_str();
       app.add_option("--point-step", options.pointStepMm, "Centreline point spacing, mm")->capture_default_str();
       app
         .add_option("--image-iterations",
                     options.imageIterations,
-                    "One view: sweeps of the last stage, the tree rendered against the frame for the view's depth "
-                    "(0: none)")
+                    "Sweeps of the last stage, the tree rendered against the frames (one view's depth; 0: none)")
         ->capture_default_str();
       app.add_flag(
         "--vessel-maps", options.vesselMaps, "Also write OUT/vessels-VIEW.png: the vessel centrelines found");

@@ -57,7 +57,8 @@ Register(const PyScene & scene,
          bool scale,
          const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> & initial,
          double searchMm,
-         double pointStepMm)
+         double pointStepMm,
+         unsigned imageIterations)
 {
   std::vector<cv::Mat> frames;
   std::vector<std::string> names;
@@ -70,6 +71,7 @@ Register(const PyScene & scene,
   options.scale = scale;
   options.searchMm = searchMm;
   options.pointStepMm = pointStepMm;
+  options.imageIterations = imageIterations;
   if (initial)
   {
     if (initial->ndim() != 2 || initial->shape(0) != 4 || initial->shape(1) != 4)
@@ -124,7 +126,8 @@ BindRegister(py::module_ & m)
         py::arg("scale"),
         py::arg("initial"),
         py::arg("search_mm"),
-        py::arg("point_step"));
+        py::arg("point_step"),
+        py::arg("image_iterations"));
 }
 
 } // namespace vdrr::python

@@ -26,6 +26,7 @@ def test_the_bundled_frames_bring_the_offset_tree_back(source_dir):
     assert result["pose"]["format"] == "vesseldrr-pose/1"
     assert result["report"]["final_value"] < result["report"]["initial_value"]
     assert result["seconds"] > 0
+    assert result["report"]["image"]["renders"] > 0
     # The moved scene is the scene moved by the matrix.
     moved = scene.transformed(result["matrix"])
     assert np.allclose(result["scene"].centre(), moved.centre())
@@ -74,3 +75,17 @@ def test_options_out_of_range_are_refused_before_any_work(source_dir):
         vesseldrr.register(scene, views, [frame, frame], search_mm=float("inf"))
     with pytest.raises(vesseldrr.InputError, match="point_step_mm"):
         vesseldrr.register(scene, views, [frame, frame], point_step=0.0)
+    with pytest.raises(vesseldrr.InputError, match=r"image_iterations: expected a count in \[0, 1000\]"):
+        vesseldrr.register(scene, views, [frame, frame], image_iterations=1001)
+    with pytest.raises(ValueError, match="image_iterations: expected a count >= 0, got -1"):
+        vesseldrr.register(scene, views, [frame, frame], image_iterations=-1)
+
+
+def test_the_image_stage_can_be_left_out(source_dir):
+    scene = vesseldrr.generate_tree("lca", 1)
+    views = vesseldrr.read_views(source_dir / "Data/Views/lca-clinical.views.json")
+    frames = [read_png(source_dir / "Data/Angiograms/lca-rao28-cau18.png"),
+              read_png(source_dir / "Data/Angiograms/lca-lao42-cau42.png")]
+    result = vesseldrr.register(scene, views, frames, initial=_start_pose(source_dir), image_iterations=0)
+    assert result["report"]["image"] is None
+    assert np.abs(result["matrix"][:3, 3]).max() < 1.0

@@ -73,18 +73,23 @@ def angiogram(scene, views, settings=None):
     return _angiogram(scene, views, "" if settings is None else _json.dumps(settings))
 
 
-def register(scene, views, images, *, scale=False, initial=None, search_mm=24.0, point_step=1.0):
+def register(scene, views, images, *, scale=False, initial=None, search_mm=24.0, point_step=1.0,
+             image_iterations=20):
     """The pose of `scene` that lays its centrelines onto the vessels of `images`, as vdrr-register finds it.
 
     `images` holds one 2-D uint8 or uint16 frame per view of `views`, in order, each the size of the
     views' detector (angiogram()["images"][0][v] is one). `initial` (a 4x4 array) is the pose to
     start from, applied to the scene first; `scale` also finds an isotropic scale; `search_mm` is
     the translation searched exhaustively at the coarsest level (0: none); `point_step` the
-    centreline point spacing (mm). Returns a dict: 'matrix' (4x4, x -> matrix @ x takes the scene
+    centreline point spacing (mm); `image_iterations` the sweeps of the last stage, the tree
+    rendered against the frames (0: none). Returns a dict: 'matrix' (4x4, x -> matrix @ x takes the scene
     as given to where the frames see it), 'scene' (the scene moved by it), 'pose' and 'report'
     (dicts, as pose.json and report.json), 'seconds'.
     """
-    result = _register(scene, views, list(images), scale, initial, float(search_mm), float(point_step))
+    if isinstance(image_iterations, bool) or int(image_iterations) != image_iterations or image_iterations < 0:
+        raise ValueError(f"image_iterations: expected a count >= 0, got {image_iterations!r}")
+    result = _register(scene, views, list(images), scale, initial, float(search_mm), float(point_step),
+                       int(image_iterations))
     result["pose"] = _json.loads(result["pose"])
     result["report"] = _json.loads(result["report"])
     return result

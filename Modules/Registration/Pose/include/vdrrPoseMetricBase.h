@@ -4,7 +4,8 @@
 // What the metrics of 2-D/3-D registration share: the transform that moves the tree and the
 // parameters as the optimisers see them, in mm of point motion, so that one step length, one
 // simplex size and unit optimiser scales suit every parameter (CentrelineDistanceMetric,
-// VesselImageMetric).
+// VesselImageMetric); or, instead, coordinates along a basis (a view's axes), in which what one view
+// cannot see, its depth, is one coordinate that an optimiser can leave out or search on its own.
 
 #include "itkObjectToObjectMetricBase.h"
 #include "itkTransform.h"
@@ -42,6 +43,15 @@ public:
    * angles, twice the component; UpdateTransformParameters converts. Default: all 1. */
   void SetParameterUnits(std::vector<double> units, bool versor);
 
+  /** The parameters the optimisers see from now on: q, with the transform's parameters
+   * origin + basis·q (a column per coordinate, the transform's parameter changes per unit of it),
+   * each within ±bounds[k] where bounds are given (WithinBounds). For transforms whose parameters
+   * add (Euler3DTransform), not versors. An empty basis returns to the parameters in units. */
+  void SetBasis(const ParametersType & origin, const Eigen::MatrixXd & basis, const std::vector<double> & bounds = {});
+  bool HasBasis() const { return m_Basis.size() > 0; }
+  /** Whether the coordinates along the basis lie within its bounds (always, without a basis). */
+  bool WithinBounds() const;
+
   /** The transform as a 4×4 matrix (it must be a MatrixOffsetTransformBase). */
   Eigen::Matrix4d TransformMatrix() const;
 
@@ -60,6 +70,9 @@ protected:
   void InitializeTransform();
   /** The mm of motion per unit of each transform parameter (SetParameterUnits). */
   const std::vector<double> & Units() const { return m_Units; }
+  /** A derivative with respect to the transform's parameters, made one with respect to the
+   * optimiser's (in units, or along the basis). */
+  void ToOptimizerDerivative(DerivativeType & derivative) const;
 
   TransformType::Pointer m_Transform;
 
@@ -67,6 +80,10 @@ private:
   std::vector<double> m_Units;
   bool m_Versor = false;
   mutable ParametersType m_OptimizerParameters;
+  ParametersType m_Origin;
+  Eigen::MatrixXd m_Basis;
+  std::vector<double> m_Bounds;
+  ParametersType m_Coordinates;
 };
 
 } // namespace vdrr

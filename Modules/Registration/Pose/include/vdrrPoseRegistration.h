@@ -5,11 +5,13 @@
 // (vdrr-register, vesseldrr.register): the rigid (or similarity) transform that lays the tree's
 // projected centrelines onto the frames' vessels. Built on ITK's v4 registration framework: an
 // Euler3DTransform (or Similarity3DTransform) about the tree's centre, the CentrelineDistanceMetric,
-// an ExhaustiveOptimizerv4 over the translation for capture range, then a
+// an ExhaustiveOptimizerv4 over the translation (one view: across its ray, the turn about it and tilts
+// across it) for capture range, then a
 // RegularStepGradientDescentOptimizerv4 at each level of a detector-resolution pyramid, the
 // metric's robust width narrowing from level to level, and an AmoebaOptimizerv4 polish. Last, the
-// tree rendered by the exact projector against the frames (VesselImageMetric): a search of the first
-// view's depth and PowellOptimizerv4 in coordinates along that view's axes.
+// tree rendered by the exact projector against the frames (VesselImageMetric), from the winner and
+// from distant runners-up: a search of the first view's depth and PowellOptimizerv4 in coordinates
+// along that view's axes.
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrProjectionGeometry.h"
@@ -40,13 +42,22 @@ struct PoseRegistrationOptions
   /** Also find an isotropic scale (Similarity3DTransform), for a tree whose size is not known (a
    * generated tree, an atlas). */
   bool scale = false;
-  /** Coarse to fine. The defaults suit 512² to 1024² frames of a heart-sized tree. */
-  std::vector<PoseRegistrationLevel> levels { { 4, 40, 3.0, 150 }, { 2, 12, 1.0, 150 }, { 1, 3, 0.3, 150 } };
+  /** Coarse to fine. The defaults suit 512² to 1024² frames of a heart-sized tree. (A level at 1/4
+   * with c = 40 pixels, once the first, was dropped: at so wide a kernel nearly any pose lies near
+   * some vessel or edge, and descents started at the true pose left it by 8 to 27 mm in 8 of 50
+   * one-view benchmark cases, where 1/2 and full resolution keep them within 0.4 mm.) */
+  std::vector<PoseRegistrationLevel> levels { { 2, 12, 1.0, 150 }, { 1, 3, 0.3, 150 } };
   /** The translation searched exhaustively (±searchMm along each world axis, steps of
-   * searchStepMm) at the coarsest level before the first descent; 0 turns the search off. */
+   * searchStepMm) at the coarsest level before the first descent; 0 turns the search off. With one
+   * view (from a point source, without `scale`): the translation across its ray and the turn about
+   * it up to ±searchDeg, in steps of searchStepMm of point motion, at each of 5 × 5 tilts about the
+   * axes across the ray up to ±searchTiltDeg (0: untilted only); its depth is not searched. */
   double searchMm = 24;
   double searchStepMm = 2;
-  /** The search's best local minima each descend through every level; the lowest final value wins. */
+  double searchDeg = 12;
+  double searchTiltDeg = 8;
+  /** The search's best local minima (one view: of all its tilts) each descend through every level;
+   * the lowest final value wins. */
   unsigned searchStarts = 8;
   /** The final derivative-free polish (AmoebaOptimizerv4, with restarts) at the finest level, of the
    * `polishStarts` best descents; 0 iterations: none. */
@@ -54,13 +65,15 @@ struct PoseRegistrationOptions
   unsigned polishStarts = 2;
   /** Then the tree itself, rendered by the exact projector, against the frames' vessels
    * (VesselImageMetric): from the winning descent (and the next `imageStarts` − 1 best whose
-   * centreline value is within 20% of the best), each of N views at 1/(N·imageFactor) of its
+   * centreline value is within 20% of the best and which lie more than imageSeparationMm, mean
+   * point distance, from each one before them), each of N views at 1/(N·imageFactor) of its
    * detector's resolution, a search of the first view's depth and at most imageIterations sweeps of
    * Powell's method; the lowest image value whose centreline value stays within 20% wins. 0
    * iterations: none. Not with `scale`, nor with parallel-beam views (the stage moves the views by
    * their source). */
   unsigned imageIterations = 20;
-  unsigned imageStarts = 1;
+  unsigned imageStarts = 3;
+  double imageSeparationMm = 3;
   unsigned imageFactor = 1;
   /** Spacing of the centreline points, mm of arc length. */
   double pointStepMm = 1.0;
@@ -73,6 +86,7 @@ struct PoseRegistrationOptions
    * similarity. RegisterPose calls it; vdrr-register checks its options against the same ranges. */
   void Validate() const;
   static ValueRange SearchRangeMm();
+  static ValueRange SearchRangeDeg();
   static ValueRange PointStepMm();
 };
 
@@ -96,9 +110,10 @@ struct PoseRegistrationResult
   std::vector<double> parameters;
   std::vector<std::string> parameterNames;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double initialValue = 0;                                     ///< the metric at the start, at the finest level's width
-  double finalValue = 0;                                       ///< and at the end
-  Eigen::Vector3d searchTranslation = Eigen::Vector3d::Zero(); ///< what the exhaustive search chose
+  double initialValue = 0; ///< the metric at the start, at the finest level's width
+  double finalValue = 0;   ///< and at the end
+  Eigen::Vector3d searchTranslation =
+    Eigen::Vector3d::Zero(); ///< how far the exhaustive search's best moved the centre
   /** The winning start's levels. */
   std::vector<PoseRegistrationLevelReport> levels;
   /** Per start, in the order of their values after the descent (before the polish): its value in

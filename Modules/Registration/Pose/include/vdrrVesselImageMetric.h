@@ -36,7 +36,9 @@ namespace vdrr
 /** \class VesselImageMetric
  * \brief ITK v4 metric: 1 − the mean over views of the normalised cross-correlation between the
  * tree rendered at the pose and the frame's vessel signal, in [0, 2]; derivative-free (for
- * AmoebaOptimizerv4).
+ * AmoebaOptimizerv4, PowellOptimizerv4). Outside the bounds of a basis (PoseMetricBase::SetBasis)
+ * the value is 2, the worst: a trust region, since far from the centrelines' pose the correlation
+ * no longer tells poses apart.
  *
  * The tree is rendered by moving the views instead of the tree (the same image, without compiling
  * the tree again for every pose): the pose x ↦ M·x, M the transform after `initial`, seen by a view
@@ -72,17 +74,6 @@ public:
    * the background within `vesselPixels` (the widest vessel's width, in full-resolution pixels). */
   static cv::Mat VesselSignal(const cv::Mat & frame, unsigned factor, double vesselPixels);
 
-  /** The parameters the optimiser sees from now on: q, with the transform's parameters
-   * origin + basis·q (for coordinates along a view's axes, in which one view's depth is one
-   * coordinate), each within ±bounds[k] (beyond, the value is 2, the worst: a trust region, since
-   * far from the centrelines' pose the correlation no longer tells poses apart). An empty basis
-   * returns to PoseMetricBase's parameters. */
-  void SetBasis(const ParametersType & origin, const Eigen::MatrixXd & basis, const std::vector<double> & bounds = {});
-
-  NumberOfParametersType GetNumberOfParameters() const override;
-  void SetParameters(ParametersType & parameters) override;
-  const ParametersType & GetParameters() const override;
-
   void Initialize() override;
   MeasureType GetValue() const override;
   void GetDerivative(DerivativeType & derivative) const override;
@@ -109,10 +100,6 @@ private:
   std::vector<View> m_Views;
   itk::MultiThreaderBase * m_Threader = nullptr;
   Projector::Pointer m_Projector;
-  ParametersType m_Origin;
-  Eigen::MatrixXd m_Basis;
-  std::vector<double> m_Bounds;
-  mutable ParametersType m_Coordinates;
   /** Render the tree at pose m (the transform after the initial pose) into m_Rendered. */
   void Render(const Eigen::Matrix4d & m) const;
 

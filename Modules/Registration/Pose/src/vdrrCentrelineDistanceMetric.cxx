@@ -100,11 +100,7 @@ CentrelineDistanceMetric::Evaluate(DerivativeType * derivative) const
   if (derivative != nullptr)
   {
     *derivative /= total;
-    // d/dq = d/dp / units: the optimisers' parameters are q = p · units.
-    for (unsigned k = 0; k < n && k < Units().size(); ++k)
-    {
-      (*derivative)[k] /= Units()[k];
-    }
+    ToOptimizerDerivative(*derivative);
   }
   return sum / total;
 }

@@ -68,15 +68,90 @@ PoseMetricBase::TransformMatrix() const
   return m;
 }
 
+void
+PoseMetricBase::SetBasis(const ParametersType & origin,
+                         const Eigen::MatrixXd & basis,
+                         const std::vector<double> & bounds)
+{
+  if (basis.size() > 0 && (m_Versor || static_cast<Eigen::Index>(origin.Size()) != basis.rows()))
+  {
+    throw std::invalid_argument(std::string(GetNameOfClass()) +
+                                ": a basis needs additive parameters and a row per parameter");
+  }
+  m_Origin = origin;
+  m_Basis = basis;
+  m_Bounds = bounds;
+  m_Coordinates.SetSize(static_cast<unsigned>(basis.cols()));
+  m_Coordinates.Fill(0.0);
+  if (basis.size() > 0)
+  {
+    m_Transform->SetParameters(m_Origin);
+  }
+  this->Modified();
+}
+
+bool
+PoseMetricBase::WithinBounds() const
+{
+  for (std::size_t k = 0; HasBasis() && k < m_Bounds.size() && k < m_Coordinates.Size(); ++k)
+  {
+    if (!(std::abs(m_Coordinates[static_cast<unsigned>(k)]) <= m_Bounds[k]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void
+PoseMetricBase::ToOptimizerDerivative(DerivativeType & derivative) const
+{
+  if (HasBasis())
+  {
+    // dV/dq = Bᵀ·dV/dp.
+    DerivativeType along(static_cast<unsigned>(m_Basis.cols()));
+    for (Eigen::Index c = 0; c < m_Basis.cols(); ++c)
+    {
+      double sum = 0;
+      for (Eigen::Index r = 0; r < m_Basis.rows(); ++r)
+      {
+        sum += m_Basis(r, c) * derivative[static_cast<unsigned>(r)];
+      }
+      along[static_cast<unsigned>(c)] = sum;
+    }
+    derivative = along;
+    return;
+  }
+  // d/dq = d/dp / units: the optimisers' parameters are q = p · units.
+  for (unsigned k = 0; k < derivative.Size() && k < m_Units.size(); ++k)
+  {
+    derivative[k] /= m_Units[k];
+  }
+}
+
 PoseMetricBase::NumberOfParametersType
 PoseMetricBase::GetNumberOfParameters() const
 {
-  return m_Transform->GetNumberOfParameters();
+  return HasBasis() ? static_cast<NumberOfParametersType>(m_Basis.cols()) : m_Transform->GetNumberOfParameters();
 }
 
 void
 PoseMetricBase::SetParameters(ParametersType & parameters)
 {
+  if (HasBasis())
+  {
+    m_Coordinates = parameters;
+    ParametersType p = m_Origin;
+    for (Eigen::Index r = 0; r < m_Basis.rows(); ++r)
+    {
+      for (Eigen::Index c = 0; c < m_Basis.cols(); ++c)
+      {
+        p[static_cast<unsigned>(r)] += m_Basis(r, c) * parameters[static_cast<unsigned>(c)];
+      }
+    }
+    m_Transform->SetParameters(p);
+    return;
+  }
   ParametersType p = parameters;
   for (unsigned k = 0; k < p.Size() && k < m_Units.size(); ++k)
   {
@@ -88,6 +163,10 @@ PoseMetricBase::SetParameters(ParametersType & parameters)
 const PoseMetricBase::ParametersType &
 PoseMetricBase::GetParameters() const
 {
+  if (HasBasis())
+  {
+    return m_Coordinates;
+  }
   m_OptimizerParameters = m_Transform->GetParameters();
   for (unsigned k = 0; k < m_OptimizerParameters.Size() && k < m_Units.size(); ++k)
   {
@@ -99,6 +178,16 @@ PoseMetricBase::GetParameters() const
 void
 PoseMetricBase::UpdateTransformParameters(const DerivativeType & derivative, ParametersValueType factor)
 {
+  if (HasBasis())
+  {
+    ParametersType q = m_Coordinates;
+    for (unsigned k = 0; k < q.Size() && k < derivative.Size(); ++k)
+    {
+      q[k] += factor * derivative[k];
+    }
+    SetParameters(q);
+    return;
+  }
   DerivativeType update = derivative;
   for (unsigned k = 0; k < update.Size() && k < m_Units.size(); ++k)
   {

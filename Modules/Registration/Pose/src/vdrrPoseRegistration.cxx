@@ -35,6 +35,12 @@ PoseRegistrationOptions::SearchRangeMm()
 }
 
 ValueRange
+PoseRegistrationOptions::SearchRangeDeg()
+{
+  return ValueRange::Closed(0, 90);
+}
+
+ValueRange
 PoseRegistrationOptions::PointStepMm()
 {
   return ValueRange::Closed(0.05, 20);
@@ -58,9 +64,12 @@ PoseRegistrationOptions::Validate() const
   }
   RequireInRange("search_mm", searchMm, SearchRangeMm(), "a search range", "mm");
   RequireInRange("search_step_mm", searchStepMm, ValueRange::Closed(0.1, 50), "a search step", "mm");
+  RequireInRange("search_deg", searchDeg, SearchRangeDeg(), "a search range", "degrees");
+  RequireInRange("search_tilt_deg", searchTiltDeg, SearchRangeDeg(), "a search range", "degrees");
   RequireInRange("point_step_mm", pointStepMm, PointStepMm(), "a point spacing", "mm");
   RequireInRange("image_iterations", imageIterations, ValueRange::Closed(0, 1000).Integers(), "a count");
   RequireInRange("image_starts", imageStarts, ValueRange::Closed(1, 64).Integers(), "a count");
+  RequireInRange("image_separation_mm", imageSeparationMm, ValueRange::Closed(0, 1000), "a distance", "mm");
   RequireInRange("image_factor", imageFactor, ValueRange::Closed(1, 16).Integers(), "a downsampling factor");
   try
   {
@@ -208,20 +217,20 @@ protected:
   IterationObserver() = default;
 };
 
-/** The `count` lowest local minima (no lower value among the 26 neighbours) of a side³ grid
- * (x fastest), with their indices (x, y, z). */
+/** The `count` lowest local minima (no lower value among the 26 neighbours) of a grid of
+ * side[0] × side[1] × side[2] values (the first index fastest), with their indices. */
 std::vector<std::pair<double, std::array<int, 3>>>
-GridMinima(const std::vector<double> & grid, int side, unsigned count)
+GridMinima(const std::vector<double> & grid, const std::array<int, 3> & side, unsigned count)
 {
   std::vector<std::pair<double, std::array<int, 3>>> minima;
-  const auto at = [&](int x, int y, int z) { return grid[static_cast<std::size_t>((z * side + y) * side + x)]; };
-  for (int z = 0; z < side; ++z)
+  const auto index = [&](int x, int y, int z) { return (z * side[1] + y) * side[0] + x; };
+  for (int z = 0; z < side[2]; ++z)
   {
-    for (int y = 0; y < side; ++y)
+    for (int y = 0; y < side[1]; ++y)
     {
-      for (int x = 0; x < side; ++x)
+      for (int x = 0; x < side[0]; ++x)
       {
-        const double value = at(x, y, z);
+        const double value = grid[static_cast<std::size_t>(index(x, y, z))];
         bool lowest = true;
         for (int dz = -1; dz <= 1 && lowest; ++dz)
         {
@@ -232,12 +241,11 @@ GridMinima(const std::vector<double> & grid, int side, unsigned count)
               const int nx = x + dx;
               const int ny = y + dy;
               const int nz = z + dz;
-              if ((dx || dy || dz) && nx >= 0 && ny >= 0 && nz >= 0 && nx < side && ny < side && nz < side)
+              if ((dx || dy || dz) && nx >= 0 && ny >= 0 && nz >= 0 && nx < side[0] && ny < side[1] && nz < side[2])
               {
                 // Ties go to the earlier point, so a flat valley gives one minimum.
-                const double other = at(nx, ny, nz);
-                const bool earlier = (nz * side + ny) * side + nx < (z * side + y) * side + x;
-                lowest = other > value || (other == value && !earlier);
+                const double other = grid[static_cast<std::size_t>(index(nx, ny, nz))];
+                lowest = other > value || (other == value && index(nx, ny, nz) > index(x, y, z));
               }
             }
           }
@@ -257,6 +265,58 @@ GridMinima(const std::vector<double> & grid, int side, unsigned count)
   return minima;
 }
 
+/** Coordinates along a view's axes at the transform's present pose (an Euler3DTransform's
+ * parameters per unit of each, for PoseMetricBase::SetBasis): rotations about, and translations
+ * along, the directions across the view's ray twice and its ray through the tree's centre (in that
+ * order), rotations in mm of point motion (L·θ). In them one view's depth, which its projection
+ * barely shows (it only scales it, by about 0.13% a millimetre), is one coordinate instead of a
+ * narrow diagonal valley of the transform's own parameters. */
+Eigen::MatrixXd
+ViewAxesBasis(const itk::Euler3DTransform<double> & euler,
+              double L,
+              const Eigen::Vector3d & treeCentre,
+              const ProjectionView & view)
+{
+  using ParametersType = itk::OptimizerParameters<double>;
+  const ParametersType p0 = euler.GetParameters();
+  Eigen::Matrix3d r0;
+  Eigen::Vector3d offset;
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      r0(a, b) = euler.GetMatrix()(a, b);
+    }
+    offset[a] = euler.GetOffset()[a];
+  }
+  const Eigen::Vector3d moved = r0 * treeCentre + offset;
+  const Eigen::Vector3d ray = (moved - view.Source()).normalized();
+  const Eigen::Vector3d across = (view.UAxis() - view.UAxis().dot(ray) * ray).normalized();
+  const std::array<Eigen::Vector3d, 3> axes { across, ray.cross(across), ray };
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(p0.Size(), 6);
+  auto turned = itk::Euler3DTransform<double>::New();
+  turned->SetCenter(euler.GetCenter());
+  turned->SetParameters(p0);
+  const double epsilon = 1e-5;
+  for (int k = 0; k < 3; ++k)
+  {
+    // A turn about the centre: the matrix changes, the translation (of the centre) stays.
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(epsilon, axes[k]).toRotationMatrix() * r0;
+    itk::Matrix<double, 3, 3> m;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        m(a, b) = r(a, b);
+    turned->SetMatrix(m);
+    const ParametersType q = turned->GetParameters();
+    for (int a = 0; a < 3; ++a)
+    {
+      basis(a, k) = std::remainder(q[a] - p0[a], 2 * M_PI) / (epsilon * L);
+      basis(3 + a, 3 + k) = axes[k][a];
+    }
+  }
+  return basis;
+}
+
 /** Every `stride`-th point, for the exhaustive search. */
 void
 Thinned(const std::vector<Eigen::Vector3d> & points,
@@ -274,28 +334,72 @@ Thinned(const std::vector<Eigen::Vector3d> & points,
   }
 }
 
+/** AmoebaOptimizerv4 from the metric's parameters, then restarted from the best point found with a
+ * simplex half the size of the last and of the other sign, until a restart neither lowers the
+ * value by 1e-8 nor moves by 1e-4, or `iterations` evaluations are spent. (The optimiser's own
+ * restarts draw each sign from rand(), which made a registration depend on whatever the process
+ * had drawn before.) Leaves the metric at the best point. */
+void
+Polish(PoseMetricBase & metric, unsigned iterations)
+{
+  using ParametersType = itk::OptimizerParameters<double>;
+  const double parameterTolerance = 1e-4;
+  const double valueTolerance = 1e-8;
+  ParametersType best = metric.GetParameters();
+  double bestValue = metric.GetValue();
+  double size = 0.3; // mm of point motion along every parameter
+  unsigned spent = 0;
+  for (unsigned restart = 0; spent < iterations; ++restart)
+  {
+    ParametersType start = best;
+    metric.SetParameters(start);
+    auto amoeba = itk::AmoebaOptimizerv4::New();
+    amoeba->SetMetric(&metric);
+    ParametersType delta(metric.GetNumberOfParameters());
+    delta.Fill(restart % 2 == 0 ? size : -size);
+    amoeba->SetInitialSimplexDelta(delta);
+    amoeba->SetParametersConvergenceTolerance(parameterTolerance);
+    amoeba->SetFunctionConvergenceTolerance(valueTolerance);
+    amoeba->SetNumberOfIterations(iterations - spent);
+    amoeba->SetOptimizeWithRestarts(false);
+    amoeba->StartOptimization();
+    spent += std::max<unsigned>(1, static_cast<unsigned>(amoeba->GetCurrentIteration()));
+    const ParametersType found = metric.GetParameters();
+    const double value = metric.GetValue();
+    double moved = 0;
+    for (unsigned k = 0; k < found.Size(); ++k)
+    {
+      moved = std::max(moved, std::abs(found[k] - best[k]));
+    }
+    const bool converged = restart > 0 && std::abs(bestValue - value) < valueTolerance && moved < parameterTolerance;
+    if (value < bestValue)
+    {
+      bestValue = value;
+      best = found;
+    }
+    if (converged)
+    {
+      break;
+    }
+    size *= 0.5;
+  }
+  metric.SetParameters(best);
+}
+
 /** What RefineByImage found. */
 struct ImageStage
 {
   double initialValue = 0, finalValue = 0, blur = 0, response = 1;
 };
 
-/** The image stage from the transform's pose (VesselImageMetric, one view): the model's blur and
- * response that look most like the frame there, then the view's depth every millimetre up to
- * ±10 mm, then Powell's method in coordinates along the view's axes. Leaves the transform at the
- * pose found. */
+/** The model's blur and response that look most like the frames at the transform's pose (how
+ * blurred the frame is, and how its grey levels answer the attenuation, as the rendered tree must
+ * be to look like it: a sharper model than the frame rewards a larger magnification, which widens
+ * its vessels), set on the metric; with the value there. */
 ImageStage
-RefineByImage(VesselImageMetric & image,
-              double L,
-              const Eigen::Vector3d & treeCentre,
-              const ProjectionView & view,
-              unsigned iterations)
+ChooseImageModel(VesselImageMetric & image)
 {
-  using ParametersType = itk::OptimizerParameters<double>;
   ImageStage stage;
-  // How blurred the frame is, and how its grey levels answer the attenuation, as the rendered tree
-  // must be to look like it (a sharper model than the frame rewards a larger magnification, which
-  // widens its vessels): what correlates best where the centrelines put the tree.
   stage.initialValue = std::numeric_limits<double>::infinity();
   for (const double response : { 0.0, 0.5, 1.0, 2.0 })
   {
@@ -314,40 +418,25 @@ RefineByImage(VesselImageMetric & image,
   }
   image.SetBlur(stage.blur);
   image.SetResponse(stage.response);
+  return stage;
+}
 
-  // The optimiser's coordinates: rotations about, and translations along, the view's axes (across
-  // its ray twice, and its ray through the tree's centre), so that the depth, which the centrelines
-  // barely tell (the projection only scales, by about 0.13% a millimetre), is one coordinate
-  // instead of a narrow diagonal valley. Rotations in mm of point motion (L·θ).
+/** The image stage from the transform's pose (VesselImageMetric, one view, its model chosen; `stage`
+ * holds the model and the value at the pose): the view's depth every millimetre up to ±10 mm, then
+ * Powell's method in coordinates along the view's axes. Leaves the transform at the pose found. */
+ImageStage
+RefineByImage(VesselImageMetric & image,
+              double L,
+              const Eigen::Vector3d & treeCentre,
+              const ProjectionView & view,
+              unsigned iterations,
+              ImageStage stage)
+{
+  using ParametersType = itk::OptimizerParameters<double>;
+  // The optimiser's coordinates: along the view's axes, its depth one of them.
   auto * euler = dynamic_cast<itk::Euler3DTransform<double> *>(image.GetTransform());
   const ParametersType p0 = euler->GetParameters();
-  const Eigen::Matrix4d pose = image.TransformMatrix();
-  const Eigen::Vector3d moved = Moved(pose, treeCentre);
-  const Eigen::Vector3d ray = (moved - view.Source()).normalized();
-  const Eigen::Vector3d across = (view.UAxis() - view.UAxis().dot(ray) * ray).normalized();
-  const std::array<Eigen::Vector3d, 3> axes { across, ray.cross(across), ray };
-  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(p0.Size(), 6);
-  auto turned = itk::Euler3DTransform<double>::New();
-  turned->SetCenter(euler->GetCenter());
-  turned->SetParameters(p0);
-  const Eigen::Matrix3d r0 = pose.topLeftCorner<3, 3>();
-  const double epsilon = 1e-5;
-  for (int k = 0; k < 3; ++k)
-  {
-    // A turn about the centre: the matrix changes, the translation (of the centre) stays.
-    const Eigen::Matrix3d r = Eigen::AngleAxisd(epsilon, axes[k]).toRotationMatrix() * r0;
-    itk::Matrix<double, 3, 3> m;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        m(a, b) = r(a, b);
-    turned->SetMatrix(m);
-    const ParametersType q = turned->GetParameters();
-    for (int a = 0; a < 3; ++a)
-    {
-      basis(a, k) = std::remainder(q[a] - p0[a], 2 * M_PI) / (epsilon * L);
-      basis(3 + a, 3 + k) = axes[k][a];
-    }
-  }
+  const Eigen::MatrixXd basis = ViewAxesBasis(*euler, L, treeCentre, view);
   // Within 20 mm of the start across the ray and in the turns, 30 mm along it (the stage also
   // rescues poses the centrelines left more than 10 mm off).
   image.SetBasis(p0, basis, { 20, 20, 20, 20, 20, 30 });
@@ -505,8 +594,6 @@ RegisterPose(const CompiledScene & tree,
                               "translation_x_mm", "translation_y_mm", "translation_z_mm" };
     units = { L, L, L, 1, 1, 1 };
   }
-  ParametersType scales(transform->GetNumberOfParameters());
-  scales.Fill(1.0);
 
   auto metric = CentrelineDistanceMetric::New();
   metric->SetTransform(transform);
@@ -536,48 +623,101 @@ RegisterPose(const CompiledScene & tree,
   useLevel(finest, false);
   result.initialValue = metric->GetValue();
 
-  // Where the descents start: the exhaustive search's best local minima over the translation grid
-  // (a tree can fit a neighbouring vessel, or the catheter, nearly as well as its own), or the
-  // initial pose alone without a search.
+  // Where the descents start: the exhaustive search's best local minima (a tree can fit a
+  // neighbouring vessel, or the catheter, nearly as well as its own), or the initial pose alone
+  // without a search. Several views: over the translation (parameters 3–5) on a grid. One view
+  // (from a point source, without a scale): in coordinates along its axes (ViewAxesBasis), over the
+  // two translations across its ray and the turn about it (steps of as many mm of point motion, up
+  // to ±searchDeg), for each of 5 × 5 tilts about the two axes across the ray (up to ±searchTiltDeg):
+  // a tilt changes how the tree is foreshortened, and an untilted grid missed the true pose in 4 of
+  // 50 held-out cases. Its depth is not searched: moved along the ray, the tree's projection only
+  // shrinks or grows a little, and a smaller projection lies near more of the frame's vessels and
+  // edges at a coarse level's wide kernel.
   const ParametersType initialParameters = transform->GetParameters();
   std::vector<std::pair<double, ParametersType>> starts;
   if (options.searchMm > 0 && options.searchStepMm > 0)
   {
     useLevel(0, true);
-    auto search = itk::ExhaustiveOptimizerv4<double>::New();
-    search->SetMetric(metric);
-    itk::ExhaustiveOptimizerv4<double>::StepsType steps(transform->GetNumberOfParameters());
-    steps.Fill(0);
+    auto * euler = dynamic_cast<Euler *>(transform.GetPointer());
+    const bool viewAxes = frames.size() == 1 && euler != nullptr && !views.View(0).IsParallel();
+    if (viewAxes)
+    {
+      metric->SetBasis(initialParameters, ViewAxesBasis(*euler, L, result.centre, views.View(0)));
+    }
+    const unsigned parameterCount = metric->GetNumberOfParameters();
     const auto n = static_cast<int>(std::floor(options.searchMm / options.searchStepMm));
-    steps[3] = steps[4] = steps[5] = static_cast<itk::SizeValueType>(n);
-    search->SetNumberOfSteps(steps);
-    search->SetStepLength(options.searchStepMm);
-    search->SetScales(scales);
-    const int side = 2 * n + 1;
-    std::vector<double> grid(static_cast<std::size_t>(side) * side * side, 1.0);
-    // The value at every grid point of the translation (parameters 3–5), x fastest.
-    auto recorder = IterationObserver::New();
-    recorder->onIteration = [&](const itk::Object &)
+    const auto turns = static_cast<int>(std::floor(L * options.searchDeg * M_PI / 180 / options.searchStepMm));
+    // The grid's axes (the first fastest): parameters 3, 4 and 5, or 3, 4 and 2 along the view.
+    const std::array<unsigned, 3> axes =
+      viewAxes ? std::array<unsigned, 3> { 3, 4, 2 } : std::array<unsigned, 3> { 3, 4, 5 };
+    const std::array<int, 3> half { n, n, viewAxes ? turns : n };
+    const std::array<int, 3> side { 2 * half[0] + 1, 2 * half[1] + 1, 2 * half[2] + 1 };
+    const int tilts = viewAxes && options.searchTiltDeg > 0 ? 2 : 0;
+    const double tiltMm = L * 0.5 * options.searchTiltDeg * M_PI / 180;
+    const ParametersType centre = metric->GetParameters();
+    std::vector<std::pair<double, ParametersType>> minima;
+    for (int a = -tilts; a <= tilts; ++a)
     {
-      const auto & index = search->GetCurrentIndex();
-      grid[static_cast<std::size_t>((index[5] * side + index[4]) * side + index[3])] = search->GetCurrentValue();
-    };
-    search->AddObserver(itk::IterationEvent(), recorder);
-    search->StartOptimization();
-    const ParametersType best = search->GetMinimumMetricValuePosition();
-    for (int k = 0; k < 3; ++k)
-    {
-      result.searchTranslation[k] = best[3 + k];
-    }
-    for (const auto & [value, index] : GridMinima(grid, side, options.searchStarts))
-    {
-      ParametersType position = initialParameters;
-      for (int k = 0; k < 3; ++k)
+      for (int b = -tilts; b <= tilts; ++b)
       {
-        position[3 + k] = initialParameters[3 + k] + (index[k] - n) * options.searchStepMm;
+        ParametersType origin = centre;
+        if (tilts > 0)
+        {
+          origin[0] += a * tiltMm;
+          origin[1] += b * tiltMm;
+        }
+        metric->SetParameters(origin);
+        auto search = itk::ExhaustiveOptimizerv4<double>::New();
+        search->SetMetric(metric);
+        itk::ExhaustiveOptimizerv4<double>::StepsType steps(parameterCount);
+        steps.Fill(0);
+        for (int k = 0; k < 3; ++k)
+        {
+          steps[axes[k]] = static_cast<itk::SizeValueType>(half[k]);
+        }
+        search->SetNumberOfSteps(steps);
+        search->SetStepLength(options.searchStepMm);
+        ParametersType unit(parameterCount);
+        unit.Fill(1.0);
+        search->SetScales(unit);
+        std::vector<double> grid(static_cast<std::size_t>(side[0]) * side[1] * side[2], 1.0);
+        auto recorder = IterationObserver::New();
+        recorder->onIteration = [&](const itk::Object &)
+        {
+          const auto & index = search->GetCurrentIndex();
+          grid[static_cast<std::size_t>((index[axes[2]] * side[1] + index[axes[1]]) * side[0] + index[axes[0]])] =
+            search->GetCurrentValue();
+        };
+        search->AddObserver(itk::IterationEvent(), recorder);
+        search->StartOptimization();
+        for (const auto & [value, index] : GridMinima(grid, side, options.searchStarts))
+        {
+          ParametersType position = origin;
+          for (int k = 0; k < 3; ++k)
+          {
+            position[axes[k]] += (index[k] - half[k]) * options.searchStepMm;
+          }
+          metric->SetParameters(position);
+          minima.emplace_back(value, transform->GetParameters());
+        }
       }
-      starts.emplace_back(value, position);
     }
+    metric->SetBasis({}, {});
+    // The best of every tilt's minima (stable: equal values keep the tilts' order).
+    std::stable_sort(minima.begin(), minima.end(), [](const auto & x, const auto & y) { return x.first < y.first; });
+    if (minima.size() > options.searchStarts)
+    {
+      minima.resize(options.searchStarts);
+    }
+    starts = minima;
+    if (!starts.empty())
+    {
+      transform->SetParameters(starts.front().second);
+      const Eigen::Vector3d moved = Moved(metric->TransformMatrix(), result.centre);
+      transform->SetParameters(initialParameters);
+      result.searchTranslation = moved - Moved(metric->TransformMatrix(), result.centre);
+    }
+    transform->SetParameters(initialParameters);
   }
   // The pose as given is always a start too: a good initial pose must not be lost to the search.
   // It has no search value (NaN, null in the report).
@@ -602,6 +742,8 @@ RegisterPose(const CompiledScene & tree,
       useLevel(l, false);
       auto optimizer = itk::RegularStepGradientDescentOptimizerv4<double>::New();
       optimizer->SetMetric(metric);
+      ParametersType scales(metric->GetNumberOfParameters());
+      scales.Fill(1.0);
       optimizer->SetScales(scales);
       optimizer->SetLearningRate(level.stepMm);
       optimizer->SetMinimumStepLength(level.stepMm * 0.01);
@@ -635,16 +777,7 @@ RegisterPose(const CompiledScene & tree,
     transform->SetParameters(d.parameters);
     if (k < options.polishStarts && options.polishIterations > 0)
     {
-      auto polish = itk::AmoebaOptimizerv4::New();
-      polish->SetMetric(metric);
-      ParametersType delta(transform->GetNumberOfParameters());
-      delta.Fill(0.3); // mm of point motion along every parameter
-      polish->SetInitialSimplexDelta(delta);
-      polish->SetParametersConvergenceTolerance(1e-4);
-      polish->SetFunctionConvergenceTolerance(1e-8);
-      polish->SetNumberOfIterations(options.polishIterations);
-      polish->SetOptimizeWithRestarts(true);
-      polish->StartOptimization();
+      Polish(*metric, options.polishIterations);
       d.value = metric->GetValue();
       d.parameters = transform->GetParameters();
     }
@@ -684,25 +817,69 @@ RegisterPose(const CompiledScene & tree,
     image->SetThreader(threader);
     image->Initialize();
     const double centrelineBound = 1.2 * bestValue + 0.005;
-    // The winner first, then the next best descents.
+    // How much worse than the winner's end another candidate may start and still be refined.
+    const double imageScreenMargin = 0.05;
+    // The winner first, then the next best descents that lie elsewhere: more than
+    // imageSeparationMm (mean point distance) from every candidate before them. Near ones would
+    // only let the stage choose among depths that the frame tells apart no better than the
+    // centrelines did; distant ones are the other vessels a tree can be laid on.
+    const auto poseOf = [&](const ParametersType & parameters)
+    {
+      transform->SetParameters(parameters);
+      return metric->TransformMatrix();
+    };
     std::vector<const Descent *> candidates;
+    std::vector<Eigen::Matrix4d> candidatePoses;
+    const auto consider = [&](const Descent & d)
+    {
+      const Eigen::Matrix4d pose = poseOf(d.parameters);
+      for (const Eigen::Matrix4d & other : candidatePoses)
+      {
+        if (MeanPointDistance(points, pose, other) <= options.imageSeparationMm)
+        {
+          return;
+        }
+      }
+      candidates.push_back(&d);
+      candidatePoses.push_back(pose);
+    };
     for (const Descent & d : descended)
     {
       if (d.value == bestValue && d.parameters == bestParameters)
       {
-        candidates.insert(candidates.begin(), &d);
+        consider(d);
       }
-      else if (d.value <= centrelineBound)
+    }
+    for (const Descent & d : descended)
+    {
+      if (d.value <= centrelineBound && candidates.size() < options.imageStarts)
       {
-        candidates.push_back(&d);
+        consider(d);
       }
     }
     double bestImage = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < candidates.size() && k < options.imageStarts; ++k)
+    ImageStage model;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
     {
       image->SetBasis({}, {});
       transform->SetParameters(candidates[k]->parameters);
-      const ImageStage stage = RefineByImage(*image, L, result.centre, views.View(0), options.imageIterations);
+      // The model is the frames', chosen at the winner's pose; another candidate is refined only
+      // if it already correlates about as well where it starts as the winner ended.
+      ImageStage start = model;
+      if (k == 0)
+      {
+        model = ChooseImageModel(*image);
+        start = model;
+      }
+      else
+      {
+        start.initialValue = image->GetValue();
+        if (!(start.initialValue < bestImage + imageScreenMargin))
+        {
+          continue;
+        }
+      }
+      const ImageStage stage = RefineByImage(*image, L, result.centre, views.View(0), options.imageIterations, start);
       useLevel(finest, false);
       if (metric->GetValue() <= centrelineBound && stage.finalValue < bestImage)
       {
@@ -814,6 +991,8 @@ RegistrationReportToJson(const PoseRegistrationResult & result, const PoseRegist
   }
   j["search"] = { { "range_mm", options.searchMm },
                   { "step_mm", options.searchStepMm },
+                  { "range_deg", options.searchDeg },
+                  { "tilt_deg", options.searchTiltDeg },
                   { "translation_mm", searched } };
   j["starts"] = nlohmann::ordered_json::array();
   for (const auto & start : result.startValues)

@@ -88,55 +88,6 @@ VesselImageMetric::AddView(const ProjectionView & view, const cv::Mat & frame, u
 }
 
 void
-VesselImageMetric::SetBasis(const ParametersType & origin,
-                            const Eigen::MatrixXd & basis,
-                            const std::vector<double> & bounds)
-{
-  m_Origin = origin;
-  m_Basis = basis;
-  m_Bounds = bounds;
-  m_Coordinates.SetSize(static_cast<unsigned>(basis.cols()));
-  m_Coordinates.Fill(0.0);
-  if (basis.size() > 0)
-  {
-    m_Transform->SetParameters(m_Origin);
-  }
-  this->Modified();
-}
-
-VesselImageMetric::NumberOfParametersType
-VesselImageMetric::GetNumberOfParameters() const
-{
-  return m_Basis.size() > 0 ? static_cast<NumberOfParametersType>(m_Basis.cols()) : Superclass::GetNumberOfParameters();
-}
-
-void
-VesselImageMetric::SetParameters(ParametersType & parameters)
-{
-  if (m_Basis.size() == 0)
-  {
-    Superclass::SetParameters(parameters);
-    return;
-  }
-  m_Coordinates = parameters;
-  ParametersType p = m_Origin;
-  for (Eigen::Index r = 0; r < m_Basis.rows(); ++r)
-  {
-    for (Eigen::Index c = 0; c < m_Basis.cols(); ++c)
-    {
-      p[static_cast<unsigned>(r)] += m_Basis(r, c) * parameters[static_cast<unsigned>(c)];
-    }
-  }
-  m_Transform->SetParameters(p);
-}
-
-const VesselImageMetric::ParametersType &
-VesselImageMetric::GetParameters() const
-{
-  return m_Basis.size() > 0 ? m_Coordinates : Superclass::GetParameters();
-}
-
-void
 VesselImageMetric::Initialize()
 {
   InitializeTransform();
@@ -224,12 +175,9 @@ VesselImageMetric::Render(const Eigen::Matrix4d & m) const
 VesselImageMetric::MeasureType
 VesselImageMetric::GetValue() const
 {
-  for (std::size_t k = 0; k < m_Bounds.size() && k < m_Coordinates.Size() && m_Basis.size() > 0; ++k)
+  if (!WithinBounds())
   {
-    if (!(std::abs(m_Coordinates[static_cast<unsigned>(k)]) <= m_Bounds[k]))
-    {
-      return 2; // outside the trust region
-    }
+    return 2; // outside the trust region: far from the centrelines' pose, the correlation no longer tells poses apart
   }
   const Eigen::Matrix4d m = TransformMatrix() * m_Initial;
   const double s = std::cbrt(m.topLeftCorner<3, 3>().determinant());

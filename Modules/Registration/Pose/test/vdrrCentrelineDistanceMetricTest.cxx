@@ -10,7 +10,7 @@
 namespace
 {
 
-/** A frame of two dark crossing curves and a C-arm view whose detector is its size. */
+/** A frame of two dark crossing curves. */
 cv::Mat
 CurvesFrame()
 {
@@ -28,21 +28,35 @@ CurvesFrame()
   return frame;
 }
 
+/** The C-arm view that sees CurvesFrame: its detector is the frame's size. */
+vdrr::ProjectionView
+CurvesView()
+{
+  return vdrr::ProjectionView::FromCArm(
+    "AP", vdrr::CArmAngles { 10, -5, 1000, 750 }, vdrr::DetectorSpec { { { 256, 256 } }, Eigen::Vector2d(0.6, 0.6) });
+}
+
+/** 60 points along a wavy line through the view's field, with unequal weights. */
+void
+CurvePoints(std::vector<Eigen::Vector3d> & points, std::vector<double> & weights)
+{
+  for (int k = 0; k < 60; ++k)
+  {
+    points.emplace_back(-20 + 0.7 * k, 5 * std::sin(0.1 * k), -30 + k);
+    weights.push_back(1.0 + 0.01 * k);
+  }
+}
+
 } // namespace
 
 // The analytic derivative is the negative gradient of the value (ITK v4's convention), for both
 // transforms, at the bilinear (coarse) and the sub-pixel (finest) maps.
 TEST(CentrelineDistanceMetric, DerivativeIsTheNegativeGradientOfTheValue)
 {
-  const vdrr::ProjectionView view = vdrr::ProjectionView::FromCArm(
-    "AP", vdrr::CArmAngles { 10, -5, 1000, 750 }, vdrr::DetectorSpec { { { 256, 256 } }, Eigen::Vector2d(0.6, 0.6) });
+  const vdrr::ProjectionView view = CurvesView();
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;
-  for (int k = 0; k < 60; ++k)
-  {
-    points.emplace_back(-20 + 0.7 * k, 5 * std::sin(0.1 * k), -30 + k);
-    weights.push_back(1.0 + 0.01 * k);
-  }
+  CurvePoints(points, weights);
   for (const unsigned factor : { 1u, 2u })
   {
     for (const bool similarity : { false, true })
@@ -125,4 +139,72 @@ TEST(CentrelineDistanceMetric, DerivativeIsTheNegativeGradientOfTheValue)
       }
     }
   }
+}
+
+// Along a basis (PoseMetricBase::SetBasis: the one-view search's coordinates along the view's
+// axes), the parameters are the coordinates, the transform's are origin + basis·q, the derivative
+// is the value's negative gradient in the coordinates, and an update moves the coordinates.
+TEST(CentrelineDistanceMetric, ABasisGivesCoordinatesAndTheirDerivative)
+{
+  const vdrr::ProjectionView view = CurvesView();
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> weights;
+  CurvePoints(points, weights);
+  auto transform = itk::Euler3DTransform<double>::New();
+  auto origin = transform->GetParameters();
+  origin[0] = 0.02;
+  origin[4] = 1.0;
+  transform->SetParameters(origin);
+  auto metric = vdrr::CentrelineDistanceMetric::New();
+  metric->SetTransform(transform);
+  metric->SetPoints(points, weights);
+  metric->AddView(view.ProjectionMatrix(), std::make_shared<vdrr::VesselDistanceMap>(CurvesFrame(), 1));
+  metric->SetRobustWidth(12);
+  metric->Initialize();
+  // Three coordinates: a turn about z (per 35 mm), a move along (1, 1, 0)/√2 and along z.
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(6, 3);
+  basis(2, 0) = 1.0 / 35;
+  basis(3, 1) = basis(4, 1) = std::sqrt(0.5);
+  basis(5, 2) = 1.0;
+  metric->SetBasis(origin, basis);
+  ASSERT_EQ(metric->GetNumberOfParameters(), 3u);
+  vdrr::CentrelineDistanceMetric::ParametersType q(3);
+  q[0] = 0.7;
+  q[1] = 2.0;
+  q[2] = -1.5;
+  metric->SetParameters(q);
+  const auto p = transform->GetParameters();
+  EXPECT_NEAR(p[0], 0.02, 1e-15);
+  EXPECT_NEAR(p[2], 0.02, 1e-15);
+  EXPECT_NEAR(p[3], std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(p[4], 1.0 + std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(p[5], -1.5, 1e-15);
+  EXPECT_EQ(metric->GetParameters(), q);
+  vdrr::CentrelineDistanceMetric::DerivativeType derivative;
+  double value = 0;
+  metric->GetValueAndDerivative(value, derivative);
+  ASSERT_EQ(derivative.Size(), 3u);
+  for (unsigned k = 0; k < 3; ++k)
+  {
+    auto r = q;
+    r[k] += 1e-4;
+    metric->SetParameters(r);
+    const double up = metric->GetValue();
+    r[k] -= 2e-4;
+    metric->SetParameters(r);
+    const double down = metric->GetValue();
+    const double numeric = (up - down) / 2e-4;
+    EXPECT_NEAR(-derivative[k], numeric, 1e-3 * std::max(1.0, std::abs(numeric))) << "coordinate " << k;
+  }
+  metric->SetParameters(q);
+  vdrr::CentrelineDistanceMetric::DerivativeType update(3);
+  update.Fill(0.0);
+  update[2] = 0.5;
+  metric->UpdateTransformParameters(update);
+  EXPECT_NEAR(metric->GetParameters()[2], -1.0, 1e-15);
+  EXPECT_NEAR(transform->GetParameters()[5], -1.0, 1e-15);
+  // Without a basis again: the parameters in units, the transform where the basis left it.
+  metric->SetBasis({}, {});
+  EXPECT_EQ(metric->GetNumberOfParameters(), 6u);
+  EXPECT_NEAR(metric->GetParameters()[5], -1.0, 1e-15);
 }

@@ -9,6 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -93,6 +94,26 @@ TEST(PoseRegistration, OneViewFindsThePoseInThePlaneOfTheView)
   const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
   const vdrr::PoseRegistrationResult result = vdrr::RegisterPose(start, c.views, c.frames, Names(c));
   EXPECT_LT(vdrr::MeanInPlaneDistance(Points(start), result.matrix, c.answer, c.views.View(0)), 0.3);
+}
+
+// A registration depends on its inputs alone: not on what the process ran or drew before (ITK's
+// AmoebaOptimizerv4 restarts drew their signs from rand(); RegisterPose restarts it itself).
+TEST(PoseRegistration, TheSameInputsGiveTheSamePoseWhateverRanBefore)
+{
+  const vdrr::RegistrationCase c = vdrr::CleanRegistrationCase(5, 1);
+  const vdrr::CompiledScene start(c.start, vdrr::SceneGeometryOptions());
+  vdrr::PoseRegistrationOptions options;
+  options.imageIterations = 0;
+  std::srand(1);
+  const vdrr::PoseRegistrationResult first = vdrr::RegisterPose(start, c.views, c.frames, Names(c), options);
+  std::srand(2);
+  for (int k = 0; k < 17; ++k)
+  {
+    (void)std::rand();
+  }
+  const vdrr::PoseRegistrationResult second = vdrr::RegisterPose(start, c.views, c.frames, Names(c), options);
+  EXPECT_EQ(first.matrix, second.matrix);
+  EXPECT_EQ(first.finalValue, second.finalValue);
 }
 
 TEST(PoseRegistration, FindsAScaleWhenAskedTo)
