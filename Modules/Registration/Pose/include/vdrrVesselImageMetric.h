@@ -8,15 +8,20 @@
 // millimetres does (2 mm of depth scales a heart-sized tree's projection by about 0.3%). The frame
 // holds that information in its vessels' edges, every pixel of them. So once the pose is close,
 // this metric renders the tree itself with the exact projector (milliseconds a view) and compares
-// it with the frame's vessels: the normalised cross-correlation of a model of what the frame shows
-// of the tree, (1 − e^(−k·∫μ))/k blurred by a Gaussian, with the frame's black top-hat (the vessels'
-// darkening over the local background, which takes away anatomy larger than a vessel), over the
-// frame less a band along its border (collimator blades, the field's edge, an export's mask). The
-// correlation does not care about the contrast's strength or the display's window; the model's
-// blur and response k are chosen once, where the centrelines put the tree (a model sharper than
-// the frame would reward a larger magnification, which widens its vessels). Structures the tree
-// does not hold (the catheter, other vessels, noise) lower the correlation about equally for every
-// pose near the truth.
+// it with the frame's vessels: the gradient correlation (the mean of the normalised
+// cross-correlations of the derivatives along u and along v, as Penney et al. compared for 2-D/3-D
+// registration in 1998) of a model of what the frame shows of the tree, (1 − e^(−k·∫μ))/k blurred
+// by a Gaussian, with the frame's black top-hat (the vessels' darkening over the local background,
+// which takes away anatomy larger than a vessel), over the frame less a band along its border
+// (collimator blades, the field's edge, an export's mask). The correlation does not care about the
+// contrast's strength or the display's window; the model's blur and response k are chosen once,
+// where the centrelines put the tree (a model sharper than the frame would reward a larger
+// magnification, which widens its vessels). Why gradients and not the signals themselves: what the
+// tree does not hold but lies against it (the catheter in its ostium, anatomy's edges) pulled the
+// signals' correlation towards a larger magnification: one view's depth came out 3.1 mm towards
+// the source on average in the 10 held-out benchmark failures, 1.6 mm without the catheter, while
+// the gradients' correlation, which answers to edges and not to how much dark lies near the tree,
+// left them 0.5 mm off.
 
 #include "vdrrGeneralizedCylinder.h"
 #include "vdrrPoseMetricBase.h"
@@ -28,14 +33,15 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <vector>
 
 namespace vdrr
 {
 
 /** \class VesselImageMetric
- * \brief ITK v4 metric: 1 − the mean over views of the normalised cross-correlation between the
- * tree rendered at the pose and the frame's vessel signal, in [0, 2]; derivative-free (for
+ * \brief ITK v4 metric: 1 − the mean over views of the gradient correlation between the tree
+ * rendered at the pose and the frame's vessel signal, in [0, 2]; derivative-free (for
  * AmoebaOptimizerv4, PowellOptimizerv4). Outside the bounds of a basis (PoseMetricBase::SetBasis)
  * the value is 2, the worst: a trust region, since far from the centrelines' pose the correlation
  * no longer tells poses apart.
@@ -89,9 +95,11 @@ protected:
 private:
   struct View
   {
-    ProjectionView view;      ///< at the comparison's resolution
-    cv::Rect roi;             ///< the pixels compared (the frame less a band along its border)
-    std::vector<float> frame; ///< the vessel signal in roi, less its mean, divided by its norm
+    ProjectionView view; ///< at the comparison's resolution
+    cv::Rect roi;        ///< the pixels compared (the frame less a band along its border)
+    /** The vessel signal's derivatives along u and v (Sobel) in roi, each less its mean and
+     * divided by its norm. */
+    std::array<std::vector<float>, 2> gradients;
   };
   /** The correlation of a view's frame with the tree's line integrals there (the view's size). */
   static double Correlation(const View & view, const cv::Mat & lineIntegrals, double blur, double response);

@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -41,6 +43,61 @@ VesselImageMetric::VesselSignal(const cv::Mat & frame, unsigned factor, double v
   return signal;
 }
 
+namespace
+{
+
+/** Sobel's derivatives of `image` along u and v, inside `roi`, each as a vector (rows in order). */
+std::array<std::vector<float>, 2>
+Gradients(const cv::Mat & image, const cv::Rect & roi)
+{
+  std::array<std::vector<float>, 2> gradients;
+  for (int k = 0; k < 2; ++k)
+  {
+    cv::Mat d;
+    cv::Sobel(image, d, CV_32F, k == 0 ? 1 : 0, k == 0 ? 0 : 1);
+    const cv::Mat inside = d(roi).clone();
+    gradients[k].assign(inside.begin<float>(), inside.end<float>());
+  }
+  return gradients;
+}
+
+/** `values` less their mean, divided by their norm (all 0 if they are all equal). */
+void
+Centre(std::vector<float> & values)
+{
+  double mean = 0;
+  for (const float x : values)
+    mean += x;
+  mean /= static_cast<double>(std::max<std::size_t>(1, values.size()));
+  double norm = 0;
+  for (float & x : values)
+  {
+    x = static_cast<float>(x - mean);
+    norm += static_cast<double>(x) * x;
+  }
+  norm = std::sqrt(norm);
+  for (float & x : values)
+    x = static_cast<float>(norm > 0 ? x / norm : 0.0);
+}
+
+/** The normalised cross-correlation of `values` with `centred` (Centre's: mean 0, norm 1). */
+double
+CorrelationWithCentred(const std::vector<float> & values, const std::vector<float> & centred)
+{
+  double sum = 0, sum2 = 0, cross = 0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    sum += values[i];
+    sum2 += static_cast<double>(values[i]) * values[i];
+    cross += static_cast<double>(values[i]) * centred[i];
+  }
+  // The centred vector has mean 0 and norm 1, so Σ(x − x̄)·c = Σ x·c.
+  const double variance = sum2 - sum * sum / static_cast<double>(std::max<std::size_t>(1, values.size()));
+  return variance > 0 ? cross / std::sqrt(variance) : 0.0;
+}
+
+} // namespace
+
 void
 VesselImageMetric::AddView(const ProjectionView & view, const cv::Mat & frame, unsigned factor)
 {
@@ -68,21 +125,11 @@ VesselImageMetric::AddView(const ProjectionView & view, const cv::Mat & frame, u
   // mask darken it as vessels do (the vessel maps leave it out too).
   const int band = std::max(2, static_cast<int>(std::lround(0.04 * std::min(signal.cols, signal.rows))));
   v.roi = cv::Rect(band, band, signal.cols - 2 * band, signal.rows - 2 * band);
-  const cv::Mat inside = signal(v.roi).clone();
-  v.frame.assign(inside.begin<float>(), inside.end<float>());
-  double mean = 0;
-  for (float s : v.frame)
-    mean += s;
-  mean /= static_cast<double>(v.frame.size());
-  double norm = 0;
-  for (float & s : v.frame)
+  v.gradients = Gradients(signal, v.roi);
+  for (std::vector<float> & g : v.gradients)
   {
-    s = static_cast<float>(s - mean);
-    norm += static_cast<double>(s) * s;
+    Centre(g);
   }
-  norm = std::sqrt(norm);
-  for (float & s : v.frame)
-    s = static_cast<float>(norm > 0 ? s / norm : 0.0);
   m_Views.push_back(std::move(v));
   this->Modified();
 }
@@ -120,22 +167,10 @@ VesselImageMetric::Correlation(const View & v, const cv::Mat & lineIntegrals, do
   {
     cv::GaussianBlur(model, model, cv::Size(0, 0), blur);
   }
-  const cv::Mat r = model(v.roi);
-  double sum = 0, sum2 = 0, cross = 0;
-  std::size_t i = 0;
-  for (int y = 0; y < r.rows; ++y)
-  {
-    const float * row = r.ptr<float>(y);
-    for (int x = 0; x < r.cols; ++x, ++i)
-    {
-      sum += row[x];
-      sum2 += static_cast<double>(row[x]) * row[x];
-      cross += static_cast<double>(row[x]) * v.frame[i];
-    }
-  }
-  // The frame's signal has mean 0 and norm 1, so Σ(r − r̄)·f = Σ r·f.
-  const double variance = sum2 - sum * sum / static_cast<double>(v.frame.size());
-  return variance > 0 ? cross / std::sqrt(variance) : 0.0;
+  // Gradient correlation: the mean of the two derivatives' correlations.
+  const std::array<std::vector<float>, 2> gradients = Gradients(model, v.roi);
+  return 0.5 *
+         (CorrelationWithCentred(gradients[0], v.gradients[0]) + CorrelationWithCentred(gradients[1], v.gradients[1]));
 }
 
 void
