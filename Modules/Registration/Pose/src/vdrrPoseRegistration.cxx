@@ -265,32 +265,21 @@ GridMinima(const std::vector<double> & grid, const std::array<int, 3> & side, un
   return minima;
 }
 
-/** Coordinates along a view's axes at the transform's present pose (an Euler3DTransform's
+/** Coordinates along a view's axes at the metric's present pose (its Euler3DTransform's
  * parameters per unit of each, for PoseMetricBase::SetBasis): rotations about, and translations
  * along, the directions across the view's ray twice and its ray through the tree's centre (in that
  * order), rotations in mm of point motion (L·θ). In them one view's depth, which its projection
  * barely shows (it only scales it, by about 0.13% a millimetre), is one coordinate instead of a
  * narrow diagonal valley of the transform's own parameters. */
 Eigen::MatrixXd
-ViewAxesBasis(const itk::Euler3DTransform<double> & euler,
-              double L,
-              const Eigen::Vector3d & treeCentre,
-              const ProjectionView & view)
+ViewAxesBasis(const PoseMetricBase & metric, double L, const Eigen::Vector3d & treeCentre, const ProjectionView & view)
 {
   using ParametersType = itk::OptimizerParameters<double>;
+  const auto & euler = dynamic_cast<const itk::Euler3DTransform<double> &>(*metric.GetTransform());
   const ParametersType p0 = euler.GetParameters();
-  Eigen::Matrix3d r0;
-  Eigen::Vector3d offset;
-  for (int a = 0; a < 3; ++a)
-  {
-    for (int b = 0; b < 3; ++b)
-    {
-      r0(a, b) = euler.GetMatrix()(a, b);
-    }
-    offset[a] = euler.GetOffset()[a];
-  }
-  const Eigen::Vector3d moved = r0 * treeCentre + offset;
-  const Eigen::Vector3d ray = (moved - view.Source()).normalized();
+  const Eigen::Matrix4d pose = metric.TransformMatrix();
+  const Eigen::Matrix3d r0 = pose.topLeftCorner<3, 3>();
+  const Eigen::Vector3d ray = (Moved(pose, treeCentre) - view.Source()).normalized();
   const Eigen::Vector3d across = (view.UAxis() - view.UAxis().dot(ray) * ray).normalized();
   const std::array<Eigen::Vector3d, 3> axes { across, ray.cross(across), ray };
   Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(p0.Size(), 6);
@@ -434,9 +423,8 @@ RefineByImage(VesselImageMetric & image,
 {
   using ParametersType = itk::OptimizerParameters<double>;
   // The optimiser's coordinates: along the view's axes, its depth one of them.
-  auto * euler = dynamic_cast<itk::Euler3DTransform<double> *>(image.GetTransform());
-  const ParametersType p0 = euler->GetParameters();
-  const Eigen::MatrixXd basis = ViewAxesBasis(*euler, L, treeCentre, view);
+  const ParametersType p0 = image.GetTransform()->GetParameters();
+  const Eigen::MatrixXd basis = ViewAxesBasis(image, L, treeCentre, view);
   // Within 20 mm of the start across the ray and in the turns, 30 mm along it (the stage also
   // rescues poses the centrelines left more than 10 mm off).
   image.SetBasis(p0, basis, { 20, 20, 20, 20, 20, 30 });
@@ -594,6 +582,10 @@ RegisterPose(const CompiledScene & tree,
                               "translation_x_mm", "translation_y_mm", "translation_z_mm" };
     units = { L, L, L, 1, 1, 1 };
   }
+  // Unit scales for every optimiser: its parameters are already in mm of point motion (a basis
+  // along a view's axes has as many coordinates as the Euler transform has parameters).
+  ParametersType scales(transform->GetNumberOfParameters());
+  scales.Fill(1.0);
 
   auto metric = CentrelineDistanceMetric::New();
   metric->SetTransform(transform);
@@ -638,13 +630,12 @@ RegisterPose(const CompiledScene & tree,
   if (options.searchMm > 0 && options.searchStepMm > 0)
   {
     useLevel(0, true);
-    auto * euler = dynamic_cast<Euler *>(transform.GetPointer());
-    const bool viewAxes = frames.size() == 1 && euler != nullptr && !views.View(0).IsParallel();
+    const bool viewAxes = frames.size() == 1 && !options.scale && !views.View(0).IsParallel();
     if (viewAxes)
     {
-      metric->SetBasis(initialParameters, ViewAxesBasis(*euler, L, result.centre, views.View(0)));
+      metric->SetBasis(initialParameters, ViewAxesBasis(*metric, L, result.centre, views.View(0)));
     }
-    const unsigned parameterCount = metric->GetNumberOfParameters();
+    const Eigen::Vector3d centreAtStart = Moved(metric->TransformMatrix(), result.centre);
     const auto n = static_cast<int>(std::floor(options.searchMm / options.searchStepMm));
     const auto turns = static_cast<int>(std::floor(L * options.searchDeg * M_PI / 180 / options.searchStepMm));
     // The grid's axes (the first fastest): parameters 3, 4 and 5, or 3, 4 and 2 along the view.
@@ -654,6 +645,13 @@ RegisterPose(const CompiledScene & tree,
     const std::array<int, 3> side { 2 * half[0] + 1, 2 * half[1] + 1, 2 * half[2] + 1 };
     const int tilts = viewAxes && options.searchTiltDeg > 0 ? 2 : 0;
     const double tiltMm = L * 0.5 * options.searchTiltDeg * M_PI / 180;
+    // Each tilt's grid: steps along its three axes, the others left at the tilt.
+    itk::ExhaustiveOptimizerv4<double>::StepsType steps(metric->GetNumberOfParameters());
+    steps.Fill(0);
+    for (int k = 0; k < 3; ++k)
+    {
+      steps[axes[k]] = static_cast<itk::SizeValueType>(half[k]);
+    }
     const ParametersType centre = metric->GetParameters();
     std::vector<std::pair<double, ParametersType>> minima;
     for (int a = -tilts; a <= tilts; ++a)
@@ -669,17 +667,9 @@ RegisterPose(const CompiledScene & tree,
         metric->SetParameters(origin);
         auto search = itk::ExhaustiveOptimizerv4<double>::New();
         search->SetMetric(metric);
-        itk::ExhaustiveOptimizerv4<double>::StepsType steps(parameterCount);
-        steps.Fill(0);
-        for (int k = 0; k < 3; ++k)
-        {
-          steps[axes[k]] = static_cast<itk::SizeValueType>(half[k]);
-        }
         search->SetNumberOfSteps(steps);
         search->SetStepLength(options.searchStepMm);
-        ParametersType unit(parameterCount);
-        unit.Fill(1.0);
-        search->SetScales(unit);
+        search->SetScales(scales);
         std::vector<double> grid(static_cast<std::size_t>(side[0]) * side[1] * side[2], 1.0);
         auto recorder = IterationObserver::New();
         recorder->onIteration = [&](const itk::Object &)
@@ -710,13 +700,9 @@ RegisterPose(const CompiledScene & tree,
       minima.resize(options.searchStarts);
     }
     starts = minima;
-    if (!starts.empty())
-    {
-      transform->SetParameters(starts.front().second);
-      const Eigen::Vector3d moved = Moved(metric->TransformMatrix(), result.centre);
-      transform->SetParameters(initialParameters);
-      result.searchTranslation = moved - Moved(metric->TransformMatrix(), result.centre);
-    }
+    // (A grid always has a lowest point, so there is a first start.)
+    transform->SetParameters(starts.front().second);
+    result.searchTranslation = Moved(metric->TransformMatrix(), result.centre) - centreAtStart;
     transform->SetParameters(initialParameters);
   }
   // The pose as given is always a start too: a good initial pose must not be lost to the search.
@@ -742,8 +728,6 @@ RegisterPose(const CompiledScene & tree,
       useLevel(l, false);
       auto optimizer = itk::RegularStepGradientDescentOptimizerv4<double>::New();
       optimizer->SetMetric(metric);
-      ParametersType scales(metric->GetNumberOfParameters());
-      scales.Fill(1.0);
       optimizer->SetScales(scales);
       optimizer->SetLearningRate(level.stepMm);
       optimizer->SetMinimumStepLength(level.stepMm * 0.01);

@@ -46,19 +46,27 @@ VesselImageMetric::VesselSignal(const cv::Mat & frame, unsigned factor, double v
 namespace
 {
 
-/** Sobel's derivatives of `image` along u and v, inside `roi`, each as a vector (rows in order). */
-std::array<std::vector<float>, 2>
+/** Sobel's derivatives of `image` along u and v, inside `roi` (views of the whole image's
+ * derivatives, so that the roi's border pixels see their outside neighbours). */
+std::array<cv::Mat, 2>
 Gradients(const cv::Mat & image, const cv::Rect & roi)
 {
-  std::array<std::vector<float>, 2> gradients;
+  std::array<cv::Mat, 2> gradients;
   for (int k = 0; k < 2; ++k)
   {
     cv::Mat d;
     cv::Sobel(image, d, CV_32F, k == 0 ? 1 : 0, k == 0 ? 0 : 1);
-    const cv::Mat inside = d(roi).clone();
-    gradients[k].assign(inside.begin<float>(), inside.end<float>());
+    gradients[k] = d(roi);
   }
   return gradients;
+}
+
+/** A roi's pixels as a vector, rows in order. */
+std::vector<float>
+Pixels(const cv::Mat & roi)
+{
+  const cv::Mat inside = roi.clone();
+  return std::vector<float>(inside.begin<float>(), inside.end<float>());
 }
 
 /** `values` less their mean, divided by their norm (all 0 if they are all equal). */
@@ -80,19 +88,25 @@ Centre(std::vector<float> & values)
     x = static_cast<float>(norm > 0 ? x / norm : 0.0);
 }
 
-/** The normalised cross-correlation of `values` with `centred` (Centre's: mean 0, norm 1). */
+/** The normalised cross-correlation of the pixels of `values` (rows in order) with `centred`
+ * (Centre's: mean 0, norm 1). */
 double
-CorrelationWithCentred(const std::vector<float> & values, const std::vector<float> & centred)
+CorrelationWithCentred(const cv::Mat & values, const std::vector<float> & centred)
 {
   double sum = 0, sum2 = 0, cross = 0;
-  for (std::size_t i = 0; i < values.size(); ++i)
+  std::size_t i = 0;
+  for (int y = 0; y < values.rows; ++y)
   {
-    sum += values[i];
-    sum2 += static_cast<double>(values[i]) * values[i];
-    cross += static_cast<double>(values[i]) * centred[i];
+    const float * row = values.ptr<float>(y);
+    for (int x = 0; x < values.cols; ++x, ++i)
+    {
+      sum += row[x];
+      sum2 += static_cast<double>(row[x]) * row[x];
+      cross += static_cast<double>(row[x]) * centred[i];
+    }
   }
   // The centred vector has mean 0 and norm 1, so Σ(x − x̄)·c = Σ x·c.
-  const double variance = sum2 - sum * sum / static_cast<double>(std::max<std::size_t>(1, values.size()));
+  const double variance = sum2 - sum * sum / static_cast<double>(std::max<std::size_t>(1, i));
   return variance > 0 ? cross / std::sqrt(variance) : 0.0;
 }
 
@@ -125,10 +139,11 @@ VesselImageMetric::AddView(const ProjectionView & view, const cv::Mat & frame, u
   // mask darken it as vessels do (the vessel maps leave it out too).
   const int band = std::max(2, static_cast<int>(std::lround(0.04 * std::min(signal.cols, signal.rows))));
   v.roi = cv::Rect(band, band, signal.cols - 2 * band, signal.rows - 2 * band);
-  v.gradients = Gradients(signal, v.roi);
-  for (std::vector<float> & g : v.gradients)
+  const std::array<cv::Mat, 2> gradients = Gradients(signal, v.roi);
+  for (int k = 0; k < 2; ++k)
   {
-    Centre(g);
+    v.gradients[k] = Pixels(gradients[k]);
+    Centre(v.gradients[k]);
   }
   m_Views.push_back(std::move(v));
   this->Modified();
@@ -168,7 +183,7 @@ VesselImageMetric::Correlation(const View & v, const cv::Mat & lineIntegrals, do
     cv::GaussianBlur(model, model, cv::Size(0, 0), blur);
   }
   // Gradient correlation: the mean of the two derivatives' correlations.
-  const std::array<std::vector<float>, 2> gradients = Gradients(model, v.roi);
+  const std::array<cv::Mat, 2> gradients = Gradients(model, v.roi);
   return 0.5 *
          (CorrelationWithCentred(gradients[0], v.gradients[0]) + CorrelationWithCentred(gradients[1], v.gradients[1]));
 }
