@@ -31,6 +31,23 @@ foreach(scenario IN LISTS scenarios)
     FIXTURES_REQUIRED dataset-split-reference)
 endforeach()
 
+# The same for a manifest that draws its imaging per view (imaging_ranges_per "view"): each view
+# rendered on its own, and still the single run byte for byte however it is split.
+set(per_view_manifest ${PROJECT_SOURCE_DIR}/Testing/Data/shards-per-view.dataset.json)
+set(per_view_work ${CMAKE_CURRENT_BINARY_DIR}/split-per-view)
+add_test(NAME Dataset.PerViewReference
+  COMMAND ${VDRR_BASH} ${script} reference $<TARGET_FILE:vdrr-dataset> ${per_view_manifest} ${per_view_work})
+set_tests_properties(Dataset.PerViewReference PROPERTIES LABELS "app;dataset" FIXTURES_SETUP dataset-per-view-reference)
+foreach(pair Workers:workers ShardsAtOnce:shards-at-once KilledShard:killed-shard Draws:per-view-draws)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 name)
+  list(GET pair 1 scenario)
+  add_test(NAME Dataset.PerView${name}
+    COMMAND ${VDRR_BASH} ${script} ${scenario} $<TARGET_FILE:vdrr-dataset> ${per_view_manifest} ${per_view_work})
+  set_tests_properties(Dataset.PerView${name} PROPERTIES LABELS "app;dataset" TIMEOUT 300
+    FIXTURES_REQUIRED dataset-per-view-reference)
+endforeach()
+
 # vdrr-export's layouts read back by Python's tarfile and json and by h5py (test_exports.py).
 if(TARGET vdrr-export)
   find_program(VDRR_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

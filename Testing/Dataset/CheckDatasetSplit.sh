@@ -5,7 +5,7 @@
 # several batches at once (--workers).
 #   CheckDatasetSplit.sh SCENARIO VDRR_DATASET MANIFEST WORK [MPIRUN]
 # SCENARIO: reference | workers | shards-in-turn | shards-at-once | slurm-array | mpi | mpi-bad-input | killed-shard |
-#           killed-rank | merge
+#           killed-rank | merge | per-view-draws
 set -euo pipefail
 scenario=$1 dataset=$2 manifest=$3 work=$4 mpirun=${5:-}
 reference=$work/reference
@@ -140,6 +140,17 @@ case "$scenario" in
     rm "$out/index.csv"
     "$dataset" "$manifest" -o "$out" --merge >/dev/null
     same
+    ;;
+  per-view-draws)
+    # A manifest that draws its imaging per view: no two views of a tree share their kVp and
+    # exposure (index.csv's kvp and detector_quanta), every tree keeps its own patient
+    # (anatomy_seed), and the run's manifest.json says so and runs again as it is, keeping all.
+    awk -F, 'NR > 1 { key = $2 " " $13 " " $16; if (seen[key]++) bad = 1; if (anatomy[$2] != "" && anatomy[$2] != $18) bad = 2; anatomy[$2] = $18 }
+             END { exit bad }' "$reference/index.csv" || fail "views of one tree share their draws, or a tree its patient"
+    grep -q '"imaging_ranges_per": "view"' "$reference/manifest.json" || fail "manifest.json does not record imaging_ranges_per"
+    "$dataset" "$reference/manifest.json" -o "$reference" >"$work/rerun.txt" 2>&1 || fail "manifest.json did not run"
+    grep -q '(0 rendered, [0-9]* kept)' "$work/rerun.txt" || fail "manifest.json did not keep the run: $(cat "$work/rerun.txt")"
+    echo "per-view-draws: every view its own draw; manifest.json reruns the dataset, keeping all"
     ;;
   *) fail "unknown scenario" ;;
 esac

@@ -48,33 +48,41 @@ RenderTree(const PyDataset & d, unsigned t)
                           " trees");
   }
   const unsigned views = static_cast<unsigned>(d.geometry->NumberOfViews());
-  std::unique_ptr<DatasetTree> tree;
+  // One DatasetTree for every view, or with imaging drawn per view one per view (as the run makes them).
+  std::vector<std::unique_ptr<DatasetTree>> trees;
   std::vector<AngiogramRenderer::DisplayedView> displayed;
   {
     py::gil_scoped_release release;
-    tree = std::make_unique<DatasetTree>(*d.manifest, *d.geometry, t, "tree-" + std::to_string(t));
     for (unsigned v = 0; v < views; ++v)
     {
+      if (trees.empty() || d.manifest->imagingPerView)
+      {
+        const std::vector<unsigned> only =
+          d.manifest->imagingPerView ? std::vector<unsigned> { v } : std::vector<unsigned> {};
+        trees.push_back(std::make_unique<DatasetTree>(*d.manifest, *d.geometry, t, "tree-" + std::to_string(t), only));
+      }
       // What a view's draws share is made once, as the dataset run makes it.
-      const AngiogramRenderer::ExposedView exposed = tree->Expose(v);
+      const AngiogramRenderer::ExposedView exposed = trees.back()->Expose(v);
       for (unsigned n = 0; n < d.manifest->noiseDraws; ++n)
-        displayed.push_back(tree->Display(exposed, v, n));
+        displayed.push_back(trees.back()->Display(exposed, v, n));
     }
   }
   const py::object loads = py::module_::import("json").attr("loads");
-  const AngiogramSequenceFrame & frame = tree->Frame();
   const std::size_t perView = static_cast<std::size_t>(d.geometry->Detector().size[0]) * d.geometry->Detector().size[1];
   py::list samples;
   for (unsigned v = 0; v < views; ++v)
   {
+    const DatasetTree * tree = trees[d.manifest->imagingPerView ? v : 0].get();
+    const AngiogramSequenceFrame & frame = tree->Frame();
+    const unsigned local = tree->FrameIndex(v);
     py::array_t<float> iodine({ static_cast<py::ssize_t>(d.geometry->Detector().size[1]),
                                 static_cast<py::ssize_t>(d.geometry->Detector().size[0]) });
     std::memcpy(
-      iodine.mutable_data(), frame.rendered.iodine->GetBufferPointer() + v * perView, perView * sizeof(float));
+      iodine.mutable_data(), frame.rendered.iodine->GetBufferPointer() + local * perView, perView * sizeof(float));
     py::dict labels;
     if (tree->Settings().labels)
     {
-      const AngiogramViewLabels & l = frame.labels[v];
+      const AngiogramViewLabels & l = frame.labels[local];
       labels["mask"] = Copy(l.mask.GetPointer());
       labels["labels"] = Copy(l.labels.GetPointer());
       labels["segments"] = Copy(l.segments.GetPointer());

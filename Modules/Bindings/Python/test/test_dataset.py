@@ -24,8 +24,23 @@ def small_manifest(tmp_path_factory):
     return path
 
 
-def test_iterator_equals_the_applications_files(small_manifest, work):
-    run_application(application("VDRR_DATASET"), small_manifest, "-o", work / "out")
+@pytest.fixture(scope="module")
+def per_view_manifest(tmp_path_factory, small_manifest):
+    """The small manifest drawing its exposure and display per view (imaging_ranges_per "view")."""
+    manifest = json.loads(small_manifest.read_text())
+    manifest["imaging_ranges"] = {"detector.quanta": [100, 400], "display.gamma": [0.9, 1.5]}
+    manifest["imaging_ranges_per"] = "view"
+    path = tmp_path_factory.mktemp("per-view") / "per-view.dataset.json"
+    path.write_text(json.dumps(manifest))
+    return path
+
+
+@pytest.mark.parametrize("which", ["per_tree", "per_view"])
+def test_iterator_equals_the_applications_files(small_manifest, per_view_manifest, which, work):
+    manifest = small_manifest if which == "per_tree" else per_view_manifest
+    work = work / which
+    run_application(application("VDRR_DATASET"), manifest, "-o", work / "out")
+    small_manifest = manifest
     dataset = vesseldrr.Dataset(small_manifest)
     assert len(dataset) == 3 * 2 * 2 and dataset.trees == 3 and len(dataset.views) == 2
     items = list(vesseldrr.iterate_dataset(small_manifest))

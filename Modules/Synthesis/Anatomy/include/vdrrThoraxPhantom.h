@@ -122,6 +122,14 @@ struct ThoraxOptions
   double ribInset = 22;   ///< how far inside the body wall the ribs run
   double ribSlope = 30;   ///< drop toward the front: ribSlope·Δφ^1.25 mm, Δφ (rad) from the back
 
+  // Lung markings: the pulmonary vessels, blood-filled tubes branching from each hilum toward the
+  // periphery of the lung, drawn as soft tissue in place of lung (what makes a chest film's lung
+  // fields streaky rather than even, at the scale of the coronaries themselves).
+  unsigned lungVesselTrunks = 8;    ///< per lung, from the hilum (0: no markings)
+  double lungVesselRadius = 4.5;    ///< radius of the trunks, mm
+  double lungVesselMinRadius = 0.5; ///< branches stop below this radius, mm
+  double bloodDensity = 1.06;       ///< of the vessels, g/cm³ (they replace lung at lungDensity)
+
   // Soft-tissue texture: random Gaussian density bumps inside the body.
   unsigned textureBumps = 32;
   double textureDensity = 0.06;            ///< largest |δρ|, g/cm³
@@ -147,7 +155,8 @@ class ThoraxRandom;
  * generalised cylinders (BoneScene()) rendered by a Projector (SetBoneProjector; by default the
  * factory's "exact" one), with μ = 0.1·ρ per mm so
  * that the line integral Σ μ·L is the bone mass thickness in g/cm²; the soft tissue the bone
- * displaces is taken out of the soft-tissue image.
+ * displaces is taken out of the soft-tissue image. The lungs' vessels (LungVesselScene()) go
+ * through the same projector and add their mass to the soft-tissue image.
  *
  * Rays run from the view's source to each pixel centre (k×k sub-pixel rays with supersampling k,
  * from the SubPixelGrid that the exact projector samples too). Images are columns × rows × views with the layout,
@@ -184,6 +193,10 @@ public:
    * interpolation error is below 1% of a bump's amplitude; at most 16 pixels. */
   unsigned TextureGridStep(const DetectorSpec & detector) const;
 
+  /** The lung markings: one object of cylinders, μ per mm = 0.1 × (bloodDensity − lungDensity), so
+   * that its line integral is the soft-tissue mass they add to the lungs, g/cm². */
+  const Scene & LungVesselScene() const { return m_LungVesselScene; }
+
   /** The skeleton: objects in priority order (trabecular cores, posterior elements, cortical
    * bone), μ per mm = 0.1 × bone volume fraction × corticalBoneDensity. */
   const Scene & BoneScene() const { return m_BoneScene; }
@@ -210,6 +223,7 @@ public:
 
 private:
   void BuildSkeleton(ThoraxRandom & random);
+  void BuildLungVessels(ThoraxRandom & random);
   /** The organs' part of SoftTissueMassThickness, g/cm³·mm, along the unit direction `d`. */
   double OrganMass(const Eigen::Vector3d & from, const Eigen::Vector3d & d, double length) const;
   /** The texture's part, g/cm³·mm. */
@@ -224,6 +238,8 @@ private:
   std::vector<Eigen::Vector3d> m_VertebralCentres;
   Scene m_BoneScene;
   std::shared_ptr<const CompiledScene> m_CompiledBoneScene;
+  Scene m_LungVesselScene;
+  std::shared_ptr<const CompiledScene> m_CompiledLungVesselScene;
   unsigned m_NumberOfWorkUnits = 0;
   Projector::Pointer m_BoneProjector;
 };

@@ -135,6 +135,18 @@ ThoraxOptions::Validate() const
                  ValueRange::RightOpen(0, 0.5 * std::min(bodySemiAxes.x(), bodySemiAxes.y())),
                  "an inset (less than half the smaller body semi-axis)");
   RequireInRange("thorax.rib_slope", ribSlope, nonNegative, number);
+  RequireInRange(
+    "thorax.lung_vessel_trunks", lungVesselTrunks, ValueRange::Closed(0, 20).Integers(), "a number of trunks");
+  RequireInRange("thorax.lung_vessel_radius", lungVesselRadius, ValueRange::Closed(0.1, 20), "a radius", "mm");
+  RequireInRange("thorax.lung_vessel_min_radius",
+                 lungVesselMinRadius,
+                 ValueRange::Closed(0.05, lungVesselRadius),
+                 "a radius (at most lung_vessel_radius)",
+                 "mm");
+  RequireInRange("thorax.blood_density",
+                 bloodDensity,
+                 ValueRange::Closed(lungDensity, corticalBoneDensity),
+                 "a density between lung_density and cortical_bone_density");
   RequireInRange("thorax.texture_density", textureDensity, nonNegative, number);
   RequireEachInRange("thorax.texture_sigma", textureSigma, positive, number);
   if (textureSigma[0] > textureSigma[1])
@@ -239,6 +251,52 @@ CurvedCylinder(std::string name,
   return c;
 }
 
+/** A profile through `knots` (s, value), s = z/L. */
+RadiusProfile
+Profile(std::vector<std::pair<double, double>> knots)
+{
+  return RadiusProfile(std::move(knots), ProfileParameter::Distance);
+}
+
+/** The side of a vertebral body at height fraction s in [0, 1] of a body of height `height` and
+ * radius `radius`, mm: waisted (narrowest at mid-height, as the concave sides of a real body are) and
+ * with end plates whose rims are rounded over `rim` mm, so that the body's outline in projection has
+ * no box corners. */
+double
+VertebralSide(double s, double height, double radius, double rim)
+{
+  constexpr double waist = 0.06;                // the mid-height narrowing, fraction of the radius
+  const double z = std::min(s, 1 - s) * height; // distance from the nearer end plate
+  double r = radius * (1 - waist * std::sin(Pi * s));
+  if (z < rim)
+  {
+    const double u = 1 - z / rim; // 1 at the end plate, 0 where the rounding ends
+    r -= rim * (1 - std::sqrt(std::max(0.0, 1 - u * u)));
+  }
+  return r;
+}
+
+/** A vertebral body's radius profile (VertebralSide), mm, sampled densely near the ends where the
+ * rounding is. `inset` > 0 gives its trabecular core: every radius less that many mm (the cortical
+ * shell), over the height less 2·inset. */
+RadiusProfile
+VertebralProfile(double height, double radius, double rim, double inset)
+{
+  static const double at[] = { 0, 0.01, 0.03, 0.06, 0.1, 0.15, 0.22, 0.35, 0.5 };
+  std::vector<std::pair<double, double>> knots;
+  const double inner = height - 2 * inset;
+  for (const double s : at)
+  {
+    const double z = inset + s * inner; // in the body's own height
+    knots.emplace_back(s, VertebralSide(z / height, height, radius, rim) - inset);
+  }
+  for (int k = static_cast<int>(std::size(at)) - 2; k >= 0; --k)
+  {
+    knots.emplace_back(1 - at[k], knots[static_cast<std::size_t>(k)].second);
+  }
+  return Profile(std::move(knots));
+}
+
 } // namespace
 
 ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
@@ -310,9 +368,106 @@ ThoraxPhantom::ThoraxPhantom(const ThoraxOptions & options)
     m_Bumps.push_back(bump);
   }
 
+  // Drawn last, so that the rest of the anatomy and the texture are what they were without them.
+  BuildLungVessels(random);
+
   SceneGeometryOptions geometryOptions;
   geometryOptions.sectionLength = o.boneSectionLength;
   m_CompiledBoneScene = std::make_shared<const CompiledScene>(m_BoneScene, geometryOptions);
+  if (!m_LungVesselScene.objects.empty())
+  {
+    m_CompiledLungVesselScene = std::make_shared<const CompiledScene>(m_LungVesselScene, geometryOptions);
+  }
+}
+
+void
+ThoraxPhantom::BuildLungVessels(ThoraxRandom & random)
+{
+  const ThoraxOptions & o = m_Options;
+  m_LungVesselScene = Scene();
+  m_CompiledLungVesselScene.reset();
+  if (o.lungVesselTrunks == 0)
+  {
+    return;
+  }
+  SceneObject vessels { "lung_vessels", 0.1 * (o.bloodDensity - o.lungDensity), {}, std::nullopt, std::nullopt };
+  const double s = o.scale;
+  // Inside a lung (shrunk a little, so that no tube pokes through the pleura) and outside the
+  // heart and the domes.
+  const auto inLung = [&](const Ellipsoid & lung, const Eigen::Vector3d & p)
+  {
+    const Eigen::Vector3d q = (p - lung.Centre()).cwiseQuotient(0.92 * lung.SemiAxes());
+    return q.squaredNorm() < 1 && !m_Heart.Contains(p) && !m_Domes[0].Contains(p) && !m_Domes[1].Contains(p);
+  };
+  // A random unit vector within `spread` radians of `axis`.
+  const auto deviate = [&](const Eigen::Vector3d & axis, double spread)
+  {
+    const Eigen::Vector3d a = axis.normalized();
+    const Eigen::Vector3d u = a.unitOrthogonal();
+    const Eigen::Vector3d v = a.cross(u);
+    const double phi = random.Uniform(0, 2 * Pi);
+    const double theta = spread * std::sqrt(random.Uniform(0, 1));
+    return (std::cos(theta) * a + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v)).normalized();
+  };
+  for (int side = 0; side < 2; ++side)
+  {
+    const Ellipsoid & lung = m_Lungs[side];
+    const double sign = side == 0 ? -1.0 : 1.0;
+    // The hilum: on the lung's medial face, a little above its middle and toward the back.
+    const Eigen::Vector3d hilum =
+      lung.Centre() +
+      Eigen::Vector3d(-sign * 0.6 * lung.SemiAxes().x(), 0.15 * lung.SemiAxes().y(), 0.1 * lung.SemiAxes().z());
+    struct Branch
+    {
+      Eigen::Vector3d start, direction;
+      double radius;
+      int depth;
+    };
+    std::vector<Branch> todo;
+    for (unsigned k = 0; k < o.lungVesselTrunks; ++k)
+    {
+      // Trunks fan out over the lung: up, out and down from the hilum, spread evenly in elevation.
+      const double elevation = Pi * (0.8 * (k + 0.5) / o.lungVesselTrunks - 0.4) + random.Jitter(0.1);
+      const Eigen::Vector3d axis(sign * std::cos(elevation), random.Uniform(-0.3, 0.3), std::sin(elevation));
+      todo.push_back({ hilum, axis.normalized(), s * o.lungVesselRadius * random.Factor(0.1), 0 });
+    }
+    unsigned count = 0;
+    while (!todo.empty() && count < 600)
+    {
+      const Branch b = todo.back();
+      todo.pop_back();
+      // About eight radii long, gently curved.
+      const double length = b.radius * random.Uniform(6, 10);
+      const Eigen::Vector3d bend = deviate(b.direction, 0.25);
+      const Eigen::Vector3d mid = b.start + 0.5 * length * (0.5 * (b.direction + bend)).normalized();
+      const Eigen::Vector3d end = mid + 0.5 * length * bend;
+      if (!inLung(lung, mid) || !inLung(lung, end))
+      {
+        continue;
+      }
+      CylinderSpec c = CurvedCylinder("lung_vessel_" + std::to_string(side) + "_" + std::to_string(count++),
+                                      { b.start, mid, end },
+                                      b.radius,
+                                      1.0,
+                                      Eigen::Vector3d::UnitZ());
+      c.radius = Profile({ { 0, b.radius }, { 1, 0.85 * b.radius } });
+      vessels.cylinders.push_back(c);
+      // Two daughters of unequal size (a radius ratio near Murray's law), branching apart.
+      const double r0 = 0.85 * b.radius * random.Uniform(0.78, 0.88);
+      const double r1 = 0.85 * b.radius * random.Uniform(0.55, 0.72);
+      for (const double r : { r0, r1 })
+      {
+        if (r >= s * o.lungVesselMinRadius)
+        {
+          todo.push_back({ end, deviate(bend, r == r0 ? 0.35 : 0.8), r, b.depth + 1 });
+        }
+      }
+    }
+  }
+  if (!vessels.cylinders.empty())
+  {
+    m_LungVesselScene.objects.push_back(std::move(vessels));
+  }
 }
 
 void
@@ -371,15 +526,21 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
     m_VertebralCentres.push_back(L.centre);
     const std::string id = "T" + std::to_string(k + 1);
     const Eigen::Vector3d half = 0.5 * L.height * ez;
-    cortical.cylinders.push_back(
-      StraightCylinder(id + "_body", L.centre - half, L.centre + half, L.radius, o.vertebralDepthRatio, ex));
+    // The end plates' rims are rounded over a sixth of the body's height (about 3.5 mm).
+    const double rim = L.height / 6;
+    CylinderSpec body =
+      StraightCylinder(id + "_body", L.centre - half, L.centre + half, L.radius, o.vertebralDepthRatio, ex);
+    body.radius = VertebralProfile(L.height, L.radius, rim, 0);
+    cortical.cylinders.push_back(body);
     const Eigen::Vector3d coreHalf = (0.5 * L.height - shell) * ez;
-    trabecular.cylinders.push_back(StraightCylinder(id + "_core",
-                                                    L.centre - coreHalf,
-                                                    L.centre + coreHalf,
-                                                    L.radius - shell,
-                                                    (L.depth - shell) / (L.radius - shell),
-                                                    ex));
+    CylinderSpec core = StraightCylinder(id + "_core",
+                                         L.centre - coreHalf,
+                                         L.centre + coreHalf,
+                                         L.radius - shell,
+                                         (L.depth - shell) / (L.radius - shell),
+                                         ex);
+    core.radius = VertebralProfile(L.height, L.radius, rim, shell);
+    trabecular.cylinders.push_back(core);
     if (o.posteriorElements)
     {
       const double r = L.radius;
@@ -391,18 +552,24 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
         // Pedicles run backward from the body; seen end-on in a PA view they make the vertebra's "eyes".
         const Eigen::Vector3d pedicle0(L.centre.x() + sign * 0.55 * r, back - 0.3 * L.depth, zp);
         const Eigen::Vector3d pedicle1(L.centre.x() + sign * 0.6 * r, back + 0.6 * r, zp);
-        posterior.cylinders.push_back(
-          StraightCylinder(id + "_pedicle" + sideName, pedicle0, pedicle1, 0.3 * r, 0.65, ez));
+        // Each process narrows toward its free end (a radius profile), so that none ends in a disc.
+        CylinderSpec pedicle = StraightCylinder(id + "_pedicle" + sideName, pedicle0, pedicle1, 0.3 * r, 0.65, ez);
+        pedicle.radius = Profile({ { 0, 0.3 * r }, { 0.5, 0.26 * r }, { 1, 0.24 * r } });
+        posterior.cylinders.push_back(pedicle);
         const Eigen::Vector3d transverse1(L.centre.x() + sign * 1.6 * r, back + 0.5 * r, zp + 0.05 * L.height);
-        posterior.cylinders.push_back(
-          StraightCylinder(id + "_transverse" + sideName, pedicle1, transverse1, 0.25 * r, 1.0, ez));
+        CylinderSpec transverse =
+          StraightCylinder(id + "_transverse" + sideName, pedicle1, transverse1, 0.25 * r, 1.0, ez);
+        transverse.radius = Profile({ { 0, 0.25 * r }, { 0.7, 0.18 * r }, { 1, 0.1 * r } });
+        posterior.cylinders.push_back(transverse);
       }
       const Eigen::Vector3d lamina0(L.centre.x() - 0.6 * r, back + 0.6 * r, zp);
       const Eigen::Vector3d lamina1(L.centre.x() + 0.6 * r, back + 0.6 * r, zp);
       posterior.cylinders.push_back(StraightCylinder(id + "_lamina", lamina0, lamina1, 0.22 * r, 0.6, ez));
       const Eigen::Vector3d spinous0(L.centre.x(), back + 0.7 * r, zp);
       const Eigen::Vector3d spinous1(L.centre.x(), back + 1.6 * r, zp - 1.1 * L.height);
-      posterior.cylinders.push_back(StraightCylinder(id + "_spinous", spinous0, spinous1, 0.22 * r, 1.0, ez));
+      CylinderSpec spinous = StraightCylinder(id + "_spinous", spinous0, spinous1, 0.22 * r, 1.0, ez);
+      spinous.radius = Profile({ { 0, 0.22 * r }, { 0.7, 0.16 * r }, { 1, 0.08 * r } });
+      posterior.cylinders.push_back(spinous);
     }
   }
 
@@ -451,9 +618,22 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
       }
       // The flat of the rib faces the body wall: its section's long axis is (about) cranio-caudal.
       const double radius = s * o.ribRadius * random.Factor(0.05);
-      cortical.cylinders.push_back(CurvedCylinder(name, points, radius, o.ribRatio, ez));
-      trabecular.cylinders.push_back(
-        CurvedCylinder(name + "_marrow", points, radius - shell, (radius * o.ribRatio - shell) / (radius - shell), ez));
+      CylinderSpec rib = CurvedCylinder(name, points, radius, o.ribRatio, ez);
+      CylinderSpec marrow =
+        CurvedCylinder(name + "_marrow", points, radius - shell, (radius * o.ribRatio - shell) / (radius - shell), ez);
+      // A rib is narrow at its neck beside the vertebra, full from its angle on, and its bone thins
+      // toward the front, where it meets its costal cartilage (as dense as soft tissue): the
+      // anterior rib fades instead of ending in a cut.
+      const auto taper = [&](double r) {
+        return Profile({ { 0, 0.7 * r }, { 0.08, 0.85 * r }, { 0.2, r }, { 0.85, r }, { 1, 0.8 * r } });
+      };
+      rib.radius = taper(radius);
+      marrow.radius = taper(radius - shell);
+      const RadiusProfile fade = Profile({ { 0, 1 }, { 0.55, 1 }, { 1, 0.25 } });
+      rib.muScale = fade;
+      marrow.muScale = fade;
+      cortical.cylinders.push_back(rib);
+      trabecular.cylinders.push_back(marrow);
     }
   }
 
@@ -573,6 +753,23 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   filter->Update();
   ImageType::Pointer bone = filter->GetOutput();
   bone->DisconnectPipeline();
+  // The lungs' vessels through the same projector: soft-tissue mass, g/cm², added below.
+  ImageType::Pointer lungVessels;
+  if (m_CompiledLungVesselScene)
+  {
+    auto vessels = VesselProjectionImageFilter::New();
+    vessels->SetScene(m_CompiledLungVesselScene);
+    vessels->SetGeometry(geometry);
+    vessels->SetProjector(projector);
+    if (m_NumberOfWorkUnits > 0)
+    {
+      vessels->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
+    }
+    vessels->Update();
+    lungVessels = vessels->GetOutput();
+    lungVessels->DisconnectPipeline();
+  }
+  const float * lungVesselBuffer = lungVessels ? lungVessels->GetBufferPointer() : nullptr;
 
   ImageType::Pointer soft = ImageType::New();
   soft->CopyInformation(bone);
@@ -648,7 +845,8 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
                         }
                       });
       const std::size_t index = (v * rows + row) * columns + i;
-      const double value = sum * rays.Weight() - displaced * boneBuffer[index];
+      const double value =
+        sum * rays.Weight() - displaced * boneBuffer[index] + (lungVesselBuffer ? lungVesselBuffer[index] : 0.0);
       softBuffer[index] = static_cast<float>(std::max(0.0, value));
     }
   };

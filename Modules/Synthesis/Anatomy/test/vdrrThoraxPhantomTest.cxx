@@ -1,6 +1,8 @@
 #include "vdrrThoraxPhantom.h"
 
 #include "vdrrInputError.h"
+#include "vdrrProjectorFactory.h"
+#include "vdrrVesselProjectionImageFilter.h"
 
 #include <gtest/gtest.h>
 
@@ -50,6 +52,20 @@ SameImages(const std::vector<ThoraxPhantom::ImageType::Pointer> & a,
       return false;
   }
   return true;
+}
+
+/** The lung markings alone through the exact projector, g/cm² (the phantom's section length). */
+ThoraxPhantom::ImageType::Pointer
+LungVesselMass(const ThoraxPhantom & phantom, const ProjectionGeometry & geometry)
+{
+  SceneGeometryOptions geometryOptions;
+  geometryOptions.sectionLength = phantom.Options().boneSectionLength;
+  auto filter = VesselProjectionImageFilter::New();
+  filter->SetScene(std::make_shared<const CompiledScene>(phantom.LungVesselScene(), geometryOptions));
+  filter->SetGeometry(geometry);
+  filter->SetProjector(ProjectorFactory::Create("exact", ProjectorParameters().Set("supersampling", 1u)));
+  filter->Update();
+  return filter->GetOutput();
 }
 
 } // namespace
@@ -153,7 +169,8 @@ TEST(ThoraxPhantom, PaViewLayoutBoundsAndSpine)
 }
 
 // Project() takes the texture from a coarse grid (TextureGridStep) and the organs ray by ray: it
-// equals SoftTissueMassThickness along every pixel's central ray, less the displaced bone, to
+// equals SoftTissueMassThickness along every pixel's central ray, less the displaced bone, plus
+// the lung markings (their own projection), to
 // within 2e-3 g/cm² (of about 20; 1% of a bump's amplitude), on a coarse and a fine detector and
 // over grids that do and do not fit the step.
 TEST(ThoraxPhantom, ProjectEqualsTheRayIntegrals)
@@ -167,6 +184,7 @@ TEST(ThoraxPhantom, ProjectEqualsTheRayIntegrals)
     const ProjectionGeometry geometry = CArmGeometry(25, -15, n, 154.0 / n);
     EXPECT_EQ(phantom.TextureGridStep(geometry.Detector()), n == 97 ? 2u : n == 128 ? 3u : 12u);
     const auto images = phantom.Project(geometry);
+    const auto markings = LungVesselMass(phantom, geometry);
     const ProjectionView & view = geometry.View(0);
     const double displaced = options.softTissueDensity / options.corticalBoneDensity;
     double worst = 0;
@@ -175,9 +193,10 @@ TEST(ThoraxPhantom, ProjectEqualsTheRayIntegrals)
       for (unsigned i = 0; i < n; ++i)
       {
         const std::size_t p = std::size_t { j } * n + i;
-        const double expected = std::max(0.0,
-                                         phantom.SoftTissueMassThickness(view.Source(), view.PixelCentre(i, j)) -
-                                           displaced * images[1]->GetBufferPointer()[p]);
+        const double expected =
+          std::max(0.0,
+                   phantom.SoftTissueMassThickness(view.Source(), view.PixelCentre(i, j)) -
+                     displaced * images[1]->GetBufferPointer()[p] + markings->GetBufferPointer()[p]);
         worst = std::max(worst, std::abs(images[0]->GetBufferPointer()[p] - expected));
       }
     }
@@ -274,8 +293,108 @@ TEST(ThoraxPhantom, RejectsBadOptions)
   o = ThoraxOptions {};
   o.heart.longAxis = Eigen::Vector3d::Zero();
   EXPECT_EQ(fieldOf(o).rfind("thorax.heart.long_axis", 0), 0u);
+  o = ThoraxOptions {};
+  o.lungVesselMinRadius = 2 * o.lungVesselRadius;
+  EXPECT_EQ(fieldOf(o).rfind("thorax.lung_vessel_min_radius", 0), 0u);
+  o = ThoraxOptions {};
+  o.bloodDensity = 0.1;
+  EXPECT_EQ(fieldOf(o).rfind("thorax.blood_density", 0), 0u);
 
   const ThoraxPhantom phantom(PlainOptions());
   EXPECT_THROW(phantom.Project(CArmGeometry(0, 0, 8, 1), 0), std::invalid_argument);
   EXPECT_THROW(phantom.Project(ProjectionGeometry {}), std::invalid_argument);
+}
+
+// The lung markings: trees of tubes inside the lungs (not in the heart or below the domes), from
+// trunks of lung_vessel_radius down to lung_vessel_min_radius, that add blood in place of lung.
+TEST(ThoraxPhantom, LungMarkingsBranchInsideTheLungs)
+{
+  ThoraxOptions options;
+  const ThoraxPhantom phantom(options);
+  ASSERT_EQ(phantom.LungVesselScene().objects.size(), 1u);
+  const SceneObject & vessels = phantom.LungVesselScene().objects[0];
+  ASSERT_TRUE(vessels.mu.has_value());
+  EXPECT_NEAR(*vessels.mu, 0.1 * (options.bloodDensity - options.lungDensity), 1e-12);
+  std::array<unsigned, 2> perLung { { 0, 0 } };
+  double thinnest = 1e9, thickest = 0;
+  for (const CylinderSpec & c : vessels.cylinders)
+  {
+    // Every point but a trunk's first (at the hilum) inside a lung, outside the heart and the domes.
+    for (std::size_t k = 1; k < c.trajectory.points.size(); ++k)
+    {
+      const Eigen::Vector3d & p = c.trajectory.points[k];
+      const bool right = phantom.Lungs()[0].Contains(p), left = phantom.Lungs()[1].Contains(p);
+      EXPECT_TRUE(right || left) << c.name;
+      EXPECT_FALSE(phantom.Heart().Contains(p)) << c.name;
+      EXPECT_FALSE(phantom.DiaphragmDomes()[0].Contains(p) || phantom.DiaphragmDomes()[1].Contains(p)) << c.name;
+      if (k == c.trajectory.points.size() - 1)
+        ++perLung[left ? 1 : 0];
+    }
+    thinnest = std::min(thinnest, c.radius.Knots().back().second);
+    thickest = std::max(thickest, c.radius.MaximumRadius());
+  }
+  EXPECT_GT(perLung[0], 50u);
+  EXPECT_GT(perLung[1], 50u);
+  EXPECT_LE(thickest, 1.25 * options.lungVesselRadius); // a trunk's jitter is clamped at 2.5 × 10%
+  EXPECT_LT(thinnest, 2 * options.lungVesselMinRadius);
+  EXPECT_GE(thinnest, 0.85 * 0.55 * options.lungVesselMinRadius);
+
+  // Without trunks there are no markings, and nothing else changes: the soft-tissue image loses
+  // exactly the markings' projection, the bone image nothing.
+  const ProjectionGeometry geometry = CArmGeometry(0, 0, 64, 4.0);
+  const auto with = phantom.Project(geometry);
+  ThoraxOptions none = options;
+  none.lungVesselTrunks = 0;
+  const ThoraxPhantom plain(none);
+  EXPECT_TRUE(plain.LungVesselScene().objects.empty());
+  const auto without = plain.Project(geometry);
+  const auto markings = LungVesselMass(phantom, geometry);
+  double largest = 0, worst = 0;
+  for (std::size_t p = 0; p < 64 * 64; ++p)
+  {
+    EXPECT_EQ(with[1]->GetBufferPointer()[p], without[1]->GetBufferPointer()[p]);
+    largest = std::max(largest, double(markings->GetBufferPointer()[p]));
+    worst = std::max(worst,
+                     std::abs(double(with[0]->GetBufferPointer()[p]) - without[0]->GetBufferPointer()[p] -
+                              markings->GetBufferPointer()[p]));
+  }
+  EXPECT_GT(largest, 0.3); // a trunk seen across: about 2 × 4.5 mm of blood in place of lung
+  EXPECT_LT(worst, 1e-4);
+}
+
+// No box corners: a vertebral body is waisted and its end plates' rims are rounded, its core follows
+// it a shell inside; a rib is narrow at its neck and its bone fades toward the costal cartilage.
+TEST(ThoraxPhantom, BonesHaveRoundedRimsAndTaperingRibs)
+{
+  const ThoraxOptions options = PlainOptions();
+  const ThoraxPhantom phantom(options);
+  const auto find = [&](const std::string & name) -> const CylinderSpec &
+  {
+    for (const SceneObject & object : phantom.BoneScene().objects)
+      for (const CylinderSpec & c : object.cylinders)
+        if (c.name == name)
+          return c;
+    throw std::runtime_error("no cylinder " + name);
+  };
+  const CylinderSpec & body = find("T6_body");
+  const CylinderSpec & core = find("T6_core");
+  const double widest = body.radius.MaximumRadius();
+  const double height = (body.trajectory.p1 - body.trajectory.p0).norm();
+  EXPECT_LT(body.radius.Evaluate(0.5), widest);              // the waist
+  EXPECT_LT(body.radius.Evaluate(0), widest - 0.1 * height); // the rim rounded off
+  EXPECT_NEAR(body.radius.Evaluate(0), body.radius.Evaluate(1), 1e-12);
+  EXPECT_NEAR(core.radius.Evaluate(0.5), body.radius.Evaluate(0.5) - options.corticalShell, 1e-9);
+  // At the same height (the core is 2 shells shorter), a shell inside the body, to the knots' linear
+  // interpolation.
+  for (double s = 0; s <= 1; s += 0.05)
+  {
+    const double z = options.corticalShell + s * (height - 2 * options.corticalShell);
+    EXPECT_LT(core.radius.Evaluate(s), body.radius.Evaluate(z / height) - 0.5 * options.corticalShell) << s;
+  }
+
+  const CylinderSpec & rib = find("rib6_left");
+  ASSERT_TRUE(rib.muScale.has_value());
+  EXPECT_NEAR(rib.radius.Evaluate(0), 0.7 * rib.radius.MaximumRadius(), 1e-9);
+  EXPECT_DOUBLE_EQ(rib.muScale->Evaluate(0.3), 1.0);
+  EXPECT_LT(rib.muScale->Evaluate(1), 0.3);
 }

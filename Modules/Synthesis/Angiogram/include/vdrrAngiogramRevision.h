@@ -16,7 +16,10 @@ namespace vdrr
  * and its items carry a segment map.
  * 3: the thorax at one ray per pixel (anatomy.supersampling), the spectrum's exponentials by
  * AttenuationExp, the scatter's and the unsharp mask's wide blurs by WideGaussian and the detector
- * blur by PointSpreadBlur: a sample frame's pixels move by 0.23 grey levels on average. */
-constexpr int AngiogramRendererRevision = 3;
+ * blur by PointSpreadBlur: a sample frame's pixels move by 0.23 grey levels on average.
+ * 4: the thorax's waisted vertebral bodies with rounded rims, tapering processes and ribs whose bone
+ * fades toward the cartilage, and the lungs' vessel markings (issue 10); and the generator's side
+ * branches winding as ARCADE's (issue 11), which changed generated trees without raising it. */
+constexpr int AngiogramRendererRevision = 4;
 
 } // namespace vdrr

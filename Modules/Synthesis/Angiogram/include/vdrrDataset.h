@@ -47,12 +47,19 @@ struct DatasetManifest
    * (`detector.quanta`) and the interval its value is drawn from, uniformly, inside the row's range.
    * In the manifest's order (keys sorted); empty: every tree takes `imaging` as it is. */
   std::vector<std::pair<std::string, std::array<double, 2>>> imagingRanges;
+  /** `imaging_ranges_per`: false ("tree", the default), every view of a tree shares one draw, as
+   * one system with one protocol would image a patient; true ("view"), each view draws its own,
+   * as the exposure control re-chooses kVp and dose at each angulation and archives mix systems.
+   * Per view, a dataset's images are as many independent draws as it has items, not as it has
+   * trees; each view is then rendered on its own (the tree is built once per view). */
+  bool imagingPerView = false;
 };
 
-/** Tree t's imaging settings: the manifest's `imaging`, its own anatomy seed when anatomyPerTree,
- * and its draws from imagingRanges (seeded by the tree's seed, so a tree's settings do not depend
- * on how many trees the manifest has). */
-AngiogramSettings TreeImaging(const DatasetManifest & manifest, unsigned tree);
+/** Item (tree, view)'s imaging settings: the manifest's `imaging`, the tree's own anatomy seed when
+ * anatomyPerTree, and the draws from imagingRanges, seeded by the tree's seed (and with
+ * imagingPerView by the view's index too), so that an item's settings depend neither on how many
+ * trees nor on how many views the manifest has. Without imagingPerView, `view` is not used. */
+AngiogramSettings ItemImaging(const DatasetManifest & manifest, unsigned tree, unsigned view);
 
 /** Read and check a manifest; every problem is a vdrr::InputError naming the file and JSON path. */
 DatasetManifest ReadDatasetManifest(const std::string & file);

@@ -21,13 +21,16 @@ std::uint32_t DatasetNoiseSeed(const DatasetManifest & manifest, std::size_t tre
  * vdrr-dataset writes for the tree and what the Python iterator yields, from one implementation.
  *
  * Making it builds the tree (generated from the manifest's preset and the tree's seed, or read from
- * its file), its imaging settings (TreeImaging) and the angiogram pipeline (which projects the
+ * its file), its imaging settings (ItemImaging) and the angiogram pipeline (which projects the
  * tree's own anatomy), fills the tree with contrast and renders the frame through every view; each
  * image is then that frame displayed with its own noise (Display). Given `views` (indices into
  * `geometry`, ascending), only those views are rendered, and each comes out exactly as it does in a
  * render of all views (every view's image and labels depend on the tree and that view alone): this
- * is how a shard or an MPI rank renders its share of a tree. Throws vdrr::InputError naming the
- * tree's file (or `generatedTreeName` for a generated tree) when the tree cannot be built. */
+ * is how a shard or an MPI rank renders its share of a tree. A manifest that draws its imaging per
+ * view (DatasetManifest::imagingPerView) gives each view its own settings, so its trees are made
+ * for one view each (`views` of one index; std::invalid_argument otherwise). Throws
+ * vdrr::InputError naming the tree's file (or `generatedTreeName` for a generated tree) when the
+ * tree cannot be built. */
 class DatasetTree
 {
 public:

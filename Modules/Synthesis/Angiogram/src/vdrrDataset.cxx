@@ -17,6 +17,7 @@
 #include "vdrrViewsJson.h"
 
 #include "itkMultiThreaderBase.h"
+#include "itkObjectFactoryBase.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -274,28 +275,42 @@ ReadDatasetManifest(const std::string & file)
     inner.Finish();
   }
   r.Known("imaging_ranges");
+  if (r.Has("imaging_ranges_per"))
+  {
+    const nlohmann::json & per = document["imaging_ranges_per"];
+    if (!per.is_string() || (per != "tree" && per != "view"))
+    {
+      throw InputError(file, "imaging_ranges_per", "expected \"tree\" or \"view\", got " + ShownJsonValue(&per));
+    }
+    m.imagingPerView = per == "view";
+  }
+  r.Known("imaging_ranges_per");
   r.Finish();
   if (m.imaging.sequence.frames != 0)
   {
     throw InputError(file, "imaging.sequence.frames", "a dataset renders still frames: expected 0");
   }
-  // Every tree's draws must make settings that hold together (a white level above the black one):
-  // checked now, so that a run never stops half way.
-  for (unsigned t = 0; t < m.trees && !m.imagingRanges.empty(); ++t)
-  {
-    const AngiogramSettings drawn = TreeImaging(m, t);
-    try
-    {
-      drawn.imaging.Validate();
-    }
-    catch (const InputError & e)
-    {
-      throw InputError(
-        file, "imaging_ranges", "tree " + std::to_string(t) + " draws " + e.Field() + ": " + e.Problem());
-    }
-  }
   // Refuse absurd requests before any work.
   const ProjectionGeometry views = DatasetViews(m);
+  // Every item's draws must make settings that hold together (a white level above the black one):
+  // checked now, so that a run never stops half way.
+  const unsigned drawsPerTree = m.imagingPerView ? static_cast<unsigned>(views.NumberOfViews()) : 1;
+  for (unsigned t = 0; t < m.trees && !m.imagingRanges.empty(); ++t)
+  {
+    for (unsigned v = 0; v < drawsPerTree; ++v)
+    {
+      const AngiogramSettings drawn = ItemImaging(m, t, v);
+      try
+      {
+        drawn.imaging.Validate();
+      }
+      catch (const InputError & e)
+      {
+        const std::string item = "tree " + std::to_string(t) + (m.imagingPerView ? " view " + std::to_string(v) : "");
+        throw InputError(file, "imaging_ranges", item + " draws " + e.Field() + ": " + e.Problem());
+      }
+    }
+  }
   if (views.NumberOfViews() > 1000)
   {
     throw InputError(file, "views", "expected at most 1000 views, got " + std::to_string(views.NumberOfViews()));
@@ -312,7 +327,7 @@ ReadDatasetManifest(const std::string & file)
 }
 
 AngiogramSettings
-TreeImaging(const DatasetManifest & m, unsigned tree)
+ItemImaging(const DatasetManifest & m, unsigned tree, unsigned view)
 {
   AngiogramSettings settings = m.imaging;
   const std::uint64_t treeSeed = m.firstSeed + tree;
@@ -320,8 +335,14 @@ TreeImaging(const DatasetManifest & m, unsigned tree)
   {
     settings.imaging.thorax.seed = m.treeFiles.empty() ? treeSeed : tree + 1;
   }
-  // Its own stream: the draws change neither the tree nor its views.
-  PortableRandom random((m.treeFiles.empty() ? treeSeed : tree + 1) ^ 0x696d6167696e67ull);
+  // Its own stream: the draws change neither the tree nor its views. Per view, each view's stream
+  // is the tree's moved by a multiple of the golden-ratio constant (PortableRandom mixes its seed).
+  std::uint64_t stream = (m.treeFiles.empty() ? treeSeed : tree + 1) ^ 0x696d6167696e67ull;
+  if (m.imagingPerView)
+  {
+    stream += 0x9e3779b97f4a7c15ull * (std::uint64_t { view } + 1);
+  }
+  PortableRandom random(stream);
   for (const auto & [key, range] : m.imagingRanges)
   {
     const double value = random.Uniform(range[0], range[1]);
@@ -405,9 +426,9 @@ IndexText(const DatasetManifest & m, const ProjectionGeometry & geometry)
   {
     const std::uint64_t treeSeed = m.firstSeed + t;
     const std::string source = TreeSource(m, t);
-    const AngiogramSettings settings = TreeImaging(m, t);
     for (unsigned v = 0; v < views; ++v)
     {
+      const AngiogramSettings settings = ItemImaging(m, t, v);
       const auto & carm = geometry.View(v).CArm();
       const auto angle = [&](double CArmAngles::*member)
       {
@@ -477,20 +498,24 @@ RunManifestText(const DatasetManifest & m)
       ranges[key] = { range[0], range[1] };
     }
     run["imaging_ranges"] = ranges;
+    if (m.imagingPerView)
+    {
+      run["imaging_ranges_per"] = "view";
+    }
   }
   return JsonText(run);
 }
 
-/** Render the items `todo` of one batch, calling itemDone() after each is committed. */
+/** Render the items `todo` of tree `t` through one DatasetTree (the views of one imaging draw),
+ * calling itemDone() after each is committed. */
 void
-RenderBatch(const DatasetManifest & m,
-            const ProjectionGeometry & geometry,
-            const std::filesystem::path & directory,
-            const DatasetBatch & batch,
-            const std::vector<unsigned> & todo,
-            const std::function<void()> & itemDone)
+RenderTreeItems(const DatasetManifest & m,
+                const ProjectionGeometry & geometry,
+                const std::filesystem::path & directory,
+                unsigned t,
+                const std::vector<unsigned> & todo,
+                const std::function<void()> & itemDone)
 {
-  const unsigned t = batch.tree;
   const std::filesystem::path treeDir = TreeDirectory(directory, t);
   std::filesystem::create_directories(treeDir);
   // The tree, rendered through the views to do (DatasetTree); a generated one is written with its
@@ -539,6 +564,27 @@ RenderBatch(const DatasetManifest & m,
   }
 }
 
+/** Render the items `todo` of one batch: all through one DatasetTree, or with imagingPerView each
+ * view through its own (its own settings). */
+void
+RenderBatch(const DatasetManifest & m,
+            const ProjectionGeometry & geometry,
+            const std::filesystem::path & directory,
+            const DatasetBatch & batch,
+            const std::vector<unsigned> & todo,
+            const std::function<void()> & itemDone)
+{
+  if (!m.imagingPerView)
+  {
+    RenderTreeItems(m, geometry, directory, batch.tree, todo, itemDone);
+    return;
+  }
+  for (const unsigned v : todo)
+  {
+    RenderTreeItems(m, geometry, directory, batch.tree, { v }, itemDone);
+  }
+}
+
 } // namespace
 
 std::size_t
@@ -552,10 +598,9 @@ MissingDatasetItems(const DatasetManifest & m,
   const unsigned views = static_cast<unsigned>(geometry.NumberOfViews());
   for (unsigned t = 0; t < m.trees && missing < limit; ++t)
   {
-    const AngiogramSettings settings = TreeImaging(m, t);
     for (unsigned v = 0; v < views && missing < limit; ++v)
     {
-      if (!ItemDone(m, geometry, directory, t, v, settings))
+      if (!ItemDone(m, geometry, directory, t, v, ItemImaging(m, t, v)))
       {
         if (missing++ == 0 && first)
         {
@@ -633,12 +678,11 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
       {
         return;
       }
-      const AngiogramSettings settings = TreeImaging(manifest, batch->tree);
       std::vector<unsigned> todo;
       std::size_t kept = 0;
       for (const unsigned v : batch->views)
       {
-        if (ItemDone(manifest, geometry, directory, batch->tree, v, settings))
+        if (ItemDone(manifest, geometry, directory, batch->tree, v, ItemImaging(manifest, batch->tree, v)))
         {
           ++kept;
         }
@@ -700,6 +744,10 @@ RunDataset(const DatasetManifest & m, const std::filesystem::path & directory, c
                              : static_cast<unsigned>(itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads());
     DatasetManifest share = m;
     share.imaging.imaging.workUnits = std::max(1u, total / workers);
+    // ITK's object factories set themselves up on their first use, and two workers doing that at
+    // once trip ITK 5.2's assertion in ObjectFactoryBase::RegisterInternal (seen in the Python
+    // tests' runs): set them up here, before the workers start.
+    itk::ObjectFactoryBase::CreateAllInstance("itkImageIOBase");
     std::vector<std::thread> threads;
     for (unsigned w = 0; w < workers; ++w)
     {

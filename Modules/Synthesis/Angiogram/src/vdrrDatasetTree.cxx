@@ -25,8 +25,12 @@ DatasetTree::DatasetTree(const DatasetManifest & manifest,
   : m_Manifest(manifest)
   , m_Index(tree)
   , m_Source(manifest.treeFiles.empty() ? ToString(manifest.preset) : manifest.treeFiles.at(tree))
-  , m_Settings(TreeImaging(manifest, tree))
+  , m_Settings(ItemImaging(manifest, tree, views.empty() ? 0 : views.front()))
 {
+  if (manifest.imagingPerView && views.size() != 1)
+  {
+    throw std::invalid_argument("DatasetTree: a manifest that draws its imaging per view renders one view at a time");
+  }
   if (manifest.treeFiles.empty())
   {
     m_Seed = manifest.firstSeed + tree;
