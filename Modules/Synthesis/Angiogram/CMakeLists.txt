@@ -6,6 +6,7 @@ vdrr_add_module(NAME VesselDRRAngiogram
   SOURCES
     src/vdrrVesselTree.cxx
     src/vdrrContrastBolus.cxx
+    src/vdrrContrastMixing.cxx
     src/vdrrGuidingCatheter.cxx
     src/vdrrGuidewire.cxx
     src/vdrrCardiacMotion.cxx

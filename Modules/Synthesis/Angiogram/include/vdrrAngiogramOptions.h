@@ -35,6 +35,9 @@ struct AngiogramSettings
   CatheterParameters catheter;   ///< the guiding catheter the contrast is injected through
   GuidewireParameters guidewire; ///< a coronary guidewire down the longest path (off by default)
   double concentration = 300;    ///< mg iodine / ml in the vessels of a still frame
+  /** Inhomogeneous filling (ApplyContrastMixing): each vessel's iodine varies along it and between
+   * branches by up to this fraction; 0 (the default) fills every vessel evenly. */
+  double contrastMixing = 0;
   bool labels = true;
   /** mg/cm²: the vessel mask (and the segment map) only where the view's projected iodine reaches
    * this mass thickness; 0 marks every pixel whose ray meets a lumen. Annotators of real frames

@@ -1,6 +1,8 @@
 #include "vdrrAngiogramSequenceRenderer.h"
 
 #include "vdrrAngiogramSettingsKeys.h"
+#include "vdrrContrastBolus.h"
+#include "vdrrContrastMixing.h"
 #include "vdrrCoronarySegments.h"
 #include "vdrrGuidewire.h"
 #include "vdrrGuidingCatheter.h"
@@ -196,7 +198,8 @@ AngiogramSequenceRenderer::AngiogramSequenceRenderer(const AngiogramSettings & s
 AngiogramFrameScene
 AngiogramSequenceRenderer::FilledVessels(const Scene & vessels) const
 {
-  const Scene filled = FillWithContrast(ContrastFilled(vessels), m_Settings.concentration);
+  const Scene filled = ApplyContrastMixing(
+    FillWithContrast(ContrastFilled(vessels), m_Settings.concentration), m_Settings.contrastMixing, m_Settings.seed);
   std::optional<VesselTree> tree;
   if (AnyDevice(m_Settings) && filled.NumberOfCylinders() > 0)
   {
@@ -304,7 +307,9 @@ AngiogramSequenceRenderer::RunFrameScene(unsigned f,
 {
   const SequenceParameters & run = m_Settings.sequence;
   time = run.startTime + f / run.frameRate;
-  Scene scene = ApplyBolus(filled, tree, run.bolus, time, m_Settings.imaging.sectionLength);
+  Scene scene = ApplyContrastMixing(ApplyBolus(filled, tree, run.bolus, time, m_Settings.imaging.sectionLength),
+                                    m_Settings.contrastMixing,
+                                    m_Settings.seed);
   contraction = 0;
   if (run.motion)
   {
