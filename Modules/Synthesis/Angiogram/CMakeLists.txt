@@ -7,6 +7,7 @@ vdrr_add_module(NAME VesselDRRAngiogram
     src/vdrrVesselTree.cxx
     src/vdrrContrastBolus.cxx
     src/vdrrContrastMixing.cxx
+    src/vdrrAorticReflux.cxx
     src/vdrrGuidingCatheter.cxx
     src/vdrrGuidewire.cxx
     src/vdrrCardiacMotion.cxx

@@ -143,8 +143,13 @@ public:
    * `devices` (a catheter, a guidewire: every object of a material) are projected on their own and
    * laid over the vessels: their stacks are added to the physics, not taken out of the vessels by
    * priority (the blood a 0.36 mm wire displaces is left counted), and their first hits win the
-   * label where they are nearer. */
-  Frame Render(const CompiledScene & vessels, bool labels, const CompiledScene * devices = nullptr) const;
+   * label where they are nearer. `unlabelled` (contrast outside the vessels that no annotator
+   * marks: the aortic root's reflux) is projected on its own too and added to the physics, and
+   * takes no label: the labels, the depth and the vessel iodine stay what they were without it. */
+  Frame Render(const CompiledScene & vessels,
+               bool labels,
+               const CompiledScene * devices = nullptr,
+               const CompiledScene * unlabelled = nullptr) const;
 
   /** Photons per pixel without the patient that the exposure control gives view `view`. */
   double PhotonsPerPixel(const Frame & frame, unsigned view) const;

@@ -38,6 +38,7 @@ struct AngiogramFrameScene
 {
   CompiledScene vessels;
   std::optional<CompiledScene> devices; ///< the catheter and the guidewire; none without devices
+  std::optional<CompiledScene> reflux;  ///< the aortic root's contrast (AorticReflux); none without it
 };
 
 /** One frame of an angiogram: the still frame, or frame f of a run. */

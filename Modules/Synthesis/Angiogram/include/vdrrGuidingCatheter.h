@@ -30,6 +30,9 @@ struct CatheterParameters
   double engagementMm = 2;         ///< how far the tip reaches into the ostium along the vessel
   double ascendingLengthMm = 110;  ///< from the aortic root to the top of the arch
   double descendingLengthMm = 260; ///< from the arch down the descending aorta
+  /** Contrast refluxing into the aortic root while injecting (vdrrAorticReflux.h), as a fraction of
+   * the injected concentration at the cloud's core; 0 (the default): none. */
+  double reflux = 0;
 
   /** Throws vdrr::InputError naming the settings key (`devices.catheter_french`) for a value out of
    * its range. */
@@ -39,6 +42,19 @@ struct CatheterParameters
 /** The names of the catheter's two objects and cylinders, for labels and centrelines. */
 constexpr const char * CatheterLumenName = "catheter_lumen";
 constexpr const char * CatheterWallName = "catheter";
+
+/** The aortic root beside a coronary ostium (patient coordinates, LPS, mm): its centre, about
+ * 15 mm from the ostium opposite the vessel, the ascending aorta's direction (upward, to the
+ * patient's right and forward) and the unit vector across the root, from its centre toward the
+ * ostium's side. `direction` is the vessel's tangent at the ostium. The catheter's path and the
+ * reflux cloud are both laid out on it. */
+struct AorticRootFrame
+{
+  Eigen::Vector3d centre;
+  Eigen::Vector3d ascending;
+  Eigen::Vector3d across;
+};
+AorticRootFrame AorticRoot(const Eigen::Vector3d & ostium, const Eigen::Vector3d & direction);
 
 /** The catheter's centreline in patient coordinates (LPS, mm), tip first: engaged `engagementMm`
  * into the ostium at `ostium` (the root's first centreline point) along `direction` (the root's

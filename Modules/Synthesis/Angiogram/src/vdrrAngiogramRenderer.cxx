@@ -220,7 +220,10 @@ AngiogramRenderer::IodineSums(const CompiledScene & vessels) const
 }
 
 AngiogramRenderer::Frame
-AngiogramRenderer::Render(const CompiledScene & vessels, bool labels, const CompiledScene * devices) const
+AngiogramRenderer::Render(const CompiledScene & vessels,
+                          bool labels,
+                          const CompiledScene * devices,
+                          const CompiledScene * unlabelled) const
 {
   const ScenePass pass = Project(vessels, m_Geometry, m_Projector, labels, m_Parameters.workUnits);
   Frame frame;
@@ -272,6 +275,15 @@ AngiogramRenderer::Render(const CompiledScene & vessels, bool labels, const Comp
       }
       frame.labels = merged;
       frame.depth = depth;
+    }
+  }
+
+  if (unlabelled != nullptr && !unlabelled->Cylinders().empty())
+  {
+    const ScenePass beside = Project(*unlabelled, m_Geometry, m_Projector, false, m_Parameters.workUnits);
+    for (unsigned m = 0; m < beside.stacks.size(); ++m)
+    {
+      inputs.emplace_back(unlabelled->Materials()[m], beside.stacks[m]);
     }
   }
 

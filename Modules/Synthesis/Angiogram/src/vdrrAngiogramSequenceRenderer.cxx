@@ -1,6 +1,7 @@
 #include "vdrrAngiogramSequenceRenderer.h"
 
 #include "vdrrAngiogramSettingsKeys.h"
+#include "vdrrAorticReflux.h"
 #include "vdrrContrastBolus.h"
 #include "vdrrContrastMixing.h"
 #include "vdrrCoronarySegments.h"
@@ -76,16 +77,20 @@ AnyDevice(const AngiogramSettings & settings)
 
 /** A frame's scene: the vessels as the contrast fills them with the scene's own objects of a
  * material after them (in the file's order of priority), and the devices the settings ask for,
- * on the (moved) vessels: the guidewire down the longest path, the catheter engaged in the root.
- * `tree` is the vessels' before they moved (the same cylinders); none, no devices. */
+ * on the (moved) vessels: the guidewire down the longest path, the catheter engaged in the root
+ * (its lumen at `iodine` mg/ml) and the contrast refluxing into the aortic root beside it (at
+ * `rootIodine`, what reaches the ostium now). `tree` is the vessels' before they moved (the same
+ * cylinders); none, no devices. */
 AngiogramFrameScene
 FrameScene(Scene vessels,
            const Scene & given,
            const AngiogramSettings & settings,
            const VesselTree * tree,
-           double iodine)
+           double iodine,
+           double rootIodine)
 {
   Scene devices;
+  Scene reflux;
   if (tree != nullptr && vessels.NumberOfCylinders() > 0)
   {
     if (settings.guidewire.enabled)
@@ -97,6 +102,7 @@ FrameScene(Scene vessels,
       const std::vector<SceneObject> catheter =
         GuidingCatheter(vessels, RootCylinder(*tree), settings.catheter, iodine);
       devices.objects.insert(devices.objects.end(), catheter.begin(), catheter.end());
+      reflux.objects = AorticReflux(vessels, RootCylinder(*tree), settings.catheter.reflux, rootIodine);
     }
   }
   for (const SceneObject & object : given.objects)
@@ -106,10 +112,14 @@ FrameScene(Scene vessels,
       vessels.objects.push_back(object);
     }
   }
-  AngiogramFrameScene scene { CompiledScene(vessels, GeometryOptions(settings)), std::nullopt };
+  AngiogramFrameScene scene { CompiledScene(vessels, GeometryOptions(settings)), std::nullopt, std::nullopt };
   if (!devices.objects.empty())
   {
     scene.devices.emplace(devices, GeometryOptions(settings));
+  }
+  if (!reflux.objects.empty())
+  {
+    scene.reflux.emplace(reflux, GeometryOptions(settings));
   }
   return scene;
 }
@@ -205,7 +215,8 @@ AngiogramSequenceRenderer::FilledVessels(const Scene & vessels) const
   {
     tree.emplace(CompiledScene(filled, GeometryOptions(m_Settings)));
   }
-  return FrameScene(filled, vessels, m_Settings, tree ? &*tree : nullptr, m_Settings.concentration);
+  return FrameScene(
+    filled, vessels, m_Settings, tree ? &*tree : nullptr, m_Settings.concentration, m_Settings.concentration);
 }
 
 AngiogramSequenceFrame
@@ -214,7 +225,10 @@ AngiogramSequenceRenderer::RenderFrame(const AngiogramFrameScene & scene, double
   AngiogramSequenceFrame frame;
   frame.time = time;
   frame.contraction = contraction;
-  frame.rendered = m_Renderer.Render(scene.vessels, m_Settings.labels, scene.devices ? &*scene.devices : nullptr);
+  frame.rendered = m_Renderer.Render(scene.vessels,
+                                     m_Settings.labels,
+                                     scene.devices ? &*scene.devices : nullptr,
+                                     scene.reflux ? &*scene.reflux : nullptr);
   const ProjectionGeometry & geometry = Geometry();
   frame.iodineSum = AngiogramRenderer::SumPerView(frame.rendered.iodine);
   for (unsigned v = 0; v < geometry.NumberOfViews(); ++v)
@@ -316,7 +330,9 @@ AngiogramSequenceRenderer::RunFrameScene(unsigned f,
     contraction = CardiacContraction(run.cardiac, time);
     scene = DeformScene(scene, contraction, run.heart, run.cardiac);
   }
-  return FrameScene(std::move(scene), vessels, m_Settings, &tree, run.bolus.peakConcentration);
+  // The reflux follows the injection: the concentration arriving at the ostium at this time.
+  return FrameScene(
+    std::move(scene), vessels, m_Settings, &tree, run.bolus.peakConcentration, BolusConcentration(run.bolus, 0, time));
 }
 
 AngiogramSequence

@@ -76,6 +76,9 @@ MakeKeys()
       ValueRange::Finite(), +[](Settings & s) -> bool & { return s.catheter.enabled; }, false },
     { "devices.catheter_french", "--catheter-french", "Guiding catheter's outer diameter, French (3 F = 1 mm)",
       "a catheter size", "F", ValueRange::Closed(4, 10), +[](Settings & s) -> double & { return s.catheter.french; } },
+    { "devices.contrast_reflux", "--reflux",
+      "Contrast refluxing into the aortic root while injecting, fraction of the injected concentration (0: none)",
+      "a fraction", "", ValueRange::Closed(0, 0.5), +[](Settings & s) -> double & { return s.catheter.reflux; } },
     { "devices.guidewire", "--guidewire", "A 0.014\" guidewire with a radiopaque tip down the tree's longest path", "", "",
       ValueRange::Finite(), +[](Settings & s) -> bool & { return s.guidewire.enabled; }, true },
 

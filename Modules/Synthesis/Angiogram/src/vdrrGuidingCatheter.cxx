@@ -42,6 +42,18 @@ CatheterParameters::Validate() const
   RequireInRange("catheter.engagement_mm", engagementMm, ValueRange::Closed(0, 20), "a length", "mm");
   RequireInRange("catheter.ascending_length_mm", ascendingLengthMm, ValueRange::Closed(60, 300), "a length", "mm");
   RequireInRange("catheter.descending_length_mm", descendingLengthMm, ValueRange::Closed(0, 600), "a length", "mm");
+  RequireAngiogramSetting("devices.contrast_reflux", reflux);
+}
+
+AorticRootFrame
+AorticRoot(const Eigen::Vector3d & ostium, const Eigen::Vector3d & direction)
+{
+  AorticRootFrame frame;
+  frame.ascending = Eigen::Vector3d(-0.25, -0.2, 1).normalized();
+  // Across the aortic root, away from the ostium, square to the ascending aorta.
+  frame.across = Perpendicular(direction.normalized(), frame.ascending);
+  frame.centre = ostium - 15 * frame.across;
+  return frame;
 }
 
 std::vector<Eigen::Vector3d>
@@ -53,11 +65,11 @@ CatheterCentreline(const Eigen::Vector3d & ostium,
   // The ascending aorta leaves the aortic root upward, to the patient's right (−x) and forward
   // (−y); the arch carries it back (+y) and to the left (+x); the descending aorta runs down (−z).
   const Eigen::Vector3d up(0, 0, 1);
-  const Eigen::Vector3d ascending = Eigen::Vector3d(-0.25, -0.2, 1).normalized();
+  const AorticRootFrame aorta = AorticRoot(ostium, d);
+  const Eigen::Vector3d & ascending = aorta.ascending;
+  const Eigen::Vector3d & across = aorta.across;
+  const Eigen::Vector3d & root = aorta.centre;
   const Eigen::Vector3d arch = Eigen::Vector3d(0.45, 1, 0).normalized(); // horizontal
-  // Across the aortic root, away from the ostium, square to the ascending aorta.
-  const Eigen::Vector3d across = Perpendicular(d, ascending);
-  const Eigen::Vector3d root = ostium - 15 * across;
 
   std::vector<Eigen::Vector3d> points;
   points.emplace_back(ostium + catheter.engagementMm * d);

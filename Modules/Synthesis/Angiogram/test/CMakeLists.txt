@@ -1,5 +1,5 @@
 vdrr_add_gtest(NAME VesselDRRAngiogramTests
-  SOURCES vdrrVesselTreeTest.cxx vdrrContrastBolusTest.cxx vdrrContrastMixingTest.cxx vdrrCardiacMotionTest.cxx vdrrAngiogramLabelsTest.cxx
+  SOURCES vdrrVesselTreeTest.cxx vdrrContrastBolusTest.cxx vdrrContrastMixingTest.cxx vdrrAorticRefluxTest.cxx vdrrCardiacMotionTest.cxx vdrrAngiogramLabelsTest.cxx
     vdrrAngiogramRendererTest.cxx vdrrAngiogramSequenceRendererTest.cxx vdrrGuidingCatheterTest.cxx vdrrTreeImagingTest.cxx
     vdrrDatasetWorkTest.cxx vdrrLesionsTest.cxx vdrrSideBranchTortuosityTest.cxx
   LIBS VesselDRRAngiogram VesselDRRSceneIO VesselDRRComparison)
