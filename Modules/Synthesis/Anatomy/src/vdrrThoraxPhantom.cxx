@@ -742,33 +742,24 @@ ThoraxPhantom::Project(const ProjectionGeometry & geometry, unsigned supersampli
   const Projector::Pointer projector =
     m_BoneProjector ? m_BoneProjector
                     : ProjectorFactory::Create("exact", ProjectorParameters().Set("supersampling", supersampling));
-  auto filter = VesselProjectionImageFilter::New();
-  filter->SetScene(m_CompiledBoneScene);
-  filter->SetGeometry(geometry);
-  filter->SetProjector(projector);
-  if (m_NumberOfWorkUnits > 0)
+  const auto project = [&](const std::shared_ptr<const CompiledScene> & scene)
   {
-    filter->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
-  }
-  filter->Update();
-  ImageType::Pointer bone = filter->GetOutput();
-  bone->DisconnectPipeline();
-  // The lungs' vessels through the same projector: soft-tissue mass, g/cm², added below.
-  ImageType::Pointer lungVessels;
-  if (m_CompiledLungVesselScene)
-  {
-    auto vessels = VesselProjectionImageFilter::New();
-    vessels->SetScene(m_CompiledLungVesselScene);
-    vessels->SetGeometry(geometry);
-    vessels->SetProjector(projector);
+    auto filter = VesselProjectionImageFilter::New();
+    filter->SetScene(scene);
+    filter->SetGeometry(geometry);
+    filter->SetProjector(projector);
     if (m_NumberOfWorkUnits > 0)
     {
-      vessels->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
+      filter->SetNumberOfWorkUnits(m_NumberOfWorkUnits);
     }
-    vessels->Update();
-    lungVessels = vessels->GetOutput();
-    lungVessels->DisconnectPipeline();
-  }
+    filter->Update();
+    ImageType::Pointer image = filter->GetOutput();
+    image->DisconnectPipeline();
+    return image;
+  };
+  ImageType::Pointer bone = project(m_CompiledBoneScene);
+  // The lungs' vessels through the same projector: soft-tissue mass, g/cm², added below.
+  const ImageType::Pointer lungVessels = m_CompiledLungVesselScene ? project(m_CompiledLungVesselScene) : nullptr;
   const float * lungVesselBuffer = lungVessels ? lungVessels->GetBufferPointer() : nullptr;
 
   ImageType::Pointer soft = ImageType::New();
