@@ -292,6 +292,10 @@ ReadDatasetManifest(const std::string & file)
   }
   // Refuse absurd requests before any work.
   const ProjectionGeometry views = DatasetViews(m);
+  if (views.NumberOfViews() > 1000)
+  {
+    throw InputError(file, "views", "expected at most 1000 views, got " + std::to_string(views.NumberOfViews()));
+  }
   // Every item's draws must make settings that hold together (a white level above the black one):
   // checked now, so that a run never stops half way.
   const unsigned drawsPerTree = m.imagingPerView ? static_cast<unsigned>(views.NumberOfViews()) : 1;
@@ -310,10 +314,6 @@ ReadDatasetManifest(const std::string & file)
         throw InputError(file, "imaging_ranges", item + " draws " + e.Field() + ": " + e.Problem());
       }
     }
-  }
-  if (views.NumberOfViews() > 1000)
-  {
-    throw InputError(file, "views", "expected at most 1000 views, got " + std::to_string(views.NumberOfViews()));
   }
   const auto & detector = views.Detector();
   const double pixels = double(detector.size[0]) * detector.size[1] * views.NumberOfViews() * m.trees * m.noiseDraws;
