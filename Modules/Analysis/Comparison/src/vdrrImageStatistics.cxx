@@ -2,6 +2,7 @@
 
 #include "vdrrBackgroundSpectrum.h"
 #include "vdrrGrayImage.h"
+#include "vdrrPercentile.h"
 #include "vdrrVesselSkeleton.h"
 
 #include <opencv2/imgproc.hpp>
@@ -18,25 +19,12 @@ namespace
 {
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
-/** The p-th percentile (0..100) by linear interpolation between order statistics; NaN when empty. */
+/** The p-th percentile (0..100) of a copy of `values` (vdrr::LinearPercentile, the display's
+ * rule); NaN when empty. */
 double
 Percentile(std::vector<float> values, double p)
 {
-  if (values.empty())
-  {
-    return NaN;
-  }
-  const double rank = p / 100.0 * (values.size() - 1);
-  const auto lower = static_cast<std::size_t>(std::floor(rank));
-  const auto upper = std::min(lower + 1, values.size() - 1);
-  std::nth_element(values.begin(), values.begin() + lower, values.end());
-  const double low = values[lower];
-  if (upper == lower)
-  {
-    return low;
-  }
-  const double high = *std::min_element(values.begin() + lower + 1, values.end());
-  return low + (rank - lower) * (high - low);
+  return LinearPercentile(values, p);
 }
 
 /** The values of a CV_32F image where `mask` is set (all of them without a mask). */

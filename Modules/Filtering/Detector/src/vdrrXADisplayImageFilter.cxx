@@ -7,6 +7,8 @@
 #include "itkImageRegionIterator.h"
 #include "itkProgressReporter.h"
 
+#include "vdrrPercentile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,17 +25,7 @@ Percentile(std::vector<double> & values, double p)
     throw InputError("", "display", "expected a non-empty image, got 0 pixels");
   }
   RequireInRange("display.percentile", p, ValueRange::Closed(0, 100), "a percentile");
-  const double rank = p / 100.0 * static_cast<double>(values.size() - 1);
-  const auto lower = static_cast<std::size_t>(std::floor(rank));
-  const double fraction = rank - static_cast<double>(lower);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lower), values.end());
-  const double low = values[lower];
-  if (fraction == 0 || lower + 1 >= values.size())
-  {
-    return low;
-  }
-  const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lower) + 1, values.end());
-  return low + fraction * (high - low);
+  return LinearPercentile(values, p);
 }
 
 template<typename TOutputImage>
