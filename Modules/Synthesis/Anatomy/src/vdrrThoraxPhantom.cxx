@@ -204,11 +204,18 @@ SectionAngleToward(const Eigen::Vector3d & tangent, const Eigen::Vector3d & desi
   return std::atan2(desired.dot(b), desired.dot(n)) * 180 / Pi;
 }
 
+/** A profile through `knots` (s, value), s = z/L. */
+RadiusProfile
+Profile(std::vector<std::pair<double, double>> knots)
+{
+  return RadiusProfile(std::move(knots), ProfileParameter::Distance);
+}
+
 CylinderSpec
 StraightCylinder(std::string name,
                  const Eigen::Vector3d & p0,
                  const Eigen::Vector3d & p1,
-                 double radius,
+                 RadiusProfile radius,
                  double ratio,
                  const Eigen::Vector3d & majorToward)
 {
@@ -219,7 +226,7 @@ StraightCylinder(std::string name,
   c.trajectory.p1 = p1;
   c.trajectory.t0 = p1 - p0;
   c.trajectory.t1 = p1 - p0;
-  c.radius = RadiusProfile(radius);
+  c.radius = std::move(radius);
   if (ratio < 1)
   {
     c.section.shape = CrossSectionSpec::Shape::Ellipse;
@@ -232,7 +239,7 @@ StraightCylinder(std::string name,
 CylinderSpec
 CurvedCylinder(std::string name,
                std::vector<Eigen::Vector3d> points,
-               double radius,
+               RadiusProfile radius,
                double ratio,
                const Eigen::Vector3d & majorToward)
 {
@@ -240,7 +247,7 @@ CurvedCylinder(std::string name,
   c.name = std::move(name);
   c.trajectory.type = TrajectorySpec::Type::Centreline;
   c.trajectory.points = std::move(points);
-  c.radius = RadiusProfile(radius);
+  c.radius = std::move(radius);
   if (ratio < 1)
   {
     const auto trajectory = MakeTrajectory(c.trajectory);
@@ -249,13 +256,6 @@ CurvedCylinder(std::string name,
     c.section.angleDeg = SectionAngleToward(trajectory->Derivative(0), majorToward);
   }
   return c;
-}
-
-/** A profile through `knots` (s, value), s = z/L. */
-RadiusProfile
-Profile(std::vector<std::pair<double, double>> knots)
-{
-  return RadiusProfile(std::move(knots), ProfileParameter::Distance);
 }
 
 /** The side of a vertebral body at height fraction s in [0, 1] of a body of height `height` and
@@ -421,7 +421,6 @@ ThoraxPhantom::BuildLungVessels(ThoraxRandom & random)
     {
       Eigen::Vector3d start, direction;
       double radius;
-      int depth;
     };
     std::vector<Branch> todo;
     for (unsigned k = 0; k < o.lungVesselTrunks; ++k)
@@ -429,7 +428,7 @@ ThoraxPhantom::BuildLungVessels(ThoraxRandom & random)
       // Trunks fan out over the lung: up, out and down from the hilum, spread evenly in elevation.
       const double elevation = Pi * (0.8 * (k + 0.5) / o.lungVesselTrunks - 0.4) + random.Jitter(0.1);
       const Eigen::Vector3d axis(sign * std::cos(elevation), random.Uniform(-0.3, 0.3), std::sin(elevation));
-      todo.push_back({ hilum, axis.normalized(), s * o.lungVesselRadius * random.Factor(0.1), 0 });
+      todo.push_back({ hilum, axis.normalized(), s * o.lungVesselRadius * random.Factor(0.1) });
     }
     unsigned count = 0;
     while (!todo.empty() && count < 600)
@@ -445,13 +444,11 @@ ThoraxPhantom::BuildLungVessels(ThoraxRandom & random)
       {
         continue;
       }
-      CylinderSpec c = CurvedCylinder("lung_vessel_" + std::to_string(side) + "_" + std::to_string(count++),
-                                      { b.start, mid, end },
-                                      b.radius,
-                                      1.0,
-                                      Eigen::Vector3d::UnitZ());
-      c.radius = Profile({ { 0, b.radius }, { 1, 0.85 * b.radius } });
-      vessels.cylinders.push_back(c);
+      vessels.cylinders.push_back(CurvedCylinder("lung_vessel_" + std::to_string(side) + "_" + std::to_string(count++),
+                                                 { b.start, mid, end },
+                                                 Profile({ { 0, b.radius }, { 1, 0.85 * b.radius } }),
+                                                 1.0,
+                                                 Eigen::Vector3d::UnitZ()));
       // Two daughters of unequal size (a radius ratio near Murray's law), branching apart.
       const double r0 = 0.85 * b.radius * random.Uniform(0.78, 0.88);
       const double r1 = 0.85 * b.radius * random.Uniform(0.55, 0.72);
@@ -459,7 +456,7 @@ ThoraxPhantom::BuildLungVessels(ThoraxRandom & random)
       {
         if (r >= s * o.lungVesselMinRadius)
         {
-          todo.push_back({ end, deviate(bend, r == r0 ? 0.35 : 0.8), r, b.depth + 1 });
+          todo.push_back({ end, deviate(bend, r == r0 ? 0.35 : 0.8), r });
         }
       }
     }
@@ -528,19 +525,19 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
     const Eigen::Vector3d half = 0.5 * L.height * ez;
     // The end plates' rims are rounded over a sixth of the body's height (about 3.5 mm).
     const double rim = L.height / 6;
-    CylinderSpec body =
-      StraightCylinder(id + "_body", L.centre - half, L.centre + half, L.radius, o.vertebralDepthRatio, ex);
-    body.radius = VertebralProfile(L.height, L.radius, rim, 0);
-    cortical.cylinders.push_back(body);
+    cortical.cylinders.push_back(StraightCylinder(id + "_body",
+                                                  L.centre - half,
+                                                  L.centre + half,
+                                                  VertebralProfile(L.height, L.radius, rim, 0),
+                                                  o.vertebralDepthRatio,
+                                                  ex));
     const Eigen::Vector3d coreHalf = (0.5 * L.height - shell) * ez;
-    CylinderSpec core = StraightCylinder(id + "_core",
-                                         L.centre - coreHalf,
-                                         L.centre + coreHalf,
-                                         L.radius - shell,
-                                         (L.depth - shell) / (L.radius - shell),
-                                         ex);
-    core.radius = VertebralProfile(L.height, L.radius, rim, shell);
-    trabecular.cylinders.push_back(core);
+    trabecular.cylinders.push_back(StraightCylinder(id + "_core",
+                                                    L.centre - coreHalf,
+                                                    L.centre + coreHalf,
+                                                    VertebralProfile(L.height, L.radius, rim, shell),
+                                                    (L.depth - shell) / (L.radius - shell),
+                                                    ex));
     if (o.posteriorElements)
     {
       const double r = L.radius;
@@ -553,23 +550,32 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
         const Eigen::Vector3d pedicle0(L.centre.x() + sign * 0.55 * r, back - 0.3 * L.depth, zp);
         const Eigen::Vector3d pedicle1(L.centre.x() + sign * 0.6 * r, back + 0.6 * r, zp);
         // Each process narrows toward its free end (a radius profile), so that none ends in a disc.
-        CylinderSpec pedicle = StraightCylinder(id + "_pedicle" + sideName, pedicle0, pedicle1, 0.3 * r, 0.65, ez);
-        pedicle.radius = Profile({ { 0, 0.3 * r }, { 0.5, 0.26 * r }, { 1, 0.24 * r } });
-        posterior.cylinders.push_back(pedicle);
+        posterior.cylinders.push_back(StraightCylinder(id + "_pedicle" + sideName,
+                                                       pedicle0,
+                                                       pedicle1,
+                                                       Profile({ { 0, 0.3 * r }, { 0.5, 0.26 * r }, { 1, 0.24 * r } }),
+                                                       0.65,
+                                                       ez));
         const Eigen::Vector3d transverse1(L.centre.x() + sign * 1.6 * r, back + 0.5 * r, zp + 0.05 * L.height);
-        CylinderSpec transverse =
-          StraightCylinder(id + "_transverse" + sideName, pedicle1, transverse1, 0.25 * r, 1.0, ez);
-        transverse.radius = Profile({ { 0, 0.25 * r }, { 0.7, 0.18 * r }, { 1, 0.1 * r } });
-        posterior.cylinders.push_back(transverse);
+        posterior.cylinders.push_back(StraightCylinder(id + "_transverse" + sideName,
+                                                       pedicle1,
+                                                       transverse1,
+                                                       Profile({ { 0, 0.25 * r }, { 0.7, 0.18 * r }, { 1, 0.1 * r } }),
+                                                       1.0,
+                                                       ez));
       }
       const Eigen::Vector3d lamina0(L.centre.x() - 0.6 * r, back + 0.6 * r, zp);
       const Eigen::Vector3d lamina1(L.centre.x() + 0.6 * r, back + 0.6 * r, zp);
-      posterior.cylinders.push_back(StraightCylinder(id + "_lamina", lamina0, lamina1, 0.22 * r, 0.6, ez));
+      posterior.cylinders.push_back(
+        StraightCylinder(id + "_lamina", lamina0, lamina1, RadiusProfile(0.22 * r), 0.6, ez));
       const Eigen::Vector3d spinous0(L.centre.x(), back + 0.7 * r, zp);
       const Eigen::Vector3d spinous1(L.centre.x(), back + 1.6 * r, zp - 1.1 * L.height);
-      CylinderSpec spinous = StraightCylinder(id + "_spinous", spinous0, spinous1, 0.22 * r, 1.0, ez);
-      spinous.radius = Profile({ { 0, 0.22 * r }, { 0.7, 0.16 * r }, { 1, 0.08 * r } });
-      posterior.cylinders.push_back(spinous);
+      posterior.cylinders.push_back(StraightCylinder(id + "_spinous",
+                                                     spinous0,
+                                                     spinous1,
+                                                     Profile({ { 0, 0.22 * r }, { 0.7, 0.16 * r }, { 1, 0.08 * r } }),
+                                                     1.0,
+                                                     ez));
     }
   }
 
@@ -618,22 +624,20 @@ ThoraxPhantom::BuildSkeleton(ThoraxRandom & random)
       }
       // The flat of the rib faces the body wall: its section's long axis is (about) cranio-caudal.
       const double radius = s * o.ribRadius * random.Factor(0.05);
-      CylinderSpec rib = CurvedCylinder(name, points, radius, o.ribRatio, ez);
-      CylinderSpec marrow =
-        CurvedCylinder(name + "_marrow", points, radius - shell, (radius * o.ribRatio - shell) / (radius - shell), ez);
       // A rib is narrow at its neck beside the vertebra, full from its angle on, and its bone thins
       // toward the front, where it meets its costal cartilage (as dense as soft tissue): the
       // anterior rib fades instead of ending in a cut.
       const auto taper = [&](double r) {
         return Profile({ { 0, 0.7 * r }, { 0.08, 0.85 * r }, { 0.2, r }, { 0.85, r }, { 1, 0.8 * r } });
       };
-      rib.radius = taper(radius);
-      marrow.radius = taper(radius - shell);
       const RadiusProfile fade = Profile({ { 0, 1 }, { 0.55, 1 }, { 1, 0.25 } });
+      CylinderSpec rib = CurvedCylinder(name, points, taper(radius), o.ribRatio, ez);
+      CylinderSpec marrow = CurvedCylinder(
+        name + "_marrow", points, taper(radius - shell), (radius * o.ribRatio - shell) / (radius - shell), ez);
       rib.muScale = fade;
       marrow.muScale = fade;
-      cortical.cylinders.push_back(rib);
-      trabecular.cylinders.push_back(marrow);
+      cortical.cylinders.push_back(std::move(rib));
+      trabecular.cylinders.push_back(std::move(marrow));
     }
   }
 
