@@ -21,8 +21,10 @@ namespace vdrr
  * the pattern is the same in every view of a frame and in every frame of a run (streaming lines
  * that do not move with time: a simplification), and a tree's other cylinders do not change it.
  * The multiplier is sampled every `step` mm at most along the cylinder (knots of its μ scale
- * profile, along distance) and multiplies a μ scale the cylinder already has (a bolus). */
-Scene ApplyContrastMixing(const Scene & scene, double amplitude, std::uint64_t seed, double step = 1.0);
+ * profile, along distance) and multiplies a μ scale the cylinder already has (a bolus). The scene is
+ * taken by value: a frame's freshly filled scene is moved through, not copied, also when the
+ * amplitude is 0 and it comes back as it was. */
+Scene ApplyContrastMixing(Scene scene, double amplitude, std::uint64_t seed, double step = 1.0);
 
 } // namespace vdrr
 

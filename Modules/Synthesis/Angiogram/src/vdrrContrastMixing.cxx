@@ -36,7 +36,7 @@ CentrelineLength(const CylinderSpec & cylinder)
 } // namespace
 
 Scene
-ApplyContrastMixing(const Scene & scene, double amplitude, std::uint64_t seed, double step)
+ApplyContrastMixing(Scene scene, double amplitude, std::uint64_t seed, double step)
 {
   if (!(amplitude >= 0 && amplitude < 1))
   {
@@ -47,13 +47,12 @@ ApplyContrastMixing(const Scene & scene, double amplitude, std::uint64_t seed, d
   {
     throw std::invalid_argument("ApplyContrastMixing: step must be positive");
   }
-  Scene out = scene;
   if (amplitude == 0)
   {
-    return out;
+    return scene;
   }
   std::uint64_t index = 0;
-  for (auto & object : out.objects)
+  for (auto & object : scene.objects)
   {
     for (auto & cylinder : object.cylinders)
     {
@@ -109,7 +108,7 @@ ApplyContrastMixing(const Scene & scene, double amplitude, std::uint64_t seed, d
       cylinder.muScale = RadiusProfile(std::move(knots), ProfileParameter::Distance);
     }
   }
-  return out;
+  return scene;
 }
 
 } // namespace vdrr
